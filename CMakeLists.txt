@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.16)
+project(willmore VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(WILLMORE_WERROR "Treat compiler warnings as errors" OFF)
+option(WILLMORE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(WILLMORE_BUILD_BENCHMARKS "Build the benchmark programs in tools/" ON)
+
+# Every dependency comes from Debian's packages (see tools/setup.sh).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Ceres REQUIRED)
+find_package(glog REQUIRED)
+find_package(gflags REQUIRED)
+find_package(OpenMesh REQUIRED)
+
+set(WILLMORE_WARNINGS -Wall -Wextra)
+if(WILLMORE_WERROR)
+  list(APPEND WILLMORE_WARNINGS -Werror)
+endif()
+
+# ---------------------------------------------------------------------------
+# The library: mesh input/output, topology, energy and derivatives (plain
+# Eigen), and later the Ceres problems and integrators.
+add_library(willmore_core
+  src/polygon_soup.cc
+  src/obj_format.cc
+  src/off_format.cc
+  src/ply_format.cc
+  src/stl_format.cc
+  src/mesh_validation.cc
+  src/mesh_io.cc
+  src/atomic_file.cc
+  src/topology.cc
+  src/willmore_energy.cc
+  src/linearized_operator.cc
+  src/json_writer.cc
+  src/shapes.cc
+)
+target_include_directories(willmore_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(willmore_core PUBLIC Eigen3::Eigen PRIVATE OpenMeshCore)
+target_compile_options(willmore_core PRIVATE ${WILLMORE_WARNINGS})
+
+# ---------------------------------------------------------------------------
+# The command-line front end.
+add_executable(willmore
+  src/cli/main.cc
+  src/cli/command_registry.cc
+  src/cli/energy_command.cc
+  src/cli/energy_report.cc
+  src/cli/common_flags.cc
+)
+target_link_libraries(willmore PRIVATE willmore_core gflags glog::glog)
+target_compile_options(willmore PRIVATE ${WILLMORE_WARNINGS})
+set_target_properties(willmore PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(WILLMORE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(WILLMORE_BUILD_BENCHMARKS)
+  add_subdirectory(tools)
+endif()

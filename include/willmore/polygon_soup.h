@@ -1,0 +1,58 @@
+// A mesh exactly as a file states it: points and polygons, before any check.
+//
+// The format readers fill a PolygonSoup and nothing else; mesh_validation.h
+// turns it into a TriangleMesh or explains why it cannot.  Keeping the two
+// apart means every format gets the same checks and the same error messages.
+#ifndef WILLMORE_POLYGON_SOUP_H_
+#define WILLMORE_POLYGON_SOUP_H_
+
+#include <Eigen/Core>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace willmore {
+
+// Thrown for every input the library refuses.  The message is one line that
+// starts with the file name, e.g. "bunny.obj: face 12 (line 57): ...".
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct PolygonSoup {
+  std::vector<Eigen::Vector3d> points;
+  // Vertex indices, 0-based, in the file's order; may still be out of range.
+  std::vector<std::vector<long long>> polygons;
+  // Line of the file each point and polygon came from (1-based), or 0 where
+  // the format has no lines (binary files).
+  std::vector<int> point_lines;
+  std::vector<int> polygon_lines;
+  // Scalar per-vertex properties besides the position (PLY only).
+  std::map<std::string, std::vector<double>> vertex_properties;
+
+  void AddPoint(const Eigen::Vector3d& p, int line) {
+    points.push_back(p);
+    point_lines.push_back(line);
+  }
+  void AddPolygon(std::vector<long long> polygon, int line) {
+    polygons.push_back(std::move(polygon));
+    polygon_lines.push_back(line);
+  }
+};
+
+// "vertex 7 (line 12)" or "vertex 7" for the error messages.
+std::string DescribeVertex(const PolygonSoup& soup, long long index);
+std::string DescribeFace(const PolygonSoup& soup, long long index);
+
+// The format readers.  Each throws InputError naming `path` on malformed
+// content; none of them checks geometry or topology.
+PolygonSoup ReadObj(const std::string& path, const std::string& contents);
+PolygonSoup ReadOff(const std::string& path, const std::string& contents);
+PolygonSoup ReadPly(const std::string& path, const std::string& contents);
+PolygonSoup ReadStl(const std::string& path);
+
+}  // namespace willmore
+
+#endif  // WILLMORE_POLYGON_SOUP_H_

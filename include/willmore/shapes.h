@@ -1,0 +1,42 @@
+// Meshes built from formulas: the test shapes of the paper and of the test
+// suite, and the inputs of the benchmarks.
+#ifndef WILLMORE_SHAPES_H_
+#define WILLMORE_SHAPES_H_
+
+#include "willmore/mesh.h"
+
+namespace willmore {
+
+// Regular icosahedron inscribed in the unit sphere (12 vertices, 20 faces).
+TriangleMesh Icosahedron();
+// Regular octahedron with vertices +-e_x, +-e_y, +-e_z.
+TriangleMesh Octahedron();
+// The cube [-1, 1]^3, each square cut into two triangles by a diagonal.
+TriangleMesh TriangulatedCube();
+
+// Splits every triangle into four at its edge midpoints.  With
+// `project_to_unit_sphere`, every vertex is then moved to the unit sphere.
+TriangleMesh SubdivideMidpoint(const TriangleMesh& mesh,
+                               bool project_to_unit_sphere = false);
+// The icosahedron subdivided `levels` times with projection to the unit
+// sphere (10 * 4^levels + 2 vertices).
+TriangleMesh Icosphere(int levels);
+
+// A torus of revolution around the z axis, with centre-line radius R and
+// tube radius r, sampled on the grid of its curvature lines: `num_minor`
+// samples around the tube, `num_major` around the axis.  Each quad (a
+// cyclic trapezoid) is cut by one diagonal.
+TriangleMesh TorusOfRevolution(double R, double r, int num_minor,
+                               int num_major);
+
+// A regular n-gon of circumradius 1 in the xy plane, fanned from its centre
+// (vertex 0).
+TriangleMesh RegularPolygonFan(int n);
+
+// Moves every vertex by a uniform random offset in [-amplitude, amplitude]^3
+// from a fixed seed, so that a test sees the same mesh on every machine.
+void PerturbVertices(double amplitude, unsigned seed, TriangleMesh* mesh);
+
+}  // namespace willmore
+
+#endif  // WILLMORE_SHAPES_H_

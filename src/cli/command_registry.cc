@@ -1,0 +1,91 @@
+#include "command_registry.h"
+
+#include <gflags/gflags.h>
+
+#include <algorithm>
+#include <sstream>
+
+#include "common_flags.h"
+
+namespace willmore {
+namespace cli {
+
+const std::vector<Command>& Commands() {
+  static const std::vector<Command> commands = {
+      {"energy",
+       "print the discrete Willmore energy of a mesh as JSON",
+       "willmore energy --input=FILE [--boundary=fixed|free] "
+       "[--per_vertex=OUT.ply]",
+       "Prints one JSON object on stdout: input, vertices, faces, "
+       "interior_edges,\n"
+       "boundary_edges, boundary_loops, boundary (none|fixed|free), W, "
+       "W_bobenko\n"
+       "(= W/2), min_beta and cocircular_edges (diamonds with |sin beta| "
+       "below\n"
+       "--singular_sin).  With --per_vertex, also writes the mesh as PLY with "
+       "the\n"
+       "per-vertex energy W_v as the 'quality' property and the discrete "
+       "Gauss\n"
+       "curvature as 'gauss_curvature'.",
+       {"input", "boundary", "per_vertex", "singular_sin", "repair",
+        "overwrite"},
+       &RunEnergyCommand},
+  };
+  return commands;
+}
+
+const Command* FindCommand(const std::string& name) {
+  for (const Command& command : Commands()) {
+    if (command.name == name) return &command;
+  }
+  return nullptr;
+}
+
+std::string ProgramHelp() {
+  std::ostringstream out;
+  out << "willmore: the discrete Willmore energy (Bobenko and Schroeder 2005) "
+         "of\n"
+         "triangle meshes, Willmore flow and Willmore surfaces.\n\n"
+         "usage: willmore COMMAND [--flag=value ...] [--flagfile=FILE]\n\n"
+         "commands:\n";
+  for (const Command& command : Commands()) {
+    out << "  " << command.name
+        << std::string(12 - std::min<size_t>(11, command.name.size()), ' ')
+        << command.summary << "\n";
+  }
+  out << "\n`willmore COMMAND --help` describes a command and its flags.\n";
+  return out.str();
+}
+
+std::string CommandHelp(const Command& command) {
+  std::ostringstream out;
+  out << "usage: " << command.usage << "\n\n"
+      << command.description << "\n\nflags:\n";
+  for (const std::string& name : command.flags) {
+    gflags::CommandLineFlagInfo info;
+    if (!gflags::GetCommandLineFlagInfo(name.c_str(), &info)) continue;
+    out << "  --" << name << " (" << info.type << ", default '"
+        << info.default_value << "')\n      " << info.description << "\n";
+  }
+  out << "  --flagfile=FILE\n      Read flags from FILE, one --flag=value a "
+         "line.\n";
+  return out.str();
+}
+
+void CheckFlagsApply(const Command& command) {
+  std::vector<gflags::CommandLineFlagInfo> all;
+  gflags::GetAllFlags(&all);
+  for (const gflags::CommandLineFlagInfo& info : all) {
+    if (info.is_default) continue;
+    if (info.filename.find("src/cli/") == std::string::npos) continue;
+    if (std::find(command.flags.begin(), command.flags.end(), info.name) ==
+        command.flags.end()) {
+      throw UsageError("--" + info.name + " does not apply to 'willmore " +
+                       command.name + "' (see willmore " + command.name +
+                       " --help)");
+    }
+  }
+}
+
+}  // namespace cli
+}  // namespace willmore

@@ -1,0 +1,79 @@
+#include "common_flags.h"
+
+#include <sys/stat.h>
+
+#include <cstdlib>
+#include <iostream>
+
+#include "willmore/mesh_io.h"
+
+DEFINE_string(input, "", "Input mesh (.obj, .off, .ply or .stl).");
+DEFINE_string(boundary, "",
+              "Boundary convention for meshes with a boundary: 'fixed' (the "
+              "default; only interior vertices count) or 'free' (each loop "
+              "closed by a vertex at infinity).");
+DEFINE_bool(repair, false,
+            "Instead of refusing a broken mesh, drop degenerate, duplicate and "
+            "non-manifold faces, orient consistently, and keep the largest "
+            "component; the removals are reported on stderr.");
+DEFINE_double(singular_sin, willmore::kDefaultSingularSinBeta,
+              "Diamonds with |sin beta| below this have zero gradient; must "
+              "lie in (0, 1).");
+DEFINE_bool(overwrite, false, "Allow an output file to replace the input.");
+
+namespace willmore {
+namespace cli {
+
+TriangleMesh LoadInputMesh(MeshRepairReport* report) {
+  if (FLAGS_input.empty()) throw UsageError("--input is required");
+  MeshRepairOptions options;
+  options.repair = FLAGS_repair;
+  TriangleMesh mesh = ReadMesh(FLAGS_input, options, report);
+  if (FLAGS_repair) {
+    std::cerr << FLAGS_input << ": repair " << report->Summary() << "\n";
+  }
+  return mesh;
+}
+
+EnergyOptions EnergyOptionsFromFlags() {
+  EnergyOptions options;
+  if (!FLAGS_boundary.empty() &&
+      !ParseBoundaryMode(FLAGS_boundary, &options.boundary)) {
+    throw UsageError("--boundary must be 'fixed' or 'free', not '" +
+                     FLAGS_boundary + "'");
+  }
+  if (!(FLAGS_singular_sin > 0 && FLAGS_singular_sin < 1)) {
+    throw UsageError("--singular_sin must lie in (0, 1)");
+  }
+  options.singular_sin_threshold = FLAGS_singular_sin;
+  return options;
+}
+
+namespace {
+
+bool SameFile(const std::string& a, const std::string& b) {
+  struct stat sa, sb;
+  if (stat(a.c_str(), &sa) != 0 || stat(b.c_str(), &sb) != 0) return false;
+  return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
+
+}  // namespace
+
+void CheckOutputPath(const std::string& flag, const std::string& path) {
+  if (!FLAGS_input.empty() && SameFile(FLAGS_input, path) && !FLAGS_overwrite) {
+    throw UsageError("--" + flag + "=" + path +
+                     " is the input file; pass --overwrite to replace it");
+  }
+  const size_t slash = path.find_last_of('/');
+  const std::string folder =
+      slash == std::string::npos ? "." : path.substr(0, slash);
+  struct stat info;
+  if (stat(folder.empty() ? "/" : folder.c_str(), &info) != 0 ||
+      !S_ISDIR(info.st_mode)) {
+    throw UsageError("--" + flag + "=" + path + ": the folder '" + folder +
+                     "' does not exist");
+  }
+}
+
+}  // namespace cli
+}  // namespace willmore

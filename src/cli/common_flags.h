@@ -1,0 +1,41 @@
+// Flags shared by several commands, and the checks and loading they imply.
+#ifndef WILLMORE_CLI_COMMON_FLAGS_H_
+#define WILLMORE_CLI_COMMON_FLAGS_H_
+
+#include <gflags/gflags.h>
+
+#include <string>
+
+#include "willmore/mesh.h"
+#include "willmore/mesh_validation.h"
+#include "willmore/willmore_energy.h"
+
+DECLARE_string(input);
+DECLARE_string(boundary);
+DECLARE_bool(repair);
+DECLARE_double(singular_sin);
+DECLARE_bool(overwrite);
+
+namespace willmore {
+namespace cli {
+
+// Thrown for bad flag values; main() prints it as one line and exits 1.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Reads --input (with --repair); the repair summary goes to stderr.
+TriangleMesh LoadInputMesh(MeshRepairReport* report);
+
+// Energy options from --boundary and --singular_sin.
+EnergyOptions EnergyOptionsFromFlags();
+
+// Refuses an output path that is the input (unless --overwrite) or lies in
+// a folder that does not exist.  `flag` names the flag for the message.
+void CheckOutputPath(const std::string& flag, const std::string& path);
+
+}  // namespace cli
+}  // namespace willmore
+
+#endif  // WILLMORE_CLI_COMMON_FLAGS_H_

@@ -1,0 +1,54 @@
+// willmore energy: the energy report of one mesh.
+#include <gflags/gflags.h>
+
+#include <iostream>
+#include <map>
+
+#include "command_registry.h"
+#include "common_flags.h"
+#include "energy_report.h"
+#include "willmore/json_writer.h"
+#include "willmore/mesh_io.h"
+#include "willmore/topology.h"
+#include "willmore/willmore_energy.h"
+
+DEFINE_string(
+    per_vertex, "",
+    "Also write the mesh as PLY with W_v as the 'quality' vertex "
+    "property and the discrete Gauss curvature as 'gauss_curvature'.");
+
+namespace willmore {
+namespace cli {
+
+int RunEnergyCommand() {
+  const EnergyOptions options = EnergyOptionsFromFlags();
+  if (!FLAGS_per_vertex.empty()) {
+    if (FileExtension(FLAGS_per_vertex) != "ply") {
+      throw UsageError("--per_vertex=" + FLAGS_per_vertex +
+                       " must name a .ply file");
+    }
+    CheckOutputPath("per_vertex", FLAGS_per_vertex);
+  }
+  MeshRepairReport repair;
+  const TriangleMesh mesh = LoadInputMesh(&repair);
+  const MeshTopology topology = BuildTopology(mesh);
+  const WillmoreEnergy energy(topology, options);
+
+  JsonWriter json;
+  json.BeginObject();
+  WriteEnergyKeys(FLAGS_input, mesh, topology, energy, &json);
+  if (FLAGS_repair) json.Key("repair").String(repair.Summary());
+  json.EndObject();
+
+  if (!FLAGS_per_vertex.empty()) {
+    std::map<std::string, Eigen::VectorXd> scalars;
+    scalars["quality"] = energy.VertexEnergies(mesh.positions);
+    scalars["gauss_curvature"] = GaussCurvature(mesh);
+    WriteMesh(FLAGS_per_vertex, mesh, scalars);
+  }
+  std::cout << json.text() << std::endl;
+  return 0;
+}
+
+}  // namespace cli
+}  // namespace willmore

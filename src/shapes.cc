@@ -1,0 +1,148 @@
+#include "willmore/shapes.h"
+
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <random>
+#include <utility>
+
+namespace willmore {
+namespace {
+
+TriangleMesh FromLists(const std::vector<Eigen::Vector3d>& points,
+                       const std::vector<Eigen::Vector3i>& faces) {
+  TriangleMesh mesh;
+  mesh.positions.resize(3, points.size());
+  for (size_t v = 0; v < points.size(); ++v) mesh.positions.col(v) = points[v];
+  mesh.triangles.resize(3, faces.size());
+  for (size_t f = 0; f < faces.size(); ++f) mesh.triangles.col(f) = faces[f];
+  return mesh;
+}
+
+}  // namespace
+
+TriangleMesh Icosahedron() {
+  const double t = (1 + std::sqrt(5.0)) / 2;
+  std::vector<Eigen::Vector3d> points = {{-1, t, 0},  {1, t, 0},   {-1, -t, 0},
+                                         {1, -t, 0},  {0, -1, t},  {0, 1, t},
+                                         {0, -1, -t}, {0, 1, -t},  {t, 0, -1},
+                                         {t, 0, 1},   {-t, 0, -1}, {-t, 0, 1}};
+  for (Eigen::Vector3d& p : points) p.normalize();
+  const std::vector<Eigen::Vector3i> faces = {
+      {0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+      {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+      {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+      {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+  return FromLists(points, faces);
+}
+
+TriangleMesh Octahedron() {
+  const std::vector<Eigen::Vector3d> points = {
+      {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  const std::vector<Eigen::Vector3i> faces = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4},
+                                              {3, 0, 4}, {2, 0, 5}, {1, 2, 5},
+                                              {3, 1, 5}, {0, 3, 5}};
+  return FromLists(points, faces);
+}
+
+TriangleMesh TriangulatedCube() {
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 8; ++i) {
+    points.emplace_back(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1);
+  }
+  // Each face as a counter-clockwise quad seen from outside.
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  std::vector<Eigen::Vector3i> faces;
+  for (const auto& q : quads) {
+    faces.emplace_back(q[0], q[1], q[2]);
+    faces.emplace_back(q[0], q[2], q[3]);
+  }
+  return FromLists(points, faces);
+}
+
+TriangleMesh SubdivideMidpoint(const TriangleMesh& mesh,
+                               bool project_to_unit_sphere) {
+  std::vector<Eigen::Vector3d> points;
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+    points.push_back(mesh.positions.col(v));
+  std::map<std::pair<int, int>, int> midpoint;
+  auto middle = [&](int a, int b) {
+    const std::pair<int, int> key(std::min(a, b), std::max(a, b));
+    auto found = midpoint.find(key);
+    if (found != midpoint.end()) return found->second;
+    points.push_back((mesh.positions.col(a) + mesh.positions.col(b)) / 2);
+    return midpoint[key] = static_cast<int>(points.size()) - 1;
+  };
+  std::vector<Eigen::Vector3i> faces;
+  for (int f = 0; f < mesh.num_triangles(); ++f) {
+    const int a = mesh.triangles(0, f), b = mesh.triangles(1, f),
+              c = mesh.triangles(2, f);
+    const int ab = middle(a, b), bc = middle(b, c), ca = middle(c, a);
+    faces.emplace_back(a, ab, ca);
+    faces.emplace_back(b, bc, ab);
+    faces.emplace_back(c, ca, bc);
+    faces.emplace_back(ab, bc, ca);
+  }
+  if (project_to_unit_sphere) {
+    for (Eigen::Vector3d& p : points) p.normalize();
+  }
+  return FromLists(points, faces);
+}
+
+TriangleMesh Icosphere(int levels) {
+  TriangleMesh mesh = Icosahedron();
+  for (int i = 0; i < levels; ++i) mesh = SubdivideMidpoint(mesh, true);
+  return mesh;
+}
+
+TriangleMesh TorusOfRevolution(double R, double r, int num_minor,
+                               int num_major) {
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < num_major; ++i) {
+    const double u = 2 * M_PI * i / num_major;
+    for (int j = 0; j < num_minor; ++j) {
+      const double v = 2 * M_PI * j / num_minor;
+      points.emplace_back((R + r * std::cos(v)) * std::cos(u),
+                          (R + r * std::cos(v)) * std::sin(u), r * std::sin(v));
+    }
+  }
+  auto index = [&](int i, int j) {
+    return (i % num_major) * num_minor + (j % num_minor);
+  };
+  std::vector<Eigen::Vector3i> faces;
+  for (int i = 0; i < num_major; ++i) {
+    for (int j = 0; j < num_minor; ++j) {
+      const int a = index(i, j), b = index(i + 1, j), c = index(i + 1, j + 1),
+                d = index(i, j + 1);
+      faces.emplace_back(a, b, c);
+      faces.emplace_back(a, c, d);
+    }
+  }
+  return FromLists(points, faces);
+}
+
+TriangleMesh RegularPolygonFan(int n) {
+  std::vector<Eigen::Vector3d> points = {Eigen::Vector3d::Zero()};
+  for (int i = 0; i < n; ++i) {
+    const double angle = 2 * M_PI * i / n;
+    points.emplace_back(std::cos(angle), std::sin(angle), 0);
+  }
+  std::vector<Eigen::Vector3i> faces;
+  for (int i = 0; i < n; ++i) faces.emplace_back(0, 1 + i, 1 + (i + 1) % n);
+  return FromLists(points, faces);
+}
+
+void PerturbVertices(double amplitude, unsigned seed, TriangleMesh* mesh) {
+  // mt19937's output is fixed by the standard; the distributions are not,
+  // so the offset is formed here.
+  std::mt19937 generator(seed);
+  for (int v = 0; v < mesh->num_vertices(); ++v) {
+    for (int c = 0; c < 3; ++c) {
+      const double unit = generator() / 4294967296.0;  // in [0, 1)
+      mesh->positions(c, v) += amplitude * (2 * unit - 1);
+    }
+  }
+}
+
+}  // namespace willmore

@@ -1,0 +1,231 @@
+#include "willmore/willmore_energy.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "willmore/corner_angle.h"
+
+namespace willmore {
+
+std::string BoundaryModeName(BoundaryMode mode) {
+  switch (mode) {
+    case BoundaryMode::kNone:
+      return "none";
+    case BoundaryMode::kFixed:
+      return "fixed";
+    case BoundaryMode::kFree:
+      return "free";
+  }
+  return "?";
+}
+
+bool ParseBoundaryMode(const std::string& text, BoundaryMode* mode) {
+  if (text == "fixed") {
+    *mode = BoundaryMode::kFixed;
+  } else if (text == "free") {
+    *mode = BoundaryMode::kFree;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+WillmoreEnergy::WillmoreEnergy(const MeshTopology& topology,
+                               const EnergyOptions& options)
+    : num_vertices_(topology.num_vertices),
+      singular_sin_threshold_(options.singular_sin_threshold) {
+  const int num_loops = topology.num_boundary_loops();
+  std::vector<bool> loop_free(num_loops,
+                              options.boundary == BoundaryMode::kFree);
+  if (!options.free_loops.empty()) {
+    for (int l = 0;
+         l < num_loops && l < static_cast<int>(options.free_loops.size());
+         ++l) {
+      loop_free[l] = options.free_loops[l];
+    }
+  }
+  if (topology.is_closed()) {
+    boundary_ = BoundaryMode::kNone;
+  } else {
+    boundary_ = std::any_of(loop_free.begin(), loop_free.end(),
+                            [](bool f) { return f; })
+                    ? BoundaryMode::kFree
+                    : BoundaryMode::kFixed;
+  }
+
+  // Which slots count: interior vertices, vertices of free loops, and the
+  // infinite vertex of each free loop.
+  counted_.assign(num_vertices_ + num_loops, 0);
+  for (int v = 0; v < num_vertices_; ++v) {
+    const int loop = topology.loop_of_vertex[v];
+    counted_[v] = loop < 0 || loop_free[loop];
+  }
+  for (int l = 0; l < num_loops; ++l)
+    counted_[num_vertices_ + l] = loop_free[l];
+  num_counted_slots_ =
+      static_cast<int>(std::count(counted_.begin(), counted_.end(), 1));
+
+  auto make_slots = [&](int s0, int s1) {
+    return std::array<int, 2>{counted_[s0] ? s0 : -1, counted_[s1] ? s1 : -1};
+  };
+  auto weight = [](const std::array<int, 2>& slots) {
+    return static_cast<double>((slots[0] >= 0) + (slots[1] >= 0));
+  };
+  for (const Diamond& d : topology.diamonds) {
+    const std::array<int, 2> slots = make_slots(d.i(), d.j());
+    if (slots[0] < 0 && slots[1] < 0) continue;
+    diamonds_.push_back({d, slots, weight(slots)});
+  }
+  // beta2 on the boundary edges of free loops: pi minus the angle opposite.
+  for (const BoundaryEdge& e : topology.boundary_edges) {
+    if (!loop_free[topology.loop_of_vertex[e.from]]) continue;
+    const std::array<int, 2> slots = make_slots(e.from, e.to);
+    corners_.push_back({e.opposite, e.from, e.to, slots, weight(slots)});
+  }
+  // beta3 on the edges from free-loop vertices to infinity: pi minus the
+  // angle between the two boundary edges at the vertex.
+  for (int l = 0; l < num_loops; ++l) {
+    if (!loop_free[l]) continue;
+    const std::vector<int>& loop = topology.boundary_loops[l];
+    const int n = static_cast<int>(loop.size());
+    for (int m = 0; m < n; ++m) {
+      const int previous = loop[(m + n - 1) % n], v = loop[m],
+                next = loop[(m + 1) % n];
+      const std::array<int, 2> slots = make_slots(v, num_vertices_ + l);
+      corners_.push_back({v, previous, next, slots, weight(slots)});
+    }
+  }
+}
+
+std::vector<double> WillmoreEnergy::SlotSums(const Eigen::Matrix3Xd& x) const {
+  std::vector<double> sums(counted_.size(), 0.0);
+  auto add = [&](const std::array<int, 2>& slots, double angle) {
+    if (slots[0] >= 0) sums[slots[0]] += angle;
+    if (slots[1] >= 0) sums[slots[1]] += angle;
+  };
+  for (const DiamondTerm& term : diamonds_) {
+    const std::array<int, 4>& c = term.diamond.cycle;
+    add(term.slots,
+        DiamondAngle(x.col(c[0]), x.col(c[1]), x.col(c[2]), x.col(c[3])));
+  }
+  for (const CornerTerm& term : corners_) {
+    add(term.slots,
+        CornerAngleTerm(x.col(term.apex), x.col(term.a), x.col(term.b)));
+  }
+  return sums;
+}
+
+double WillmoreEnergy::Evaluate(const Eigen::Matrix3Xd& x,
+                                Eigen::Matrix3Xd* gradient) const {
+  if (gradient == nullptr) {
+    const std::vector<double> sums = SlotSums(x);
+    double W = 0;
+    for (size_t s = 0; s < sums.size(); ++s) {
+      if (counted_[s]) W += sums[s] - 2 * M_PI;
+    }
+    return W;
+  }
+
+  // The fused loop: each diamond's angle and gradient from one pass over
+  // its four points.
+  gradient->setZero(3, num_vertices_);
+  std::vector<double> sums(counted_.size(), 0.0);
+  DiamondAngleDerivative d;
+  for (const DiamondTerm& term : diamonds_) {
+    const std::array<int, 4>& c = term.diamond.cycle;
+    const Eigen::Vector3d p[4] = {x.col(c[0]), x.col(c[1]), x.col(c[2]),
+                                  x.col(c[3])};
+    const Eigen::Vector3d* points[4] = {&p[0], &p[1], &p[2], &p[3]};
+    DiamondAngleAndDerivative(points, singular_sin_threshold_, &d);
+    if (term.slots[0] >= 0) sums[term.slots[0]] += d.beta;
+    if (term.slots[1] >= 0) sums[term.slots[1]] += d.beta;
+    if (d.singular) continue;
+    const Eigen::Vector3d e[4] = {p[1] - p[0], p[2] - p[1], p[3] - p[2],
+                                  p[0] - p[3]};
+    for (int s = 0; s < 4; ++s) {
+      gradient->col(c[s]) +=
+          term.weight *
+          (d.coefficients(s, 0) * e[0] + d.coefficients(s, 1) * e[1] +
+           d.coefficients(s, 2) * e[2] + d.coefficients(s, 3) * e[3]);
+    }
+  }
+  CornerAngleDerivative a;
+  for (const CornerTerm& term : corners_) {
+    const Eigen::Vector3d o = x.col(term.apex), pa = x.col(term.a),
+                          pb = x.col(term.b);
+    CornerAngleTermAndDerivative(o, pa, pb, singular_sin_threshold_, &a);
+    if (term.slots[0] >= 0) sums[term.slots[0]] += a.value;
+    if (term.slots[1] >= 0) sums[term.slots[1]] += a.value;
+    if (a.singular) continue;
+    const Eigen::Vector3d u = pa - o, w = pb - o;
+    const Eigen::Vector3d ga = term.weight * (a.arm_a_u * u + a.arm_a_w * w);
+    const Eigen::Vector3d gb = term.weight * (a.arm_b_u * u + a.arm_b_w * w);
+    gradient->col(term.a) += ga;
+    gradient->col(term.b) += gb;
+    gradient->col(term.apex) -= ga + gb;
+  }
+  double W = 0;
+  for (size_t s = 0; s < sums.size(); ++s) {
+    if (counted_[s]) W += sums[s] - 2 * M_PI;
+  }
+  return W;
+}
+
+Eigen::VectorXd WillmoreEnergy::VertexEnergies(
+    const Eigen::Matrix3Xd& x) const {
+  const std::vector<double> sums = SlotSums(x);
+  Eigen::VectorXd energies = Eigen::VectorXd::Zero(num_vertices_);
+  for (int v = 0; v < num_vertices_; ++v) {
+    if (counted_[v]) energies[v] = sums[v] - 2 * M_PI;
+  }
+  return energies;
+}
+
+Eigen::VectorXd WillmoreEnergy::InfiniteVertexEnergies(
+    const Eigen::Matrix3Xd& x) const {
+  const std::vector<double> sums = SlotSums(x);
+  const int num_loops = static_cast<int>(counted_.size()) - num_vertices_;
+  Eigen::VectorXd energies = Eigen::VectorXd::Zero(num_loops);
+  for (int l = 0; l < num_loops; ++l) {
+    if (counted_[num_vertices_ + l])
+      energies[l] = sums[num_vertices_ + l] - 2 * M_PI;
+  }
+  return energies;
+}
+
+EnergyStatistics WillmoreEnergy::Statistics(const Eigen::Matrix3Xd& x) const {
+  EnergyStatistics statistics;
+  statistics.W = Evaluate(x);
+  statistics.min_beta = M_PI;
+  DiamondAngleDerivative d;
+  for (const DiamondTerm& term : diamonds_) {
+    const std::array<int, 4>& c = term.diamond.cycle;
+    const Eigen::Vector3d p[4] = {x.col(c[0]), x.col(c[1]), x.col(c[2]),
+                                  x.col(c[3])};
+    const Eigen::Vector3d* points[4] = {&p[0], &p[1], &p[2], &p[3]};
+    DiamondAngleAndDerivative(points, singular_sin_threshold_, &d);
+    statistics.min_beta = std::min(statistics.min_beta, d.beta);
+    if (d.singular) ++statistics.cocircular_edges;
+  }
+  return statistics;
+}
+
+Eigen::VectorXd GaussCurvature(const TriangleMesh& mesh) {
+  Eigen::VectorXd curvature =
+      Eigen::VectorXd::Constant(mesh.num_vertices(), 2 * M_PI);
+  for (int f = 0; f < mesh.num_triangles(); ++f) {
+    for (int c = 0; c < 3; ++c) {
+      const Eigen::Vector3d o = mesh.positions.col(mesh.triangles(c, f));
+      const Eigen::Vector3d u =
+          mesh.positions.col(mesh.triangles((c + 1) % 3, f)) - o;
+      const Eigen::Vector3d w =
+          mesh.positions.col(mesh.triangles((c + 2) % 3, f)) - o;
+      curvature[mesh.triangles(c, f)] -=
+          std::atan2(u.cross(w).norm(), u.dot(w));
+    }
+  }
+  return curvature;
+}
+
+}  // namespace willmore

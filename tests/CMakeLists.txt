@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Real meshes beside the project (../shared/meshes); tests that need them
+# skip when the folder is absent.
+get_filename_component(WILLMORE_SHARED_MESHES
+  "${PROJECT_SOURCE_DIR}/../shared/meshes" ABSOLUTE)
+
+function(willmore_test name)
+  add_executable(${name} ${name}.cc test_util.cc)
+  target_link_libraries(${name} PRIVATE willmore_core GTest::gtest GTest::gtest_main)
+  target_compile_options(${name} PRIVATE ${WILLMORE_WARNINGS})
+  target_compile_definitions(${name} PRIVATE
+    WILLMORE_SHARED_MESHES="${WILLMORE_SHARED_MESHES}"
+    WILLMORE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    WILLMORE_EXECUTABLE="$<TARGET_FILE:willmore>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+willmore_test(diamond_angle_test)
+willmore_test(corner_angle_test)
+willmore_test(willmore_energy_test)
+willmore_test(linearized_operator_test)
+willmore_test(topology_test)
+willmore_test(mesh_io_test)
+willmore_test(cli_test)
+add_dependencies(cli_test willmore)

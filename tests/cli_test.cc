@@ -1,0 +1,182 @@
+// Runs the real `willmore` executable, as a user or a script would.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "test_util.h"
+#include "willmore/mesh_io.h"
+#include "willmore/shapes.h"
+
+namespace willmore {
+namespace {
+
+struct Result {
+  int status;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+Result RunWillmore(const std::string& arguments, const std::string& folder) {
+  const std::string err_path = folder + "/stderr.txt";
+  const std::string command =
+      std::string(WILLMORE_EXECUTABLE) + " " + arguments + " 2>" + err_path;
+  Result result;
+  FILE* pipe = popen(command.c_str(), "r");
+  std::array<char, 4096> buffer;
+  size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    result.out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_path);
+  std::stringstream text;
+  text << err.rdbuf();
+  result.err = text.str();
+  return result;
+}
+
+bool Exists(const std::string& path) {
+  struct stat info;
+  return stat(path.c_str(), &info) == 0;
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = testing::MakeTemporaryFolder();
+    WriteMesh(folder_ + "/ico.obj", Icosahedron());
+    WriteMesh(folder_ + "/hexagon.off", RegularPolygonFan(6));
+  }
+  std::string folder_;
+};
+
+TEST_F(CliTest, EnergyPrintsTheContractKeys) {
+  const Result r =
+      RunWillmore("energy --input=" + folder_ + "/ico.obj", folder_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* key :
+       {"\"input\":", "\"vertices\":12", "\"faces\":20",
+        "\"interior_edges\":30", "\"boundary_edges\":0", "\"boundary_loops\":0",
+        "\"boundary\":\"none\"", "\"W\":", "\"W_bobenko\":", "\"min_beta\":",
+        "\"cocircular_edges\":0"}) {
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
+  }
+  // Exactly one line of JSON.
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
+}
+
+TEST_F(CliTest, EnergyBoundaryModesAndPerVertexFile) {
+  const std::string ply = folder_ + "/w.ply";
+  const Result r =
+      RunWillmore("energy --input=" + folder_ +
+                      "/hexagon.off --boundary=free --per_vertex=" + ply,
+                  folder_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("\"boundary\":\"free\""), std::string::npos);
+  EXPECT_NE(r.out.find("\"boundary_loops\":1"), std::string::npos);
+  const TriangleMesh back = ReadMesh(ply);
+  EXPECT_EQ(back.num_vertices(), 7);
+  EXPECT_EQ(back.vertex_properties.count("quality"), 1u);
+  EXPECT_EQ(back.vertex_properties.count("gauss_curvature"), 1u);
+  const Result fixed =
+      RunWillmore("energy --input=" + folder_ + "/hexagon.off", folder_);
+  EXPECT_NE(fixed.out.find("\"boundary\":\"fixed\""), std::string::npos);
+}
+
+TEST_F(CliTest, HelpDescribesCommandsAndFlags) {
+  const Result top = RunWillmore("--help", folder_);
+  EXPECT_EQ(top.status, 0);
+  EXPECT_NE(top.out.find("energy"), std::string::npos);
+  const Result energy = RunWillmore("energy --help", folder_);
+  EXPECT_EQ(energy.status, 0);
+  EXPECT_NE(energy.out.find("--per_vertex"), std::string::npos);
+  EXPECT_NE(energy.out.find("--boundary"), std::string::npos);
+}
+
+struct BadCall {
+  const char* name;
+  std::string arguments;  // $D is replaced by the test folder
+  const char* expected;
+};
+
+void PrintTo(const BadCall& bad, std::ostream* out) { *out << bad.name; }
+
+class CliBadCallTest : public CliTest,
+                       public ::testing::WithParamInterface<BadCall> {};
+
+TEST_P(CliBadCallTest, FailsWithOneLineAndNoOutput) {
+  std::string arguments = GetParam().arguments;
+  for (size_t at; (at = arguments.find("$D")) != std::string::npos;) {
+    arguments.replace(at, 2, folder_);
+  }
+  testing::WriteText(folder_ + "/bad.off",
+                     "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
+  const Result r = RunWillmore(arguments, folder_);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find(GetParam().expected), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(Exists(folder_ + "/out.ply"));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    All, CliBadCallTest,
+    ::testing::Values(
+        BadCall{"UnknownCommand", "frobnicate", "unknown command 'frobnicate'"},
+        BadCall{"MissingInput", "energy --per_vertex=$D/out.ply",
+                "--input is required"},
+        BadCall{"MissingFile",
+                "energy --input=$D/none.obj --per_vertex=$D/out.ply",
+                "none.obj: cannot open"},
+        BadCall{"BadMesh", "energy --input=$D/bad.off --per_vertex=$D/out.ply",
+                "bad.off: face 0 (line 6): vertex index 7 is out of range"},
+        BadCall{"UnknownFlag", "energy --input=$D/ico.obj --frobnicate=1",
+                "frobnicate"},
+        BadCall{"BadBoundary", "energy --input=$D/ico.obj --boundary=loose",
+                "--boundary must be 'fixed' or 'free'"},
+        BadCall{"BadEpsilon", "energy --input=$D/ico.obj --singular_sin=2",
+                "--singular_sin"},
+        BadCall{"MalformedNumber",
+                "energy --input=$D/ico.obj --singular_sin=abc", "singular_sin"},
+        BadCall{"OutputFolderMissing",
+                "energy --input=$D/ico.obj --per_vertex=$D/no/out.ply",
+                "does not exist"},
+        BadCall{"PerVertexNotPly",
+                "energy --input=$D/ico.obj --per_vertex=$D/out.obj",
+                "must name a .ply file"},
+        BadCall{"StrayArgument", "energy --input=$D/ico.obj extra",
+                "unexpected argument 'extra'"}),
+    [](const ::testing::TestParamInfo<BadCall>& info) {
+      return info.param.name;
+    });
+
+TEST_F(CliTest, OutputEqualToInputNeedsOverwrite) {
+  WriteMesh(folder_ + "/in.ply", Icosahedron());
+  const Result refused =
+      RunWillmore("energy --input=" + folder_ +
+                      "/in.ply --per_vertex=" + folder_ + "/in.ply",
+                  folder_);
+  EXPECT_NE(refused.status, 0);
+  EXPECT_NE(refused.err.find("--overwrite"), std::string::npos);
+  const Result allowed =
+      RunWillmore("energy --input=" + folder_ +
+                      "/in.ply --per_vertex=" + folder_ + "/in.ply --overwrite",
+                  folder_);
+  EXPECT_EQ(allowed.status, 0) << allowed.err;
+}
+
+TEST_F(CliTest, FlagfileWorks) {
+  testing::WriteText(folder_ + "/e.flags",
+                     "--input=" + folder_ + "/hexagon.off\n--boundary=free\n");
+  const Result r =
+      RunWillmore("energy --flagfile=" + folder_ + "/e.flags", folder_);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("\"boundary\":\"free\""), std::string::npos);
+}
+
+}  // namespace
+}  // namespace willmore

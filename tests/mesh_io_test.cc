@@ -1,0 +1,387 @@
+#include "willmore/mesh_io.h"
+
+#include <dirent.h>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <cstring>
+#include <fstream>
+
+#include "test_util.h"
+#include "willmore/atomic_file.h"
+#include "willmore/shapes.h"
+#include "willmore/topology.h"
+
+namespace willmore {
+namespace {
+
+using testing::WriteText;
+
+class MeshIoTest : public ::testing::Test {
+ protected:
+  void SetUp() override { folder_ = testing::MakeTemporaryFolder(); }
+  std::string Path(const std::string& name) const {
+    return folder_ + "/" + name;
+  }
+  TriangleMesh ReadText(const std::string& name, const std::string& contents) {
+    WriteText(Path(name), contents);
+    return ReadMesh(Path(name));
+  }
+  // The message of the InputError that reading `contents` as `name` throws.
+  std::string Refusal(const std::string& name, const std::string& contents) {
+    WriteText(Path(name), contents);
+    try {
+      ReadMesh(Path(name));
+    } catch (const InputError& error) {
+      return error.what();
+    }
+    return "(accepted)";
+  }
+  std::vector<std::string> FilesInFolder() const {
+    std::vector<std::string> names;
+    DIR* dir = opendir(folder_.c_str());
+    while (dirent* entry = readdir(dir)) {
+      if (entry->d_name[0] != '.' || std::strlen(entry->d_name) > 2) {
+        if (std::strcmp(entry->d_name, ".") &&
+            std::strcmp(entry->d_name, "..")) {
+          names.push_back(entry->d_name);
+        }
+      }
+    }
+    closedir(dir);
+    return names;
+  }
+  std::string folder_;
+};
+
+const char kTetrahedronOff[] =
+    "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 "
+    "3\n";
+
+TEST_F(MeshIoTest, ObjWithTexturesNormalsLinesAndNegativeIndices) {
+  const TriangleMesh mesh = ReadText(
+      "a.obj",
+      "# comment\r\nmtllib x.mtl\r\nv 0.12345678901234567 0 0\r\nv 1 0 0\r\n"
+      "v 0 1 0\r\nv 0 0 1\r\nvt 0 0\r\nvn 0 0 1\r\n\r\nl 1 2\r\ng group\r\n"
+      "s 1\r\nf 1/1/1 3/1/1 2/1/1\r\nf 1//1 2//1 4//1\r\nf -4 -1 -2\r\n"
+      "f 2/1 3/1 4/1\r\n");
+  ASSERT_EQ(mesh.num_vertices(), 4);
+  ASSERT_EQ(mesh.num_triangles(), 4);
+  EXPECT_EQ(mesh.positions(0, 0), 0.12345678901234567);  // double precision
+  EXPECT_EQ(mesh.triangles.col(2), Eigen::Vector3i(0, 3, 2));
+}
+
+TEST_F(MeshIoTest, OffVariants) {
+  // Blank line after the counts, CRLF endings, comments, counts on the
+  // header line, colours after coordinates and after faces.
+  EXPECT_EQ(ReadText("a.off",
+                     "OFF\r\n4 4 0\r\n\r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n0 0 1\r\n"
+                     "3 0 2 1\r\n3 0 1 3\r\n3 0 3 2\r\n3 1 2 3\r\n")
+                .num_triangles(),
+            4);
+  EXPECT_EQ(ReadText("b.off",
+                     "OFF 4 4 0\n# c\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n"
+                     "3 0 1 3\n3 0 3 2\n3 1 2 3 255 0 0\n")
+                .num_triangles(),
+            4);
+  EXPECT_EQ(
+      ReadText("c.off",
+               "COFF\n4 4 0\n0 0 0 1 1 1 1\n1 0 0 1 1 1 1\n0 1 0 1 1 1 1\n"
+               "0 0 1 1 1 1 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
+          .num_vertices(),
+      4);
+}
+
+// Polygons become fans from their first vertex.
+TEST_F(MeshIoTest, PolygonsAreFannedFromTheirFirstVertex) {
+  const TriangleMesh mesh = ReadText(
+      "q.off", "OFF\n5 1 0\n0 0 0\n1 0 0\n2 1 0\n1 2 0\n0 1 0\n5 0 1 2 3 4\n");
+  ASSERT_EQ(mesh.num_triangles(), 3);
+  EXPECT_EQ(mesh.triangles.col(0), Eigen::Vector3i(0, 1, 2));
+  EXPECT_EQ(mesh.triangles.col(1), Eigen::Vector3i(0, 2, 3));
+  EXPECT_EQ(mesh.triangles.col(2), Eigen::Vector3i(0, 3, 4));
+}
+
+TEST_F(MeshIoTest, UnreferencedVerticesAreDropped) {
+  const TriangleMesh mesh = ReadText(
+      "u.obj", "v 9 9 9\nv 0 0 0\nv 1 0 0\nv 5 5 5\nv 0 1 0\nf 2 3 5\n");
+  ASSERT_EQ(mesh.num_vertices(), 3);
+  EXPECT_EQ(mesh.positions.col(0), Eigen::Vector3d(0, 0, 0));
+  EXPECT_EQ(mesh.triangles.col(0), Eigen::Vector3i(0, 1, 2));
+}
+
+std::string BinaryPlyTetrahedron(bool big_endian) {
+  std::string out =
+      std::string("ply\nformat ") +
+      (big_endian ? "binary_big_endian" : "binary_little_endian") +
+      " 1.0\nelement vertex 4\nproperty double x\nproperty double y\n"
+      "property double z\nproperty float quality\nelement face 4\n"
+      "property list uchar int vertex_indices\nend_header\n";
+  auto put = [&](const void* data, int size) {
+    std::string bytes(static_cast<const char*>(data), size);
+    if (big_endian) std::reverse(bytes.begin(), bytes.end());
+    out += bytes;
+  };
+  const double points[4][3] = {{0.1, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (int v = 0; v < 4; ++v) {
+    for (int c = 0; c < 3; ++c) put(&points[v][c], 8);
+    const float quality = static_cast<float>(v);
+    put(&quality, 4);
+  }
+  const int faces[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  for (const auto& f : faces) {
+    out += '\3';
+    for (int c = 0; c < 3; ++c) put(&f[c], 4);
+  }
+  return out;
+}
+
+TEST_F(MeshIoTest, PlyAsciiAndBinary) {
+  const TriangleMesh ascii = ReadText(
+      "a.ply",
+      "ply\nformat ascii 1.0\ncomment x\nelement vertex 4\nproperty float x\n"
+      "property float y\nproperty float z\nproperty uchar red\nelement face 4\n"
+      "property list uchar int vertex_indices\nend_header\n0 0 0 1\n1 0 0 2\n"
+      "0 1 0 3\n0 0 1 4\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  EXPECT_EQ(ascii.num_triangles(), 4);
+  EXPECT_EQ(ascii.vertex_properties.at("red")[3], 4);
+  for (bool big_endian : {false, true}) {
+    const TriangleMesh binary =
+        ReadText("b.ply", BinaryPlyTetrahedron(big_endian));
+    EXPECT_EQ(binary.num_triangles(), 4);
+    EXPECT_EQ(binary.positions(0, 0), 0.1);
+    EXPECT_EQ(binary.vertex_properties.at("quality")[2], 2);
+  }
+}
+
+TEST_F(MeshIoTest, StlAsciiAndBinaryAreWelded) {
+  std::string ascii = "solid t\n";
+  const float points[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const int faces[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  std::string binary(80, ' ');
+  const uint32_t count = 4;
+  binary.append(reinterpret_cast<const char*>(&count), 4);
+  for (const auto& f : faces) {
+    ascii += "facet normal 0 0 0\nouter loop\n";
+    const float normal[3] = {0, 0, 0};
+    binary.append(reinterpret_cast<const char*>(normal), 12);
+    for (int c = 0; c < 3; ++c) {
+      const float* p = points[f[c]];
+      ascii += "vertex " + std::to_string(p[0]) + " " + std::to_string(p[1]) +
+               " " + std::to_string(p[2]) + "\n";
+      binary.append(reinterpret_cast<const char*>(p), 12);
+    }
+    ascii += "endloop\nendfacet\n";
+    binary.append(2, '\0');
+  }
+  ascii += "endsolid t\n";
+  for (const auto& [name, contents] :
+       {std::pair{"a.stl", ascii}, std::pair{"b.stl", binary}}) {
+    const TriangleMesh mesh = ReadText(name, contents);
+    EXPECT_EQ(mesh.num_vertices(), 4) << name;
+    EXPECT_EQ(mesh.num_triangles(), 4) << name;
+    EXPECT_TRUE(BuildTopology(mesh).is_closed()) << name;
+  }
+}
+
+TEST_F(MeshIoTest, WrittenMeshesReadBackExactly) {
+  TriangleMesh mesh = Icosphere(1);
+  PerturbVertices(1e-3, 5, &mesh);
+  for (const char* name : {"out.obj", "out.off", "out.ply"}) {
+    const Eigen::VectorXd quality =
+        Eigen::VectorXd::LinSpaced(mesh.num_vertices(), 0, 1);
+    WriteMesh(Path(name), mesh, {{"quality", quality}});
+    const TriangleMesh back = ReadMesh(Path(name));
+    EXPECT_EQ(back.positions, mesh.positions) << name;
+    EXPECT_EQ(back.triangles, mesh.triangles) << name;
+    if (std::string(name) == "out.ply") {
+      EXPECT_EQ(back.vertex_properties.at("quality"), quality);
+    }
+  }
+}
+
+TEST_F(MeshIoTest, FailedWriteLeavesNothing) {
+  EXPECT_THROW(WriteMesh(Path("missing/out.obj"), Icosahedron()),
+               std::runtime_error);
+  EXPECT_THROW(WriteMesh(Path("out.xyz"), Icosahedron()), std::runtime_error);
+  WriteMesh(Path("ok.obj"), Icosahedron());
+  EXPECT_EQ(FilesInFolder(), std::vector<std::string>{"ok.obj"});
+}
+
+struct BadInput {
+  const char* name;
+  const char* file;
+  std::string contents;
+  const char* expected;  // part of the message after the file name
+};
+
+void PrintTo(const BadInput& bad, std::ostream* out) { *out << bad.name; }
+
+class BadInputTest : public MeshIoTest,
+                     public ::testing::WithParamInterface<BadInput> {};
+
+TEST_P(BadInputTest, IsRefusedNamingFileAndElement) {
+  const BadInput& bad = GetParam();
+  const std::string message = Refusal(bad.file, bad.contents);
+  EXPECT_EQ(message.rfind(Path(bad.file) + ": ", 0), 0u) << message;
+  EXPECT_NE(message.find(bad.expected), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+}
+
+const std::string kSquareVertices = "OFF\n4 %d 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n";
+
+std::string Off(const std::string& vertices,
+                const std::vector<std::string>& faces) {
+  std::string out =
+      "OFF\n" +
+      std::to_string(std::count(vertices.begin(), vertices.end(), '\n')) + " " +
+      std::to_string(faces.size()) + " 0\n" + vertices;
+  for (const std::string& f : faces) out += f + "\n";
+  return out;
+}
+
+const std::string kGrid = "0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 0 0\n2 1 0\n";
+
+INSTANTIATE_TEST_SUITE_P(
+    AllKinds, BadInputTest,
+    ::testing::Values(
+        BadInput{"Empty", "e.off", "", "empty file"},
+        BadInput{"NoFaces", "n.obj", "v 0 0 0\nv 1 0 0\n", "no faces"},
+        BadInput{"UnknownExtension", "x.xyz", "whatever",
+                 "unknown mesh format"},
+        BadInput{"GarbageOff", "g.off", "\x7f\x45\x4c\x46\x02\x01",
+                 "not an OFF file"},
+        BadInput{"GarbagePly", "g.ply", "\x89PNG\r\n", "not a PLY file"},
+        BadInput{"GarbageStl", "g.stl", "\x01\x02\x03", "not a readable STL"},
+        BadInput{"TruncatedOff", "t.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n",
+                 "truncated"},
+        BadInput{"TruncatedPly", "t.ply",
+                 "ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
+                 "property float x\nproperty float y\nproperty float "
+                 "z\nend_header\nab",
+                 "truncated"},
+        BadInput{"BadNumber", "b.off",
+                 Off("0 0 0\n1 0 x\n0 1 0\n", {"3 0 1 2"}),
+                 "line 4: cannot read coordinate 'x' of vertex 1"},
+        BadInput{"NaN", "nan.off", Off("0 0 0\n1 0 nan\n0 1 0\n", {"3 0 1 2"}),
+                 "vertex 1 (line 4): non-finite coordinate"},
+        BadInput{"Infinity", "inf.obj",
+                 "v 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n",
+                 "vertex 2 (line 3): non-finite coordinate"},
+        BadInput{"IndexOutOfRange", "r.off", Off(kGrid, {"3 0 1 2", "3 0 2 9"}),
+                 "face 1 (line 10): vertex index 9 is out of range"},
+        BadInput{"ObjIndexZero", "z.obj",
+                 "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n",
+                 "line 4: cannot read vertex index '0'"},
+        BadInput{"RepeatedVertex", "rep.off",
+                 Off(kGrid, {"3 0 1 2", "3 2 3 2"}),
+                 "face 1 (line 10): repeats vertex 2"},
+        BadInput{"ZeroLengthEdge", "zl.off",
+                 Off("0 0 0\n1 0 0\n1 0 0\n", {"3 0 1 2"}),
+                 "face 0 (line 6): zero-length edge"},
+        BadInput{"ZeroArea", "za.off",
+                 Off("0 0 0\n1 0 0\n2 0 0\n", {"3 0 1 2"}),
+                 "face 0 (line 6): zero area"},
+        BadInput{"DuplicateFace", "dup.off",
+                 Off(kGrid, {"3 0 1 2", "3 0 2 3", "3 1 2 0"}),
+                 "face 2 (line 11): duplicates face 0"},
+        BadInput{"NonManifoldEdge", "nme.off",
+                 Off("0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n",
+                     {"3 0 1 2", "3 1 0 3", "3 0 1 4"}),
+                 "face 2 (line 10): non-manifold edge (0, 1)"},
+        BadInput{"NonManifoldVertex", "nmv.off",
+                 Off("0 0 0\n1 0 0\n0 1 0\n-1 0 0\n0 -1 0\n",
+                     {"3 0 1 2", "3 0 3 4"}),
+                 "vertex 0 (line 3): non-manifold vertex"},
+        BadInput{"InconsistentOrientation", "ori.off",
+                 Off(kGrid, {"3 0 1 2", "3 0 3 2"}),
+                 "face 1 (line 10): orientation disagrees with face 0"}),
+    [](const ::testing::TestParamInfo<BadInput>& info) {
+      return info.param.name;
+    });
+
+TEST_F(MeshIoTest, MissingAndUnreadableFiles) {
+  EXPECT_THROW(ReadMesh(Path("nothing.obj")), InputError);
+  try {
+    ReadMesh(Path("nothing.obj"));
+  } catch (const InputError& error) {
+    EXPECT_EQ(std::string(error.what()),
+              Path("nothing.obj") + ": cannot open: No such file or directory");
+  }
+  EXPECT_THROW(ReadMesh(folder_ + "/"), InputError);  // a folder
+  mkdir(Path("dir.off").c_str(), 0755);
+  EXPECT_THROW(ReadMesh(Path("dir.off")), InputError);
+}
+
+TEST_F(MeshIoTest, RepairDropsOffendersAndReports) {
+  // Fans of one and two triangles pinched at vertex 0, plus a duplicate:
+  // repair keeps the larger fan.
+  WriteText(Path("bow.off"),
+            Off("0 0 0\n1 0 0\n0 1 0\n-1 0 0\n-1 -1 0\n0 -1 0\n",
+                {"3 0 1 2", "3 0 3 4", "3 0 4 5", "3 1 2 0"}));
+  MeshRepairOptions options;
+  options.repair = true;
+  MeshRepairReport report;
+  const TriangleMesh mesh = ReadMesh(Path("bow.off"), options, &report);
+  EXPECT_EQ(report.duplicate_faces, 1);
+  EXPECT_EQ(mesh.num_triangles(), 2);
+  EXPECT_EQ(report.removed_faces(), 2);
+  EXPECT_NE(report.Summary().find("removed 2 faces"), std::string::npos);
+  BuildTopology(mesh);
+}
+
+// The real meshes: every manifold one loads with the counts the shared
+// folder's README states (taken by an independent script).
+TEST(SharedMeshesTest, ManifoldMeshesLoadWithTheirStatedCounts) {
+  const std::string folder = WILLMORE_SHARED_MESHES;
+  struct stat info;
+  if (stat(folder.c_str(), &info) != 0) GTEST_SKIP() << folder << " is absent";
+  struct Expected {
+    const char* name;
+    int vertices, faces, loops;
+  };
+  const Expected meshes[] = {{"cathead-jtem.obj", 131, 248, 1},
+                             {"hemisphere.off", 1861, 3600, 1},
+                             {"camel-head.off", 11381, 22704, 1},
+                             {"mech-holes-shark.off", 5246, 10192, 4},
+                             {"elephant-with-holes.off", 2798, 4463, 106},
+                             {"elephant.off", 2775, 5558, 0},
+                             {"fairing-cross.off", 4983, 9762, 4},
+                             {"hole_capsule.off", 89, 152, 3},
+                             {"stanford-bunny-zipper.obj", 34834, 69451, 5},
+                             {"sphere-noisy.obj", 10242, 20480, 0},
+                             {"spot.obj", 2930, 5856, 0},
+                             {"torus.obj", 3840, 7680, 0},
+                             {"bob_small.off", 250, 500, 0},
+                             {"double-torus.obj", 3070, 6144, 0}};
+  for (const Expected& e : meshes) {
+    const TriangleMesh mesh = ReadMesh(folder + "/" + e.name);
+    EXPECT_EQ(mesh.num_vertices(), e.vertices) << e.name;
+    EXPECT_EQ(mesh.num_triangles(), e.faces) << e.name;
+    EXPECT_EQ(BuildTopology(mesh).num_boundary_loops(), e.loops) << e.name;
+  }
+}
+
+TEST(SharedMeshesTest, NonManifoldScanIsRefusedAndRepairable) {
+  const std::string path =
+      std::string(WILLMORE_SHARED_MESHES) + "/nikolov-Angel-scan.off";
+  struct stat info;
+  if (stat(path.c_str(), &info) != 0) GTEST_SKIP() << path << " is absent";
+  try {
+    ReadMesh(path);
+    ADD_FAILURE() << "accepted a non-manifold scan";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("non-manifold"),
+              std::string::npos);
+  }
+  MeshRepairOptions options;
+  options.repair = true;
+  MeshRepairReport report;
+  const TriangleMesh mesh = ReadMesh(path, options, &report);
+  EXPECT_GT(report.removed_faces(), 0);
+  EXPECT_GT(mesh.num_triangles(), 30000);
+  BuildTopology(mesh);
+}
+
+}  // namespace
+}  // namespace willmore

@@ -1,0 +1,32 @@
+// Helpers shared by the tests: finite differences and mesh surgery.
+#ifndef WILLMORE_TESTS_TEST_UTIL_H_
+#define WILLMORE_TESTS_TEST_UTIL_H_
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+
+#include "willmore/mesh.h"
+
+namespace willmore {
+namespace testing {
+
+// Central differences of f at x with step h in every coordinate.
+Eigen::VectorXd CentralDifferences(
+    const std::function<double(const Eigen::VectorXd&)>& f,
+    const Eigen::VectorXd& x, double h);
+
+// Closes every boundary loop with one cone vertex at `apex`.
+TriangleMesh CloseLoopsWithVertex(const TriangleMesh& mesh,
+                                  const Eigen::Vector3d& apex);
+
+// A fresh empty folder under the test temporary directory.
+std::string MakeTemporaryFolder();
+
+// Writes `contents` to `path` (test fixtures).
+void WriteText(const std::string& path, const std::string& contents);
+
+}  // namespace testing
+}  // namespace willmore
+
+#endif  // WILLMORE_TESTS_TEST_UTIL_H_

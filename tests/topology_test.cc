@@ -1,0 +1,71 @@
+#include "willmore/topology.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "willmore/shapes.h"
+
+namespace willmore {
+namespace {
+
+TEST(TopologyTest, ClosedMeshCounts) {
+  const TriangleMesh mesh = Icosphere(2);
+  const MeshTopology topology = BuildTopology(mesh);
+  EXPECT_TRUE(topology.is_closed());
+  EXPECT_EQ(topology.num_interior_edges(), 3 * mesh.num_triangles() / 2);
+  // Euler: V - E + F = 2.
+  EXPECT_EQ(mesh.num_vertices() - topology.num_edges() + mesh.num_triangles(),
+            2);
+  const MeshTopology torus = BuildTopology(TorusOfRevolution(1, 0.3, 6, 9));
+  EXPECT_EQ(54 - torus.num_edges() + 108, 0);
+}
+
+// The diamond (k, j, l, i) is made of the triangles (i, j, l) and (j, i, k)
+// as they appear in the mesh, up to rotation of their corners.
+TEST(TopologyTest, DiamondsFollowTheFigureOneConvention) {
+  const TriangleMesh mesh = SubdivideMidpoint(RegularPolygonFan(5));
+  std::set<std::array<int, 3>> faces;
+  for (int f = 0; f < mesh.num_triangles(); ++f) {
+    for (int r = 0; r < 3; ++r) {
+      faces.insert({mesh.triangles(r, f), mesh.triangles((r + 1) % 3, f),
+                    mesh.triangles((r + 2) % 3, f)});
+    }
+  }
+  const MeshTopology topology = BuildTopology(mesh);
+  ASSERT_FALSE(topology.diamonds.empty());
+  for (const Diamond& d : topology.diamonds) {
+    EXPECT_TRUE(faces.count({d.i(), d.j(), d.l()}));
+    EXPECT_TRUE(faces.count({d.j(), d.i(), d.k()}));
+  }
+}
+
+TEST(TopologyTest, BoundaryLoopsRingsAndClassification) {
+  const TriangleMesh mesh = RegularPolygonFan(6);
+  const MeshTopology topology = BuildTopology(mesh);
+  ASSERT_EQ(topology.num_boundary_loops(), 1);
+  EXPECT_EQ(topology.boundary_loops[0].size(), 6u);
+  EXPECT_FALSE(topology.is_boundary_vertex(0));
+  for (int v = 1; v <= 6; ++v) EXPECT_TRUE(topology.is_boundary_vertex(v));
+  // The loop follows the boundary edges: v -> v + 1 (counter-clockwise).
+  const std::vector<int>& loop = topology.boundary_loops[0];
+  for (size_t m = 0; m < loop.size(); ++m) {
+    EXPECT_EQ(loop[(m + 1) % loop.size()], loop[m] % 6 + 1);
+  }
+  // The centre's ring: all six, in counter-clockwise order.
+  const int begin = topology.ring_offsets[0], end = topology.ring_offsets[1];
+  ASSERT_EQ(end - begin, 6);
+  for (int m = 0; m < 6; ++m) {
+    const int a = topology.ring_neighbors[begin + m];
+    const int b = topology.ring_neighbors[begin + (m + 1) % 6];
+    EXPECT_EQ(b, a % 6 + 1);
+  }
+  // A boundary vertex: its two boundary neighbours first and last.
+  const int b1 = topology.ring_offsets[1], e1 = topology.ring_offsets[2];
+  ASSERT_EQ(e1 - b1, 3);
+  EXPECT_EQ(topology.ring_neighbors[b1], 2);
+  EXPECT_EQ(topology.ring_neighbors[e1 - 1], 6);
+}
+
+}  // namespace
+}  // namespace willmore
