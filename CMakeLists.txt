@@ -11,6 +11,7 @@ endif()
 option(WILLMORE_WERROR "Treat compiler warnings as errors" OFF)
 option(WILLMORE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WILLMORE_BUILD_BENCHMARKS "Build the benchmark programs in tools/" ON)
+option(WILLMORE_NATIVE "Optimise for this machine's processor (-march=native)" OFF)
 
 # Every dependency comes from Debian's packages (see tools/setup.sh).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -20,6 +21,13 @@ find_package(gflags REQUIRED)
 find_package(OpenMesh REQUIRED)
 
 set(WILLMORE_WARNINGS -Wall -Wextra)
+# Neither flag changes a computed value: sqrt need not set errno, and no
+# floating-point trap is ever enabled.  Together they let the compiler inline
+# sqrt and turn the branch-free diamond kernel into SIMD code.
+add_compile_options(-fno-math-errno -fno-trapping-math)
+if(WILLMORE_NATIVE)
+  add_compile_options(-march=native)
+endif()
 if(WILLMORE_WERROR)
   list(APPEND WILLMORE_WARNINGS -Werror)
 endif()

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "diamond_batch.h"
 #include "willmore/corner_angle.h"
 
 namespace willmore {
@@ -98,56 +99,41 @@ WillmoreEnergy::WillmoreEnergy(const MeshTopology& topology,
   }
 }
 
-std::vector<double> WillmoreEnergy::SlotSums(const Eigen::Matrix3Xd& x) const {
+std::vector<double> WillmoreEnergy::SlotSums(const Eigen::Matrix3Xd& x,
+                                             Eigen::Matrix3Xd* gradient) const {
   std::vector<double> sums(counted_.size(), 0.0);
-  auto add = [&](const std::array<int, 2>& slots, double angle) {
-    if (slots[0] >= 0) sums[slots[0]] += angle;
-    if (slots[1] >= 0) sums[slots[1]] += angle;
-  };
-  for (const DiamondTerm& term : diamonds_) {
-    const std::array<int, 4>& c = term.diamond.cycle;
-    add(term.slots,
-        DiamondAngle(x.col(c[0]), x.col(c[1]), x.col(c[2]), x.col(c[3])));
-  }
-  for (const CornerTerm& term : corners_) {
-    add(term.slots,
-        CornerAngleTerm(x.col(term.apex), x.col(term.a), x.col(term.b)));
-  }
-  return sums;
-}
-
-double WillmoreEnergy::Evaluate(const Eigen::Matrix3Xd& x,
-                                Eigen::Matrix3Xd* gradient) const {
-  if (gradient == nullptr) {
-    const std::vector<double> sums = SlotSums(x);
-    double W = 0;
-    for (size_t s = 0; s < sums.size(); ++s) {
-      if (counted_[s]) W += sums[s] - 2 * M_PI;
+  if (gradient != nullptr) gradient->setZero(3, num_vertices_);
+  // Diamonds in batches for the SIMD kernel; the last batch is padded
+  // with copies of its first diamond whose results are dropped.  The
+  // energy alone goes through the same kernel, so that W is bit for bit the
+  // same with and without the gradient.
+  internal::DiamondBatch batch;
+  const int num_diamonds = static_cast<int>(diamonds_.size());
+  constexpr int kBatch = internal::kDiamondBatch;
+  for (int first = 0; first < num_diamonds; first += kBatch) {
+    const int count = std::min(kBatch, num_diamonds - first);
+    for (int l = 0; l < kBatch; ++l) {
+      const std::array<int, 4>& c =
+          diamonds_[first + (l < count ? l : 0)].diamond.cycle;
+      for (int m = 0; m < 4; ++m) {
+        const double* p = x.col(c[m]).data();
+        batch.point[m][0][l] = p[0];
+        batch.point[m][1][l] = p[1];
+        batch.point[m][2][l] = p[2];
+      }
     }
-    return W;
-  }
-
-  // The fused loop: each diamond's angle and gradient from one pass over
-  // its four points.
-  gradient->setZero(3, num_vertices_);
-  std::vector<double> sums(counted_.size(), 0.0);
-  DiamondAngleDerivative d;
-  for (const DiamondTerm& term : diamonds_) {
-    const std::array<int, 4>& c = term.diamond.cycle;
-    const Eigen::Vector3d p[4] = {x.col(c[0]), x.col(c[1]), x.col(c[2]),
-                                  x.col(c[3])};
-    const Eigen::Vector3d* points[4] = {&p[0], &p[1], &p[2], &p[3]};
-    DiamondAngleAndDerivative(points, singular_sin_threshold_, &d);
-    if (term.slots[0] >= 0) sums[term.slots[0]] += d.beta;
-    if (term.slots[1] >= 0) sums[term.slots[1]] += d.beta;
-    if (d.singular) continue;
-    const Eigen::Vector3d e[4] = {p[1] - p[0], p[2] - p[1], p[3] - p[2],
-                                  p[0] - p[3]};
-    for (int s = 0; s < 4; ++s) {
-      gradient->col(c[s]) +=
-          term.weight *
-          (d.coefficients(s, 0) * e[0] + d.coefficients(s, 1) * e[1] +
-           d.coefficients(s, 2) * e[2] + d.coefficients(s, 3) * e[3]);
+    internal::EvaluateDiamondBatch(singular_sin_threshold_, &batch);
+    for (int l = 0; l < count; ++l) {
+      const DiamondTerm& term = diamonds_[first + l];
+      if (term.slots[0] >= 0) sums[term.slots[0]] += batch.beta[l];
+      if (term.slots[1] >= 0) sums[term.slots[1]] += batch.beta[l];
+      if (gradient == nullptr) continue;
+      for (int m = 0; m < 4; ++m) {
+        double* g = gradient->col(term.diamond.cycle[m]).data();
+        g[0] += term.weight * batch.gradient[m][0][l];
+        g[1] += term.weight * batch.gradient[m][1][l];
+        g[2] += term.weight * batch.gradient[m][2][l];
+      }
     }
   }
   CornerAngleDerivative a;
@@ -157,7 +143,7 @@ double WillmoreEnergy::Evaluate(const Eigen::Matrix3Xd& x,
     CornerAngleTermAndDerivative(o, pa, pb, singular_sin_threshold_, &a);
     if (term.slots[0] >= 0) sums[term.slots[0]] += a.value;
     if (term.slots[1] >= 0) sums[term.slots[1]] += a.value;
-    if (a.singular) continue;
+    if (gradient == nullptr || a.singular) continue;
     const Eigen::Vector3d u = pa - o, w = pb - o;
     const Eigen::Vector3d ga = term.weight * (a.arm_a_u * u + a.arm_a_w * w);
     const Eigen::Vector3d gb = term.weight * (a.arm_b_u * u + a.arm_b_w * w);
@@ -165,6 +151,12 @@ double WillmoreEnergy::Evaluate(const Eigen::Matrix3Xd& x,
     gradient->col(term.b) += gb;
     gradient->col(term.apex) -= ga + gb;
   }
+  return sums;
+}
+
+double WillmoreEnergy::Evaluate(const Eigen::Matrix3Xd& x,
+                                Eigen::Matrix3Xd* gradient) const {
+  const std::vector<double> sums = SlotSums(x, gradient);
   double W = 0;
   for (size_t s = 0; s < sums.size(); ++s) {
     if (counted_[s]) W += sums[s] - 2 * M_PI;
@@ -174,7 +166,7 @@ double WillmoreEnergy::Evaluate(const Eigen::Matrix3Xd& x,
 
 Eigen::VectorXd WillmoreEnergy::VertexEnergies(
     const Eigen::Matrix3Xd& x) const {
-  const std::vector<double> sums = SlotSums(x);
+  const std::vector<double> sums = SlotSums(x, nullptr);
   Eigen::VectorXd energies = Eigen::VectorXd::Zero(num_vertices_);
   for (int v = 0; v < num_vertices_; ++v) {
     if (counted_[v]) energies[v] = sums[v] - 2 * M_PI;
@@ -184,7 +176,7 @@ Eigen::VectorXd WillmoreEnergy::VertexEnergies(
 
 Eigen::VectorXd WillmoreEnergy::InfiniteVertexEnergies(
     const Eigen::Matrix3Xd& x) const {
-  const std::vector<double> sums = SlotSums(x);
+  const std::vector<double> sums = SlotSums(x, nullptr);
   const int num_loops = static_cast<int>(counted_.size()) - num_vertices_;
   Eigen::VectorXd energies = Eigen::VectorXd::Zero(num_loops);
   for (int l = 0; l < num_loops; ++l) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "test_util.h"
@@ -154,6 +155,61 @@ TEST_F(DiamondAngleTest, SingularDiamondHasZeroGradient) {
   EXPECT_TRUE(d.singular);
   EXPECT_EQ(d.coefficients.norm(), 0);
   EXPECT_NEAR(d.beta, 0, 1e-15);
+}
+
+}  // namespace
+}  // namespace willmore
+
+namespace willmore {
+namespace {
+
+// The fast atan2 against the C library, across [0, pi] and at the ends.
+TEST(Atan2NonNegativeTest, MatchesStdAtan2WithinTwoUlp) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> angle(0, M_PI);
+  std::uniform_real_distribution<double> exponent(-30, 30);
+  double worst = 0;
+  for (int trial = 0; trial < 1000000; ++trial) {
+    const double t = angle(rng), r = std::pow(2.0, exponent(rng));
+    const double y = std::abs(r * std::sin(t)), x = r * std::cos(t);
+    const double expected = std::atan2(y, x);
+    const double got = internal::Atan2NonNegative(y, x);
+    if (expected > 0)
+      worst = std::max(worst, std::abs(got - expected) / expected);
+  }
+  EXPECT_LT(worst, 2.5 * std::numeric_limits<double>::epsilon());
+  for (double y : {0.0, 1e-300, 1e-17, 1e-8, 1.0}) {
+    for (double x : {-1.0, -1e-300, 0.0, 1e-300, 1.0}) {
+      const double expected = std::atan2(y, x);
+      EXPECT_NEAR(internal::Atan2NonNegative(y, x), expected,
+                  2.5 * std::numeric_limits<double>::epsilon() * expected)
+          << y << " " << x;
+    }
+  }
+}
+
+// The fused kernel's gradient equals the coefficient form's.
+TEST(DiamondAngleAndGradientTest, AgreesWithCoefficientForm) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int trial = 0; trial < 100; ++trial) {
+    Eigen::Vector3d p[4];
+    for (auto& q : p) q = Eigen::Vector3d(u(rng), u(rng), u(rng));
+    const Eigen::Vector3d* points[4] = {&p[0], &p[1], &p[2], &p[3]};
+    DiamondAngleDerivative d;
+    DiamondAngleAndDerivative(points, kDefaultSingularSinBeta, &d);
+    Eigen::Vector3d g[4];
+    double beta;
+    ASSERT_TRUE(
+        DiamondAngleAndGradient(points, kDefaultSingularSinBeta, &beta, g));
+    EXPECT_EQ(beta, d.beta);
+    for (int s = 0; s < 4; ++s) {
+      Eigen::Vector3d expected = Eigen::Vector3d::Zero();
+      for (int m = 0; m < 4; ++m)
+        expected += d.coefficients(s, m) * (p[(m + 1) % 4] - p[m]);
+      EXPECT_LT((g[s] - expected).norm(), 1e-12 * (1 + expected.norm()));
+    }
+  }
 }
 
 }  // namespace

@@ -311,3 +311,40 @@ TEST(WillmoreEnergyTest, GaussCurvatureSumsToEulerCharacteristic) {
 
 }  // namespace
 }  // namespace willmore
+
+namespace willmore {
+namespace {
+
+// The batched SIMD loop against the scalar reference kernel, and the
+// energy alone against the energy with its gradient, bit for bit.
+TEST(WillmoreEnergyTest, BatchedKernelMatchesScalarReference) {
+  TriangleMesh mesh = Icosphere(2);
+  PerturbVertices(0.05, 17, &mesh);
+  // One exactly cocircular diamond: a singular lane inside a batch.
+  const TriangleMesh cube = TriangulatedCube();
+  for (const TriangleMesh* m :
+       {static_cast<const TriangleMesh*>(&mesh), &cube}) {
+    const MeshTopology topology = BuildTopology(*m);
+    const WillmoreEnergy energy(topology, EnergyOptions());
+    Eigen::Matrix3Xd gradient;
+    const double with_gradient = energy.Evaluate(m->positions, &gradient);
+    EXPECT_EQ(with_gradient, energy.Evaluate(m->positions));
+    Eigen::Matrix3Xd reference = Eigen::Matrix3Xd::Zero(3, m->num_vertices());
+    double sum = 0;
+    for (const Diamond& d : topology.diamonds) {
+      Eigen::Vector3d p[4], g[4];
+      for (int s = 0; s < 4; ++s) p[s] = m->positions.col(d.cycle[s]);
+      const Eigen::Vector3d* points[4] = {&p[0], &p[1], &p[2], &p[3]};
+      double beta;
+      if (DiamondAngleAndGradient(points, kDefaultSingularSinBeta, &beta, g)) {
+        for (int s = 0; s < 4; ++s) reference.col(d.cycle[s]) += 2 * g[s];
+      }
+      sum += beta;
+    }
+    EXPECT_NEAR(with_gradient, 2 * sum - 2 * M_PI * m->num_vertices(), 1e-10);
+    EXPECT_LT((gradient - reference).norm(), 1e-12 * (1 + reference.norm()));
+  }
+}
+
+}  // namespace
+}  // namespace willmore

@@ -1,0 +1,5 @@
+find_package(benchmark REQUIRED)
+
+add_executable(energy_benchmark energy_benchmark.cc)
+target_link_libraries(energy_benchmark PRIVATE willmore_core benchmark::benchmark)
+target_compile_options(energy_benchmark PRIVATE ${WILLMORE_WARNINGS})

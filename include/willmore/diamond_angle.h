@@ -57,23 +57,105 @@ struct DiamondAngleDerivative {
 
 namespace internal {
 
-// Product of the imaginary quaternions u and v: (-<u,v>, u x v).
-inline void ImaginaryProduct(const Eigen::Vector3d& u, const Eigen::Vector3d& v,
-                             double* real, Eigen::Vector3d* imaginary) {
-  *real = -u.dot(v);
-  *imaginary = u.cross(v);
+// atan2(y, x) for y >= 0, in [0, pi], after Cephes' atan (S. Moshier): one
+// division and a degree 4/5 rational function, within 2 ulp of std::atan2
+// and about three times faster (tests/diamond_angle_test.cc checks both).
+inline double Atan2NonNegative(double y, double x) {
+  constexpr double kPiOver2 = 1.57079632679489661923;
+  constexpr double kPiOver4 = 0.78539816339744830962;
+  constexpr double kMoreBits = 6.123233995736765886130e-17;  // pi/2 - kPiOver2
+  const bool negative_x = x < 0;
+  const double ax = negative_x ? -x : x;
+  if (!(y > 0)) return negative_x ? M_PI : 0.0;
+  // Reduce t = y / ax in [0, inf) to |t'| <= 0.66.
+  double offset, t, extra;
+  if (y > 2.41421356237309504880 * ax) {  // t > tan(3 pi / 8)
+    offset = kPiOver2;
+    t = -ax / y;
+    extra = kMoreBits;
+  } else if (y <= 0.66 * ax) {
+    offset = 0;
+    t = y / ax;
+    extra = 0;
+  } else {
+    offset = kPiOver4;
+    t = (y - ax) / (y + ax);
+    extra = 0.5 * kMoreBits;
+  }
+  const double z = t * t;
+  const double p =
+      (((-8.750608600031904122785e-1 * z - 1.615753718733365076637e1) * z -
+        7.500855792314704667340e1) *
+           z -
+       1.228866684490136173410e2) *
+          z -
+      6.485021904942025371773e1;
+  const double q =
+      ((((z + 2.485846490142306297962e1) * z + 1.650270098316988542046e2) * z +
+        4.328810604912902668951e2) *
+           z +
+       4.853903996359136964868e2) *
+          z +
+      1.945506571482613964425e2;
+  const double angle = offset + ((t * z * p / q + t) + extra);
+  // atan2(y, x) = pi - atan(y / |x|) for x < 0.
+  return negative_x ? (M_PI - angle) : angle;
 }
 
-// Q = (A B)(C D); returns (Re Q, |Im Q|).
-inline void DiamondQuaternion(const Eigen::Vector3d unit[4], double* real,
-                              double* imaginary_norm) {
-  double r1, r2;
-  Eigen::Vector3d i1, i2;
-  ImaginaryProduct(unit[0], unit[1], &r1, &i1);
-  ImaginaryProduct(unit[2], unit[3], &r2, &i2);
-  *real = r1 * r2 - i1.dot(i2);
-  *imaginary_norm = (r1 * i2 + r2 * i1 + i1.cross(i2)).norm();
-}
+// What every evaluation of a diamond needs: its edge vectors, their lengths
+// and unit vectors, and cos and sin of beta.
+struct DiamondFrame {
+  Eigen::Vector3d edge[4];
+  Eigen::Vector3d unit[4];
+  double inverse_length[4];
+  double cos_beta;
+  double sin_beta;
+
+  explicit DiamondFrame(const Eigen::Vector3d* const p[4]) {
+    for (int m = 0; m < 4; ++m) {
+      edge[m] = *p[(m + 1) % 4] - *p[m];
+      inverse_length[m] = 1.0 / edge[m].norm();
+      unit[m] = edge[m] * inverse_length[m];
+    }
+    // Q = (A B)(C D) with u v = (-<u,v>, u x v) for imaginary u, v.
+    const double r1 = -unit[0].dot(unit[1]), r2 = -unit[2].dot(unit[3]);
+    const Eigen::Vector3d i1 = unit[0].cross(unit[1]),
+                          i2 = unit[2].cross(unit[3]);
+    cos_beta = i1.dot(i2) - r1 * r2;                       // -Re Q
+    sin_beta = (r1 * i2 + r2 * i1 + i1.cross(i2)).norm();  // |Im Q|
+  }
+
+  double beta() const { return Atan2NonNegative(sin_beta, cos_beta); }
+
+  // Equation (1) for the cycle shifted by s, as the coefficients of
+  // e_s, e_{s+1}, e_{s+2}, e_{s+3} in grad_{p_s} beta.  `dot[m][n]` holds
+  // <E_m, E_n>.
+  void F1(int s, const double dot[4][4], double minus_inverse_sin,
+          double coefficient[4]) const {
+    const int a = s, b = (s + 1) & 3, c = (s + 2) & 3, d = (s + 3) & 3;
+    const double bc_over_ad = dot[b][c] * inverse_length[a] * inverse_length[d];
+    const double alpha =
+        cos_beta * inverse_length[a] * inverse_length[a] - bc_over_ad;
+    const double beta = inverse_length[b] * (dot[a][c] * inverse_length[d] +
+                                             dot[c][d] * inverse_length[a]);
+    const double gamma = inverse_length[c] * (dot[a][b] * inverse_length[d] +
+                                              dot[b][d] * inverse_length[a]);
+    const double delta =
+        cos_beta * inverse_length[d] * inverse_length[d] - bc_over_ad;
+    // -sin(beta) grad_{p_s} = alpha a' + beta b' - gamma c' - delta d'.
+    coefficient[0] = minus_inverse_sin * alpha;
+    coefficient[1] = minus_inverse_sin * beta;
+    coefficient[2] = -minus_inverse_sin * gamma;
+    coefficient[3] = -minus_inverse_sin * delta;
+  }
+
+  void Dots(double dot[4][4]) const {
+    for (int m = 0; m < 4; ++m) {
+      for (int n = m + 1; n < 4; ++n)
+        dot[m][n] = dot[n][m] = unit[m].dot(unit[n]);
+    }
+  }
+};
 
 }  // namespace internal
 
@@ -81,12 +163,8 @@ inline void DiamondQuaternion(const Eigen::Vector3d unit[4], double* real,
 inline double DiamondAngle(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
                            const Eigen::Vector3d& p2,
                            const Eigen::Vector3d& p3) {
-  const Eigen::Vector3d unit[4] = {
-      (p1 - p0).normalized(), (p2 - p1).normalized(), (p3 - p2).normalized(),
-      (p0 - p3).normalized()};
-  double real, imaginary_norm;
-  internal::DiamondQuaternion(unit, &real, &imaginary_norm);
-  return std::atan2(imaginary_norm, -real);
+  const Eigen::Vector3d* const p[4] = {&p0, &p1, &p2, &p3};
+  return internal::DiamondFrame(p).beta();
 }
 
 // beta and the coefficients of its gradient, by Equation (1) and the f1
@@ -94,51 +172,49 @@ inline double DiamondAngle(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
 inline void DiamondAngleAndDerivative(const Eigen::Vector3d* const p[4],
                                       double singular_sin_threshold,
                                       DiamondAngleDerivative* out) {
-  Eigen::Vector3d unit[4];
-  double length[4];
-  for (int m = 0; m < 4; ++m) {
-    const Eigen::Vector3d e = *p[(m + 1) % 4] - *p[m];
-    length[m] = e.norm();
-    unit[m] = e / length[m];
-  }
-  double real, imaginary_norm;
-  internal::DiamondQuaternion(unit, &real, &imaginary_norm);
-  out->cos_beta = -real;
-  out->sin_beta = imaginary_norm;
-  out->beta = std::atan2(imaginary_norm, -real);
-  out->singular = !(imaginary_norm >= singular_sin_threshold);
+  const internal::DiamondFrame frame(p);
+  out->cos_beta = frame.cos_beta;
+  out->sin_beta = frame.sin_beta;
+  out->beta = frame.beta();
+  out->singular = !(frame.sin_beta >= singular_sin_threshold);
   if (out->singular) {
     out->coefficients.setZero();
     return;
   }
-  // dot(m, n) = <E_m, E_n>, inverse lengths.
   double dot[4][4];
-  for (int m = 0; m < 4; ++m) {
-    for (int n = m + 1; n < 4; ++n)
-      dot[m][n] = dot[n][m] = unit[m].dot(unit[n]);
-  }
-  double inverse_length[4];
-  for (int m = 0; m < 4; ++m) inverse_length[m] = 1.0 / length[m];
-  const double c = out->cos_beta;
-  const double minus_inverse_sin = -1.0 / imaginary_norm;
+  frame.Dots(dot);
+  const double minus_inverse_sin = -1.0 / frame.sin_beta;
   for (int s = 0; s < 4; ++s) {
-    // The cycle shifted by s: a' = e_s, b' = e_{s+1}, c' = e_{s+2}, d' =
-    // e_{s+3}.
-    const int a = s, b = (s + 1) % 4, cc = (s + 2) % 4, d = (s + 3) % 4;
-    const double bc_over_ad =
-        dot[b][cc] * inverse_length[a] * inverse_length[d];
-    const double alpha = c * inverse_length[a] * inverse_length[a] - bc_over_ad;
-    const double beta = dot[a][cc] * inverse_length[b] * inverse_length[d] +
-                        dot[cc][d] * inverse_length[b] * inverse_length[a];
-    const double gamma = dot[a][b] * inverse_length[cc] * inverse_length[d] +
-                         dot[b][d] * inverse_length[cc] * inverse_length[a];
-    const double delta = c * inverse_length[d] * inverse_length[d] - bc_over_ad;
-    // -sin(beta) grad_{p_s} = alpha a' + beta b' - gamma c' - delta d'.
-    out->coefficients(s, a) = minus_inverse_sin * alpha;
-    out->coefficients(s, b) = minus_inverse_sin * beta;
-    out->coefficients(s, cc) = -minus_inverse_sin * gamma;
-    out->coefficients(s, d) = -minus_inverse_sin * delta;
+    double coefficient[4];
+    frame.F1(s, dot, minus_inverse_sin, coefficient);
+    for (int m = 0; m < 4; ++m)
+      out->coefficients(s, (s + m) & 3) = coefficient[m];
   }
+}
+
+// beta and its gradient at the four points (the fused energy loop's
+// kernel).  Returns false, with `gradient` untouched, for a singular
+// diamond.  The fourth gradient follows from translation invariance:
+// the four sum to zero.
+inline bool DiamondAngleAndGradient(const Eigen::Vector3d* const p[4],
+                                    double singular_sin_threshold, double* beta,
+                                    Eigen::Vector3d gradient[4]) {
+  const internal::DiamondFrame frame(p);
+  *beta = frame.beta();
+  if (!(frame.sin_beta >= singular_sin_threshold)) return false;
+  double dot[4][4];
+  frame.Dots(dot);
+  const double minus_inverse_sin = -1.0 / frame.sin_beta;
+  gradient[3].setZero();
+  for (int s = 0; s < 3; ++s) {
+    double c[4];
+    frame.F1(s, dot, minus_inverse_sin, c);
+    gradient[s] = c[0] * frame.edge[s] + c[1] * frame.edge[(s + 1) & 3] +
+                  c[2] * frame.edge[(s + 2) & 3] +
+                  c[3] * frame.edge[(s + 3) & 3];
+    gradient[3] -= gradient[s];
+  }
+  return true;
 }
 
 }  // namespace willmore

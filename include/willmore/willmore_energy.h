@@ -107,8 +107,9 @@ class WillmoreEnergy {
   const std::vector<char>& counted_slots() const { return counted_; }
 
  private:
-  // Per-slot sums of the angles.
-  std::vector<double> SlotSums(const Eigen::Matrix3Xd& positions) const;
+  // Per-slot sums of the angles, and the gradient unless it is null.
+  std::vector<double> SlotSums(const Eigen::Matrix3Xd& positions,
+                               Eigen::Matrix3Xd* gradient) const;
 
   BoundaryMode boundary_;
   int num_vertices_;

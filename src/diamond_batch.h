@@ -1,0 +1,141 @@
+// The fused diamond kernel over a batch of diamonds at once (internal).
+//
+// Same mathematics as DiamondAngleAndGradient (diamond_angle.h), written
+// lane by lane without branches over structure-of-arrays storage so that
+// the compiler turns each loop into SIMD instructions (two doubles a
+// register with the baseline SSE2, four with AVX2).  The scalar kernel stays
+// the reference: tests/willmore_energy_test.cc checks that both agree.
+#ifndef WILLMORE_SRC_DIAMOND_BATCH_H_
+#define WILLMORE_SRC_DIAMOND_BATCH_H_
+
+#include <cmath>
+
+namespace willmore {
+namespace internal {
+
+constexpr int kDiamondBatch = 8;
+
+struct DiamondBatch {
+  // Input: point[m][coordinate][lane], m = 0..3 for the cycle (k, j, l, i).
+  double point[4][3][kDiamondBatch];
+  // Output: beta, and the gradient at each point (zero where singular).
+  double beta[kDiamondBatch];
+  double gradient[4][3][kDiamondBatch];
+};
+
+inline void EvaluateDiamondBatch(double singular_sin_threshold,
+                                 DiamondBatch* batch) {
+  constexpr double kPiOver2 = 1.57079632679489661923;
+  constexpr double kPiOver4 = 0.78539816339744830962;
+  constexpr double kMoreBits = 6.123233995736765886130e-17;
+  for (int l = 0; l < kDiamondBatch; ++l) {
+    double e[4][3], u[4][3], inverse_length[4];
+#pragma GCC unroll 4
+    for (int m = 0; m < 4; ++m) {
+      const int n = (m + 1) & 3;
+#pragma GCC unroll 4
+      for (int c = 0; c < 3; ++c)
+        e[m][c] = batch->point[n][c][l] - batch->point[m][c][l];
+      inverse_length[m] =
+          1.0 /
+          std::sqrt(e[m][0] * e[m][0] + e[m][1] * e[m][1] + e[m][2] * e[m][2]);
+#pragma GCC unroll 4
+      for (int c = 0; c < 3; ++c) u[m][c] = e[m][c] * inverse_length[m];
+    }
+    double dot[4][4];
+#pragma GCC unroll 4
+    for (int m = 0; m < 4; ++m) {
+#pragma GCC unroll 4
+      for (int n = m + 1; n < 4; ++n) {
+        dot[m][n] = dot[n][m] =
+            u[m][0] * u[n][0] + u[m][1] * u[n][1] + u[m][2] * u[n][2];
+      }
+    }
+    // Q = (A B)(C D): Re Q = -cos beta, |Im Q| = sin beta.
+    const double r1 = -dot[0][1], r2 = -dot[2][3];
+    const double i1[3] = {u[0][1] * u[1][2] - u[0][2] * u[1][1],
+                          u[0][2] * u[1][0] - u[0][0] * u[1][2],
+                          u[0][0] * u[1][1] - u[0][1] * u[1][0]};
+    const double i2[3] = {u[2][1] * u[3][2] - u[2][2] * u[3][1],
+                          u[2][2] * u[3][0] - u[2][0] * u[3][2],
+                          u[2][0] * u[3][1] - u[2][1] * u[3][0]};
+    const double cos_beta =
+        i1[0] * i2[0] + i1[1] * i2[1] + i1[2] * i2[2] - r1 * r2;
+    const double q[3] = {
+        r1 * i2[0] + r2 * i1[0] + i1[1] * i2[2] - i1[2] * i2[1],
+        r1 * i2[1] + r2 * i1[1] + i1[2] * i2[0] - i1[0] * i2[2],
+        r1 * i2[2] + r2 * i1[2] + i1[0] * i2[1] - i1[1] * i2[0]};
+    const double sin_beta = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+
+    // beta = atan2(sin, cos), as Atan2NonNegative, with selects for branches.
+    const double y = sin_beta, ax = std::abs(cos_beta);
+    const bool big = y > 2.41421356237309504880 * ax;
+    const bool middle = !big && y > 0.66 * ax;
+    const double numerator = big ? -ax : (middle ? y - ax : y);
+    const double denominator = big ? y : (middle ? y + ax : ax);
+    // Select first, divide unconditionally: a conditional division would
+    // keep the loop from vectorizing.
+    const double t = numerator / (denominator > 0 ? denominator : 1.0);
+    const double offset = big ? kPiOver2 : (middle ? kPiOver4 : 0.0);
+    const double extra = big ? kMoreBits : (middle ? 0.5 * kMoreBits : 0.0);
+    const double z = t * t;
+    const double p =
+        (((-8.750608600031904122785e-1 * z - 1.615753718733365076637e1) * z -
+          7.500855792314704667340e1) *
+             z -
+         1.228866684490136173410e2) *
+            z -
+        6.485021904942025371773e1;
+    const double qq =
+        ((((z + 2.485846490142306297962e1) * z + 1.650270098316988542046e2) *
+              z +
+          4.328810604912902668951e2) *
+             z +
+         4.853903996359136964868e2) *
+            z +
+        1.945506571482613964425e2;
+    const double angle = offset + ((t * z * p / qq + t) + extra);
+    const double beta = y > 0 ? (cos_beta < 0 ? M_PI - angle : angle)
+                              : (cos_beta < 0 ? M_PI : 0.0);
+    batch->beta[l] = beta;
+
+    // Equation (1) for the cycle shifted by s = 0, 1, 2; the fourth
+    // gradient is minus the sum of the others.  Singular lanes get zero.
+    const bool regular = sin_beta >= singular_sin_threshold;
+    const double inverse_sin = 1.0 / (regular ? sin_beta : 1.0);
+    const double minus_inverse_sin = regular ? -inverse_sin : 0.0;
+    double last[3] = {0, 0, 0};
+#pragma GCC unroll 4
+    for (int s = 0; s < 3; ++s) {
+      const int a = s, b = (s + 1) & 3, c = (s + 2) & 3, d = (s + 3) & 3;
+      const double bc_over_ad =
+          dot[b][c] * inverse_length[a] * inverse_length[d];
+      const double alpha =
+          cos_beta * inverse_length[a] * inverse_length[a] - bc_over_ad;
+      const double beta_b = inverse_length[b] * (dot[a][c] * inverse_length[d] +
+                                                 dot[c][d] * inverse_length[a]);
+      const double gamma = inverse_length[c] * (dot[a][b] * inverse_length[d] +
+                                                dot[b][d] * inverse_length[a]);
+      const double delta =
+          cos_beta * inverse_length[d] * inverse_length[d] - bc_over_ad;
+      const double ka = minus_inverse_sin * alpha,
+                   kb = minus_inverse_sin * beta_b;
+      const double kc = -minus_inverse_sin * gamma,
+                   kd = -minus_inverse_sin * delta;
+#pragma GCC unroll 4
+      for (int k = 0; k < 3; ++k) {
+        const double g =
+            ka * e[a][k] + kb * e[b][k] + kc * e[c][k] + kd * e[d][k];
+        batch->gradient[s][k][l] = g;
+        last[k] -= g;
+      }
+    }
+#pragma GCC unroll 4
+    for (int k = 0; k < 3; ++k) batch->gradient[3][k][l] = last[k];
+  }
+}
+
+}  // namespace internal
+}  // namespace willmore
+
+#endif  // WILLMORE_SRC_DIAMOND_BATCH_H_

@@ -1,0 +1,72 @@
+// Throughput of the fused energy-plus-gradient loop, in diamonds per second
+// on one core.
+//
+//   build/tools/energy_benchmark
+//
+// The mesh is an icosphere of 8 subdivision levels (1,310,720 faces,
+// 1,966,080 diamonds), perturbed so that no diamond is cocircular.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <map>
+
+#include "willmore/linearized_operator.h"
+#include "willmore/shapes.h"
+#include "willmore/topology.h"
+#include "willmore/willmore_energy.h"
+
+namespace willmore {
+namespace {
+
+const TriangleMesh& Mesh(int levels) {
+  static std::map<int, TriangleMesh> meshes;
+  auto found = meshes.find(levels);
+  if (found == meshes.end()) {
+    TriangleMesh mesh = Icosphere(levels);
+    PerturbVertices(0.2 * std::pow(0.5, levels), 1, &mesh);
+    found = meshes.emplace(levels, std::move(mesh)).first;
+  }
+  return found->second;
+}
+
+void BM_EnergyAndGradient(benchmark::State& state) {
+  const TriangleMesh& mesh = Mesh(static_cast<int>(state.range(0)));
+  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
+  Eigen::Matrix3Xd gradient(3, mesh.num_vertices());
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(energy.Evaluate(mesh.positions, &gradient));
+    benchmark::ClobberMemory();
+  }
+  const double diamonds = static_cast<double>(energy.diamond_terms().size());
+  state.counters["faces"] = mesh.num_triangles();
+  state.counters["diamonds_per_second"] = benchmark::Counter(
+      diamonds, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_EnergyAndGradient)->Arg(6)->Arg(8)->Unit(benchmark::kMillisecond);
+
+void BM_EnergyOnly(benchmark::State& state) {
+  const TriangleMesh& mesh = Mesh(static_cast<int>(state.range(0)));
+  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(energy.Evaluate(mesh.positions));
+  state.counters["diamonds_per_second"] =
+      benchmark::Counter(static_cast<double>(energy.diamond_terms().size()),
+                         benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_EnergyOnly)->Arg(8)->Unit(benchmark::kMillisecond);
+
+void BM_LinearizedOperator(benchmark::State& state) {
+  const TriangleMesh& mesh = Mesh(static_cast<int>(state.range(0)));
+  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(LinearizedOperator(energy, mesh.positions));
+  state.counters["diamonds_per_second"] =
+      benchmark::Counter(static_cast<double>(energy.diamond_terms().size()),
+                         benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_LinearizedOperator)->Arg(6)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace willmore
+
+BENCHMARK_MAIN();
