@@ -49,10 +49,20 @@ add_library(willmore_core
   src/linearized_operator.cc
   src/json_writer.cc
   src/shapes.cc
+  src/vertex_constraints.cc
+  src/chord_loss.cc
+  src/diamond_costs.cc
+  src/corner_costs.cc
+  src/willmore_problem.cc
+  src/solve_summary.cc
+  src/semi_implicit.cc
+  src/minimizer.cc
+  src/flow.cc
 )
 target_include_directories(willmore_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(willmore_core PUBLIC Eigen3::Eigen PRIVATE OpenMeshCore)
+target_link_libraries(willmore_core PUBLIC Eigen3::Eigen Ceres::ceres glog::glog
+  PRIVATE OpenMeshCore)
 target_compile_options(willmore_core PRIVATE ${WILLMORE_WARNINGS})
 
 # ---------------------------------------------------------------------------
@@ -63,6 +73,9 @@ add_executable(willmore
   src/cli/energy_command.cc
   src/cli/energy_report.cc
   src/cli/common_flags.cc
+  src/cli/solve_flags.cc
+  src/cli/minimize_command.cc
+  src/cli/flow_command.cc
 )
 target_link_libraries(willmore PRIVATE willmore_core gflags glog::glog)
 target_compile_options(willmore PRIVATE ${WILLMORE_WARNINGS})

@@ -7,17 +7,35 @@
 
 namespace willmore {
 
+Eigen::Matrix4d DiamondOperatorBlock(const Eigen::Matrix4d& coefficients,
+                                     double weight) {
+  Eigen::Matrix4d block;
+  for (int s = 0; s < 4; ++s) {
+    for (int t = 0; t < 4; ++t) {
+      block(s, t) =
+          weight * (coefficients(s, (t + 3) % 4) - coefficients(s, t));
+    }
+  }
+  return block;
+}
+
+Eigen::Matrix3d CornerOperatorBlock(const CornerAngleDerivative& d,
+                                    double weight) {
+  // grad_a = w (arm_a_u (x_a - x_o) + arm_a_w (x_b - x_o)), likewise grad_b,
+  // and grad_o = -(grad_a + grad_b).
+  Eigen::Matrix3d block;
+  block.row(1) << -(d.arm_a_u + d.arm_a_w), d.arm_a_u, d.arm_a_w;
+  block.row(2) << -(d.arm_b_u + d.arm_b_w), d.arm_b_u, d.arm_b_w;
+  block.row(0) = -(block.row(1) + block.row(2));
+  return weight * block;
+}
+
 Eigen::SparseMatrix<double> LinearizedOperator(const WillmoreEnergy& energy,
                                                const Eigen::Matrix3Xd& x) {
   using Triplet = Eigen::Triplet<double>;
   std::vector<Triplet> triplets;
-  triplets.reserve(32 * energy.diamond_terms().size() +
-                   12 * energy.corner_terms().size());
-  // Row `row` gains coefficient * (x_to - x_from).
-  auto add_difference = [&](int row, int to, int from, double coefficient) {
-    triplets.emplace_back(row, to, coefficient);
-    triplets.emplace_back(row, from, -coefficient);
-  };
+  triplets.reserve(16 * energy.diamond_terms().size() +
+                   9 * energy.corner_terms().size());
   DiamondAngleDerivative d;
   for (const DiamondTerm& term : energy.diamond_terms()) {
     const std::array<int, 4>& c = term.diamond.cycle;
@@ -26,12 +44,11 @@ Eigen::SparseMatrix<double> LinearizedOperator(const WillmoreEnergy& energy,
     const Eigen::Vector3d* points[4] = {&p[0], &p[1], &p[2], &p[3]};
     DiamondAngleAndDerivative(points, energy.singular_sin_threshold(), &d);
     if (d.singular) continue;
+    const Eigen::Matrix4d block =
+        DiamondOperatorBlock(d.coefficients, term.weight);
     for (int s = 0; s < 4; ++s) {
-      for (int m = 0; m < 4; ++m) {
-        // e_m = p_{m+1} - p_m.
-        add_difference(c[s], c[(m + 1) % 4], c[m],
-                       term.weight * d.coefficients(s, m));
-      }
+      for (int t = 0; t < 4; ++t)
+        triplets.emplace_back(c[s], c[t], block(s, t));
     }
   }
   CornerAngleDerivative a;
@@ -39,14 +56,12 @@ Eigen::SparseMatrix<double> LinearizedOperator(const WillmoreEnergy& energy,
     CornerAngleTermAndDerivative(x.col(term.apex), x.col(term.a), x.col(term.b),
                                  energy.singular_sin_threshold(), &a);
     if (a.singular) continue;
-    const double w = term.weight;
-    // u = x_a - x_o, w = x_b - x_o; the apex row is minus the other two.
-    add_difference(term.a, term.a, term.apex, w * a.arm_a_u);
-    add_difference(term.a, term.b, term.apex, w * a.arm_a_w);
-    add_difference(term.b, term.a, term.apex, w * a.arm_b_u);
-    add_difference(term.b, term.b, term.apex, w * a.arm_b_w);
-    add_difference(term.apex, term.a, term.apex, -w * (a.arm_a_u + a.arm_b_u));
-    add_difference(term.apex, term.b, term.apex, -w * (a.arm_a_w + a.arm_b_w));
+    const Eigen::Matrix3d block = CornerOperatorBlock(a, term.weight);
+    const int v[3] = {term.apex, term.a, term.b};
+    for (int s = 0; s < 3; ++s) {
+      for (int t = 0; t < 3; ++t)
+        triplets.emplace_back(v[s], v[t], block(s, t));
+    }
   }
   const int n = energy.num_vertices();
   Eigen::SparseMatrix<double> K(n, n);

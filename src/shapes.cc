@@ -96,11 +96,16 @@ TriangleMesh Icosphere(int levels) {
   return mesh;
 }
 
-TriangleMesh TorusOfRevolution(double R, double r, int num_minor,
-                               int num_major) {
+namespace {
+
+// Rings of num_minor points around the tube at the major angles
+// u_i = span * i / num_major; closed around the axis when `closed`.
+TriangleMesh TorusGrid(double R, double r, int num_minor, int num_major,
+                       double span, bool closed) {
+  const int rings = closed ? num_major : num_major + 1;
   std::vector<Eigen::Vector3d> points;
-  for (int i = 0; i < num_major; ++i) {
-    const double u = 2 * M_PI * i / num_major;
+  for (int i = 0; i < rings; ++i) {
+    const double u = span * i / num_major;
     for (int j = 0; j < num_minor; ++j) {
       const double v = 2 * M_PI * j / num_minor;
       points.emplace_back((R + r * std::cos(v)) * std::cos(u),
@@ -108,7 +113,7 @@ TriangleMesh TorusOfRevolution(double R, double r, int num_minor,
     }
   }
   auto index = [&](int i, int j) {
-    return (i % num_major) * num_minor + (j % num_minor);
+    return (i % rings) * num_minor + (j % num_minor);
   };
   std::vector<Eigen::Vector3i> faces;
   for (int i = 0; i < num_major; ++i) {
@@ -120,6 +125,18 @@ TriangleMesh TorusOfRevolution(double R, double r, int num_minor,
     }
   }
   return FromLists(points, faces);
+}
+
+}  // namespace
+
+TriangleMesh TorusOfRevolution(double R, double r, int num_minor,
+                               int num_major) {
+  return TorusGrid(R, r, num_minor, num_major, 2 * M_PI, true);
+}
+
+TriangleMesh TorusPipe(double R, double r, int num_minor, int num_major,
+                       double major_angle) {
+  return TorusGrid(R, r, num_minor, num_major, major_angle, false);
 }
 
 TriangleMesh RegularPolygonFan(int n) {

@@ -126,6 +126,38 @@ TEST_P(CliBadCallTest, FailsWithOneLineAndNoOutput) {
 INSTANTIATE_TEST_SUITE_P(
     All, CliBadCallTest,
     ::testing::Values(
+        BadCall{"MinimizeWithoutOutput", "minimize --input=$D/ico.obj",
+                "--output is required"},
+        BadCall{
+            "MinimizeBadSolver",
+            "minimize --input=$D/ico.obj --output=$D/out.ply --solver=magic",
+            "--solver must be one of"},
+        BadCall{
+            "MinimizeBadResidual",
+            "minimize --input=$D/ico.obj --output=$D/out.ply --residual=cube",
+            "--residual"},
+        BadCall{"MinimizeNothingFree",
+                "minimize --input=$D/hexagon.off --output=$D/out.ply "
+                "--fixed_rings=1",
+                "no vertex is free"},
+        BadCall{"FlowZeroDt",
+                "flow --input=$D/ico.obj --output=$D/out.ply --dt=0",
+                "--dt must be > 0"},
+        BadCall{"FlowNegativeDt",
+                "flow --input=$D/ico.obj --output=$D/out.ply --dt=-1",
+                "--dt must be > 0"},
+        BadCall{"FlowZeroSteps",
+                "flow --input=$D/ico.obj --output=$D/out.ply --steps=0",
+                "must be > 0"},
+        BadCall{"FlowBadIntegrator",
+                "flow --input=$D/ico.obj --output=$D/out.ply --integrator=rk4",
+                "--integrator"},
+        BadCall{
+            "FlowSnapshotsWithoutFolder",
+            "flow --input=$D/ico.obj --output=$D/out.ply --snapshot_every=2",
+            "--snapshot_dir"},
+        BadCall{"FlagOfAnotherCommand", "energy --input=$D/ico.obj --steps=3",
+                "--steps does not apply to 'willmore energy'"},
         BadCall{"UnknownCommand", "frobnicate", "unknown command 'frobnicate'"},
         BadCall{"MissingInput", "energy --per_vertex=$D/out.ply",
                 "--input is required"},
@@ -167,6 +199,54 @@ TEST_F(CliTest, OutputEqualToInputNeedsOverwrite) {
                       "/in.ply --per_vertex=" + folder_ + "/in.ply --overwrite",
                   folder_);
   EXPECT_EQ(allowed.status, 0) << allowed.err;
+}
+
+TEST_F(CliTest, MinimizeWritesMeshReportAndTrace) {
+  TriangleMesh noisy = Icosphere(2);
+  PerturbVertices(0.03, 1, &noisy);
+  WriteMesh(folder_ + "/noisy.obj", noisy);
+  const Result r = RunWillmore(
+      "minimize --input=" + folder_ + "/noisy.obj --output=" + folder_ +
+          "/round.ply --report=" + folder_ + "/r.json --trace=" + folder_ +
+          "/t.csv --max_iterations=40",
+      folder_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const TriangleMesh round = ReadMesh(folder_ + "/round.ply");
+  EXPECT_EQ(round.num_vertices(), noisy.num_vertices());
+  std::ifstream report(folder_ + "/r.json");
+  std::stringstream text;
+  text << report.rdbuf();
+  for (const char* key :
+       {"\"options\"", "\"input_energy\"", "\"result_energy\"", "\"trace\"",
+        "\"termination\"", "\"timings\"", "\"linear_solve\""}) {
+    EXPECT_NE(text.str().find(key), std::string::npos) << key;
+  }
+  std::ifstream trace(folder_ + "/t.csv");
+  std::string header;
+  std::getline(trace, header);
+  EXPECT_EQ(header, "iteration,W,gradient_norm,step,accepted,wall_time");
+  // Progress went to stderr, one line per iteration.
+  EXPECT_NE(r.err.find("iteration 1: W"), std::string::npos);
+}
+
+TEST_F(CliTest, InterruptedFlowKeepsItsBestStateAndExits130) {
+  TriangleMesh noisy = Icosphere(4);
+  PerturbVertices(0.01, 1, &noisy);
+  WriteMesh(folder_ + "/big.obj", noisy);
+  const std::string command =
+      std::string(WILLMORE_EXECUTABLE) + " flow --input=" + folder_ +
+      "/big.obj --output=" + folder_ + "/out.obj --report=" + folder_ +
+      "/r.json --integrator=forward-euler --dt=1e-7 --steps=100000000 " +
+      "2>/dev/null >/dev/null & pid=$!; sleep 1.5; kill -INT $pid; wait $pid";
+  const int status = std::system(("bash -c '" + command + "'").c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  std::ifstream report(folder_ + "/r.json");
+  std::stringstream text;
+  text << report.rdbuf();
+  EXPECT_NE(text.str().find("\"termination\": \"interrupted\""),
+            std::string::npos);
+  EXPECT_EQ(ReadMesh(folder_ + "/out.obj").num_vertices(),
+            noisy.num_vertices());
 }
 
 TEST_F(CliTest, FlagfileWorks) {

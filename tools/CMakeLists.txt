@@ -3,3 +3,7 @@ find_package(benchmark REQUIRED)
 add_executable(energy_benchmark energy_benchmark.cc)
 target_link_libraries(energy_benchmark PRIVATE willmore_core benchmark::benchmark)
 target_compile_options(energy_benchmark PRIVATE ${WILLMORE_WARNINGS})
+
+add_executable(solver_benchmark solver_benchmark.cc)
+target_link_libraries(solver_benchmark PRIVATE willmore_core gflags)
+target_compile_options(solver_benchmark PRIVATE ${WILLMORE_WARNINGS})

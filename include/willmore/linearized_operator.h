@@ -22,12 +22,24 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include "willmore/corner_angle.h"
 #include "willmore/willmore_energy.h"
 
 namespace willmore {
 
 Eigen::SparseMatrix<double> LinearizedOperator(
     const WillmoreEnergy& energy, const Eigen::Matrix3Xd& positions);
+
+// One diamond's 4 x 4 block of K (rows and columns in the cycle order
+// k, j, l, i), weighted: block(s, t) = weight (C(s, t - 1) - C(s, t)) for
+// the gradient coefficients C of DiamondAngleDerivative, since
+// e_m = p_{m+1} - p_m.
+Eigen::Matrix4d DiamondOperatorBlock(const Eigen::Matrix4d& coefficients,
+                                     double weight);
+
+// One corner term's 3 x 3 block of K, in the order (apex, a, b).
+Eigen::Matrix3d CornerOperatorBlock(const CornerAngleDerivative& derivative,
+                                    double weight);
 
 }  // namespace willmore
 

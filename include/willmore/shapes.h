@@ -29,6 +29,11 @@ TriangleMesh Icosphere(int levels);
 TriangleMesh TorusOfRevolution(double R, double r, int num_minor,
                                int num_major);
 
+// The part of that torus with angle around the axis in [0, major_angle]:
+// a bent pipe between two circular boundaries (num_major + 1 rings).
+TriangleMesh TorusPipe(double R, double r, int num_minor, int num_major,
+                       double major_angle);
+
 // A regular n-gon of circumradius 1 in the xy plane, fanned from its centre
 // (vertex 0).
 TriangleMesh RegularPolygonFan(int n);

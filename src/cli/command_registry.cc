@@ -30,6 +30,70 @@ const std::vector<Command>& Commands() {
        {"input", "boundary", "per_vertex", "singular_sin", "repair",
         "overwrite"},
        &RunEnergyCommand},
+      {"minimize",
+       "compute a Willmore surface: minimise W with any solver",
+       "willmore minimize --input=F --output=G [--solver=NAME] "
+       "[--residual=chord|scalar]\n"
+       "       [--boundary=fixed|free] [--max_iterations=N] [--report=R.json] "
+       "[--trace=T.csv]",
+       "Minimises W over the free vertices and writes the result.  Solvers: "
+       "the paper's\n"
+       "semi-implicit scheme flowing to a steady state (the default), Ceres "
+       "trust region\n"
+       "(lm, dogleg), Ceres line search (lbfgs, bfgs, ncg, steepest) and "
+       "Ceres'\n"
+       "GradientProblemSolver (gradient-lbfgs, gradient-ncg).  With a fixed "
+       "boundary the\n"
+       "loops and --fixed_rings rings next to them are held (G1).  A closed "
+       "mesh with\n"
+       "nothing held keeps the energy's Moebius null space: nothing is pinned. "
+       " Prints the\n"
+       "result's energy keys; progress goes to stderr.  SIGINT or SIGTERM "
+       "stops at the\n"
+       "next iteration, writes the best state with termination 'interrupted', "
+       "exit 130.",
+       {"input", "output", "solver", "residual", "boundary", "fixed_rings",
+        "max_iterations", "target_W", "max_time", "dt", "linear_solver",
+        "sparse_backend", "semi_implicit_solver", "num_threads", "singular_sin",
+        "report", "trace", "repair", "overwrite"},
+       &RunMinimizeCommand},
+      {"flow",
+       "run discrete Willmore flow in time",
+       "willmore flow --input=F --output=G "
+       "--integrator=backward-euler|semi-implicit|forward-euler\n"
+       "       --dt=DT --steps=N [--adaptive_dt] [--solver=NAME] "
+       "[--snapshot_every=K --snapshot_dir=D]",
+       "Backward Euler minimises W(x) + |x - x_t|^2 / (2 dt) per step with a "
+       "Ceres solver\n"
+       "(--solver, default lm) on one reused Problem; semi-implicit solves\n"
+       "(I/dt + K) dx = -grad W; forward Euler steps along -grad W.  "
+       "--adaptive_dt doubles\n"
+       "dt after a step that lowers W and rejects and quarters it otherwise.",
+       {"input",
+        "output",
+        "integrator",
+        "dt",
+        "steps",
+        "adaptive_dt",
+        "solver",
+        "residual",
+        "inner_iterations",
+        "boundary",
+        "fixed_rings",
+        "target_W",
+        "max_time",
+        "linear_solver",
+        "sparse_backend",
+        "semi_implicit_solver",
+        "num_threads",
+        "singular_sin",
+        "snapshot_every",
+        "snapshot_dir",
+        "report",
+        "trace",
+        "repair",
+        "overwrite"},
+       &RunFlowCommand},
   };
   return commands;
 }

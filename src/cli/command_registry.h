@@ -30,6 +30,8 @@ void CheckFlagsApply(const Command& command);
 
 // The commands themselves.
 int RunEnergyCommand();
+int RunMinimizeCommand();
+int RunFlowCommand();
 
 }  // namespace cli
 }  // namespace willmore

@@ -1,0 +1,52 @@
+// Discrete Willmore flow: backward Euler (Ceres), the paper's semi-implicit
+// scheme, and forward Euler, with a fixed or adaptive time step.
+//
+// Backward Euler: each step minimises W(x) + |x - x_t|^2 / (2 dt) with a
+//   Ceres solver on one WillmoreProblem with proximal terms, reused across
+//   steps (the target and dt are read through pointers).
+// Semi-implicit: (I/dt + K) dX = -grad W (semi_implicit.h).
+// Forward Euler: X <- X - dt grad W.
+// Adaptive dt: double dt after a step that lowered W; otherwise reject the
+// step, quarter dt and retry.  With a fixed dt every step is taken.
+#ifndef WILLMORE_FLOW_H_
+#define WILLMORE_FLOW_H_
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "willmore/minimizer.h"
+
+namespace willmore {
+
+enum class Integrator { kBackwardEuler, kSemiImplicit, kForwardEuler };
+
+std::string IntegratorName(Integrator integrator);
+bool ParseIntegrator(const std::string& text, Integrator* integrator);
+
+struct FlowOptions {
+  Integrator integrator = Integrator::kSemiImplicit;
+  double dt = 1e-2;
+  bool adaptive_dt = false;
+  // Backward Euler's inner solver (a Ceres trust-region or line-search
+  // kind) and the semi-implicit linear solver.
+  SolverOptions solver;
+  int inner_iterations = 50;
+  // Relative cost decrease at which an inner backward-Euler solve stops.
+  double inner_function_tolerance = 1e-10;
+  // A flow to a steady state (minimisation) stops when an accepted step
+  // lowers W by less than this, relatively; 0 never stops early.
+  double steady_state_tolerance = 0;
+  // Called after every `snapshot_every`-th accepted step.
+  int snapshot_every = 0;
+  std::function<void(int step, const Eigen::Matrix3Xd& positions)> snapshot;
+};
+
+// rules.max_iterations is the number of steps (accepted or rejected).
+SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
+                  const FlowOptions& options, const StoppingRules& rules,
+                  Eigen::Matrix3Xd* positions);
+
+}  // namespace willmore
+
+#endif  // WILLMORE_FLOW_H_

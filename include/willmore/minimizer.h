@@ -1,0 +1,86 @@
+// Static Willmore minimisation: every solver behind one call.
+//
+//   trust region (ceres::Solver on WillmoreProblem): Levenberg-Marquardt and
+//     dogleg, with SPARSE_NORMAL_CHOLESKY (SuiteSparse or Eigen) or CGNR;
+//   line search (ceres::Solver on the same Problem): LBFGS, BFGS (dense:
+//     warned above 1000 unknowns), nonlinear CG, steepest descent;
+//   ceres::GradientProblemSolver on the energy alone: LBFGS and nonlinear CG;
+//   the paper's semi-implicit scheme, flowing to a steady state with an
+//     adaptive dt (flow.h).
+//
+// Constrained vertices are held constant.  W in the summary is recomputed
+// from the positions, and the best iterate is kept whatever the solver's
+// ending.
+#ifndef WILLMORE_MINIMIZER_H_
+#define WILLMORE_MINIMIZER_H_
+
+#include <ceres/solver.h>
+
+#include <string>
+#include <vector>
+
+#include "willmore/semi_implicit.h"
+#include "willmore/solve_summary.h"
+#include "willmore/willmore_energy.h"
+#include "willmore/willmore_problem.h"
+
+namespace willmore {
+
+enum class SolverKind {
+  kLevenbergMarquardt,
+  kDogleg,
+  kLbfgs,
+  kBfgs,
+  kNonlinearConjugateGradient,
+  kSteepestDescent,
+  kGradientLbfgs,  // GradientProblemSolver
+  kGradientNcg,    // GradientProblemSolver
+  kSemiImplicit,
+};
+
+// lm, dogleg, lbfgs, bfgs, ncg, steepest, gradient-lbfgs, gradient-ncg,
+// semi-implicit.
+std::string SolverName(SolverKind kind);
+bool ParseSolver(const std::string& text, SolverKind* kind);
+std::vector<std::string> SolverNames();
+bool IsCeresProblemSolver(SolverKind kind);  // trust region or line search
+
+enum class TrustRegionLinearSolver { kSparseNormalCholesky, kCgnr };
+enum class SparseBackend { kSuiteSparse, kEigen };
+
+struct SolverOptions {
+  SolverKind solver = SolverKind::kSemiImplicit;
+  ResidualForm residual = ResidualForm::kChord;
+  TrustRegionLinearSolver linear_solver =
+      TrustRegionLinearSolver::kSparseNormalCholesky;
+  SparseBackend sparse_backend = SparseBackend::kSuiteSparse;
+  SemiImplicitLinearSolver semi_implicit_solver =
+      SemiImplicitLinearSolver::kLdlt;
+  // 0: the hardware's thread count.
+  int num_threads = 0;
+  // First dt of the semi-implicit scheme's flow to a steady state.
+  double initial_dt = 1e-2;
+  // Relative decrease of W below which a solver has converged.
+  double function_tolerance = 1e-14;
+  double gradient_tolerance = 1e-12;
+};
+
+SolveSummary Minimize(const WillmoreEnergy& energy,
+                      const std::vector<char>& fixed,
+                      const SolverOptions& options, const StoppingRules& rules,
+                      Eigen::Matrix3Xd* positions);
+
+// The ceres::Solver::Options for a trust-region or line-search kind.
+ceres::Solver::Options CeresSolverOptions(const SolverOptions& options,
+                                          int max_iterations);
+
+// Runs ceres::Solve on `problem` (whose parameter blocks point into
+// `positions`), recording every iteration in `tracker`; fills the summary's
+// evaluation counts, timings and termination.
+void SolveWithCeres(ceres::Solver::Options ceres_options,
+                    ceres::Problem* problem, Eigen::Matrix3Xd* positions,
+                    ProgressTracker* tracker, SolveSummary* summary);
+
+}  // namespace willmore
+
+#endif  // WILLMORE_MINIMIZER_H_

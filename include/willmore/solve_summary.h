@@ -1,0 +1,86 @@
+// What a minimisation or a flow reports, and the bookkeeping every solver
+// shares: the trace, the best iterate, the stopping rules and the progress
+// log.
+//
+// W in the trace is always recomputed from the positions, never taken from
+// a solver's cost.  The best iterate is kept because Ceres 2.1 writes back
+// the initial parameters when a solve ends in FAILURE.
+#ifndef WILLMORE_SOLVE_SUMMARY_H_
+#define WILLMORE_SOLVE_SUMMARY_H_
+
+#include <Eigen/Core>
+#include <atomic>
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "willmore/willmore_energy.h"
+
+namespace willmore {
+
+struct IterationRecord {
+  int iteration = 0;
+  double W = 0;
+  double gradient_norm = 0;  // |grad W| over the free vertices
+  double step = 0;           // step size, trust-region radius or dt
+  bool accepted = true;
+  double wall_time = 0;  // seconds since the start
+};
+
+struct SolveSummary {
+  std::vector<IterationRecord> trace;
+  // CONVERGENCE, NO_CONVERGENCE, FAILURE, TARGET_REACHED, TIME_LIMIT or
+  // interrupted.
+  std::string termination;
+  std::string message;
+  double initial_W = 0;
+  double final_W = 0;
+  bool restored_best_iterate = false;
+  int residual_evaluations = 0;
+  int jacobian_evaluations = 0;
+  double evaluation_time = 0;
+  double linear_solver_time = 0;
+  double total_time = 0;
+};
+
+// Stopping rules shared by all solvers.
+struct StoppingRules {
+  int max_iterations = 200;
+  double max_time_seconds = 1e30;
+  // Stop as soon as W <= target_W.
+  double target_W = -1e300;
+  // Set from a signal handler to stop at the next iteration boundary.
+  const std::atomic<bool>* interrupt = nullptr;
+  // One glog line per iteration.
+  bool log_progress = false;
+};
+
+class ProgressTracker {
+ public:
+  ProgressTracker(const WillmoreEnergy& energy, const std::vector<char>& fixed,
+                  const StoppingRules& rules, SolveSummary* summary);
+
+  // Records the state `positions` after `iteration`; false when a stopping
+  // rule says to stop (the termination is then set).
+  bool Record(int iteration, const Eigen::Matrix3Xd& positions, double step,
+              bool accepted);
+  // W and |grad W| of the last record.
+  double last_W() const { return last_W_; }
+  // Puts the best recorded iterate into `positions` if it beats them.
+  void Finish(Eigen::Matrix3Xd* positions);
+  double Elapsed() const;
+
+ private:
+  const WillmoreEnergy& energy_;
+  const std::vector<char>& fixed_;
+  StoppingRules rules_;
+  SolveSummary* summary_;
+  std::chrono::steady_clock::time_point start_;
+  Eigen::Matrix3Xd best_;
+  double best_W_;
+  double last_W_ = 0;
+};
+
+}  // namespace willmore
+
+#endif  // WILLMORE_SOLVE_SUMMARY_H_

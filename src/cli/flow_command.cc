@@ -1,0 +1,96 @@
+// willmore flow: discrete Willmore flow in time.
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "command_registry.h"
+#include "common_flags.h"
+#include "solve_flags.h"
+#include "willmore/flow.h"
+#include "willmore/mesh_io.h"
+#include "willmore/topology.h"
+#include "willmore/vertex_constraints.h"
+
+DECLARE_double(dt);
+DEFINE_string(integrator, "semi-implicit",
+              "backward-euler (a Ceres solve per step), semi-implicit (the "
+              "paper's linearised step) or forward-euler.");
+DEFINE_int32(steps, 10, "Number of time steps (accepted or rejected).");
+DEFINE_bool(adaptive_dt, false,
+            "Double dt after a step that lowers W; otherwise reject the step "
+            "and quarter dt.");
+DEFINE_int32(inner_iterations, 50,
+             "backward-euler: Ceres iterations per step.");
+DEFINE_int32(snapshot_every, 0,
+             "Write the mesh every this many accepted steps.");
+DEFINE_string(snapshot_dir, "", "Folder for the snapshots (must exist).");
+
+namespace willmore {
+namespace cli {
+
+int PrintOutcome(const std::string& output, const TriangleMesh& result,
+                 const MeshTopology& topology, const WillmoreEnergy& energy,
+                 const SolveSummary& summary);
+
+int RunFlowCommand() {
+  const EnergyOptions energy_options = EnergyOptionsFromFlags();
+  FlowOptions flow;
+  if (!ParseIntegrator(FLAGS_integrator, &flow.integrator)) {
+    throw UsageError(
+        "--integrator must be backward-euler, semi-implicit or forward-euler");
+  }
+  flow.solver = SolverOptionsFromFlags("lm");
+  if (flow.integrator == Integrator::kBackwardEuler &&
+      !IsCeresProblemSolver(flow.solver.solver)) {
+    throw UsageError(
+        "--integrator=backward-euler needs a Ceres --solver (lm, dogleg, "
+        "lbfgs, "
+        "bfgs, ncg or steepest)");
+  }
+  if (!(FLAGS_dt > 0)) throw UsageError("--dt must be > 0");
+  if (FLAGS_inner_iterations <= 0)
+    throw UsageError("--inner_iterations must be > 0");
+  if (FLAGS_snapshot_every < 0)
+    throw UsageError("--snapshot_every must be >= 0");
+  flow.dt = FLAGS_dt;
+  flow.adaptive_dt = FLAGS_adaptive_dt;
+  flow.inner_iterations = FLAGS_inner_iterations;
+  const StoppingRules rules = StoppingRulesFromFlags(FLAGS_steps);
+  CheckOutputFlags();
+  if (FLAGS_snapshot_every > 0) {
+    struct stat info;
+    if (FLAGS_snapshot_dir.empty() ||
+        stat(FLAGS_snapshot_dir.c_str(), &info) != 0 ||
+        !S_ISDIR(info.st_mode)) {
+      throw UsageError("--snapshot_every needs an existing --snapshot_dir");
+    }
+  }
+  MeshRepairReport repair;
+  const TriangleMesh input = LoadInputMesh(&repair);
+  const MeshTopology topology = BuildTopology(input);
+  const WillmoreEnergy energy(topology, energy_options);
+  const std::vector<char> fixed =
+      FixedVerticesFor(topology, energy_options, FLAGS_fixed_rings);
+  if (std::count(fixed.begin(), fixed.end(), 0) == 0) {
+    throw UsageError(FLAGS_input + ": no vertex is free to move");
+  }
+  TriangleMesh result = input;
+  flow.snapshot_every = FLAGS_snapshot_every;
+  flow.snapshot = [&](int step, const Eigen::Matrix3Xd& positions) {
+    TriangleMesh snapshot = input;
+    snapshot.positions = positions;
+    char name[64];
+    std::snprintf(name, sizeof(name), "/step_%06d.%s", step,
+                  FileExtension(FLAGS_output).c_str());
+    WriteMesh(FLAGS_snapshot_dir + name, snapshot);
+  };
+  InstallInterruptHandlers();
+  const SolveSummary summary =
+      Flow(energy, fixed, flow, rules, &result.positions);
+  WriteResults(*FindCommand("flow"), input, topology, energy, result, summary);
+  return PrintOutcome(FLAGS_output, result, topology, energy, summary);
+}
+
+}  // namespace cli
+}  // namespace willmore

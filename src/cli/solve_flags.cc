@@ -1,0 +1,190 @@
+#include "solve_flags.h"
+
+#include <csignal>
+#include <cstdio>
+
+#include "command_registry.h"
+#include "common_flags.h"
+#include "energy_report.h"
+#include "willmore/atomic_file.h"
+#include "willmore/json_writer.h"
+#include "willmore/mesh_io.h"
+
+DEFINE_string(output, "", "Output mesh (.obj, .off or .ply).");
+DEFINE_string(solver, "",
+              "lm, dogleg, lbfgs, bfgs, ncg, steepest, gradient-lbfgs, "
+              "gradient-ncg or semi-implicit.");
+DEFINE_string(residual, "chord",
+              "Residual form of the Ceres problem: 'chord' (Q + 1 with the "
+              "angle loss, smooth at beta = 0) or 'scalar' (sqrt(2 beta)).");
+DEFINE_string(linear_solver, "cholesky",
+              "Trust-region linear solver: 'cholesky' (SPARSE_NORMAL_CHOLESKY) "
+              "or 'cgnr'.");
+DEFINE_string(sparse_backend, "suitesparse",
+              "Sparse library for 'cholesky': 'suitesparse' or 'eigen'.");
+DEFINE_string(semi_implicit_solver, "ldlt",
+              "Linear solver of the semi-implicit step: 'ldlt' (K is "
+              "symmetric), 'lu' or 'bicgstab'.");
+DEFINE_int32(max_iterations, 200, "Iteration limit.");
+DEFINE_int32(num_threads, 0, "Threads for Ceres (0: the hardware's).");
+DEFINE_int32(fixed_rings, 1,
+             "With a fixed boundary, also hold this many rings of vertices "
+             "next to it (G1: position and tangent); 0 holds the loop only.");
+DEFINE_double(target_W, -1, "Stop as soon as W falls to this (negative: off).");
+DEFINE_double(max_time, 0, "Stop after this many seconds (0: no limit).");
+DEFINE_string(report, "", "Write a JSON report here.");
+DEFINE_string(trace, "", "Write the per-iteration trace as CSV here.");
+
+namespace willmore {
+namespace cli {
+namespace {
+
+std::atomic<bool> interrupted{false};
+
+extern "C" void OnInterrupt(int) { interrupted.store(true); }
+
+void WriteFlags(const Command& command, JsonWriter* json) {
+  json->Key("options").BeginObject();
+  for (const std::string& name : command.flags) {
+    gflags::CommandLineFlagInfo info;
+    if (!gflags::GetCommandLineFlagInfo(name.c_str(), &info)) continue;
+    json->Key(name).String(info.current_value);
+  }
+  json->EndObject();
+}
+
+}  // namespace
+
+const std::atomic<bool>* InterruptFlag() { return &interrupted; }
+
+void InstallInterruptHandlers() {
+  std::signal(SIGINT, OnInterrupt);
+  std::signal(SIGTERM, OnInterrupt);
+}
+
+SolverOptions SolverOptionsFromFlags(const std::string& default_solver) {
+  SolverOptions options;
+  const std::string solver =
+      FLAGS_solver.empty() ? default_solver : FLAGS_solver;
+  if (!ParseSolver(solver, &options.solver)) {
+    std::string names;
+    for (const std::string& name : SolverNames())
+      names += (names.empty() ? "" : ", ") + name;
+    throw UsageError("--solver must be one of " + names + ", not '" + solver +
+                     "'");
+  }
+  if (!ParseResidualForm(FLAGS_residual, &options.residual)) {
+    throw UsageError("--residual must be 'chord' or 'scalar', not '" +
+                     FLAGS_residual + "'");
+  }
+  if (FLAGS_linear_solver == "cholesky") {
+    options.linear_solver = TrustRegionLinearSolver::kSparseNormalCholesky;
+  } else if (FLAGS_linear_solver == "cgnr") {
+    options.linear_solver = TrustRegionLinearSolver::kCgnr;
+  } else {
+    throw UsageError("--linear_solver must be 'cholesky' or 'cgnr'");
+  }
+  if (FLAGS_sparse_backend == "suitesparse") {
+    options.sparse_backend = SparseBackend::kSuiteSparse;
+  } else if (FLAGS_sparse_backend == "eigen") {
+    options.sparse_backend = SparseBackend::kEigen;
+  } else {
+    throw UsageError("--sparse_backend must be 'suitesparse' or 'eigen'");
+  }
+  if (!ParseSemiImplicitLinearSolver(FLAGS_semi_implicit_solver,
+                                     &options.semi_implicit_solver)) {
+    throw UsageError(
+        "--semi_implicit_solver must be 'ldlt', 'lu' or 'bicgstab'");
+  }
+  if (FLAGS_num_threads < 0) throw UsageError("--num_threads must be >= 0");
+  options.num_threads = FLAGS_num_threads;
+  return options;
+}
+
+StoppingRules StoppingRulesFromFlags(int max_iterations) {
+  if (max_iterations <= 0)
+    throw UsageError("the iteration or step count must be > 0");
+  if (FLAGS_max_time < 0) throw UsageError("--max_time must be >= 0");
+  StoppingRules rules;
+  rules.max_iterations = max_iterations;
+  rules.max_time_seconds = FLAGS_max_time > 0 ? FLAGS_max_time : 1e30;
+  rules.target_W = FLAGS_target_W >= 0 ? FLAGS_target_W : -1e300;
+  rules.interrupt = InterruptFlag();
+  rules.log_progress = true;
+  return rules;
+}
+
+void CheckOutputFlags() {
+  if (FLAGS_output.empty()) throw UsageError("--output is required");
+  const std::string extension = FileExtension(FLAGS_output);
+  if (extension != "obj" && extension != "off" && extension != "ply") {
+    throw UsageError("--output=" + FLAGS_output +
+                     " must end in .obj, .off or .ply");
+  }
+  CheckOutputPath("output", FLAGS_output);
+  if (!FLAGS_report.empty()) CheckOutputPath("report", FLAGS_report);
+  if (!FLAGS_trace.empty()) CheckOutputPath("trace", FLAGS_trace);
+  if (FLAGS_fixed_rings < 0) throw UsageError("--fixed_rings must be >= 0");
+}
+
+void WriteResults(const Command& command, const TriangleMesh& input,
+                  const MeshTopology& topology, const WillmoreEnergy& energy,
+                  const TriangleMesh& result, const SolveSummary& summary) {
+  std::map<std::string, Eigen::VectorXd> scalars;
+  if (FileExtension(FLAGS_output) == "ply") {
+    scalars["quality"] = energy.VertexEnergies(result.positions);
+  }
+  WriteMesh(FLAGS_output, result, scalars);
+  if (!FLAGS_report.empty()) {
+    JsonWriter json(2);
+    json.BeginObject();
+    json.Key("command").String(command.name);
+    json.Key("input").String(FLAGS_input);
+    json.Key("output").String(FLAGS_output);
+    WriteFlags(command, &json);
+    json.Key("input_energy").BeginObject();
+    WriteEnergyKeys(FLAGS_input, input, topology, energy, &json);
+    json.EndObject();
+    json.Key("result_energy").BeginObject();
+    WriteEnergyKeys(FLAGS_output, result, topology, energy, &json);
+    json.EndObject();
+    json.Key("termination").String(summary.termination);
+    json.Key("message").String(summary.message);
+    json.Key("restored_best_iterate").Bool(summary.restored_best_iterate);
+    json.Key("residual_evaluations").Integer(summary.residual_evaluations);
+    json.Key("jacobian_evaluations").Integer(summary.jacobian_evaluations);
+    json.Key("timings").BeginObject();
+    json.Key("evaluation").Number(summary.evaluation_time);
+    json.Key("linear_solve").Number(summary.linear_solver_time);
+    json.Key("total").Number(summary.total_time);
+    json.EndObject();
+    json.Key("trace").BeginArray();
+    for (const IterationRecord& r : summary.trace) {
+      json.BeginObject();
+      json.Key("iteration").Integer(r.iteration);
+      json.Key("W").Number(r.W);
+      json.Key("gradient_norm").Number(r.gradient_norm);
+      json.Key("step").Number(r.step);
+      json.Key("accepted").Bool(r.accepted);
+      json.Key("wall_time").Number(r.wall_time);
+      json.EndObject();
+    }
+    json.EndArray();
+    json.EndObject();
+    WriteFileAtomically(FLAGS_report, json.text() + "\n");
+  }
+  if (!FLAGS_trace.empty()) {
+    std::string csv = "iteration,W,gradient_norm,step,accepted,wall_time\n";
+    char line[256];
+    for (const IterationRecord& r : summary.trace) {
+      std::snprintf(line, sizeof(line), "%d,%.17g,%.17g,%.17g,%d,%.6f\n",
+                    r.iteration, r.W, r.gradient_norm, r.step,
+                    r.accepted ? 1 : 0, r.wall_time);
+      csv += line;
+    }
+    WriteFileAtomically(FLAGS_trace, csv);
+  }
+}
+
+}  // namespace cli
+}  // namespace willmore

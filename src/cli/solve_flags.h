@@ -1,0 +1,54 @@
+// Flags shared by the commands that move vertices (minimize, flow), and the
+// report they write.
+#ifndef WILLMORE_CLI_SOLVE_FLAGS_H_
+#define WILLMORE_CLI_SOLVE_FLAGS_H_
+
+#include <gflags/gflags.h>
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include "willmore/mesh.h"
+#include "willmore/minimizer.h"
+#include "willmore/topology.h"
+
+DECLARE_string(output);
+DECLARE_string(solver);
+DECLARE_string(residual);
+DECLARE_string(linear_solver);
+DECLARE_string(sparse_backend);
+DECLARE_string(semi_implicit_solver);
+DECLARE_int32(max_iterations);
+DECLARE_int32(num_threads);
+DECLARE_int32(fixed_rings);
+DECLARE_double(target_W);
+DECLARE_double(max_time);
+DECLARE_string(report);
+DECLARE_string(trace);
+
+namespace willmore {
+namespace cli {
+
+struct Command;
+
+// Set by SIGINT and SIGTERM once InstallInterruptHandlers has run.
+const std::atomic<bool>* InterruptFlag();
+void InstallInterruptHandlers();
+
+// --solver and friends; `default_solver` applies when --solver is empty.
+SolverOptions SolverOptionsFromFlags(const std::string& default_solver);
+StoppingRules StoppingRulesFromFlags(int max_iterations);
+
+// Checks --output, --report and --trace before any work starts.
+void CheckOutputFlags();
+
+// Writes the mesh, the report (--report) and the trace (--trace).
+void WriteResults(const Command& command, const TriangleMesh& input,
+                  const MeshTopology& topology, const WillmoreEnergy& energy,
+                  const TriangleMesh& result, const SolveSummary& summary);
+
+}  // namespace cli
+}  // namespace willmore
+
+#endif  // WILLMORE_CLI_SOLVE_FLAGS_H_

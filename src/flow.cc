@@ -1,0 +1,135 @@
+#include "willmore/flow.h"
+
+#include <glog/logging.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+namespace willmore {
+
+std::string IntegratorName(Integrator integrator) {
+  switch (integrator) {
+    case Integrator::kBackwardEuler:
+      return "backward-euler";
+    case Integrator::kSemiImplicit:
+      return "semi-implicit";
+    case Integrator::kForwardEuler:
+      return "forward-euler";
+  }
+  return "?";
+}
+
+bool ParseIntegrator(const std::string& text, Integrator* integrator) {
+  for (Integrator i : {Integrator::kBackwardEuler, Integrator::kSemiImplicit,
+                       Integrator::kForwardEuler}) {
+    if (text == IntegratorName(i)) {
+      *integrator = i;
+      return true;
+    }
+  }
+  return false;
+}
+
+SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
+                  const FlowOptions& options, const StoppingRules& rules,
+                  Eigen::Matrix3Xd* positions) {
+  SolveSummary summary;
+  ProgressTracker tracker(energy, fixed, rules, &summary);
+  double dt = options.dt;
+  SemiImplicitStepper stepper(energy, fixed,
+                              options.solver.semi_implicit_solver);
+
+  // Backward Euler: one Problem for the whole flow; the proximal terms read
+  // `target` and `dt` through pointers.
+  Eigen::Matrix3Xd target = *positions;
+  std::unique_ptr<WillmoreProblem> problem;
+  if (options.integrator == Integrator::kBackwardEuler) {
+    CHECK(IsCeresProblemSolver(options.solver.solver))
+        << "backward Euler needs a ceres::Solver kind, not "
+        << SolverName(options.solver.solver);
+    problem = std::make_unique<WillmoreProblem>(
+        energy, fixed, options.solver.residual, positions);
+    problem->AddProximalTerms(&target, &dt);
+  }
+
+  if (!tracker.Record(0, *positions, dt, true)) {
+    tracker.Finish(positions);
+    return summary;
+  }
+  double W = tracker.last_W();
+  int consecutive_rejections = 0;
+  int accepted_steps = 0;
+  Eigen::Matrix3Xd candidate;
+  for (int step = 1; step <= rules.max_iterations; ++step) {
+    const double step_dt = dt;
+    bool ok = true;
+    switch (options.integrator) {
+      case Integrator::kSemiImplicit:
+        ok = stepper.Step(*positions, dt, &candidate,
+                          &summary.linear_solver_time);
+        break;
+      case Integrator::kForwardEuler:
+        stepper.ExplicitStep(*positions, dt, &candidate);
+        break;
+      case Integrator::kBackwardEuler: {
+        target = *positions;
+        SolverOptions inner = options.solver;
+        inner.function_tolerance = options.inner_function_tolerance;
+        SolveWithCeres(CeresSolverOptions(inner, options.inner_iterations),
+                       &problem->problem(), positions, nullptr, &summary);
+        candidate = *positions;
+        *positions = target;
+        break;
+      }
+    }
+    const double candidate_W = ok ? energy.Evaluate(candidate)
+                                  : std::numeric_limits<double>::infinity();
+    ok = ok && std::isfinite(candidate_W) && candidate.allFinite();
+    const bool accepted = ok && (!options.adaptive_dt || candidate_W < W);
+    double decrease = 0;
+    if (accepted) {
+      *positions = candidate;
+      decrease = W - candidate_W;
+      W = candidate_W;
+      consecutive_rejections = 0;
+      ++accepted_steps;
+      if (options.adaptive_dt) dt *= 2;
+    } else {
+      ++consecutive_rejections;
+      if (options.adaptive_dt) dt /= 4;
+    }
+    if (!tracker.Record(step, *positions, step_dt, accepted)) break;
+    if (!ok && !options.adaptive_dt) {
+      summary.termination = "FAILURE";
+      summary.message =
+          "the step failed (non-finite result or failed linear solve)";
+      break;
+    }
+    if (consecutive_rejections >= 30) {
+      summary.termination = "FAILURE";
+      summary.message =
+          "30 rejected steps in a row; dt fell to " + std::to_string(dt);
+      break;
+    }
+    if (accepted && options.snapshot && options.snapshot_every > 0 &&
+        accepted_steps % options.snapshot_every == 0) {
+      options.snapshot(step, *positions);
+    }
+    if (accepted && options.steady_state_tolerance > 0 &&
+        decrease <= options.steady_state_tolerance * std::max(W, 1e-300)) {
+      summary.termination = "CONVERGENCE";
+      summary.message = "W stopped decreasing (steady state)";
+      break;
+    }
+  }
+  if (summary.termination.empty()) {
+    summary.termination = "NO_CONVERGENCE";
+    summary.message =
+        "completed " + std::to_string(rules.max_iterations) + " steps";
+  }
+  tracker.Finish(positions);
+  return summary;
+}
+
+}  // namespace willmore

@@ -1,0 +1,267 @@
+#include "willmore/minimizer.h"
+
+#include <ceres/gradient_problem.h>
+#include <ceres/gradient_problem_solver.h>
+#include <ceres/iteration_callback.h>
+#include <glog/logging.h>
+
+#include <thread>
+
+#include "willmore/flow.h"
+
+namespace willmore {
+namespace {
+
+const std::pair<SolverKind, const char*> kSolverNames[] = {
+    {SolverKind::kLevenbergMarquardt, "lm"},
+    {SolverKind::kDogleg, "dogleg"},
+    {SolverKind::kLbfgs, "lbfgs"},
+    {SolverKind::kBfgs, "bfgs"},
+    {SolverKind::kNonlinearConjugateGradient, "ncg"},
+    {SolverKind::kSteepestDescent, "steepest"},
+    {SolverKind::kGradientLbfgs, "gradient-lbfgs"},
+    {SolverKind::kGradientNcg, "gradient-ncg"},
+    {SolverKind::kSemiImplicit, "semi-implicit"},
+};
+
+// Records every Ceres iteration from the positions Ceres has just written.
+class TrackingCallback : public ceres::IterationCallback {
+ public:
+  TrackingCallback(ProgressTracker* tracker, Eigen::Matrix3Xd* positions,
+                   std::function<void()> sync = nullptr)
+      : tracker_(tracker), positions_(positions), sync_(std::move(sync)) {}
+
+  ceres::CallbackReturnType operator()(
+      const ceres::IterationSummary& s) override {
+    if (sync_) sync_();
+    const double step = s.step_size > 0 ? s.step_size : s.trust_region_radius;
+    const bool accepted = s.iteration == 0 || s.step_is_successful;
+    return tracker_->Record(s.iteration, *positions_, step, accepted)
+               ? ceres::SOLVER_CONTINUE
+               : ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+  }
+
+ private:
+  ProgressTracker* tracker_;
+  Eigen::Matrix3Xd* positions_;
+  std::function<void()> sync_;
+};
+
+// W and its gradient over the free vertices' coordinates.
+class FreeVertexEnergy : public ceres::FirstOrderFunction {
+ public:
+  FreeVertexEnergy(const WillmoreEnergy& energy, std::vector<int> free_vertices,
+                   const Eigen::Matrix3Xd& positions)
+      : energy_(energy), free_(std::move(free_vertices)), scratch_(positions) {}
+
+  bool Evaluate(const double* parameters, double* cost,
+                double* gradient) const override {
+    Scatter(parameters, &scratch_);
+    Eigen::Matrix3Xd g;
+    *cost = energy_.Evaluate(scratch_, gradient ? &g : nullptr);
+    if (gradient) {
+      for (size_t i = 0; i < free_.size(); ++i) {
+        for (int c = 0; c < 3; ++c) gradient[3 * i + c] = g(c, free_[i]);
+      }
+    }
+    return std::isfinite(*cost);
+  }
+  int NumParameters() const override {
+    return 3 * static_cast<int>(free_.size());
+  }
+
+  void Scatter(const double* parameters, Eigen::Matrix3Xd* positions) const {
+    for (size_t i = 0; i < free_.size(); ++i) {
+      for (int c = 0; c < 3; ++c)
+        (*positions)(c, free_[i]) = parameters[3 * i + c];
+    }
+  }
+
+ private:
+  const WillmoreEnergy& energy_;
+  std::vector<int> free_;
+  mutable Eigen::Matrix3Xd scratch_;
+};
+
+int Threads(int requested) {
+  if (requested > 0) return requested;
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+void CopyCounts(const ceres::Solver::Summary& s, SolveSummary* summary) {
+  summary->residual_evaluations += s.num_residual_evaluations;
+  summary->jacobian_evaluations += s.num_jacobian_evaluations;
+  summary->evaluation_time += s.residual_evaluation_time_in_seconds +
+                              s.jacobian_evaluation_time_in_seconds;
+  summary->linear_solver_time += s.linear_solver_time_in_seconds;
+}
+
+void SetTermination(ceres::TerminationType type, const std::string& message,
+                    SolveSummary* summary) {
+  // A stop of ours (target, time, signal) already named itself.
+  if (type == ceres::USER_SUCCESS && !summary->termination.empty()) return;
+  summary->termination = ceres::TerminationTypeToString(type);
+  summary->message = message;
+}
+
+}  // namespace
+
+std::string SolverName(SolverKind kind) {
+  for (const auto& [k, name] : kSolverNames) {
+    if (k == kind) return name;
+  }
+  return "?";
+}
+
+bool ParseSolver(const std::string& text, SolverKind* kind) {
+  for (const auto& [k, name] : kSolverNames) {
+    if (text == name) {
+      *kind = k;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::vector<std::string> SolverNames() {
+  std::vector<std::string> names;
+  for (const auto& entry : kSolverNames) names.push_back(entry.second);
+  return names;
+}
+
+bool IsCeresProblemSolver(SolverKind kind) {
+  return kind != SolverKind::kGradientLbfgs &&
+         kind != SolverKind::kGradientNcg && kind != SolverKind::kSemiImplicit;
+}
+
+ceres::Solver::Options CeresSolverOptions(const SolverOptions& options,
+                                          int max_iterations) {
+  ceres::Solver::Options o;
+  o.max_num_iterations = max_iterations;
+  o.num_threads = Threads(options.num_threads);
+  o.function_tolerance = options.function_tolerance;
+  o.gradient_tolerance = options.gradient_tolerance;
+  o.parameter_tolerance = 1e-14;
+  o.logging_type = ceres::SILENT;
+  o.minimizer_progress_to_stdout = false;
+  switch (options.solver) {
+    case SolverKind::kLevenbergMarquardt:
+    case SolverKind::kDogleg:
+      o.minimizer_type = ceres::TRUST_REGION;
+      o.trust_region_strategy_type = options.solver == SolverKind::kDogleg
+                                         ? ceres::DOGLEG
+                                         : ceres::LEVENBERG_MARQUARDT;
+      if (options.linear_solver == TrustRegionLinearSolver::kCgnr) {
+        o.linear_solver_type = ceres::CGNR;
+      } else {
+        o.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+        o.sparse_linear_algebra_library_type =
+            options.sparse_backend == SparseBackend::kEigen
+                ? ceres::EIGEN_SPARSE
+                : ceres::SUITE_SPARSE;
+      }
+      break;
+    case SolverKind::kLbfgs:
+      o.minimizer_type = ceres::LINE_SEARCH;
+      o.line_search_direction_type = ceres::LBFGS;
+      break;
+    case SolverKind::kBfgs:
+      o.minimizer_type = ceres::LINE_SEARCH;
+      o.line_search_direction_type = ceres::BFGS;
+      break;
+    case SolverKind::kNonlinearConjugateGradient:
+      o.minimizer_type = ceres::LINE_SEARCH;
+      o.line_search_direction_type = ceres::NONLINEAR_CONJUGATE_GRADIENT;
+      break;
+    case SolverKind::kSteepestDescent:
+      o.minimizer_type = ceres::LINE_SEARCH;
+      o.line_search_direction_type = ceres::STEEPEST_DESCENT;
+      break;
+    default:
+      LOG(FATAL) << SolverName(options.solver)
+                 << " is not a ceres::Solver kind";
+  }
+  return o;
+}
+
+void SolveWithCeres(ceres::Solver::Options ceres_options,
+                    ceres::Problem* problem, Eigen::Matrix3Xd* positions,
+                    ProgressTracker* tracker, SolveSummary* summary) {
+  TrackingCallback callback(tracker, positions);
+  if (tracker != nullptr) {
+    ceres_options.update_state_every_iteration = true;
+    ceres_options.callbacks.push_back(&callback);
+  }
+  ceres::Solver::Summary ceres_summary;
+  ceres::Solve(ceres_options, problem, &ceres_summary);
+  CopyCounts(ceres_summary, summary);
+  if (tracker != nullptr) {
+    SetTermination(ceres_summary.termination_type, ceres_summary.message,
+                   summary);
+  }
+}
+
+SolveSummary Minimize(const WillmoreEnergy& energy,
+                      const std::vector<char>& fixed,
+                      const SolverOptions& options, const StoppingRules& rules,
+                      Eigen::Matrix3Xd* positions) {
+  SolveSummary summary;
+  if (options.solver == SolverKind::kSemiImplicit) {
+    FlowOptions flow;
+    flow.integrator = Integrator::kSemiImplicit;
+    flow.dt = options.initial_dt;
+    flow.adaptive_dt = true;
+    flow.solver = options;
+    flow.steady_state_tolerance = options.function_tolerance;
+    return Flow(energy, fixed, flow, rules, positions);
+  }
+  ProgressTracker tracker(energy, fixed, rules, &summary);
+  if (IsCeresProblemSolver(options.solver)) {
+    WillmoreProblem problem(energy, fixed, options.residual, positions);
+    if (options.solver == SolverKind::kBfgs &&
+        3 * problem.num_free_vertices() > 1000) {
+      LOG(WARNING) << "dense BFGS on " << 3 * problem.num_free_vertices()
+                   << " unknowns: expect it to be slow; lbfgs scales";
+    }
+    SolveWithCeres(CeresSolverOptions(options, rules.max_iterations),
+                   &problem.problem(), positions, &tracker, &summary);
+  } else {
+    std::vector<int> free_vertices;
+    for (int v = 0; v < positions->cols(); ++v) {
+      if (!fixed[v]) free_vertices.push_back(v);
+    }
+    auto* function = new FreeVertexEnergy(energy, free_vertices, *positions);
+    ceres::GradientProblem problem(function);
+    std::vector<double> parameters(3 * free_vertices.size());
+    for (size_t i = 0; i < free_vertices.size(); ++i) {
+      for (int c = 0; c < 3; ++c)
+        parameters[3 * i + c] = (*positions)(c, free_vertices[i]);
+    }
+    ceres::GradientProblemSolver::Options o;
+    o.line_search_direction_type = options.solver == SolverKind::kGradientNcg
+                                       ? ceres::NONLINEAR_CONJUGATE_GRADIENT
+                                       : ceres::LBFGS;
+    o.max_num_iterations = rules.max_iterations;
+    o.function_tolerance = options.function_tolerance;
+    o.gradient_tolerance = options.gradient_tolerance;
+    o.parameter_tolerance = 1e-14;
+    o.logging_type = ceres::SILENT;
+    o.update_state_every_iteration = true;
+    TrackingCallback callback(&tracker, positions, [&] {
+      function->Scatter(parameters.data(), positions);
+    });
+    o.callbacks.push_back(&callback);
+    ceres::GradientProblemSolver::Summary s;
+    ceres::Solve(o, problem, parameters.data(), &s);
+    function->Scatter(parameters.data(), positions);
+    summary.residual_evaluations = s.num_cost_evaluations;
+    summary.jacobian_evaluations = s.num_gradient_evaluations;
+    summary.evaluation_time = s.cost_evaluation_time_in_seconds +
+                              s.gradient_evaluation_time_in_seconds;
+    SetTermination(s.termination_type, s.message, &summary);
+  }
+  tracker.Finish(positions);
+  return summary;
+}
+
+}  // namespace willmore

@@ -1,0 +1,187 @@
+// The Ceres building blocks: analytic Jacobians against central
+// differences, the loss against its closed form, and the Problem's cost
+// against the energy.
+#include <ceres/cost_function.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "test_util.h"
+#include "willmore/chord_loss.h"
+#include "willmore/corner_costs.h"
+#include "willmore/diamond_costs.h"
+#include "willmore/proximal_cost.h"
+#include "willmore/shapes.h"
+#include "willmore/topology.h"
+#include "willmore/vertex_constraints.h"
+#include "willmore/willmore_problem.h"
+
+namespace willmore {
+namespace {
+
+// Compares a cost function's Jacobian with central differences of its
+// residuals (step h, chosen here: Ceres' GradientChecker's default Ridders
+// step of 0.32 would invert the triangles), normwise.
+void ExpectJacobianMatchesNumeric(const ceres::CostFunction& cost,
+                                  std::vector<std::vector<double>> blocks) {
+  const int num_residuals = cost.num_residuals();
+  const int num_blocks = static_cast<int>(blocks.size());
+  std::vector<double*> parameters;
+  for (auto& b : blocks) parameters.push_back(b.data());
+  std::vector<std::vector<double>> jacobians(num_blocks);
+  std::vector<double*> jacobian_pointers;
+  for (int b = 0; b < num_blocks; ++b) {
+    jacobians[b].resize(num_residuals * blocks[b].size());
+    jacobian_pointers.push_back(jacobians[b].data());
+  }
+  std::vector<double> residuals(num_residuals), plus(num_residuals),
+      minus(num_residuals);
+  ASSERT_TRUE(cost.Evaluate(parameters.data(), residuals.data(),
+                            jacobian_pointers.data()));
+  const double h = 1e-6;
+  double error = 0, norm = 0;
+  for (int b = 0; b < num_blocks; ++b) {
+    const int size = static_cast<int>(blocks[b].size());
+    for (int c = 0; c < size; ++c) {
+      const double saved = blocks[b][c];
+      blocks[b][c] = saved + h;
+      cost.Evaluate(parameters.data(), plus.data(), nullptr);
+      blocks[b][c] = saved - h;
+      cost.Evaluate(parameters.data(), minus.data(), nullptr);
+      blocks[b][c] = saved;
+      for (int r = 0; r < num_residuals; ++r) {
+        const double numeric = (plus[r] - minus[r]) / (2 * h);
+        const double analytic = jacobians[b][r * size + c];
+        error += (numeric - analytic) * (numeric - analytic);
+        norm += numeric * numeric;
+      }
+    }
+  }
+  EXPECT_LT(std::sqrt(error), 1e-6 * std::sqrt(norm));
+}
+
+std::vector<std::vector<double>> RandomBlocks(int count, std::mt19937* rng) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<std::vector<double>> blocks(count, std::vector<double>(3));
+  for (auto& b : blocks) {
+    for (double& x : b) x = u(*rng);
+  }
+  return blocks;
+}
+
+TEST(CostFunctionsTest, DiamondJacobiansMatchFiniteDifferences) {
+  std::mt19937 rng(12);
+  for (int trial = 0; trial < 30; ++trial) {
+    const auto blocks = RandomBlocks(4, &rng);
+    Eigen::Vector3d p[4];
+    for (int m = 0; m < 4; ++m) p[m] = Eigen::Vector3d(blocks[m].data());
+    if (std::sin(DiamondAngle(p[0], p[1], p[2], p[3])) < 0.05) continue;
+    ExpectJacobianMatchesNumeric(DiamondChordCost(), blocks);
+    ExpectJacobianMatchesNumeric(DiamondScalarCost(), blocks);
+  }
+}
+
+TEST(CostFunctionsTest, CornerJacobiansMatchFiniteDifferences) {
+  std::mt19937 rng(13);
+  for (int trial = 0; trial < 30; ++trial) {
+    const auto blocks = RandomBlocks(3, &rng);
+    ExpectJacobianMatchesNumeric(CornerChordCost(), blocks);
+    ExpectJacobianMatchesNumeric(CornerScalarCost(), blocks);
+  }
+}
+
+TEST(CostFunctionsTest, ProximalCost) {
+  const double target[3] = {1, 2, 3};
+  double dt = 0.25;
+  const ProximalCost cost(target, &dt);
+  std::vector<double> x = {2, 2, 5};
+  const double* parameters[] = {x.data()};
+  double r[3];
+  cost.Evaluate(parameters, r, nullptr);
+  EXPECT_NEAR(0.5 * (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]),
+              (1 + 0 + 4) / (2 * dt), 1e-15);
+  dt = 1;  // read through the pointer
+  cost.Evaluate(parameters, r, nullptr);
+  EXPECT_NEAR(r[2], 2, 1e-15);
+  ExpectJacobianMatchesNumeric(cost, {x});
+}
+
+TEST(ChordLossTest, HalfRhoOfTheChordIsTheAngle) {
+  const ChordLoss loss;
+  for (double angle : {1e-7, 1e-4, 0.3, 1.0, 2.0, 3.0, M_PI - 1e-3}) {
+    const double chord = 2 * std::sin(angle / 2);
+    double rho[3];
+    loss.Evaluate(chord * chord, rho);
+    EXPECT_NEAR(rho[0] / 2, angle, 1e-15 + 1e-12 * angle) << angle;
+    // rho' against a central difference.
+    const double s = chord * chord, h = 1e-4 * std::min(s, 4 - s);
+    double plus[3], minus[3];
+    loss.Evaluate(s + h, plus);
+    loss.Evaluate(s - h, minus);
+    EXPECT_NEAR(rho[1], (plus[0] - minus[0]) / (2 * h), 1e-5 * rho[1]) << angle;
+  }
+  // Finite at the ends; exactly zero at s = 0.
+  double rho[3];
+  loss.Evaluate(0, rho);
+  EXPECT_EQ(rho[0], 0);
+  EXPECT_TRUE(std::isfinite(rho[1]) && std::isfinite(rho[2]));
+  loss.Evaluate(4, rho);
+  EXPECT_NEAR(rho[0] / 2, M_PI, 1e-8);
+  EXPECT_TRUE(std::isfinite(rho[1]) && std::isfinite(rho[2]));
+}
+
+// Ceres' cost plus the constant is W, for every form and boundary.
+TEST(WillmoreProblemTest, CostPlusConstantIsTheEnergy) {
+  TriangleMesh sphere = Icosphere(2);
+  PerturbVertices(0.05, 3, &sphere);
+  TriangleMesh disk =
+      SubdivideMidpoint(SubdivideMidpoint(RegularPolygonFan(7)));
+  PerturbVertices(0.05, 4, &disk);
+  const TriangleMesh* meshes[] = {&sphere, &disk};
+  for (const TriangleMesh* mesh : meshes) {
+    for (BoundaryMode mode : {BoundaryMode::kFixed, BoundaryMode::kFree}) {
+      for (ResidualForm form : {ResidualForm::kChord, ResidualForm::kScalar}) {
+        EnergyOptions options;
+        options.boundary = mode;
+        const MeshTopology topology = BuildTopology(*mesh);
+        const WillmoreEnergy energy(topology, options);
+        Eigen::Matrix3Xd x = mesh->positions;
+        const std::vector<char> fixed = FixedVerticesFor(topology, options, 1);
+        WillmoreProblem problem(energy, fixed, form, &x);
+        double cost = 0;
+        problem.problem().Evaluate(ceres::Problem::EvaluateOptions(), &cost,
+                                   nullptr, nullptr, nullptr);
+        const double W = energy.Evaluate(x);
+        EXPECT_NEAR(cost + problem.constant(), W, 1e-10 * std::abs(W))
+            << ResidualFormName(form) << " " << BoundaryModeName(mode);
+      }
+    }
+  }
+}
+
+TEST(VertexConstraintsTest, RingsAroundFixedLoops) {
+  const TriangleMesh disk =
+      SubdivideMidpoint(SubdivideMidpoint(RegularPolygonFan(6)));
+  const MeshTopology topology = BuildTopology(disk);
+  const std::vector<char> loop_only = FixedBoundaryVertices(topology, 0);
+  const std::vector<char> one_ring = FixedBoundaryVertices(topology, 1);
+  int boundary = 0, fixed0 = 0, fixed1 = 0;
+  for (int v = 0; v < disk.num_vertices(); ++v) {
+    boundary += topology.is_boundary_vertex(v);
+    fixed0 += loop_only[v];
+    fixed1 += one_ring[v];
+    if (loop_only[v]) {
+      EXPECT_TRUE(topology.is_boundary_vertex(v));
+    }
+  }
+  EXPECT_EQ(fixed0, boundary);
+  EXPECT_GT(fixed1, fixed0);
+  EXPECT_LT(fixed1, disk.num_vertices());
+  const std::vector<char> free = FixedBoundaryVertices(topology, 1, {true});
+  EXPECT_EQ(std::count(free.begin(), free.end(), 1), 0);
+}
+
+}  // namespace
+}  // namespace willmore

@@ -1,0 +1,188 @@
+// The paper's examples and the solvers' contracts, on small meshes.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "willmore/flow.h"
+#include "willmore/minimizer.h"
+#include "willmore/shapes.h"
+#include "willmore/topology.h"
+#include "willmore/vertex_constraints.h"
+
+namespace willmore {
+namespace {
+
+TriangleMesh Ico4() {
+  TriangleMesh mesh = Icosahedron();
+  for (int i = 0; i < 4; ++i) mesh = SubdivideMidpoint(mesh);
+  return mesh;
+}
+
+// (R + r) / (R - r) from the extent of the vertices around the z axis.
+double AspectRatio(const Eigen::Matrix3Xd& x) {
+  double lo = 1e300, hi = 0;
+  for (int v = 0; v < x.cols(); ++v) {
+    const double radius = x.col(v).head<2>().norm();
+    lo = std::min(lo, radius);
+    hi = std::max(hi, radius);
+  }
+  return (hi + lo) / (hi - lo);
+}
+
+void ExpectNeverRises(const SolveSummary& summary, const std::string& what) {
+  double previous = summary.trace.front().W;
+  for (const IterationRecord& r : summary.trace) {
+    if (!r.accepted) continue;
+    EXPECT_LE(r.W, previous + 1e-9 * std::abs(previous))
+        << what << " at iteration " << r.iteration;
+    previous = r.W;
+  }
+}
+
+TEST(SolverTest, Ico4FlowsToARoundSphereWithTheSemiImplicitScheme) {
+  TriangleMesh mesh = Ico4();
+  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
+  EXPECT_NEAR(energy.Evaluate(mesh.positions), 188.5, 0.05);  // the W0
+  const std::vector<char> fixed(mesh.num_vertices(), 0);
+  SolverOptions options;  // the default: semi-implicit
+  StoppingRules rules;
+  rules.max_iterations = 30;
+  const SolveSummary summary =
+      Minimize(energy, fixed, options, rules, &mesh.positions);
+  EXPECT_LT(summary.final_W, 1e-7);
+  EXPECT_LT(energy.Evaluate(mesh.positions), 1e-7);
+  ExpectNeverRises(summary, "semi-implicit");
+  // A round sphere: all vertices at one distance from their centroid.
+  const Eigen::Vector3d centre = mesh.positions.rowwise().mean();
+  const Eigen::VectorXd radii =
+      (mesh.positions.colwise() - centre).colwise().norm();
+  EXPECT_LT((radii.maxCoeff() - radii.minCoeff()) / radii.mean(), 1e-3);
+}
+
+TEST(SolverTest, Ico4ReachesTheTargetWithACeresSolver) {
+  TriangleMesh mesh = Ico4();
+  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
+  const std::vector<char> fixed(mesh.num_vertices(), 0);
+  SolverOptions options;
+  options.solver = SolverKind::kGradientNcg;
+  StoppingRules rules;
+  rules.max_iterations = 3000;
+  rules.target_W = 1e-7;
+  const SolveSummary summary =
+      Minimize(energy, fixed, options, rules, &mesh.positions);
+  EXPECT_EQ(summary.termination, "TARGET_REACHED");
+  EXPECT_LT(energy.Evaluate(mesh.positions), 1e-7);
+}
+
+// Every solver, a few iterations on a noisy sphere: W recomputed from the
+// positions never rises over an accepted step, and the result is the best
+// iterate seen.
+TEST(SolverTest, EnergyNeverRisesForAnySolver) {
+  TriangleMesh start = Icosphere(2);
+  PerturbVertices(0.03, 5, &start);
+  const WillmoreEnergy energy(BuildTopology(start), EnergyOptions());
+  const std::vector<char> fixed(start.num_vertices(), 0);
+  for (const std::string& name : SolverNames()) {
+    for (ResidualForm form : {ResidualForm::kChord, ResidualForm::kScalar}) {
+      SolverOptions options;
+      ASSERT_TRUE(ParseSolver(name, &options.solver));
+      if (!IsCeresProblemSolver(options.solver) &&
+          form == ResidualForm::kScalar)
+        continue;
+      options.residual = form;
+      StoppingRules rules;
+      rules.max_iterations = 15;
+      Eigen::Matrix3Xd x = start.positions;
+      const SolveSummary summary = Minimize(energy, fixed, options, rules, &x);
+      const std::string what = name + "/" + ResidualFormName(form);
+      ExpectNeverRises(summary, what);
+      EXPECT_LT(summary.final_W, summary.initial_W) << what;
+      double best = summary.initial_W;
+      for (const IterationRecord& r : summary.trace) best = std::min(best, r.W);
+      EXPECT_LE(summary.final_W, best + 1e-12) << what;
+      EXPECT_EQ(summary.final_W, energy.Evaluate(x)) << what;
+    }
+  }
+}
+
+// The paper's torus: a coarse torus of revolution subdivided linearly
+// twice flows by backward Euler with W falling at every step, and it
+// fattens: (R + r)/(R - r) = R/r-ish falls from 3.76 toward the Clifford
+// torus's 2.41 (R/r = sqrt 2).
+TEST(FlowTest, CoarseTorusFattens) {
+  const TriangleMesh torus =
+      SubdivideMidpoint(SubdivideMidpoint(TorusOfRevolution(1, 0.25, 6, 12)));
+  const WillmoreEnergy energy(BuildTopology(torus), EnergyOptions());
+  const std::vector<char> fixed(torus.num_vertices(), 0);
+  FlowOptions flow;
+  flow.integrator = Integrator::kBackwardEuler;
+  flow.solver.solver = SolverKind::kLevenbergMarquardt;
+  flow.dt = 1e-2;
+  flow.adaptive_dt = true;
+  flow.inner_iterations = 5;
+  StoppingRules rules;
+  rules.max_iterations = 15;
+  Eigen::Matrix3Xd x = torus.positions;
+  const SolveSummary summary = Flow(energy, fixed, flow, rules, &x);
+  ExpectNeverRises(summary, "backward Euler");
+  EXPECT_LT(summary.final_W, 0.1 * summary.initial_W);
+  // The Willmore torus has W = 2 * 2 pi^2.
+  EXPECT_GT(summary.final_W, 4 * M_PI * M_PI - 1e-6);
+  EXPECT_GT(AspectRatio(torus.positions), 3.7);
+  EXPECT_LT(AspectRatio(x), 2.8);
+}
+
+// Half of that torus between two fixed circular boundaries (G1).
+TEST(FlowTest, PipeBetweenFixedCircles) {
+  const TriangleMesh pipe = SubdivideMidpoint(TorusPipe(1, 0.25, 8, 8, M_PI));
+  const MeshTopology topology = BuildTopology(pipe);
+  ASSERT_EQ(topology.num_boundary_loops(), 2);
+  const WillmoreEnergy energy(topology, EnergyOptions());
+  const std::vector<char> fixed =
+      FixedVerticesFor(topology, EnergyOptions(), 1);
+  for (Integrator integrator :
+       {Integrator::kBackwardEuler, Integrator::kSemiImplicit}) {
+    FlowOptions flow;
+    flow.integrator = integrator;
+    flow.solver.solver = SolverKind::kLevenbergMarquardt;
+    flow.dt = 1e-3;
+    flow.adaptive_dt = true;
+    flow.inner_iterations = 5;
+    StoppingRules rules;
+    rules.max_iterations = 12;
+    Eigen::Matrix3Xd x = pipe.positions;
+    const SolveSummary summary = Flow(energy, fixed, flow, rules, &x);
+    const std::string what = IntegratorName(integrator);
+    ExpectNeverRises(summary, what);
+    EXPECT_LT(summary.final_W, summary.initial_W) << what;
+    for (int v = 0; v < pipe.num_vertices(); ++v) {
+      if (fixed[v]) {
+        EXPECT_EQ(x.col(v), pipe.positions.col(v)) << what;
+      }
+    }
+  }
+}
+
+TEST(FlowTest, FixedStepForwardEulerAndSnapshots) {
+  TriangleMesh mesh = Icosphere(1);
+  PerturbVertices(0.02, 2, &mesh);
+  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
+  const std::vector<char> fixed(mesh.num_vertices(), 0);
+  FlowOptions flow;
+  flow.integrator = Integrator::kForwardEuler;
+  flow.dt = 1e-4;
+  int snapshots = 0;
+  flow.snapshot_every = 2;
+  flow.snapshot = [&](int, const Eigen::Matrix3Xd&) { ++snapshots; };
+  StoppingRules rules;
+  rules.max_iterations = 6;
+  Eigen::Matrix3Xd x = mesh.positions;
+  const SolveSummary summary = Flow(energy, fixed, flow, rules, &x);
+  EXPECT_EQ(summary.trace.size(), 7u);
+  EXPECT_EQ(snapshots, 3);
+  EXPECT_LT(summary.final_W, summary.initial_W);
+}
+
+}  // namespace
+}  // namespace willmore

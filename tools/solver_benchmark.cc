@@ -1,0 +1,127 @@
+// Time to a target energy for every solver, on the test inputs.
+//
+//   build/tools/solver_benchmark [--case=ico4|sphere41k|all] [--solvers=a,b]
+//                                [--max_time=S]
+//
+// ico4: the icosahedron split linearly four times (2562 vertices), to
+//   W < 1e-7.
+// sphere41k: an icosphere of 6 projected levels (40,962 vertices) with
+//   radial noise of amplitude 0.01 (seed 1), to W/2 = 0.0127.
+// Prints one table row per solver: final W, iterations, time, and the time
+// at which the target was first reached (from the trace).
+#include <gflags/gflags.h>
+
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "willmore/minimizer.h"
+#include "willmore/shapes.h"
+#include "willmore/topology.h"
+#include "willmore/vertex_constraints.h"
+
+DEFINE_string(case_name, "all", "ico4, sphere41k or all");
+DEFINE_string(solvers,
+              "semi-implicit,lm,dogleg,lbfgs,ncg,gradient-lbfgs,gradient-ncg",
+              "comma-separated solver names");
+DEFINE_string(residuals, "chord",
+              "comma-separated residual forms for Ceres solvers");
+DEFINE_double(max_time, 30, "time cap per run, seconds");
+DEFINE_int32(max_iterations, 2000, "iteration cap per run");
+DEFINE_int32(num_threads, 0, "threads (0: hardware)");
+DEFINE_string(semi_implicit_solver, "ldlt", "lu, ldlt or bicgstab");
+DEFINE_string(sparse, "suitesparse", "suitesparse or eigen (trust region)");
+DEFINE_string(linear_solver, "cholesky", "cholesky or cgnr (trust region)");
+
+namespace willmore {
+namespace {
+
+std::vector<std::string> Split(const std::string& text) {
+  std::vector<std::string> parts;
+  std::stringstream stream(text);
+  for (std::string part; std::getline(stream, part, ',');)
+    parts.push_back(part);
+  return parts;
+}
+
+TriangleMesh NoisySphere(int levels, double amplitude, unsigned seed) {
+  TriangleMesh mesh = Icosphere(levels);
+  TriangleMesh noise = mesh;
+  noise.positions.setZero();
+  PerturbVertices(amplitude, seed, &noise);
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    const Eigen::Vector3d p = mesh.positions.col(v);
+    mesh.positions.col(v) = p * (1 + noise.positions(0, v));
+  }
+  return mesh;
+}
+
+void RunCase(const std::string& name, const TriangleMesh& mesh,
+             double target_W) {
+  const MeshTopology topology = BuildTopology(mesh);
+  const WillmoreEnergy energy(topology, EnergyOptions());
+  const std::vector<char> fixed(mesh.num_vertices(), 0);
+  std::printf("\n%s: %d vertices, W0 = %.6g, target W <= %.3g\n", name.c_str(),
+              mesh.num_vertices(), energy.Evaluate(mesh.positions), target_W);
+  std::printf(
+      "| solver | residual | final W | iterations | time (s) | time to target "
+      "(s) | termination |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for (const std::string& solver_name : Split(FLAGS_solvers)) {
+    SolverOptions options;
+    if (!ParseSolver(solver_name, &options.solver)) {
+      std::fprintf(stderr, "unknown solver %s\n", solver_name.c_str());
+      continue;
+    }
+    options.num_threads = FLAGS_num_threads;
+    ParseSemiImplicitLinearSolver(FLAGS_semi_implicit_solver,
+                                  &options.semi_implicit_solver);
+    if (FLAGS_sparse == "eigen") options.sparse_backend = SparseBackend::kEigen;
+    if (FLAGS_linear_solver == "cgnr")
+      options.linear_solver = TrustRegionLinearSolver::kCgnr;
+    const bool uses_residual = IsCeresProblemSolver(options.solver);
+    for (const std::string& residual :
+         Split(uses_residual ? FLAGS_residuals : "-")) {
+      if (uses_residual) ParseResidualForm(residual, &options.residual);
+      StoppingRules rules;
+      rules.max_iterations = FLAGS_max_iterations;
+      rules.max_time_seconds = FLAGS_max_time;
+      rules.target_W = target_W;
+      Eigen::Matrix3Xd x = mesh.positions;
+      const SolveSummary s = Minimize(energy, fixed, options, rules, &x);
+      double reached = -1;
+      for (const IterationRecord& r : s.trace) {
+        if (r.W <= target_W) {
+          reached = r.wall_time;
+          break;
+        }
+      }
+      char reached_text[32] = "-";
+      if (reached >= 0)
+        std::snprintf(reached_text, sizeof(reached_text), "%.3f", reached);
+      std::printf("| %s | %s | %.4g | %d | %.3f | %s | %s |\n",
+                  solver_name.c_str(), residual.c_str(), s.final_W,
+                  static_cast<int>(s.trace.size()) - 1, s.total_time,
+                  reached_text, s.termination.c_str());
+      std::fflush(stdout);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace willmore
+
+int main(int argc, char** argv) {
+  gflags::ParseCommandLineFlags(&argc, &argv, true);
+  using namespace willmore;
+  if (FLAGS_case_name == "all" || FLAGS_case_name == "ico4") {
+    TriangleMesh ico4 = Icosahedron();
+    for (int i = 0; i < 4; ++i) ico4 = SubdivideMidpoint(ico4);
+    RunCase("ico4", ico4, 1e-7);
+  }
+  if (FLAGS_case_name == "all" || FLAGS_case_name == "sphere41k") {
+    RunCase("sphere41k", NoisySphere(6, 0.01, 1), 2 * 0.0127);
+  }
+  return 0;
+}
