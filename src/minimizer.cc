@@ -27,16 +27,23 @@ const std::pair<SolverKind, const char*> kSolverNames[] = {
 // Records every Ceres iteration from the positions Ceres has just written.
 class TrackingCallback : public ceres::IterationCallback {
  public:
+  // With `cost_is_W` the solver's cost is W itself (GradientProblemSolver
+  // on the energy), so the record takes it instead of re-evaluating.
   TrackingCallback(ProgressTracker* tracker, Eigen::Matrix3Xd* positions,
-                   std::function<void()> sync = nullptr)
-      : tracker_(tracker), positions_(positions), sync_(std::move(sync)) {}
+                   std::function<void()> sync = nullptr, bool cost_is_W = false)
+      : tracker_(tracker),
+        positions_(positions),
+        sync_(std::move(sync)),
+        cost_is_W_(cost_is_W) {}
 
   ceres::CallbackReturnType operator()(
       const ceres::IterationSummary& s) override {
     if (sync_) sync_();
     const double step = s.step_size > 0 ? s.step_size : s.trust_region_radius;
     const bool accepted = s.iteration == 0 || s.step_is_successful;
-    return tracker_->Record(s.iteration, *positions_, step, accepted)
+    const double known[2] = {s.cost, s.gradient_norm};
+    return tracker_->Record(s.iteration, *positions_, step, accepted,
+                            cost_is_W_ ? known : nullptr)
                ? ceres::SOLVER_CONTINUE
                : ceres::SOLVER_TERMINATE_SUCCESSFULLY;
   }
@@ -45,6 +52,7 @@ class TrackingCallback : public ceres::IterationCallback {
   ProgressTracker* tracker_;
   Eigen::Matrix3Xd* positions_;
   std::function<void()> sync_;
+  bool cost_is_W_;
 };
 
 // W and its gradient over the free vertices' coordinates.
@@ -57,11 +65,11 @@ class FreeVertexEnergy : public ceres::FirstOrderFunction {
   bool Evaluate(const double* parameters, double* cost,
                 double* gradient) const override {
     Scatter(parameters, &scratch_);
-    Eigen::Matrix3Xd g;
-    *cost = energy_.Evaluate(scratch_, gradient ? &g : nullptr);
+    *cost = energy_.Evaluate(scratch_, gradient ? &gradient_ : nullptr);
     if (gradient) {
       for (size_t i = 0; i < free_.size(); ++i) {
-        for (int c = 0; c < 3; ++c) gradient[3 * i + c] = g(c, free_[i]);
+        for (int c = 0; c < 3; ++c)
+          gradient[3 * i + c] = gradient_(c, free_[i]);
       }
     }
     return std::isfinite(*cost);
@@ -81,6 +89,7 @@ class FreeVertexEnergy : public ceres::FirstOrderFunction {
   const WillmoreEnergy& energy_;
   std::vector<int> free_;
   mutable Eigen::Matrix3Xd scratch_;
+  mutable Eigen::Matrix3Xd gradient_;  // kept to avoid reallocation
 };
 
 int Threads(int requested) {
@@ -172,6 +181,7 @@ ceres::Solver::Options CeresSolverOptions(const SolverOptions& options,
     case SolverKind::kNonlinearConjugateGradient:
       o.minimizer_type = ceres::LINE_SEARCH;
       o.line_search_direction_type = ceres::NONLINEAR_CONJUGATE_GRADIENT;
+      o.nonlinear_conjugate_gradient_type = options.ncg_type;
       break;
     case SolverKind::kSteepestDescent:
       o.minimizer_type = ceres::LINE_SEARCH;

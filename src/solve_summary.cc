@@ -25,16 +25,23 @@ double ProgressTracker::Elapsed() const {
 }
 
 bool ProgressTracker::Record(int iteration, const Eigen::Matrix3Xd& positions,
-                             double step, bool accepted) {
-  Eigen::Matrix3Xd gradient;
-  const double W = energy_.Evaluate(positions, &gradient);
-  for (int v = 0; v < gradient.cols(); ++v) {
-    if (fixed_[v]) gradient.col(v).setZero();
+                             double step, bool accepted, const double* known) {
+  double W, gradient_norm;
+  if (known != nullptr) {
+    W = known[0];
+    gradient_norm = known[1];
+  } else {
+    Eigen::Matrix3Xd gradient;
+    W = energy_.Evaluate(positions, &gradient);
+    for (int v = 0; v < gradient.cols(); ++v) {
+      if (fixed_[v]) gradient.col(v).setZero();
+    }
+    gradient_norm = gradient.norm();
   }
   IterationRecord record;
   record.iteration = iteration;
   record.W = W;
-  record.gradient_norm = gradient.norm();
+  record.gradient_norm = gradient_norm;
   record.step = step;
   record.accepted = accepted;
   record.wall_time = Elapsed();

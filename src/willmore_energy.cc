@@ -99,9 +99,12 @@ WillmoreEnergy::WillmoreEnergy(const MeshTopology& topology,
   }
 }
 
-std::vector<double> WillmoreEnergy::SlotSums(const Eigen::Matrix3Xd& x,
-                                             Eigen::Matrix3Xd* gradient) const {
-  std::vector<double> sums(counted_.size(), 0.0);
+const std::vector<double>& WillmoreEnergy::SlotSums(
+    const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd* gradient) const {
+  // Reused across calls (per thread): fresh multi-megabyte buffers on every
+  // evaluation cost more in page faults than the evaluation itself.
+  thread_local std::vector<double> sums;
+  sums.assign(counted_.size(), 0.0);
   if (gradient != nullptr) gradient->setZero(3, num_vertices_);
   // Diamonds in batches for the SIMD kernel; the last batch is padded
   // with copies of its first diamond whose results are dropped.  The
@@ -156,7 +159,7 @@ std::vector<double> WillmoreEnergy::SlotSums(const Eigen::Matrix3Xd& x,
 
 double WillmoreEnergy::Evaluate(const Eigen::Matrix3Xd& x,
                                 Eigen::Matrix3Xd* gradient) const {
-  const std::vector<double> sums = SlotSums(x, gradient);
+  const std::vector<double>& sums = SlotSums(x, gradient);
   double W = 0;
   for (size_t s = 0; s < sums.size(); ++s) {
     if (counted_[s]) W += sums[s] - 2 * M_PI;
@@ -166,7 +169,7 @@ double WillmoreEnergy::Evaluate(const Eigen::Matrix3Xd& x,
 
 Eigen::VectorXd WillmoreEnergy::VertexEnergies(
     const Eigen::Matrix3Xd& x) const {
-  const std::vector<double> sums = SlotSums(x, nullptr);
+  const std::vector<double>& sums = SlotSums(x, nullptr);
   Eigen::VectorXd energies = Eigen::VectorXd::Zero(num_vertices_);
   for (int v = 0; v < num_vertices_; ++v) {
     if (counted_[v]) energies[v] = sums[v] - 2 * M_PI;
@@ -176,7 +179,7 @@ Eigen::VectorXd WillmoreEnergy::VertexEnergies(
 
 Eigen::VectorXd WillmoreEnergy::InfiniteVertexEnergies(
     const Eigen::Matrix3Xd& x) const {
-  const std::vector<double> sums = SlotSums(x, nullptr);
+  const std::vector<double>& sums = SlotSums(x, nullptr);
   const int num_loops = static_cast<int>(counted_.size()) - num_vertices_;
   Eigen::VectorXd energies = Eigen::VectorXd::Zero(num_loops);
   for (int l = 0; l < num_loops; ++l) {

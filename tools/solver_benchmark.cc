@@ -6,7 +6,8 @@
 // ico4: the icosahedron split linearly four times (2562 vertices), to
 //   W < 1e-7.
 // sphere41k: an icosphere of 6 projected levels (40,962 vertices) with
-//   radial noise of amplitude 0.01 (seed 1), to W/2 = 0.0127.
+//   radial noise of relative amplitude 0.0095 (seed 1; W0 = 28070, the
+//   issue's sphere had 27994), to W/2 = 0.0127.
 // Prints one table row per solver: final W, iterations, time, and the time
 // at which the target was first reached (from the trace).
 #include <gflags/gflags.h>
@@ -16,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "../src/cli/allocator_tuning.h"
 #include "willmore/minimizer.h"
 #include "willmore/shapes.h"
 #include "willmore/topology.h"
@@ -32,6 +34,8 @@ DEFINE_int32(max_iterations, 2000, "iteration cap per run");
 DEFINE_int32(num_threads, 0, "threads (0: hardware)");
 DEFINE_string(semi_implicit_solver, "ldlt", "lu, ldlt or bicgstab");
 DEFINE_string(sparse, "suitesparse", "suitesparse or eigen (trust region)");
+DEFINE_string(ncg, "fletcher-reeves",
+              "fletcher-reeves, polak-ribiere or hestenes-stiefel");
 DEFINE_string(linear_solver, "cholesky", "cholesky or cgnr (trust region)");
 
 namespace willmore {
@@ -65,9 +69,10 @@ void RunCase(const std::string& name, const TriangleMesh& mesh,
   std::printf("\n%s: %d vertices, W0 = %.6g, target W <= %.3g\n", name.c_str(),
               mesh.num_vertices(), energy.Evaluate(mesh.positions), target_W);
   std::printf(
-      "| solver | residual | final W | iterations | time (s) | time to target "
+      "| solver | residual | final W | iterations | evaluations "
+      "(cost/gradient) | time (s) | time to target "
       "(s) | termination |\n");
-  std::printf("|---|---|---|---|---|---|---|\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
   for (const std::string& solver_name : Split(FLAGS_solvers)) {
     SolverOptions options;
     if (!ParseSolver(solver_name, &options.solver)) {
@@ -78,6 +83,9 @@ void RunCase(const std::string& name, const TriangleMesh& mesh,
     ParseSemiImplicitLinearSolver(FLAGS_semi_implicit_solver,
                                   &options.semi_implicit_solver);
     if (FLAGS_sparse == "eigen") options.sparse_backend = SparseBackend::kEigen;
+    if (FLAGS_ncg == "polak-ribiere") options.ncg_type = ceres::POLAK_RIBIERE;
+    if (FLAGS_ncg == "hestenes-stiefel")
+      options.ncg_type = ceres::HESTENES_STIEFEL;
     if (FLAGS_linear_solver == "cgnr")
       options.linear_solver = TrustRegionLinearSolver::kCgnr;
     const bool uses_residual = IsCeresProblemSolver(options.solver);
@@ -100,10 +108,11 @@ void RunCase(const std::string& name, const TriangleMesh& mesh,
       char reached_text[32] = "-";
       if (reached >= 0)
         std::snprintf(reached_text, sizeof(reached_text), "%.3f", reached);
-      std::printf("| %s | %s | %.4g | %d | %.3f | %s | %s |\n",
+      std::printf("| %s | %s | %.4g | %d | %d/%d | %.3f | %s | %s |\n",
                   solver_name.c_str(), residual.c_str(), s.final_W,
-                  static_cast<int>(s.trace.size()) - 1, s.total_time,
-                  reached_text, s.termination.c_str());
+                  static_cast<int>(s.trace.size()) - 1, s.residual_evaluations,
+                  s.jacobian_evaluations, s.total_time, reached_text,
+                  s.termination.c_str());
       std::fflush(stdout);
     }
   }
@@ -115,13 +124,14 @@ void RunCase(const std::string& name, const TriangleMesh& mesh,
 int main(int argc, char** argv) {
   gflags::ParseCommandLineFlags(&argc, &argv, true);
   using namespace willmore;
+  KeepLargeAllocationsOnTheHeap();
   if (FLAGS_case_name == "all" || FLAGS_case_name == "ico4") {
     TriangleMesh ico4 = Icosahedron();
     for (int i = 0; i < 4; ++i) ico4 = SubdivideMidpoint(ico4);
     RunCase("ico4", ico4, 1e-7);
   }
   if (FLAGS_case_name == "all" || FLAGS_case_name == "sphere41k") {
-    RunCase("sphere41k", NoisySphere(6, 0.01, 1), 2 * 0.0127);
+    RunCase("sphere41k", NoisySphere(6, 0.0095, 1), 2 * 0.0127);
   }
   return 0;
 }

@@ -63,6 +63,8 @@ struct SolverOptions {
   // Relative decrease of W below which a solver has converged.
   double function_tolerance = 1e-14;
   double gradient_tolerance = 1e-12;
+  // Nonlinear CG update (ncg, gradient-ncg).
+  ceres::NonlinearConjugateGradientType ncg_type = ceres::FLETCHER_REEVES;
 };
 
 SolveSummary Minimize(const WillmoreEnergy& energy,

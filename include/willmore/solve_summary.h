@@ -62,8 +62,10 @@ class ProgressTracker {
 
   // Records the state `positions` after `iteration`; false when a stopping
   // rule says to stop (the termination is then set).
+  // A caller whose solver evaluated this very energy at `positions` may
+  // pass W and |grad W| (`known`, two numbers) to spare the re-evaluation.
   bool Record(int iteration, const Eigen::Matrix3Xd& positions, double step,
-              bool accepted);
+              bool accepted, const double* known = nullptr);
   // W and |grad W| of the last record.
   double last_W() const { return last_W_; }
   // Puts the best recorded iterate into `positions` if it beats them.

@@ -108,8 +108,9 @@ class WillmoreEnergy {
 
  private:
   // Per-slot sums of the angles, and the gradient unless it is null.
-  std::vector<double> SlotSums(const Eigen::Matrix3Xd& positions,
-                               Eigen::Matrix3Xd* gradient) const;
+  // Valid until the next call on this thread.
+  const std::vector<double>& SlotSums(const Eigen::Matrix3Xd& positions,
+                                      Eigen::Matrix3Xd* gradient) const;
 
   BoundaryMode boundary_;
   int num_vertices_;

@@ -10,11 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "allocator_tuning.h"
 #include "command_registry.h"
 #include "common_flags.h"
 
 int main(int argc, char** argv) {
   using willmore::cli::Command;
+  willmore::KeepLargeAllocationsOnTheHeap();
   auto is_help = [](const char* arg) {
     return !std::strcmp(arg, "--help") || !std::strcmp(arg, "-h") ||
            !std::strcmp(arg, "-help") || !std::strcmp(arg, "help");
