@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <thread>
 
 #include "diamond_batch.h"
 #include "willmore/corner_angle.h"
@@ -35,7 +37,12 @@ bool ParseBoundaryMode(const std::string& text, BoundaryMode* mode) {
 WillmoreEnergy::WillmoreEnergy(const MeshTopology& topology,
                                const EnergyOptions& options)
     : num_vertices_(topology.num_vertices),
-      singular_sin_threshold_(options.singular_sin_threshold) {
+      singular_sin_threshold_(options.singular_sin_threshold),
+      num_threads_(
+          options.num_threads > 0
+              ? options.num_threads
+              : std::max(
+                    1, static_cast<int>(std::thread::hardware_concurrency()))) {
   const int num_loops = topology.num_boundary_loops();
   std::vector<bool> loop_free(num_loops,
                               options.boundary == BoundaryMode::kFree);
@@ -99,25 +106,23 @@ WillmoreEnergy::WillmoreEnergy(const MeshTopology& topology,
   }
 }
 
-const std::vector<double>& WillmoreEnergy::SlotSums(
-    const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd* gradient) const {
-  // Reused across calls (per thread): fresh multi-megabyte buffers on every
-  // evaluation cost more in page faults than the evaluation itself.
-  thread_local std::vector<double> sums;
-  sums.assign(counted_.size(), 0.0);
-  if (gradient != nullptr) gradient->setZero(3, num_vertices_);
-  // Diamonds in batches for the SIMD kernel; the last batch is padded
-  // with copies of its first diamond whose results are dropped.  The
-  // energy alone goes through the same kernel, so that W is bit for bit the
-  // same with and without the gradient.
+namespace {
+
+// Adds the diamonds [begin, end)'s betas into `sums` and, unless
+// `gradient` is null, their weighted gradients (3 x n, column-major).
+// Diamonds go through the SIMD kernel in batches; the last batch is padded
+// with copies of its first diamond whose results are dropped.
+void AccumulateDiamonds(const std::vector<DiamondTerm>& diamonds, int begin,
+                        int end, const Eigen::Matrix3Xd& x,
+                        double singular_sin_threshold, double* sums,
+                        double* gradient) {
   internal::DiamondBatch batch;
-  const int num_diamonds = static_cast<int>(diamonds_.size());
   constexpr int kBatch = internal::kDiamondBatch;
-  for (int first = 0; first < num_diamonds; first += kBatch) {
-    const int count = std::min(kBatch, num_diamonds - first);
+  for (int first = begin; first < end; first += kBatch) {
+    const int count = std::min(kBatch, end - first);
     for (int l = 0; l < kBatch; ++l) {
       const std::array<int, 4>& c =
-          diamonds_[first + (l < count ? l : 0)].diamond.cycle;
+          diamonds[first + (l < count ? l : 0)].diamond.cycle;
       for (int m = 0; m < 4; ++m) {
         const double* p = x.col(c[m]).data();
         batch.point[m][0][l] = p[0];
@@ -125,18 +130,70 @@ const std::vector<double>& WillmoreEnergy::SlotSums(
         batch.point[m][2][l] = p[2];
       }
     }
-    internal::EvaluateDiamondBatch(singular_sin_threshold_, &batch);
+    internal::EvaluateDiamondBatch(singular_sin_threshold, &batch);
     for (int l = 0; l < count; ++l) {
-      const DiamondTerm& term = diamonds_[first + l];
+      const DiamondTerm& term = diamonds[first + l];
       if (term.slots[0] >= 0) sums[term.slots[0]] += batch.beta[l];
       if (term.slots[1] >= 0) sums[term.slots[1]] += batch.beta[l];
       if (gradient == nullptr) continue;
       for (int m = 0; m < 4; ++m) {
-        double* g = gradient->col(term.diamond.cycle[m]).data();
+        double* g = gradient + 3 * term.diamond.cycle[m];
         g[0] += term.weight * batch.gradient[m][0][l];
         g[1] += term.weight * batch.gradient[m][1][l];
         g[2] += term.weight * batch.gradient[m][2][l];
       }
+    }
+  }
+}
+
+// Below this many diamonds a second thread costs more than it saves.
+constexpr int kMinDiamondsPerThread = 20000;
+
+}  // namespace
+
+const std::vector<double>& WillmoreEnergy::SlotSums(
+    const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd* gradient) const {
+  // Reused across calls (per thread): fresh multi-megabyte buffers on every
+  // evaluation cost more in page faults than the evaluation itself.
+  thread_local std::vector<double> sums;
+  sums.assign(counted_.size(), 0.0);
+  if (gradient != nullptr) gradient->setZero(3, num_vertices_);
+  // The energy alone goes through the same kernel as the energy with its
+  // gradient, so that W is bit for bit the same with and without it.  With
+  // several threads each takes a fixed contiguous share of the diamonds
+  // into its own buffers, added up in a fixed order: the result depends on
+  // the thread count only, never on timing.
+  const int num_diamonds = static_cast<int>(diamonds_.size());
+  const int threads =
+      std::max(1, std::min(num_threads_, num_diamonds / kMinDiamondsPerThread));
+  double* gradient_data = gradient != nullptr ? gradient->data() : nullptr;
+  if (threads == 1) {
+    AccumulateDiamonds(diamonds_, 0, num_diamonds, x, singular_sin_threshold_,
+                       sums.data(), gradient_data);
+  } else {
+    std::vector<std::vector<double>> thread_sums(threads - 1);
+    std::vector<Eigen::Matrix3Xd> thread_gradients(threads - 1);
+    std::vector<std::thread> workers;
+    auto share = [&](int t) {
+      return static_cast<int>(int64_t(num_diamonds) * t / threads);
+    };
+    for (int t = 1; t < threads; ++t) {
+      thread_sums[t - 1].assign(counted_.size(), 0.0);
+      if (gradient != nullptr)
+        thread_gradients[t - 1].setZero(3, num_vertices_);
+      workers.emplace_back([&, t] {
+        AccumulateDiamonds(
+            diamonds_, share(t), share(t + 1), x, singular_sin_threshold_,
+            thread_sums[t - 1].data(),
+            gradient != nullptr ? thread_gradients[t - 1].data() : nullptr);
+      });
+    }
+    AccumulateDiamonds(diamonds_, 0, share(1), x, singular_sin_threshold_,
+                       sums.data(), gradient_data);
+    for (std::thread& worker : workers) worker.join();
+    for (int t = 1; t < threads; ++t) {
+      for (size_t s = 0; s < sums.size(); ++s) sums[s] += thread_sums[t - 1][s];
+      if (gradient != nullptr) *gradient += thread_gradients[t - 1];
     }
   }
   CornerAngleDerivative a;

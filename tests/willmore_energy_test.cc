@@ -348,3 +348,29 @@ TEST(WillmoreEnergyTest, BatchedKernelMatchesScalarReference) {
 
 }  // namespace
 }  // namespace willmore
+
+namespace willmore {
+namespace {
+
+// Two threads: the same energy and gradient to roundoff as one, and the
+// same bits on every call.
+TEST(WillmoreEnergyTest, ThreadedEvaluationMatchesAndIsDeterministic) {
+  TriangleMesh mesh = Icosphere(6);  // 122,880 diamonds: enough for 2 threads
+  PerturbVertices(1e-3, 9, &mesh);
+  const MeshTopology topology = BuildTopology(mesh);
+  EnergyOptions one, two;
+  two.num_threads = 2;
+  const WillmoreEnergy serial(topology, one), threaded(topology, two);
+  Eigen::Matrix3Xd g1, g2, g3;
+  const double W1 = serial.Evaluate(mesh.positions, &g1);
+  const double W2 = threaded.Evaluate(mesh.positions, &g2);
+  const double W3 = threaded.Evaluate(mesh.positions, &g3);
+  EXPECT_NEAR(W2, W1, 1e-11 * W1);
+  EXPECT_LT((g2 - g1).norm(), 1e-12 * g1.norm());
+  EXPECT_EQ(W2, W3);
+  EXPECT_EQ(g2, g3);
+  EXPECT_EQ(threaded.Evaluate(mesh.positions), W2);
+}
+
+}  // namespace
+}  // namespace willmore

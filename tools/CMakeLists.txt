@@ -7,3 +7,7 @@ target_compile_options(energy_benchmark PRIVATE ${WILLMORE_WARNINGS})
 add_executable(solver_benchmark solver_benchmark.cc)
 target_link_libraries(solver_benchmark PRIVATE willmore_core gflags)
 target_compile_options(solver_benchmark PRIVATE ${WILLMORE_WARNINGS})
+
+add_executable(make_shapes make_shapes.cc)
+target_link_libraries(make_shapes PRIVATE willmore_core)
+target_compile_options(make_shapes PRIVATE ${WILLMORE_WARNINGS})

@@ -44,6 +44,26 @@ void BM_EnergyAndGradient(benchmark::State& state) {
 }
 BENCHMARK(BM_EnergyAndGradient)->Arg(6)->Arg(8)->Unit(benchmark::kMillisecond);
 
+// Both cores of the machine on the same loop (EnergyOptions::num_threads).
+void BM_EnergyAndGradientTwoThreads(benchmark::State& state) {
+  const TriangleMesh& mesh = Mesh(static_cast<int>(state.range(0)));
+  EnergyOptions options;
+  options.num_threads = 2;
+  const WillmoreEnergy energy(BuildTopology(mesh), options);
+  Eigen::Matrix3Xd gradient(3, mesh.num_vertices());
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(energy.Evaluate(mesh.positions, &gradient));
+  }
+  state.counters["diamonds_per_second"] =
+      benchmark::Counter(static_cast<double>(energy.diamond_terms().size()),
+                         benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_EnergyAndGradientTwoThreads)
+    ->Arg(6)
+    ->Arg(8)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 void BM_EnergyOnly(benchmark::State& state) {
   const TriangleMesh& mesh = Mesh(static_cast<int>(state.range(0)));
   const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());

@@ -64,7 +64,9 @@ TriangleMesh NoisySphere(int levels, double amplitude, unsigned seed) {
 void RunCase(const std::string& name, const TriangleMesh& mesh,
              double target_W) {
   const MeshTopology topology = BuildTopology(mesh);
-  const WillmoreEnergy energy(topology, EnergyOptions());
+  EnergyOptions energy_options;
+  energy_options.num_threads = FLAGS_num_threads;
+  const WillmoreEnergy energy(topology, energy_options);
   const std::vector<char> fixed(mesh.num_vertices(), 0);
   std::printf("\n%s: %d vertices, W0 = %.6g, target W <= %.3g\n", name.c_str(),
               mesh.num_vertices(), energy.Evaluate(mesh.positions), target_W);

@@ -53,6 +53,9 @@ struct EnergyOptions {
   std::vector<bool> free_loops;
   // |sin beta| below this makes a diamond's gradient zero.
   double singular_sin_threshold = kDefaultSingularSinBeta;
+  // Threads for the fused loop on large meshes (0: the hardware's).  The
+  // result is bit-identical for a given count.
+  int num_threads = 1;
 };
 
 // A diamond's beta, counted in slots[0] and slots[1] (-1 where the slot
@@ -115,6 +118,7 @@ class WillmoreEnergy {
   BoundaryMode boundary_;
   int num_vertices_;
   double singular_sin_threshold_;
+  int num_threads_;
   std::vector<char> counted_;
   int num_counted_slots_ = 0;
   std::vector<DiamondTerm> diamonds_;

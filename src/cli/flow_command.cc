@@ -34,7 +34,8 @@ int PrintOutcome(const std::string& output, const TriangleMesh& result,
                  const SolveSummary& summary);
 
 int RunFlowCommand() {
-  const EnergyOptions energy_options = EnergyOptionsFromFlags();
+  EnergyOptions energy_options = EnergyOptionsFromFlags();
+  energy_options.num_threads = FLAGS_num_threads;
   FlowOptions flow;
   if (!ParseIntegrator(FLAGS_integrator, &flow.integrator)) {
     throw UsageError(

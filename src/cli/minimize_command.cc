@@ -35,7 +35,8 @@ int PrintOutcome(const std::string& output, const TriangleMesh& result,
 }
 
 int RunMinimizeCommand() {
-  const EnergyOptions energy_options = EnergyOptionsFromFlags();
+  EnergyOptions energy_options = EnergyOptionsFromFlags();
+  energy_options.num_threads = FLAGS_num_threads;
   SolverOptions solver = SolverOptionsFromFlags("semi-implicit");
   if (!(FLAGS_dt > 0)) throw UsageError("--dt must be > 0");
   solver.initial_dt = FLAGS_dt;
