@@ -106,6 +106,15 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
           "the step failed (non-finite result or failed linear solve)";
       break;
     }
+    // A flow to a steady state whose trial steps change W only at roundoff
+    // level has arrived, even though they no longer lower it.
+    if (!accepted && ok && options.steady_state_tolerance > 0 &&
+        candidate_W - W <= 1e-13 * std::max(summary.initial_W, 1.0) &&
+        consecutive_rejections >= 3) {
+      summary.termination = "CONVERGENCE";
+      summary.message = "W is at roundoff level (steady state)";
+      break;
+    }
     if (consecutive_rejections >= 30) {
       summary.termination = "FAILURE";
       summary.message =

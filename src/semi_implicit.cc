@@ -17,6 +17,8 @@ std::string SemiImplicitLinearSolverName(SemiImplicitLinearSolver solver) {
       return "ldlt";
     case SemiImplicitLinearSolver::kBiCgStab:
       return "bicgstab";
+    case SemiImplicitLinearSolver::kConjugateGradient:
+      return "cg";
   }
   return "?";
 }
@@ -25,7 +27,8 @@ bool ParseSemiImplicitLinearSolver(const std::string& text,
                                    SemiImplicitLinearSolver* solver) {
   for (SemiImplicitLinearSolver s :
        {SemiImplicitLinearSolver::kSparseLu, SemiImplicitLinearSolver::kLdlt,
-        SemiImplicitLinearSolver::kBiCgStab}) {
+        SemiImplicitLinearSolver::kBiCgStab,
+        SemiImplicitLinearSolver::kConjugateGradient}) {
     if (text == SemiImplicitLinearSolverName(s)) {
       *solver = s;
       return true;
@@ -166,6 +169,24 @@ bool SemiImplicitStepper::Step(const Eigen::Matrix3Xd& x, double dt,
       ok = lu_->info() == Eigen::Success;
       if (ok) dx = lu_->solve(rhs);
       break;
+    }
+    case SemiImplicitLinearSolver::kConjugateGradient: {
+      Eigen::ConjugateGradient<Eigen::SparseMatrix<double>,
+                               Eigen::Lower | Eigen::Upper>
+          cg;
+      cg.setTolerance(1e-10);
+      cg.setMaxIterations(500);
+      cg.compute(A);
+      dx = cg.solve(rhs);
+      ok = cg.info() == Eigen::Success && dx.allFinite();
+      if (ok) break;
+      // Not positive definite at this dt, or too slow: factorise instead.
+      if (!ldlt_) {
+        ldlt_ = std::make_unique<
+            Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>();
+        ldlt_->analyzePattern(A);
+      }
+      [[fallthrough]];
     }
     case SemiImplicitLinearSolver::kLdlt: {
       ldlt_->factorize(A);

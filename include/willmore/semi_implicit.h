@@ -26,6 +26,10 @@ enum class SemiImplicitLinearSolver {
   kSparseLu,  // Eigen::SparseLU
   kLdlt,  // Eigen::SimplicialLDLT (K is symmetric; see linearized_operator.h)
   kBiCgStab,  // Eigen::BiCGSTAB with an incomplete LUT preconditioner
+  // Eigen::ConjugateGradient with a Jacobi preconditioner (I/dt + K is
+  // symmetric, and positive definite while 1/dt dominates K's negative
+  // part); falls back to kLdlt when it does not converge.
+  kConjugateGradient,
 };
 
 std::string SemiImplicitLinearSolverName(SemiImplicitLinearSolver solver);

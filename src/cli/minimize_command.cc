@@ -1,4 +1,6 @@
 // willmore minimize: a Willmore surface from a mesh, by any solver.
+#include <glog/logging.h>
+
 #include <algorithm>
 #include <iostream>
 
@@ -37,7 +39,9 @@ int PrintOutcome(const std::string& output, const TriangleMesh& result,
 int RunMinimizeCommand() {
   EnergyOptions energy_options = EnergyOptionsFromFlags();
   energy_options.num_threads = FLAGS_num_threads;
-  SolverOptions solver = SolverOptionsFromFlags("semi-implicit");
+  const bool automatic = FLAGS_solver.empty() || FLAGS_solver == "auto";
+  SolverOptions solver =
+      SolverOptionsFromFlags(automatic ? "semi-implicit" : FLAGS_solver);
   if (!(FLAGS_dt > 0)) throw UsageError("--dt must be > 0");
   solver.initial_dt = FLAGS_dt;
   const StoppingRules rules = StoppingRulesFromFlags(FLAGS_max_iterations);
@@ -50,6 +54,19 @@ int RunMinimizeCommand() {
       FixedVerticesFor(topology, energy_options, FLAGS_fixed_rings);
   if (std::count(fixed.begin(), fixed.end(), 0) == 0) {
     throw UsageError(FLAGS_input + ": no vertex is free to move");
+  }
+  if (automatic) {
+    // Chosen by measurement (README, "Choosing a solver"): the semi-implicit
+    // scheme is fastest on closed meshes with no cocircular diamond (ico4 in
+    // 0.11 s), but stalls at cone points (beta = 0: cocircular diamonds,
+    // free boundaries flattening out), where dogleg on the smooth chord
+    // residual keeps going (the free cathead to W = 2e-9).
+    const bool smooth_closed =
+        topology.is_closed() &&
+        energy.Statistics(input.positions).cocircular_edges == 0;
+    solver.solver =
+        smooth_closed ? SolverKind::kSemiImplicit : SolverKind::kDogleg;
+    LOG(INFO) << "--solver=auto chose " << SolverName(solver.solver);
   }
   InstallInterruptHandlers();
   TriangleMesh result = input;
