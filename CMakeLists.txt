@@ -50,6 +50,8 @@ add_library(willmore_core
   src/json_writer.cc
   src/shapes.cc
   src/vertex_constraints.cc
+  src/vertex_selection.cc
+  src/mesh_measures.cc
   src/chord_loss.cc
   src/diamond_costs.cc
   src/corner_costs.cc

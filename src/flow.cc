@@ -106,9 +106,9 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
           "the step failed (non-finite result or failed linear solve)";
       break;
     }
-    // A flow to a steady state whose trial steps change W only at roundoff
-    // level has arrived, even though they no longer lower it.
-    if (!accepted && ok && options.steady_state_tolerance > 0 &&
+    // A flow whose trial steps change W only at roundoff level has reached
+    // a steady state, even though they no longer lower it.
+    if (!accepted && ok &&
         candidate_W - W <= 1e-13 * std::max(summary.initial_W, 1.0) &&
         consecutive_rejections >= 3) {
       summary.termination = "CONVERGENCE";

@@ -458,9 +458,15 @@ class Validator {
       if (new_index[v] >= 0) mesh.positions.col(new_index[v]) = soup_.points[v];
     }
     mesh.triangles.resize(3, num_alive);
+    mesh.file_vertex.resize(num_used);
+    for (int v = 0; v < num_points; ++v) {
+      if (new_index[v] >= 0) mesh.file_vertex[new_index[v]] = v;
+    }
+    mesh.file_face.reserve(num_alive);
     int f = 0;
     for (int t = 0; t < static_cast<int>(triangles_.size()); ++t) {
       if (!alive_[t]) continue;
+      mesh.file_face.push_back(source_[t]);
       for (int c = 0; c < 3; ++c)
         mesh.triangles(c, f) = new_index[triangles_[t][c]];
       ++f;

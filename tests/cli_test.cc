@@ -116,6 +116,7 @@ TEST_P(CliBadCallTest, FailsWithOneLineAndNoOutput) {
   }
   testing::WriteText(folder_ + "/bad.off",
                      "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
+  testing::WriteText(folder_ + "/sel.txt", "1\n99\n");
   const Result r = RunWillmore(arguments, folder_);
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find(GetParam().expected), std::string::npos) << r.err;
@@ -156,6 +157,33 @@ INSTANTIATE_TEST_SUITE_P(
             "FlowSnapshotsWithoutFolder",
             "flow --input=$D/ico.obj --output=$D/out.ply --snapshot_every=2",
             "--snapshot_dir"},
+        BadCall{"RestoreWithoutSelection",
+                "restore --input=$D/ico.obj --output=$D/out.ply",
+                "exactly one of --free_vertices"},
+        BadCall{"RestoreTwoSelections",
+                "restore --input=$D/ico.obj --output=$D/out.ply "
+                "--free_sphere=0,0,0,1 "
+                "--free_property=mask",
+                "exactly one of"},
+        BadCall{"RestoreBadSphere",
+                "restore --input=$D/ico.obj --output=$D/out.ply "
+                "--free_sphere=0,0,1",
+                "--free_sphere must be x,y,z,r"},
+        BadCall{"RestoreIndexOutOfRange",
+                "restore --input=$D/ico.obj --output=$D/out.ply "
+                "--free_vertices=$D/sel.txt",
+                "sel.txt: line 2: vertex 99 is out of range"},
+        BadCall{"RestoreNothingFree",
+                "restore --input=$D/ico.obj --output=$D/out.ply "
+                "--free_sphere=9,9,9,0.1",
+                "no vertex is free"},
+        BadCall{"RestoreMissingProperty",
+                "restore --input=$D/ico.obj --output=$D/out.ply "
+                "--free_property=mask",
+                "has no vertex property 'mask'"},
+        BadCall{"DenoiseZeroSteps",
+                "denoise --input=$D/ico.obj --output=$D/out.ply --steps=0",
+                "must be > 0"},
         BadCall{"FlagOfAnotherCommand", "energy --input=$D/ico.obj --steps=3",
                 "--steps does not apply to 'willmore energy'"},
         BadCall{"UnknownCommand", "frobnicate", "unknown command 'frobnicate'"},
@@ -247,6 +275,31 @@ TEST_F(CliTest, InterruptedFlowKeepsItsBestStateAndExits130) {
             std::string::npos);
   EXPECT_EQ(ReadMesh(folder_ + "/out.obj").num_vertices(),
             noisy.num_vertices());
+}
+
+TEST_F(CliTest, RestoreAndDenoiseRun) {
+  TriangleMesh sphere = Icosphere(3);
+  PerturbVertices(0.01, 4, &sphere);
+  WriteMesh(folder_ + "/s.obj", sphere);
+  testing::WriteText(folder_ + "/patch.txt", "0\n1\n2\n3\n");
+  const Result restore =
+      RunWillmore("restore --input=" + folder_ + "/s.obj --output=" + folder_ +
+                      "/r.obj --free_vertices=" + folder_ +
+                      "/patch.txt --max_iterations=20",
+                  folder_);
+  EXPECT_EQ(restore.status, 0) << restore.err;
+  const TriangleMesh restored = ReadMesh(folder_ + "/r.obj");
+  int moved = 0;
+  for (int v = 0; v < sphere.num_vertices(); ++v)
+    moved += restored.positions.col(v) != sphere.positions.col(v);
+  EXPECT_GT(moved, 0);
+  EXPECT_LE(moved, 4);
+  const Result denoise =
+      RunWillmore("denoise --input=" + folder_ + "/s.obj --output=" + folder_ +
+                      "/d.obj --steps=5",
+                  folder_);
+  EXPECT_EQ(denoise.status, 0) << denoise.err;
+  EXPECT_NE(denoise.err.find("enclosed volume"), std::string::npos);
 }
 
 TEST_F(CliTest, FlagfileWorks) {

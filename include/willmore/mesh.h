@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace willmore {
 
@@ -21,6 +22,12 @@ struct TriangleMesh {
   // Scalar per-vertex properties read from a PLY file (for example a
   // selection mask), indexed like the columns of `positions`.
   std::map<std::string, Eigen::VectorXd> vertex_properties;
+  // Where each vertex and triangle came from in the file it was read from
+  // (0-based; a polygon's triangles share its index), so that selections
+  // written against the file still apply after unreferenced vertices were
+  // dropped and polygons triangulated.  Empty for meshes made in memory.
+  std::vector<int> file_vertex;
+  std::vector<int> file_face;
 
   int num_vertices() const { return static_cast<int>(positions.cols()); }
   int num_triangles() const { return static_cast<int>(triangles.cols()); }

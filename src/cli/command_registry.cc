@@ -94,6 +94,76 @@ const std::vector<Command>& Commands() {
         "repair",
         "overwrite"},
        &RunFlowCommand},
+      {"restore",
+       "restore a marked region: minimise W there, G1 to the rest",
+       "willmore restore --input=F --output=G (--free_vertices=FILE | "
+       "--free_faces=FILE |\n"
+       "       --free_sphere=x,y,z,r | --free_property=NAME) [minimize's "
+       "flags]",
+       "Holds every vertex outside the selection fixed and minimises W over "
+       "the selection,\n"
+       "so that the fixed surroundings give position and tangent data (G1) "
+       "wherever a ring\n"
+       "of fixed vertices encloses the region; islands of fixed vertices "
+       "inside it are\n"
+       "allowed.  Index files use the mesh file's 0-based numbers, one a line.",
+       {"input",
+        "output",
+        "free_vertices",
+        "free_faces",
+        "free_sphere",
+        "free_property",
+        "solver",
+        "residual",
+        "boundary",
+        "max_iterations",
+        "target_W",
+        "max_time",
+        "dt",
+        "linear_solver",
+        "sparse_backend",
+        "semi_implicit_solver",
+        "num_threads",
+        "singular_sin",
+        "report",
+        "trace",
+        "repair",
+        "overwrite"},
+       &RunRestoreCommand},
+      {"denoise",
+       "smooth a mesh by Willmore flow without shrinking it",
+       "willmore denoise --input=F --output=G [--steps=N] "
+       "[--boundary=fixed|free] [flow's flags]",
+       "Willmore flow with every boundary loop and --fixed_rings rings held "
+       "(or free loops\n"
+       "with --boundary=free).  Defaults: the adaptive semi-implicit scheme "
+       "from dt = 1e-4,\n"
+       "100 steps.  Logs the change of enclosed volume for closed meshes.",
+       {"input",
+        "output",
+        "integrator",
+        "dt",
+        "steps",
+        "adaptive_dt",
+        "solver",
+        "residual",
+        "inner_iterations",
+        "boundary",
+        "fixed_rings",
+        "target_W",
+        "max_time",
+        "linear_solver",
+        "sparse_backend",
+        "semi_implicit_solver",
+        "num_threads",
+        "singular_sin",
+        "snapshot_every",
+        "snapshot_dir",
+        "report",
+        "trace",
+        "repair",
+        "overwrite"},
+       &RunDenoiseCommand},
   };
   return commands;
 }

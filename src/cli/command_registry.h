@@ -32,6 +32,8 @@ void CheckFlagsApply(const Command& command);
 int RunEnergyCommand();
 int RunMinimizeCommand();
 int RunFlowCommand();
+int RunRestoreCommand();
+int RunDenoiseCommand();
 
 }  // namespace cli
 }  // namespace willmore

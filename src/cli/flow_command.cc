@@ -1,4 +1,5 @@
 // willmore flow: discrete Willmore flow in time.
+#include <glog/logging.h>
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include "solve_flags.h"
 #include "willmore/flow.h"
 #include "willmore/mesh_io.h"
+#include "willmore/mesh_measures.h"
 #include "willmore/topology.h"
 #include "willmore/vertex_constraints.h"
 
@@ -33,7 +35,23 @@ int PrintOutcome(const std::string& output, const TriangleMesh& result,
                  const MeshTopology& topology, const WillmoreEnergy& energy,
                  const SolveSummary& summary);
 
-int RunFlowCommand() {
+namespace {
+
+bool IsDefault(const char* flag) {
+  return gflags::GetCommandLineFlagInfoOrDie(flag).is_default;
+}
+
+// The pipeline of flow and denoise.
+int RunFlowPipeline(const std::string& command_name, bool denoise) {
+  if (denoise) {
+    // Denoising defaults, where the user left the flags alone: the adaptive
+    // semi-implicit flow from a small step (sphere-noisy.obj: W 7818 -> 2e-12
+    // in 100 steps without shrinking).
+    if (IsDefault("integrator")) FLAGS_integrator = "semi-implicit";
+    if (IsDefault("adaptive_dt")) FLAGS_adaptive_dt = true;
+    if (IsDefault("dt")) FLAGS_dt = 1e-4;
+    if (IsDefault("steps")) FLAGS_steps = 100;
+  }
   EnergyOptions energy_options = EnergyOptionsFromFlags();
   energy_options.num_threads = FLAGS_num_threads;
   FlowOptions flow;
@@ -89,9 +107,22 @@ int RunFlowCommand() {
   InstallInterruptHandlers();
   const SolveSummary summary =
       Flow(energy, fixed, flow, rules, &result.positions);
-  WriteResults(*FindCommand("flow"), input, topology, energy, result, summary);
+  WriteResults(*FindCommand(command_name), input, topology, energy, result,
+               summary);
+  if (topology.is_closed()) {
+    const double before = EnclosedVolume(input.positions, input.triangles);
+    const double after = EnclosedVolume(result.positions, input.triangles);
+    LOG(INFO) << "enclosed volume " << before << " -> " << after << " ("
+              << 100 * (after - before) / before << "%)";
+  }
   return PrintOutcome(FLAGS_output, result, topology, energy, summary);
 }
+
+}  // namespace
+
+int RunFlowCommand() { return RunFlowPipeline("flow", false); }
+
+int RunDenoiseCommand() { return RunFlowPipeline("denoise", true); }
 
 }  // namespace cli
 }  // namespace willmore

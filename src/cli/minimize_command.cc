@@ -2,7 +2,9 @@
 #include <glog/logging.h>
 
 #include <algorithm>
+#include <functional>
 #include <iostream>
+#include <sstream>
 
 #include "command_registry.h"
 #include "common_flags.h"
@@ -12,7 +14,18 @@
 #include "willmore/minimizer.h"
 #include "willmore/topology.h"
 #include "willmore/vertex_constraints.h"
+#include "willmore/vertex_selection.h"
 
+DEFINE_string(free_vertices, "",
+              "restore: file of the free vertices' 0-based indices (as in the "
+              "mesh file), one a line.");
+DEFINE_string(free_faces, "",
+              "restore: file of 0-based face indices; all their vertices are "
+              "free.");
+DEFINE_string(free_sphere, "",
+              "restore: x,y,z,r: the vertices inside are free.");
+DEFINE_string(free_property, "",
+              "restore: a PLY vertex property; non-zero means free.");
 DEFINE_double(dt, 1e-2,
               "flow: the time step; minimize: the first time step of the "
               "semi-implicit scheme's adaptive flow to a steady state.");
@@ -36,7 +49,12 @@ int PrintOutcome(const std::string& output, const TriangleMesh& result,
   return summary.termination == "interrupted" ? 130 : 0;
 }
 
-int RunMinimizeCommand() {
+// The pipeline of minimize and restore; `choose_fixed` says which vertices
+// stay put (it runs after the mesh is read, before any work).
+int RunMinimization(const std::string& command_name,
+                    const std::function<std::vector<char>(
+                        const TriangleMesh&, const MeshTopology&,
+                        const EnergyOptions&)>& choose_fixed) {
   EnergyOptions energy_options = EnergyOptionsFromFlags();
   energy_options.num_threads = FLAGS_num_threads;
   const bool automatic = FLAGS_solver.empty() || FLAGS_solver == "auto";
@@ -50,19 +68,19 @@ int RunMinimizeCommand() {
   const TriangleMesh input = LoadInputMesh(&repair);
   const MeshTopology topology = BuildTopology(input);
   const WillmoreEnergy energy(topology, energy_options);
-  const std::vector<char> fixed =
-      FixedVerticesFor(topology, energy_options, FLAGS_fixed_rings);
+  const std::vector<char> fixed = choose_fixed(input, topology, energy_options);
   if (std::count(fixed.begin(), fixed.end(), 0) == 0) {
     throw UsageError(FLAGS_input + ": no vertex is free to move");
   }
   if (automatic) {
     // Chosen by measurement (README, "Choosing a solver"): the semi-implicit
-    // scheme is fastest on closed meshes with no cocircular diamond (ico4 in
-    // 0.11 s), but stalls at cone points (beta = 0: cocircular diamonds,
-    // free boundaries flattening out), where dogleg on the smooth chord
-    // residual keeps going (the free cathead to W = 2e-9).
+    // scheme is fastest on closed meshes with no cocircular diamond and
+    // nothing held (ico4 in 0.11 s), but stalls at cone points (beta = 0:
+    // cocircular diamonds, free boundaries flattening out), where dogleg on
+    // the smooth chord residual keeps going (the free cathead to W = 2e-9).
     const bool smooth_closed =
         topology.is_closed() &&
+        std::count(fixed.begin(), fixed.end(), 1) == 0 &&
         energy.Statistics(input.positions).cocircular_edges == 0;
     solver.solver =
         smooth_closed ? SolverKind::kSemiImplicit : SolverKind::kDogleg;
@@ -72,9 +90,60 @@ int RunMinimizeCommand() {
   TriangleMesh result = input;
   const SolveSummary summary =
       Minimize(energy, fixed, solver, rules, &result.positions);
-  WriteResults(*FindCommand("minimize"), input, topology, energy, result,
+  WriteResults(*FindCommand(command_name), input, topology, energy, result,
                summary);
   return PrintOutcome(FLAGS_output, result, topology, energy, summary);
+}
+
+int RunMinimizeCommand() {
+  return RunMinimization(
+      "minimize", [](const TriangleMesh&, const MeshTopology& topology,
+                     const EnergyOptions& options) {
+        return FixedVerticesFor(topology, options, FLAGS_fixed_rings);
+      });
+}
+
+int RunRestoreCommand() {
+  const int chosen = !FLAGS_free_vertices.empty() + !FLAGS_free_faces.empty() +
+                     !FLAGS_free_sphere.empty() + !FLAGS_free_property.empty();
+  if (chosen != 1) {
+    throw UsageError(
+        "restore needs exactly one of --free_vertices, --free_faces, "
+        "--free_sphere and --free_property");
+  }
+  Eigen::Vector4d sphere = Eigen::Vector4d::Zero();
+  if (!FLAGS_free_sphere.empty()) {
+    std::stringstream stream(FLAGS_free_sphere);
+    char comma[3];
+    if (!(stream >> sphere[0] >> comma[0] >> sphere[1] >> comma[1] >>
+          sphere[2] >> comma[2] >> sphere[3]) ||
+        comma[0] != ',' || comma[1] != ',' || comma[2] != ',' ||
+        !(sphere[3] > 0) || !stream.eof()) {
+      throw UsageError("--free_sphere must be x,y,z,r with r > 0, not '" +
+                       FLAGS_free_sphere + "'");
+    }
+  }
+  return RunMinimization(
+      "restore",
+      [&](const TriangleMesh& mesh, const MeshTopology&, const EnergyOptions&) {
+        std::vector<char> free;
+        if (!FLAGS_free_vertices.empty()) {
+          free = FreeVerticesFromFile(FLAGS_free_vertices, mesh);
+        } else if (!FLAGS_free_faces.empty()) {
+          free = FreeFaceVerticesFromFile(FLAGS_free_faces, mesh);
+        } else if (!FLAGS_free_sphere.empty()) {
+          free = FreeVerticesInSphere(mesh, sphere.head<3>(), sphere[3]);
+        } else {
+          try {
+            free = FreeVerticesFromProperty(mesh, FLAGS_free_property);
+          } catch (const InputError& error) {
+            throw InputError(FLAGS_input + ": " + error.what());
+          }
+        }
+        std::vector<char> fixed(free.size());
+        for (size_t v = 0; v < free.size(); ++v) fixed[v] = !free[v];
+        return fixed;
+      });
 }
 
 }  // namespace cli

@@ -1,0 +1,126 @@
+// Restoration and denoising: selections, G1 restoration of a noisy patch,
+// and Willmore flow that smooths without shrinking.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_util.h"
+#include "willmore/flow.h"
+#include "willmore/mesh_io.h"
+#include "willmore/mesh_measures.h"
+#include "willmore/minimizer.h"
+#include "willmore/shapes.h"
+#include "willmore/topology.h"
+#include "willmore/vertex_selection.h"
+
+namespace willmore {
+namespace {
+
+TEST(VertexSelectionTest, FilesUseTheMeshFilesNumbers) {
+  const std::string folder = testing::MakeTemporaryFolder();
+  // Vertex 0 is unreferenced: it is dropped, and file vertex 2 becomes 1.
+  testing::WriteText(
+      folder + "/m.off",
+      "OFF\n5 2 0\n9 9 9\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 1 2 3\n3 1 3 4\n");
+  const TriangleMesh mesh = ReadMesh(folder + "/m.off");
+  ASSERT_EQ(mesh.num_vertices(), 4);
+  testing::WriteText(folder + "/v.txt", "# free\n2\n\n4\n");
+  EXPECT_EQ(FreeVerticesFromFile(folder + "/v.txt", mesh),
+            (std::vector<char>{0, 1, 0, 1}));
+  testing::WriteText(folder + "/f.txt", "1\n");
+  EXPECT_EQ(FreeFaceVerticesFromFile(folder + "/f.txt", mesh),
+            (std::vector<char>{1, 0, 1, 1}));
+  for (const auto& [contents, expected] :
+       {std::pair{"7\n", "line 1: vertex 7 is out of range"},
+        std::pair{"0\n", "line 1: vertex 0 is not used by any face"},
+        std::pair{"1\nx\n", "line 2: expected one non-negative index"},
+        std::pair{"-1\n", "line 1: expected one non-negative index"}}) {
+    testing::WriteText(folder + "/bad.txt", contents);
+    try {
+      FreeVerticesFromFile(folder + "/bad.txt", mesh);
+      ADD_FAILURE() << contents;
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find(expected), std::string::npos)
+          << error.what();
+      EXPECT_EQ(std::string(error.what()).rfind(folder + "/bad.txt: ", 0), 0u);
+    }
+  }
+  EXPECT_EQ(FreeVerticesInSphere(mesh, Eigen::Vector3d(0, 0, 0), 0.5),
+            (std::vector<char>{1, 0, 0, 0}));
+  EXPECT_THROW(FreeVerticesFromProperty(mesh, "mask"), InputError);
+}
+
+// Distance to the unit sphere, the true surface.  (Vertex-to-vertex
+// distances would not do: W depends on circles only, so vertices may slide
+// along the surface at no cost.)
+double MaxDistanceToUnitSphere(const Eigen::Matrix3Xd& x) {
+  return (x.colwise().norm().array() - 1).abs().maxCoeff();
+}
+
+// Noise on a patch of a round sphere, restored with everything else held:
+// the patch goes back towards the sphere, its W falls, the rest stays.
+TEST(RestorationTest, NoisyPatchOfASphereIsRestored) {
+  const TriangleMesh truth = Icosphere(3);
+  const Eigen::Vector3d centre(0, 0, 1);
+  const std::vector<char> free = FreeVerticesInSphere(truth, centre, 0.5);
+  TriangleMesh noisy = truth;
+  TriangleMesh noise = truth;
+  noise.positions.setZero();
+  PerturbVertices(0.02, 7, &noise);
+  int num_free = 0;
+  for (int v = 0; v < truth.num_vertices(); ++v) {
+    if (free[v]) {
+      noisy.positions.col(v) += noise.positions.col(v);
+      ++num_free;
+    }
+  }
+  ASSERT_GT(num_free, 20);
+  std::vector<char> fixed(free.size());
+  for (size_t v = 0; v < free.size(); ++v) fixed[v] = !free[v];
+  const WillmoreEnergy energy(BuildTopology(noisy), EnergyOptions());
+  SolverOptions options;
+  options.solver = SolverKind::kDogleg;
+  StoppingRules rules;
+  rules.max_iterations = 100;
+  Eigen::Matrix3Xd x = noisy.positions;
+  const SolveSummary summary = Minimize(energy, fixed, options, rules, &x);
+  EXPECT_LT(summary.final_W, 1e-3 * summary.initial_W);
+  const double before = MaxDistanceToUnitSphere(noisy.positions);
+  const double after = MaxDistanceToUnitSphere(x);
+  EXPECT_LT(after, 0.1 * before) << before << " -> " << after;
+  for (int v = 0; v < truth.num_vertices(); ++v) {
+    if (fixed[v]) {
+      EXPECT_EQ(x.col(v), noisy.positions.col(v));
+    }
+  }
+}
+
+// Denoising a noisy sphere: W falls by far more than 90% and the volume
+// stays within 1%; implicit mean-curvature flow removing the same noise
+// (cotan Laplacian, backward Euler) shrinks it.
+TEST(DenoisingTest, WillmoreFlowDoesNotShrink) {
+  TriangleMesh sphere = Icosphere(4);
+  TriangleMesh noise = sphere;
+  noise.positions.setZero();
+  PerturbVertices(0.01, 3, &noise);
+  for (int v = 0; v < sphere.num_vertices(); ++v) {
+    sphere.positions.col(v) *= 1 + noise.positions(0, v);
+  }
+  const WillmoreEnergy energy(BuildTopology(sphere), EnergyOptions());
+  const std::vector<char> fixed(sphere.num_vertices(), 0);
+  FlowOptions flow;
+  flow.integrator = Integrator::kSemiImplicit;
+  flow.dt = 1e-4;
+  flow.adaptive_dt = true;
+  StoppingRules rules;
+  rules.max_iterations = 100;
+  Eigen::Matrix3Xd x = sphere.positions;
+  const SolveSummary summary = Flow(energy, fixed, flow, rules, &x);
+  EXPECT_LT(summary.final_W, 0.1 * summary.initial_W);
+  const double volume = EnclosedVolume(sphere.positions, sphere.triangles);
+  EXPECT_LT(std::abs(EnclosedVolume(x, sphere.triangles) - volume),
+            0.01 * volume);
+}
+
+}  // namespace
+}  // namespace willmore
