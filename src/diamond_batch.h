@@ -10,6 +10,8 @@
 
 #include <cmath>
 
+#include "willmore/diamond_angle.h"
+
 namespace willmore {
 namespace internal {
 
@@ -25,9 +27,6 @@ struct DiamondBatch {
 
 inline void EvaluateDiamondBatch(double singular_sin_threshold,
                                  DiamondBatch* batch) {
-  constexpr double kPiOver2 = 1.57079632679489661923;
-  constexpr double kPiOver4 = 0.78539816339744830962;
-  constexpr double kMoreBits = 6.123233995736765886130e-17;
   for (int l = 0; l < kDiamondBatch; ++l) {
     double e[4][3], u[4][3], inverse_length[4];
 #pragma GCC unroll 4
@@ -67,36 +66,7 @@ inline void EvaluateDiamondBatch(double singular_sin_threshold,
         r1 * i2[2] + r2 * i1[2] + i1[0] * i2[1] - i1[1] * i2[0]};
     const double sin_beta = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
 
-    // beta = atan2(sin, cos), as Atan2NonNegative, with selects for branches.
-    const double y = sin_beta, ax = std::abs(cos_beta);
-    const bool big = y > 2.41421356237309504880 * ax;
-    const bool middle = !big && y > 0.66 * ax;
-    const double numerator = big ? -ax : (middle ? y - ax : y);
-    const double denominator = big ? y : (middle ? y + ax : ax);
-    // Select first, divide unconditionally: a conditional division would
-    // keep the loop from vectorizing.
-    const double t = numerator / (denominator > 0 ? denominator : 1.0);
-    const double offset = big ? kPiOver2 : (middle ? kPiOver4 : 0.0);
-    const double extra = big ? kMoreBits : (middle ? 0.5 * kMoreBits : 0.0);
-    const double z = t * t;
-    const double p =
-        (((-8.750608600031904122785e-1 * z - 1.615753718733365076637e1) * z -
-          7.500855792314704667340e1) *
-             z -
-         1.228866684490136173410e2) *
-            z -
-        6.485021904942025371773e1;
-    const double qq =
-        ((((z + 2.485846490142306297962e1) * z + 1.650270098316988542046e2) *
-              z +
-          4.328810604912902668951e2) *
-             z +
-         4.853903996359136964868e2) *
-            z +
-        1.945506571482613964425e2;
-    const double angle = offset + ((t * z * p / qq + t) + extra);
-    const double beta = y > 0 ? (cos_beta < 0 ? M_PI - angle : angle)
-                              : (cos_beta < 0 ? M_PI : 0.0);
+    const double beta = Atan2NonNegative(sin_beta, cos_beta);
     batch->beta[l] = beta;
 
     // Equation (1) for the cycle shifted by s = 0, 1, 2; the fourth

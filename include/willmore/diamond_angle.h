@@ -57,31 +57,9 @@ struct DiamondAngleDerivative {
 
 namespace internal {
 
-// atan2(y, x) for y >= 0, in [0, pi], after Cephes' atan (S. Moshier): one
-// division and a degree 4/5 rational function, within 2 ulp of std::atan2
-// and about three times faster (tests/diamond_angle_test.cc checks both).
-inline double Atan2NonNegative(double y, double x) {
-  constexpr double kPiOver2 = 1.57079632679489661923;
-  constexpr double kPiOver4 = 0.78539816339744830962;
-  constexpr double kMoreBits = 6.123233995736765886130e-17;  // pi/2 - kPiOver2
-  const bool negative_x = x < 0;
-  const double ax = negative_x ? -x : x;
-  if (!(y > 0)) return negative_x ? M_PI : 0.0;
-  // Reduce t = y / ax in [0, inf) to |t'| <= 0.66.
-  double offset, t, extra;
-  if (y > 2.41421356237309504880 * ax) {  // t > tan(3 pi / 8)
-    offset = kPiOver2;
-    t = -ax / y;
-    extra = kMoreBits;
-  } else if (y <= 0.66 * ax) {
-    offset = 0;
-    t = y / ax;
-    extra = 0;
-  } else {
-    offset = kPiOver4;
-    t = (y - ax) / (y + ax);
-    extra = 0.5 * kMoreBits;
-  }
+// Cephes' rational approximation of atan(t) - t for |t| <= 0.66, as
+// t z P(z) / Q(z) with z = t^2; shared by the scalar and the batched kernel.
+inline double AtanReducedCorrection(double t) {
   const double z = t * t;
   const double p =
       (((-8.750608600031904122785e-1 * z - 1.615753718733365076637e1) * z -
@@ -97,9 +75,38 @@ inline double Atan2NonNegative(double y, double x) {
        4.853903996359136964868e2) *
           z +
       1.945506571482613964425e2;
-  const double angle = offset + ((t * z * p / q + t) + extra);
-  // atan2(y, x) = pi - atan(y / |x|) for x < 0.
-  return negative_x ? (M_PI - angle) : angle;
+  return t * z * p / q;
+}
+
+// The range reduction of atan2(y, x) for y >= 0 to t in [-0.66, 0.66]:
+// atan2(y, |x|) = offset + atan(numerator / denominator) + extra, written
+// with selects only (the batched kernel needs it branch-free).
+struct AtanReduction {
+  double numerator, denominator, offset, extra;
+};
+
+inline AtanReduction ReduceAtan2(double y, double ax) {
+  constexpr double kPiOver2 = 1.57079632679489661923;
+  constexpr double kPiOver4 = 0.78539816339744830962;
+  constexpr double kMoreBits = 6.123233995736765886130e-17;  // pi/2 - kPiOver2
+  const bool big = y > 2.41421356237309504880 * ax;  // t > tan(3 pi / 8)
+  const bool middle = !big && y > 0.66 * ax;
+  return {big ? -ax : (middle ? y - ax : y), big ? y : (middle ? y + ax : ax),
+          big ? kPiOver2 : (middle ? kPiOver4 : 0.0),
+          big ? kMoreBits : (middle ? 0.5 * kMoreBits : 0.0)};
+}
+
+// atan2(y, x) for y >= 0, in [0, pi], after Cephes' atan (S. Moshier): one
+// division and a degree 4/5 rational function, within 2 ulp of std::atan2
+// (tests/diamond_angle_test.cc).
+inline double Atan2NonNegative(double y, double x) {
+  const double ax = x < 0 ? -x : x;
+  const AtanReduction r = ReduceAtan2(y, ax);
+  // Select first, divide unconditionally (y = 0 = x gives t = 0).
+  const double t = r.numerator / (r.denominator > 0 ? r.denominator : 1.0);
+  const double angle = r.offset + ((AtanReducedCorrection(t) + t) + r.extra);
+  // atan2(y, x) = pi - atan(y / |x|) for x < 0; exact ends for y = 0.
+  return y > 0 ? (x < 0 ? M_PI - angle : angle) : (x < 0 ? M_PI : 0.0);
 }
 
 // What every evaluation of a diamond needs: its edge vectors, their lengths

@@ -11,6 +11,28 @@ namespace willmore {
 namespace cli {
 
 const std::vector<Command>& Commands() {
+  using Flags = std::vector<std::string>;
+  auto join = [](std::initializer_list<Flags> parts) {
+    Flags all;
+    for (const Flags& part : parts)
+      all.insert(all.end(), part.begin(), part.end());
+    return all;
+  };
+  // Flags of every command that moves vertices, then of each family.
+  const Flags solve = {"input",          "output",
+                       "solver",         "residual",
+                       "boundary",       "target_W",
+                       "max_time",       "linear_solver",
+                       "sparse_backend", "semi_implicit_solver",
+                       "num_threads",    "singular_sin",
+                       "report",         "trace",
+                       "repair",         "overwrite"};
+  const Flags minimization = {"max_iterations", "dt"};
+  const Flags flow = {
+      "integrator",       "dt",          "steps",          "adaptive_dt",
+      "inner_iterations", "fixed_rings", "snapshot_every", "snapshot_dir"};
+  const Flags selection = {"free_vertices", "free_faces", "free_sphere",
+                           "free_property"};
   static const std::vector<Command> commands = {
       {"energy",
        "print the discrete Willmore energy of a mesh as JSON",
@@ -30,8 +52,7 @@ const std::vector<Command>& Commands() {
        {"input", "boundary", "per_vertex", "singular_sin", "repair",
         "overwrite"},
        &RunEnergyCommand},
-      {"minimize",
-       "compute a Willmore surface: minimise W with any solver",
+      {"minimize", "compute a Willmore surface: minimise W with any solver",
        "willmore minimize --input=F --output=G [--solver=NAME] "
        "[--residual=chord|scalar]\n"
        "       [--boundary=fixed|free] [--max_iterations=N] [--report=R.json] "
@@ -52,13 +73,8 @@ const std::vector<Command>& Commands() {
        "stops at the\n"
        "next iteration, writes the best state with termination 'interrupted', "
        "exit 130.",
-       {"input", "output", "solver", "residual", "boundary", "fixed_rings",
-        "max_iterations", "target_W", "max_time", "dt", "linear_solver",
-        "sparse_backend", "semi_implicit_solver", "num_threads", "singular_sin",
-        "report", "trace", "repair", "overwrite"},
-       &RunMinimizeCommand},
-      {"flow",
-       "run discrete Willmore flow in time",
+       join({solve, minimization, {"fixed_rings"}}), &RunMinimizeCommand},
+      {"flow", "run discrete Willmore flow in time",
        "willmore flow --input=F --output=G "
        "--integrator=backward-euler|semi-implicit|forward-euler\n"
        "       --dt=DT --steps=N [--adaptive_dt] [--solver=NAME] "
@@ -69,33 +85,8 @@ const std::vector<Command>& Commands() {
        "(I/dt + K) dx = -grad W; forward Euler steps along -grad W.  "
        "--adaptive_dt doubles\n"
        "dt after a step that lowers W and rejects and quarters it otherwise.",
-       {"input",
-        "output",
-        "integrator",
-        "dt",
-        "steps",
-        "adaptive_dt",
-        "solver",
-        "residual",
-        "inner_iterations",
-        "boundary",
-        "fixed_rings",
-        "target_W",
-        "max_time",
-        "linear_solver",
-        "sparse_backend",
-        "semi_implicit_solver",
-        "num_threads",
-        "singular_sin",
-        "snapshot_every",
-        "snapshot_dir",
-        "report",
-        "trace",
-        "repair",
-        "overwrite"},
-       &RunFlowCommand},
-      {"restore",
-       "restore a marked region: minimise W there, G1 to the rest",
+       join({solve, flow}), &RunFlowCommand},
+      {"restore", "restore a marked region: minimise W there, G1 to the rest",
        "willmore restore --input=F --output=G (--free_vertices=FILE | "
        "--free_faces=FILE |\n"
        "       --free_sphere=x,y,z,r | --free_property=NAME) [minimize's "
@@ -107,31 +98,8 @@ const std::vector<Command>& Commands() {
        "of fixed vertices encloses the region; islands of fixed vertices "
        "inside it are\n"
        "allowed.  Index files use the mesh file's 0-based numbers, one a line.",
-       {"input",
-        "output",
-        "free_vertices",
-        "free_faces",
-        "free_sphere",
-        "free_property",
-        "solver",
-        "residual",
-        "boundary",
-        "max_iterations",
-        "target_W",
-        "max_time",
-        "dt",
-        "linear_solver",
-        "sparse_backend",
-        "semi_implicit_solver",
-        "num_threads",
-        "singular_sin",
-        "report",
-        "trace",
-        "repair",
-        "overwrite"},
-       &RunRestoreCommand},
-      {"denoise",
-       "smooth a mesh by Willmore flow without shrinking it",
+       join({solve, minimization, selection}), &RunRestoreCommand},
+      {"denoise", "smooth a mesh by Willmore flow without shrinking it",
        "willmore denoise --input=F --output=G [--steps=N] "
        "[--boundary=fixed|free] [flow's flags]",
        "Willmore flow with every boundary loop and --fixed_rings rings held "
@@ -139,31 +107,7 @@ const std::vector<Command>& Commands() {
        "with --boundary=free).  Defaults: the adaptive semi-implicit scheme "
        "from dt = 1e-4,\n"
        "100 steps.  Logs the change of enclosed volume for closed meshes.",
-       {"input",
-        "output",
-        "integrator",
-        "dt",
-        "steps",
-        "adaptive_dt",
-        "solver",
-        "residual",
-        "inner_iterations",
-        "boundary",
-        "fixed_rings",
-        "target_W",
-        "max_time",
-        "linear_solver",
-        "sparse_backend",
-        "semi_implicit_solver",
-        "num_threads",
-        "singular_sin",
-        "snapshot_every",
-        "snapshot_dir",
-        "report",
-        "trace",
-        "repair",
-        "overwrite"},
-       &RunDenoiseCommand},
+       join({solve, flow}), &RunDenoiseCommand},
   };
   return commands;
 }
