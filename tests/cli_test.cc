@@ -86,6 +86,10 @@ TEST_F(CliTest, EnergyBoundaryModesAndPerVertexFile) {
   const Result fixed =
       RunWillmore("energy --input=" + folder_ + "/hexagon.off", folder_);
   EXPECT_NE(fixed.out.find("\"boundary\":\"fixed\""), std::string::npos);
+  const Result mixed = RunWillmore(
+      "energy --input=" + folder_ + "/hexagon.off --free_loops=0", folder_);
+  EXPECT_NE(mixed.out.find("\"boundary\":\"free\""), std::string::npos)
+      << mixed.err;
 }
 
 TEST_F(CliTest, HelpDescribesCommandsAndFlags) {
@@ -184,6 +188,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadCall{"DenoiseZeroSteps",
                 "denoise --input=$D/ico.obj --output=$D/out.ply --steps=0",
                 "must be > 0"},
+        BadCall{"FreeLoopOutOfRange",
+                "energy --input=$D/hexagon.off --free_loops=3",
+                "--free_loops names loop 3, but"},
+        BadCall{"FreeLoopsMalformed",
+                "energy --input=$D/hexagon.off --free_loops=a,b",
+                "--free_loops must list loop indices"},
         BadCall{"FlagOfAnotherCommand", "energy --input=$D/ico.obj --steps=3",
                 "--steps does not apply to 'willmore energy'"},
         BadCall{"UnknownCommand", "frobnicate", "unknown command 'frobnicate'"},

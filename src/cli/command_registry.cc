@@ -19,14 +19,23 @@ const std::vector<Command>& Commands() {
     return all;
   };
   // Flags of every command that moves vertices, then of each family.
-  const Flags solve = {"input",          "output",
-                       "solver",         "residual",
-                       "boundary",       "target_W",
-                       "max_time",       "linear_solver",
-                       "sparse_backend", "semi_implicit_solver",
-                       "num_threads",    "singular_sin",
-                       "report",         "trace",
-                       "repair",         "overwrite"};
+  const Flags solve = {"input",
+                       "output",
+                       "solver",
+                       "residual",
+                       "boundary",
+                       "free_loops",
+                       "target_W",
+                       "max_time",
+                       "linear_solver",
+                       "sparse_backend",
+                       "semi_implicit_solver",
+                       "num_threads",
+                       "singular_sin",
+                       "report",
+                       "trace",
+                       "repair",
+                       "overwrite"};
   const Flags minimization = {"max_iterations", "dt"};
   const Flags flow = {
       "integrator",       "dt",          "steps",          "adaptive_dt",
@@ -49,8 +58,8 @@ const std::vector<Command>& Commands() {
        "per-vertex energy W_v as the 'quality' property and the discrete "
        "Gauss\n"
        "curvature as 'gauss_curvature'.",
-       {"input", "boundary", "per_vertex", "singular_sin", "repair",
-        "overwrite"},
+       {"input", "boundary", "free_loops", "per_vertex", "singular_sin",
+        "repair", "overwrite"},
        &RunEnergyCommand},
       {"minimize", "compute a Willmore surface: minimise W with any solver",
        "willmore minimize --input=F --output=G [--solver=NAME] "

@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <iostream>
+#include <sstream>
 
 #include "willmore/mesh_io.h"
 
@@ -12,6 +13,11 @@ DEFINE_string(boundary, "",
               "Boundary convention for meshes with a boundary: 'fixed' (the "
               "default; only interior vertices count) or 'free' (each loop "
               "closed by a vertex at infinity).");
+DEFINE_string(
+    free_loops, "",
+    "Mixed boundary: comma-separated 0-based indices of the boundary "
+    "loops that are free (closed at infinity); the others are fixed.  "
+    "Loops are numbered by their lowest vertex, as `energy` counts them.");
 DEFINE_bool(repair, false,
             "Instead of refusing a broken mesh, drop degenerate, duplicate and "
             "non-manifold faces, orient consistently, and keep the largest "
@@ -46,7 +52,35 @@ EnergyOptions EnergyOptionsFromFlags() {
     throw UsageError("--singular_sin must lie in (0, 1)");
   }
   options.singular_sin_threshold = FLAGS_singular_sin;
+  if (!FLAGS_free_loops.empty()) {
+    if (!FLAGS_boundary.empty()) {
+      throw UsageError("--free_loops and --boundary exclude each other");
+    }
+    std::stringstream stream(FLAGS_free_loops);
+    for (std::string item; std::getline(stream, item, ',');) {
+      char* end = nullptr;
+      const long loop = std::strtol(item.c_str(), &end, 10);
+      if (item.empty() || *end != '\0' || loop < 0 || loop > 1000000) {
+        throw UsageError(
+            "--free_loops must list loop indices, like 0,2; not '" +
+            FLAGS_free_loops + "'");
+      }
+      if (static_cast<long>(options.free_loops.size()) <= loop) {
+        options.free_loops.resize(loop + 1, false);
+      }
+      options.free_loops[loop] = true;
+    }
+  }
   return options;
+}
+
+void CheckFreeLoops(const EnergyOptions& options, int num_loops) {
+  if (static_cast<int>(options.free_loops.size()) > num_loops) {
+    throw UsageError("--free_loops names loop " +
+                     std::to_string(options.free_loops.size() - 1) + ", but " +
+                     FLAGS_input + " has " + std::to_string(num_loops) +
+                     " boundary loops");
+  }
 }
 
 namespace {

@@ -12,6 +12,7 @@
 
 DECLARE_string(input);
 DECLARE_string(boundary);
+DECLARE_string(free_loops);
 DECLARE_bool(repair);
 DECLARE_double(singular_sin);
 DECLARE_bool(overwrite);
@@ -28,8 +29,10 @@ class UsageError : public std::runtime_error {
 // Reads --input (with --repair); the repair summary goes to stderr.
 TriangleMesh LoadInputMesh(MeshRepairReport* report);
 
-// Energy options from --boundary and --singular_sin.
+// Energy options from --boundary, --free_loops and --singular_sin.
 EnergyOptions EnergyOptionsFromFlags();
+// Refuses --free_loops entries beyond the mesh's loops.
+void CheckFreeLoops(const EnergyOptions& options, int num_loops);
 
 // Refuses an output path that is the input (unless --overwrite) or lies in
 // a folder that does not exist.  `flag` names the flag for the message.

@@ -32,6 +32,7 @@ int RunEnergyCommand() {
   MeshRepairReport repair;
   const TriangleMesh mesh = LoadInputMesh(&repair);
   const MeshTopology topology = BuildTopology(mesh);
+  CheckFreeLoops(options, topology.num_boundary_loops());
   const WillmoreEnergy energy(topology, options);
 
   JsonWriter json;

@@ -88,6 +88,7 @@ int RunFlowPipeline(const std::string& command_name, bool denoise) {
   MeshRepairReport repair;
   const TriangleMesh input = LoadInputMesh(&repair);
   const MeshTopology topology = BuildTopology(input);
+  CheckFreeLoops(energy_options, topology.num_boundary_loops());
   const WillmoreEnergy energy(topology, energy_options);
   const std::vector<char> fixed =
       FixedVerticesFor(topology, energy_options, FLAGS_fixed_rings);

@@ -67,6 +67,7 @@ int RunMinimization(const std::string& command_name,
   MeshRepairReport repair;
   const TriangleMesh input = LoadInputMesh(&repair);
   const MeshTopology topology = BuildTopology(input);
+  CheckFreeLoops(energy_options, topology.num_boundary_loops());
   const WillmoreEnergy energy(topology, energy_options);
   const std::vector<char> fixed = choose_fixed(input, topology, energy_options);
   if (std::count(fixed.begin(), fixed.end(), 0) == 0) {
