@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# The whole test suite: set-up and Release build (tools/setup.sh), the suite,
+# then the same suite built with AddressSanitizer and UndefinedBehaviorSanitizer
+# into build-asan/ (about four more minutes on two cores; skip it with
+# WILLMORE_SKIP_SANITIZERS=1).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+tools/setup.sh
+ctest --test-dir build --output-on-failure --timeout 600
+if [ "${WILLMORE_SKIP_SANITIZERS:-0}" != 1 ]; then
+  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DWILLMORE_SANITIZE=ON -DWILLMORE_WERROR=ON -DWILLMORE_BUILD_BENCHMARKS=OFF >/dev/null
+  cmake --build build-asan --parallel "$(nproc)"
+  ctest --test-dir build-asan --output-on-failure --timeout 600 -j "$(nproc)"
+fi
