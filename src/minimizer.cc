@@ -42,8 +42,10 @@ class TrackingCallback : public ceres::IterationCallback {
     const double step = s.step_size > 0 ? s.step_size : s.trust_region_radius;
     const bool accepted = s.iteration == 0 || s.step_is_successful;
     const double known[2] = {s.cost, s.gradient_norm};
+    // Ceres' cost is W up to a constant, so its gradient is W's (over the
+    // free vertices); W itself is recomputed from the positions.
     return tracker_->Record(s.iteration, *positions_, step, accepted,
-                            cost_is_W_ ? known : nullptr)
+                            cost_is_W_ ? known : nullptr, &s.gradient_norm)
                ? ceres::SOLVER_CONTINUE
                : ceres::SOLVER_TERMINATE_SUCCESSFULLY;
   }

@@ -25,11 +25,15 @@ double ProgressTracker::Elapsed() const {
 }
 
 bool ProgressTracker::Record(int iteration, const Eigen::Matrix3Xd& positions,
-                             double step, bool accepted, const double* known) {
+                             double step, bool accepted, const double* known,
+                             const double* known_gradient_norm) {
   double W, gradient_norm;
   if (known != nullptr) {
     W = known[0];
     gradient_norm = known[1];
+  } else if (known_gradient_norm != nullptr) {
+    W = energy_.Evaluate(positions);
+    gradient_norm = *known_gradient_norm;
   } else {
     Eigen::Matrix3Xd gradient;
     W = energy_.Evaluate(positions, &gradient);

@@ -63,9 +63,12 @@ class ProgressTracker {
   // Records the state `positions` after `iteration`; false when a stopping
   // rule says to stop (the termination is then set).
   // A caller whose solver evaluated this very energy at `positions` may
-  // pass W and |grad W| (`known`, two numbers) to spare the re-evaluation.
+  // pass W and |grad W| (`known`, two numbers) to spare the re-evaluation;
+  // one that knows only |grad W| (its cost is W up to a constant) passes
+  // `known_gradient_norm`, and W alone is recomputed.
   bool Record(int iteration, const Eigen::Matrix3Xd& positions, double step,
-              bool accepted, const double* known = nullptr);
+              bool accepted, const double* known = nullptr,
+              const double* known_gradient_norm = nullptr);
   // W and |grad W| of the last record.
   double last_W() const { return last_W_; }
   // Puts the best recorded iterate into `positions` if it beats them.
