@@ -7,7 +7,7 @@ get_filename_component(WILLMORE_SHARED_MESHES
   "${PROJECT_SOURCE_DIR}/../shared/meshes" ABSOLUTE)
 
 function(willmore_test name)
-  add_executable(${name} ${name}.cc test_util.cc)
+  add_executable(${name} ${name}.cc test_util.cc bad_meshes.cc)
   target_link_libraries(${name} PRIVATE willmore_core GTest::gtest GTest::gtest_main)
   target_compile_options(${name} PRIVATE ${WILLMORE_WARNINGS})
   target_compile_definitions(${name} PRIVATE

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "bad_meshes.h"
 #include "test_util.h"
 #include "willmore/mesh_io.h"
 #include "willmore/shapes.h"
@@ -223,6 +224,57 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<BadCall>& info) {
       return info.param.name;
     });
+
+// Every broken mesh the loader refuses, through the real executable: exit
+// status 1, one line naming the file and the problem, no output file.
+class CliBadMeshTest : public CliTest,
+                       public ::testing::WithParamInterface<testing::BadInput> {
+};
+
+TEST_P(CliBadMeshTest, IsRefusedWithoutOutput) {
+  const testing::BadInput& bad = GetParam();
+  const std::string path = folder_ + "/" + bad.file;
+  testing::WriteText(path, bad.contents);
+  for (const std::string& command :
+       {"energy --input=" + path + " --per_vertex=" + folder_ + "/out.ply",
+        "minimize --input=" + path + " --output=" + folder_ + "/out.ply"}) {
+    const Result r = RunWillmore(command, folder_);
+    EXPECT_EQ(r.status, 1) << command;
+    EXPECT_EQ(r.err.rfind("willmore: error: " + path + ": ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(bad.expected), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_FALSE(Exists(folder_ + "/out.ply")) << command;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    AllKinds, CliBadMeshTest, ::testing::ValuesIn(testing::BadMeshes()),
+    [](const ::testing::TestParamInfo<testing::BadInput>& info) {
+      return std::string(info.param.name);
+    });
+
+// Same input, options and thread count: the same bytes out.
+TEST_F(CliTest, RepeatedRunsAreBitIdentical) {
+  TriangleMesh noisy = Icosphere(3);
+  PerturbVertices(0.02, 6, &noisy);
+  WriteMesh(folder_ + "/n.obj", noisy);
+  std::string outputs[2];
+  for (int run = 0; run < 2; ++run) {
+    const std::string out = folder_ + "/run" + std::to_string(run) + ".obj";
+    const Result r =
+        RunWillmore("minimize --input=" + folder_ + "/n.obj --output=" + out +
+                        " --solver=lbfgs --max_iterations=30 --num_threads=2",
+                    folder_);
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::ifstream file(out, std::ios::binary);
+    std::stringstream bytes;
+    bytes << file.rdbuf();
+    outputs[run] = bytes.str();
+  }
+  EXPECT_FALSE(outputs[0].empty());
+  EXPECT_EQ(outputs[0], outputs[1]);
+}
 
 TEST_F(CliTest, OutputEqualToInputNeedsOverwrite) {
   WriteMesh(folder_ + "/in.ply", Icosahedron());
