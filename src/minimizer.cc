@@ -225,7 +225,9 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
     flow.adaptive_dt = true;
     flow.solver = options;
     flow.steady_state_tolerance = options.function_tolerance;
-    return Flow(energy, fixed, flow, rules, positions);
+    summary = Flow(energy, fixed, flow, rules, positions);
+    MarkStallsAtSingularDiamonds(energy, options, *positions, &summary);
+    return summary;
   }
   ProgressTracker tracker(energy, fixed, rules, &summary);
   if (IsCeresProblemSolver(options.solver)) {
@@ -273,7 +275,30 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
     SetTermination(s.termination_type, s.message, &summary);
   }
   tracker.Finish(positions);
+  MarkStallsAtSingularDiamonds(energy, options, *positions, &summary);
   return summary;
+}
+
+void MarkStallsAtSingularDiamonds(const WillmoreEnergy& energy,
+                                  const SolverOptions& options,
+                                  const Eigen::Matrix3Xd& positions,
+                                  SolveSummary* summary) {
+  // At a cocircular diamond W has a kink: moving off it raises beta
+  // linearly, and the gradient there is zero (the singular rule, or the
+  // chord loss's quadratic guard).  Steps driven by the gradient then find
+  // no descent and the solver "converges" although W > 0.  A zero energy
+  // with cocircular diamonds (the cube) is a true minimum.
+  if (summary->termination != "CONVERGENCE") return;
+  if (summary->final_W <= 1e-9 * std::max(1.0, summary->initial_W)) return;
+  const int singular = energy.Statistics(positions).cocircular_edges;
+  if (singular == 0) return;
+  summary->termination = "STALLED";
+  summary->message =
+      SolverName(options.solver) + " came to rest with " +
+      std::to_string(singular) +
+      " diamonds at |sin beta| below the singular threshold, where W "
+      "has a kink that gradient steps cannot pass; lm or dogleg with "
+      "--residual=chord can move past them";
 }
 
 }  // namespace willmore

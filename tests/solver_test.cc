@@ -106,6 +106,33 @@ TEST(SolverTest, EnergyNeverRisesForAnySolver) {
   }
 }
 
+// A torus grid along its curvature lines: every quad is a cyclic trapezoid,
+// so 288 diamonds are exactly cocircular.  Nothing turns to NaN, a solver
+// that relies on the singular rule reports STALLED rather than convergence,
+// and dogleg on the chord residual makes progress.
+TEST(SolverTest, CocircularTorusGridStallsHonestlyAndChordDoglegMoves) {
+  const TriangleMesh torus = TorusOfRevolution(1, 0.3, 12, 24);
+  const WillmoreEnergy energy(BuildTopology(torus), EnergyOptions());
+  ASSERT_GT(energy.Statistics(torus.positions).cocircular_edges, 100);
+  const std::vector<char> fixed(torus.num_vertices(), 0);
+  for (const std::string& name : SolverNames()) {
+    SolverOptions options;
+    ASSERT_TRUE(ParseSolver(name, &options.solver));
+    StoppingRules rules;
+    rules.max_iterations = 30;
+    Eigen::Matrix3Xd x = torus.positions;
+    const SolveSummary summary = Minimize(energy, fixed, options, rules, &x);
+    EXPECT_TRUE(x.allFinite()) << name;
+    EXPECT_TRUE(std::isfinite(summary.final_W)) << name;
+    if (summary.final_W > 0.99 * summary.initial_W) {
+      EXPECT_NE(summary.termination, "CONVERGENCE") << name;
+    }
+    if (options.solver == SolverKind::kDogleg) {
+      EXPECT_LT(summary.final_W, 0.8 * summary.initial_W);
+    }
+  }
+}
+
 // The paper's torus: a coarse torus of revolution subdivided linearly
 // twice flows by backward Euler with W falling at every step, and it
 // fattens: (R + r)/(R - r) = R/r-ish falls from 3.76 toward the Clifford

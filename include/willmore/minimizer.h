@@ -72,6 +72,15 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
                       const SolverOptions& options, const StoppingRules& rules,
                       Eigen::Matrix3Xd* positions);
 
+// A gradient-driven solver can come to rest on cocircular diamonds, where
+// W has a kink, and call it convergence.  Such an ending (W > 0 with
+// singular diamonds left) is relabelled STALLED, with the count and a hint
+// (Minimize does this itself).
+void MarkStallsAtSingularDiamonds(const WillmoreEnergy& energy,
+                                  const SolverOptions& options,
+                                  const Eigen::Matrix3Xd& positions,
+                                  SolveSummary* summary);
+
 // The ceres::Solver::Options for a trust-region or line-search kind.
 ceres::Solver::Options CeresSolverOptions(const SolverOptions& options,
                                           int max_iterations);

@@ -29,7 +29,8 @@ struct IterationRecord {
 
 struct SolveSummary {
   std::vector<IterationRecord> trace;
-  // CONVERGENCE, NO_CONVERGENCE, FAILURE, TARGET_REACHED, TIME_LIMIT or
+  // CONVERGENCE, STALLED (came to rest on singular diamonds, see
+  // minimizer.h), NO_CONVERGENCE, FAILURE, TARGET_REACHED, TIME_LIMIT or
   // interrupted.
   std::string termination;
   std::string message;
