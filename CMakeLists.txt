@@ -13,6 +13,7 @@ option(WILLMORE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WILLMORE_BUILD_BENCHMARKS "Build the benchmark programs in tools/" ON)
 option(WILLMORE_NATIVE "Optimise for this machine's processor (-march=native)" OFF)
 option(WILLMORE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(WILLMORE_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 
 # Every dependency comes from Debian's packages (see tools/setup.sh).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -28,6 +29,12 @@ set(WILLMORE_WARNINGS -Wall -Wextra)
 add_compile_options(-fno-math-errno -fno-trapping-math)
 if(WILLMORE_NATIVE)
   add_compile_options(-march=native)
+endif()
+if(WILLMORE_FUZZ)
+  # Coverage for libFuzzer in every target, with the sanitizers.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined
+                      -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 if(WILLMORE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
@@ -74,9 +81,9 @@ target_link_libraries(willmore_core PUBLIC Eigen3::Eigen Ceres::ceres glog::glog
 target_compile_options(willmore_core PRIVATE ${WILLMORE_WARNINGS})
 
 # ---------------------------------------------------------------------------
-# The command-line front end.
-add_executable(willmore
-  src/cli/main.cc
+# The command-line front end: the commands as a library (the fuzzers use its
+# flag checks too) and a thin main().
+add_library(willmore_cli STATIC
   src/cli/command_registry.cc
   src/cli/energy_command.cc
   src/cli/energy_report.cc
@@ -85,7 +92,11 @@ add_executable(willmore
   src/cli/minimize_command.cc
   src/cli/flow_command.cc
 )
-target_link_libraries(willmore PRIVATE willmore_core gflags glog::glog)
+target_link_libraries(willmore_cli PUBLIC willmore_core gflags glog::glog)
+target_compile_options(willmore_cli PRIVATE ${WILLMORE_WARNINGS})
+
+add_executable(willmore src/cli/main.cc)
+target_link_libraries(willmore PRIVATE willmore_cli)
 target_compile_options(willmore PRIVATE ${WILLMORE_WARNINGS})
 set_target_properties(willmore PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
@@ -95,4 +106,7 @@ if(WILLMORE_BUILD_TESTS)
 endif()
 if(WILLMORE_BUILD_BENCHMARKS)
   add_subdirectory(tools)
+endif()
+if(WILLMORE_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -104,8 +104,9 @@ PolygonSoup ReadOff(const std::string& path, const std::string& contents) {
                        std::to_string(f));
     }
     long long corners = 0;
+    // Compare without forming corners + 1, which overflows for huge counts.
     if (!ParseInteger(tokens[0], &corners) || corners < 3 ||
-        static_cast<long long>(tokens.size()) < corners + 1) {
+        corners > static_cast<long long>(tokens.size()) - 1) {
       throw InputError(where() + "face " + std::to_string(f) +
                        " must list at least three vertex indices after its "
                        "corner count");

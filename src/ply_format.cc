@@ -3,6 +3,7 @@
 // Reads the `vertex` element's x, y, z (any numeric type, double precision
 // kept) and its other scalar properties, and the `face` element's
 // `vertex_indices` (or `vertex_index`) list.  Other elements are skipped.
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -82,6 +83,13 @@ struct PlyElement {
 };
 
 enum class PlyEncoding { kAscii, kBinaryLittleEndian, kBinaryBigEndian };
+
+// True for a whole number in [lo, hi]; checked before any conversion to an
+// integer type, which is undefined for values out of range (found by
+// tests/fuzz/mesh_loader_fuzzer.cc).
+bool IsWholeNumber(double value, double lo, double hi) {
+  return value >= lo && value <= hi && value == std::floor(value);
+}
 
 // Reads numbers from the body, in whichever encoding the header named.
 class PlyBodyReader {
@@ -240,9 +248,8 @@ PolygonSoup ReadPly(const std::string& path, const std::string& contents) {
     } else if (tokens[0] == "element") {
       PlyElement element;
       double count = -1;
-      if (tokens.size() != 3 || !ParseDouble(tokens[2], &count) || count < 0 ||
-          count != static_cast<long long>(count) ||
-          count > static_cast<double>(contents.size())) {
+      if (tokens.size() != 3 || !ParseDouble(tokens[2], &count) ||
+          !IsWholeNumber(count, 0, static_cast<double>(contents.size()))) {
         throw InputError(where() + "malformed element line");
       }
       element.name = std::string(tokens[1]);
@@ -320,15 +327,14 @@ PolygonSoup ReadPly(const std::string& path, const std::string& contents) {
         if (property.is_list) {
           const double count = body.Read(property.count_type);
           record_line = body.line();
-          if (count < 0 || count != static_cast<long long>(count) ||
-              count > 1e6) {
+          if (!IsWholeNumber(count, 0, 1e6)) {
             throw InputError(path + ": " + element.name + " " +
                              std::to_string(r) + ": bad list length");
           }
           for (long long i = 0; i < static_cast<long long>(count); ++i) {
             const double value = body.Read(property.type);
             if (p == face_list) {
-              if (value != static_cast<long long>(value)) {
+              if (!IsWholeNumber(value, -9e15, 9e15)) {
                 throw InputError(path + ": face " + std::to_string(r) +
                                  ": vertex index is not an integer");
               }

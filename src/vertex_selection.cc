@@ -10,9 +10,14 @@
 namespace willmore {
 namespace {
 
-// The numbers of an index file, each with its line.
 std::vector<std::pair<long long, int>> ReadIndexFile(const std::string& path) {
-  const std::string contents = ReadWholeFile(path);
+  return ParseIndexList(path, ReadWholeFile(path));
+}
+
+}  // namespace
+
+std::vector<std::pair<long long, int>> ParseIndexList(const std::string& path,
+                                                      const std::string& contents) {
   internal::LineReader lines(contents);
   std::string_view line;
   std::vector<std::pair<long long, int>> indices;
@@ -30,6 +35,8 @@ std::vector<std::pair<long long, int>> ReadIndexFile(const std::string& path) {
   }
   return indices;
 }
+
+namespace {
 
 // File number -> mesh index (identity for meshes made in memory).
 std::unordered_map<long long, std::vector<int>> Inverse(

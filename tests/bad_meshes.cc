@@ -28,6 +28,25 @@ const std::vector<BadInput>& BadMeshes() {
       BadInput{"GarbageObj", "g.obj", std::string("\x00\x01\xff\xfe\n\x7f", 6),
                "no faces"},
       BadInput{"GarbageStl", "g.stl", "\x01\x02\x03", "not a readable STL"},
+      // Found by the fuzzers: counts and indices beyond any integer type.
+      BadInput{"PlyHugeElementCount", "hc.ply",
+               "ply\nformat ascii 1.0\nelement vertex 3.3e50\nend_header\n",
+               "line 3: malformed element line"},
+      BadInput{"PlyHugeListCount", "hl.ply",
+               "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+               "property float y\nproperty float z\nelement face 1\n"
+               "property list uchar int vertex_indices\nend_header\n"
+               "0 0 0\n1 0 0\n0 1 0\n1e300 0 1 2\n",
+               "face 0: bad list length"},
+      BadInput{"PlyHugeIndex", "hi.ply",
+               "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+               "property float y\nproperty float z\nelement face 1\n"
+               "property list uchar double vertex_indices\nend_header\n"
+               "0 0 0\n1 0 0\n0 1 0\n3 0 1 1e300\n",
+               "face 0: vertex index is not an integer"},
+      BadInput{"OffHugeCornerCount", "hk.off",
+               "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n9223372036854775807 0 1 2\n",
+               "line 6: face 0 must list at least three vertex indices"},
       BadInput{"TruncatedOff", "t.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n",
                "truncated"},
       BadInput{"TruncatedPly", "t.ply",

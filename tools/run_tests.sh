@@ -2,7 +2,8 @@
 # The whole test suite: set-up and Release build (tools/setup.sh), the suite,
 # then the same suite built with AddressSanitizer and UndefinedBehaviorSanitizer
 # into build-asan/ (about four more minutes on two cores; skip it with
-# WILLMORE_SKIP_SANITIZERS=1).
+# WILLMORE_SKIP_SANITIZERS=1), then a 30-second fuzz smoke (10 s a target;
+# skip it with WILLMORE_SKIP_FUZZ=1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/setup.sh
@@ -12,4 +13,7 @@ if [ "${WILLMORE_SKIP_SANITIZERS:-0}" != 1 ]; then
     -DWILLMORE_SANITIZE=ON -DWILLMORE_WERROR=ON -DWILLMORE_BUILD_BENCHMARKS=OFF >/dev/null
   cmake --build build-asan --parallel "$(nproc)"
   ctest --test-dir build-asan --output-on-failure --timeout 600 -j "$(nproc)"
+fi
+if [ "${WILLMORE_SKIP_FUZZ:-0}" != 1 ]; then
+  tools/fuzz.sh 10
 fi

@@ -1,0 +1,33 @@
+// libFuzzer target: flagfile contents and selection files.
+//
+// The input is read as a flagfile (gflags parses it; our checks then judge
+// the values, as every command does before any work) and as a selection
+// index list.  Every outcome must be accepted values or a UsageError or
+// InputError: no crash.
+#include <cstdint>
+#include <string>
+
+#include <gflags/gflags.h>
+
+#include "../../src/cli/common_flags.h"
+#include "../../src/cli/solve_flags.h"
+#include "willmore/polygon_soup.h"
+#include "willmore/vertex_selection.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  using namespace willmore;
+  try {
+    ParseIndexList("fuzz.txt", text);
+  } catch (const InputError&) {
+  }
+  gflags::FlagSaver saver;  // restores every flag afterwards
+  gflags::ReadFlagsFromString(text, "fuzz", /*errors_are_fatal=*/false);
+  try {
+    cli::EnergyOptionsFromFlags();
+    cli::SolverOptionsFromFlags("lm");
+    cli::StoppingRulesFromFlags(FLAGS_max_iterations);
+  } catch (const cli::UsageError&) {
+  }
+  return 0;
+}

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (clang, ASan, UBSan) into build-fuzz/ and runs
+# each for SECONDS (default 600), starting from the seed corpus in
+# tests/fuzz/corpus/ and keeping what it finds in build-fuzz/corpus/ (the
+# checked-in seeds are never written).  Two targets run at a time.
+#   tools/fuzz.sh [SECONDS]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds="${1:-600}"
+CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DWILLMORE_FUZZ=ON -DWILLMORE_BUILD_TESTS=OFF -DWILLMORE_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build build-fuzz --parallel "$(nproc)"
+mkdir -p build-fuzz/artifacts
+run() {
+  local name="$1"
+  mkdir -p "build-fuzz/corpus/$name"
+  build-fuzz/tests/fuzz/"$name"_fuzzer "build-fuzz/corpus/$name" "tests/fuzz/corpus/$name" \
+    -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
+    -artifact_prefix=build-fuzz/artifacts/"$name"- > "build-fuzz/$name.log" 2>&1 &&
+    echo "fuzz: $name: $(grep -E 'stat::number_of_executed_units' "build-fuzz/$name.log" | tail -1) in ${seconds}s, no crash" ||
+    { echo "fuzz: $name FAILED, see build-fuzz/$name.log"; tail -30 "build-fuzz/$name.log"; return 1; }
+}
+status=0
+run mesh_loader & p1=$!
+run energy & p2=$!
+wait $p1 || status=1
+wait $p2 || status=1
+run flags || status=1
+exit $status
