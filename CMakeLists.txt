@@ -73,6 +73,7 @@ add_library(willmore_core
   src/semi_implicit.cc
   src/minimizer.cc
   src/flow.cc
+  src/flow_checkpoint.cc
 )
 target_include_directories(willmore_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -53,15 +53,23 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
     problem->AddProximalTerms(&target, &dt);
   }
 
-  if (!tracker.Record(0, *positions, dt, true)) {
+  int first_step = 1;
+  int consecutive_rejections = 0;
+  int accepted_steps = 0;
+  if (options.resume != nullptr) {
+    first_step = options.resume->step + 1;
+    consecutive_rejections = options.resume->consecutive_rejections;
+    accepted_steps = options.resume->accepted_steps;
+    dt = options.resume->dt;
+  }
+  if (!tracker.Record(first_step - 1, *positions, dt, true)) {
     tracker.Finish(positions);
     return summary;
   }
   double W = tracker.last_W();
-  int consecutive_rejections = 0;
-  int accepted_steps = 0;
   Eigen::Matrix3Xd candidate;
-  for (int step = 1; step <= rules.max_iterations; ++step) {
+  FlowState state{first_step - 1, accepted_steps, consecutive_rejections, dt};
+  for (int step = first_step; step <= rules.max_iterations; ++step) {
     const double step_dt = dt;
     bool ok = true;
     switch (options.integrator) {
@@ -99,6 +107,11 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
       ++consecutive_rejections;
       if (options.adaptive_dt) dt /= 4;
     }
+    state = FlowState{step, accepted_steps, consecutive_rejections, dt};
+    if (options.checkpoint && options.checkpoint_every > 0 &&
+        step % options.checkpoint_every == 0) {
+      options.checkpoint(state, *positions);
+    }
     if (!tracker.Record(step, *positions, step_dt, accepted)) break;
     if (!ok && !options.adaptive_dt) {
       summary.termination = "FAILURE";
@@ -131,6 +144,10 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
       summary.message = "W stopped decreasing (steady state)";
       break;
     }
+  }
+  // A flow stopped by a signal leaves a checkpoint of where it stood.
+  if (summary.termination == "interrupted" && options.checkpoint) {
+    options.checkpoint(state, *positions);
   }
   if (summary.termination.empty()) {
     summary.termination = "NO_CONVERGENCE";

@@ -16,8 +16,8 @@ std::vector<std::pair<long long, int>> ReadIndexFile(const std::string& path) {
 
 }  // namespace
 
-std::vector<std::pair<long long, int>> ParseIndexList(const std::string& path,
-                                                      const std::string& contents) {
+std::vector<std::pair<long long, int>> ParseIndexList(
+    const std::string& path, const std::string& contents) {
   internal::LineReader lines(contents);
   std::string_view line;
   std::vector<std::pair<long long, int>> indices;

@@ -22,16 +22,26 @@ bool ParseResidualForm(const std::string& text, ResidualForm* form) {
   return true;
 }
 
+namespace {
+
+ceres::Problem::Options ProblemOptions() {
+  ceres::Problem::Options options;
+  // The two weighted losses are shared by all blocks and owned here.
+  options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  // No block is ever removed.
+  options.enable_fast_removal = false;
+  return options;
+}
+
+}  // namespace
+
 WillmoreProblem::WillmoreProblem(const WillmoreEnergy& energy,
                                  const std::vector<char>& fixed,
                                  ResidualForm form, Eigen::Matrix3Xd* positions)
-    : positions_(positions), fixed_(fixed) {
-  ceres::Problem::Options options;
-  options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  // The energy is evaluated term by term; no block is removed later.
-  options.enable_fast_removal = false;
-  problem_ = std::make_unique<ceres::Problem>(options);
-  chord_loss_ = std::make_unique<ChordLoss>();
+    : problem_(std::make_unique<ceres::Problem>(ProblemOptions())),
+      chord_loss_(std::make_unique<ChordLoss>()),
+      positions_(positions),
+      fixed_(fixed) {
   ceres::LossFunction* base =
       form == ResidualForm::kChord ? chord_loss_.get() : nullptr;
   // Weights are the number of counted endpoints: 1 or 2.

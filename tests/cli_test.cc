@@ -254,6 +254,53 @@ INSTANTIATE_TEST_SUITE_P(
       return std::string(info.param.name);
     });
 
+TEST_F(CliTest, ResumedFlowMatchesAnUninterruptedOne) {
+  TriangleMesh noisy = Icosphere(2);
+  PerturbVertices(0.02, 3, &noisy);
+  WriteMesh(folder_ + "/n.obj", noisy);
+  const std::string common =
+      "flow --input=" + folder_ + "/n.obj --dt=1e-3 --adaptive_dt ";
+  ASSERT_EQ(
+      RunWillmore(common + "--steps=8 --output=" + folder_ + "/straight.obj",
+                  folder_)
+          .status,
+      0);
+  ASSERT_EQ(RunWillmore(common + "--steps=3 --output=" + folder_ +
+                            "/part.obj --checkpoint=" + folder_ +
+                            "/c.bin --checkpoint_every=3",
+                        folder_)
+                .status,
+            0);
+  const Result resumed =
+      RunWillmore(common + "--steps=8 --output=" + folder_ +
+                      "/resumed.obj --resume=" + folder_ + "/c.bin",
+                  folder_);
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  auto bytes = [](const std::string& path) {
+    std::ifstream file(path, std::ios::binary);
+    std::stringstream text;
+    text << file.rdbuf();
+    return text.str();
+  };
+  EXPECT_EQ(bytes(folder_ + "/resumed.obj"), bytes(folder_ + "/straight.obj"));
+  // A checkpoint of another mesh, or no checkpoint at all, is refused.
+  const Result other =
+      RunWillmore("flow --input=" + folder_ + "/ico.obj --output=" + folder_ +
+                      "/x.obj --resume=" + folder_ + "/c.bin",
+                  folder_);
+  EXPECT_NE(other.status, 0);
+  EXPECT_NE(other.err.find("belongs to another mesh"), std::string::npos)
+      << other.err;
+  const Result garbage =
+      RunWillmore("flow --input=" + folder_ + "/ico.obj --output=" + folder_ +
+                      "/x.obj --resume=" + folder_ + "/ico.obj",
+                  folder_);
+  EXPECT_NE(garbage.err.find("not a willmore flow checkpoint"),
+            std::string::npos)
+      << garbage.err;
+  EXPECT_FALSE(Exists(folder_ + "/x.obj"));
+}
+
 // Same input, options and thread count: the same bytes out.
 TEST_F(CliTest, RepeatedRunsAreBitIdentical) {
   TriangleMesh noisy = Icosphere(3);

@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "willmore/flow.h"
 #include "willmore/minimizer.h"
+#include "willmore/polygon_soup.h"
 #include "willmore/shapes.h"
 #include "willmore/topology.h"
 #include "willmore/vertex_constraints.h"
@@ -209,6 +211,73 @@ TEST(FlowTest, FixedStepForwardEulerAndSnapshots) {
   EXPECT_EQ(summary.trace.size(), 7u);
   EXPECT_EQ(snapshots, 3);
   EXPECT_LT(summary.final_W, summary.initial_W);
+}
+
+}  // namespace
+}  // namespace willmore
+
+namespace willmore {
+namespace {
+
+// A flow stopped at a checkpoint and resumed ends at exactly the positions
+// of an uninterrupted flow.
+TEST(FlowTest, ResumedFlowEndsWhereAnUninterruptedOneDoes) {
+  TriangleMesh mesh = Icosphere(2);
+  PerturbVertices(0.03, 8, &mesh);
+  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
+  const std::vector<char> fixed(mesh.num_vertices(), 0);
+  for (Integrator integrator :
+       {Integrator::kSemiImplicit, Integrator::kBackwardEuler}) {
+    FlowOptions flow;
+    flow.integrator = integrator;
+    flow.solver.solver = SolverKind::kLevenbergMarquardt;
+    flow.dt = 1e-3;
+    flow.adaptive_dt = true;
+    flow.inner_iterations = 3;
+    StoppingRules rules;
+    rules.max_iterations = 9;
+    Eigen::Matrix3Xd straight = mesh.positions;
+    Flow(energy, fixed, flow, rules, &straight);
+
+    FlowState saved;
+    Eigen::Matrix3Xd saved_positions;
+    flow.checkpoint_every = 4;
+    flow.checkpoint = [&](const FlowState& state, const Eigen::Matrix3Xd& x) {
+      if (state.step == 4) {
+        saved = state;
+        saved_positions = x;
+      }
+    };
+    Eigen::Matrix3Xd first = mesh.positions;
+    StoppingRules first_rules = rules;
+    first_rules.max_iterations = 5;
+    Flow(energy, fixed, flow, first_rules, &first);
+    ASSERT_EQ(saved.step, 4);
+    flow.checkpoint = nullptr;
+    flow.resume = &saved;
+    Eigen::Matrix3Xd resumed = saved_positions;
+    const SolveSummary summary = Flow(energy, fixed, flow, rules, &resumed);
+    EXPECT_EQ(summary.trace.front().iteration, 4);
+    EXPECT_EQ(resumed, straight) << IntegratorName(integrator);
+  }
+}
+
+TEST(FlowCheckpointTest, RoundTripAndRefusals) {
+  const std::string folder = "/tmp";
+  const TriangleMesh mesh = Icosphere(1);
+  const FlowState state{7, 5, 1, 0.125};
+  const std::string path = folder + "/willmore_checkpoint_test.bin";
+  WriteFlowCheckpoint(path, mesh, state, mesh.positions);
+  FlowState back;
+  Eigen::Matrix3Xd x;
+  ReadFlowCheckpoint(path, mesh, &back, &x);
+  EXPECT_EQ(back.step, 7);
+  EXPECT_EQ(back.accepted_steps, 5);
+  EXPECT_EQ(back.consecutive_rejections, 1);
+  EXPECT_EQ(back.dt, 0.125);
+  EXPECT_EQ(x, mesh.positions);
+  EXPECT_THROW(ReadFlowCheckpoint(path, Icosphere(2), &back, &x), InputError);
+  std::remove(path.c_str());
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The whole test suite: set-up and Release build (tools/setup.sh), the suite,
+# The whole test suite: set-up and Release build (tools/setup.sh), static
+# analysis of src/ (tools/static_analysis.sh), the suite,
 # then the same suite built with AddressSanitizer and UndefinedBehaviorSanitizer
 # into build-asan/ (about four more minutes on two cores; skip it with
 # WILLMORE_SKIP_SANITIZERS=1), then a 30-second fuzz smoke (10 s a target;
@@ -7,6 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/setup.sh
+tools/static_analysis.sh
 ctest --test-dir build --output-on-failure --timeout 600
 if [ "${WILLMORE_SKIP_SANITIZERS:-0}" != 1 ]; then
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "willmore/flow_checkpoint.h"
 #include "willmore/minimizer.h"
 
 namespace willmore {
@@ -40,6 +41,14 @@ struct FlowOptions {
   // Called after every `snapshot_every`-th accepted step.
   int snapshot_every = 0;
   std::function<void(int step, const Eigen::Matrix3Xd& positions)> snapshot;
+  // Called with the whole state after every `checkpoint_every`-th step
+  // (accepted or not); resuming from that state continues identically.
+  int checkpoint_every = 0;
+  std::function<void(const FlowState& state, const Eigen::Matrix3Xd& positions)>
+      checkpoint;
+  // Start from this state (and the positions given to Flow) instead of
+  // step 0; rules.max_iterations still counts from step 0.
+  const FlowState* resume = nullptr;
 };
 
 // rules.max_iterations is the number of steps (accepted or rejected).

@@ -21,8 +21,8 @@ std::vector<char> FreeVerticesFromFile(const std::string& path,
 
 // The numbers of an index file's `contents`, each with its line; throws
 // InputError naming `path` and the line of the first bad entry.
-std::vector<std::pair<long long, int>> ParseIndexList(const std::string& path,
-                                                      const std::string& contents);
+std::vector<std::pair<long long, int>> ParseIndexList(
+    const std::string& path, const std::string& contents);
 
 // All vertices of the listed faces (the paper's "blue triangles").
 std::vector<char> FreeFaceVerticesFromFile(const std::string& path,

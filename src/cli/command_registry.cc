@@ -37,9 +37,17 @@ const std::vector<Command>& Commands() {
                        "repair",
                        "overwrite"};
   const Flags minimization = {"max_iterations", "dt"};
-  const Flags flow = {
-      "integrator",       "dt",          "steps",          "adaptive_dt",
-      "inner_iterations", "fixed_rings", "snapshot_every", "snapshot_dir"};
+  const Flags flow = {"integrator",
+                      "dt",
+                      "steps",
+                      "adaptive_dt",
+                      "inner_iterations",
+                      "fixed_rings",
+                      "snapshot_every",
+                      "snapshot_dir",
+                      "checkpoint",
+                      "checkpoint_every",
+                      "resume"};
   const Flags selection = {"free_vertices", "free_faces", "free_sphere",
                            "free_property"};
   static const std::vector<Command> commands = {

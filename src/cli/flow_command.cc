@@ -9,6 +9,7 @@
 #include "common_flags.h"
 #include "solve_flags.h"
 #include "willmore/flow.h"
+#include "willmore/flow_checkpoint.h"
 #include "willmore/mesh_io.h"
 #include "willmore/mesh_measures.h"
 #include "willmore/topology.h"
@@ -27,6 +28,14 @@ DEFINE_int32(inner_iterations, 50,
 DEFINE_int32(snapshot_every, 0,
              "Write the mesh every this many accepted steps.");
 DEFINE_string(snapshot_dir, "", "Folder for the snapshots (must exist).");
+DEFINE_string(
+    checkpoint, "",
+    "Write the flow's whole state here every --checkpoint_every steps "
+    "and when stopped by a signal.");
+DEFINE_int32(checkpoint_every, 10, "Steps between checkpoints.");
+DEFINE_string(resume, "",
+              "Continue the flow from this checkpoint (of the same --input); "
+              "--steps still counts from the start.");
 
 namespace willmore {
 namespace cli {
@@ -70,6 +79,11 @@ int RunFlowPipeline(const std::string& command_name, bool denoise) {
   if (!(FLAGS_dt > 0)) throw UsageError("--dt must be > 0");
   if (FLAGS_inner_iterations <= 0)
     throw UsageError("--inner_iterations must be > 0");
+  if (FLAGS_checkpoint_every <= 0) {
+    throw UsageError("--checkpoint_every must be > 0");
+  }
+  if (!FLAGS_checkpoint.empty())
+    CheckOutputPath("checkpoint", FLAGS_checkpoint);
   if (FLAGS_snapshot_every < 0)
     throw UsageError("--snapshot_every must be >= 0");
   flow.dt = FLAGS_dt;
@@ -96,6 +110,18 @@ int RunFlowPipeline(const std::string& command_name, bool denoise) {
     throw UsageError(FLAGS_input + ": no vertex is free to move");
   }
   TriangleMesh result = input;
+  FlowState resumed;
+  if (!FLAGS_resume.empty()) {
+    ReadFlowCheckpoint(FLAGS_resume, input, &resumed, &result.positions);
+    flow.resume = &resumed;
+  }
+  if (!FLAGS_checkpoint.empty()) {
+    flow.checkpoint_every = FLAGS_checkpoint_every;
+    flow.checkpoint = [&](const FlowState& state,
+                          const Eigen::Matrix3Xd& positions) {
+      WriteFlowCheckpoint(FLAGS_checkpoint, input, state, positions);
+    };
+  }
   flow.snapshot_every = FLAGS_snapshot_every;
   flow.snapshot = [&](int step, const Eigen::Matrix3Xd& positions) {
     TriangleMesh snapshot = input;
