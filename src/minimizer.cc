@@ -94,6 +94,20 @@ class FreeVertexEnergy : public ceres::FirstOrderFunction {
   mutable Eigen::Matrix3Xd gradient_;  // kept to avoid reallocation
 };
 
+// The squared mean length of the edges of the energy's diamonds.
+double MeanInteriorEdgeLengthSquared(const WillmoreEnergy& energy,
+                                     const Eigen::Matrix3Xd& x) {
+  double sum = 0;
+  for (const DiamondTerm& term : energy.diamond_terms()) {
+    sum += (x.col(term.diamond.i()) - x.col(term.diamond.j())).norm();
+  }
+  const double mean =
+      energy.diamond_terms().empty()
+          ? 1.0
+          : sum / static_cast<double>(energy.diamond_terms().size());
+  return mean * mean;
+}
+
 int Threads(int requested) {
   if (requested > 0) return requested;
   return std::max(1u, std::thread::hardware_concurrency());
@@ -221,7 +235,8 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
   if (options.solver == SolverKind::kSemiImplicit) {
     FlowOptions flow;
     flow.integrator = Integrator::kSemiImplicit;
-    flow.dt = options.initial_dt;
+    flow.dt = options.relative_initial_dt *
+              MeanInteriorEdgeLengthSquared(energy, *positions);
     flow.adaptive_dt = true;
     flow.solver = options;
     flow.steady_state_tolerance = options.function_tolerance;

@@ -282,3 +282,67 @@ TEST(FlowCheckpointTest, RoundTripAndRefusals) {
 
 }  // namespace
 }  // namespace willmore
+
+namespace willmore {
+namespace {
+
+// The same mesh at 1e-6 and 1e6: the same W, and the default minimisation
+// (semi-implicit, dt relative to the edge length) gives the same result up
+// to scale.
+TEST(SolverTest, ResultsScaleWithTheMesh) {
+  TriangleMesh mesh = Icosphere(2);
+  PerturbVertices(0.03, 12, &mesh);
+  const MeshTopology topology = BuildTopology(mesh);
+  const WillmoreEnergy energy(topology, EnergyOptions());
+  const std::vector<char> fixed(mesh.num_vertices(), 0);
+  StoppingRules rules;
+  rules.max_iterations = 12;
+  Eigen::Matrix3Xd reference = mesh.positions;
+  const SolveSummary base =
+      Minimize(energy, fixed, SolverOptions(), rules, &reference);
+  for (double scale : {1e-6, 1e6}) {
+    Eigen::Matrix3Xd x = scale * mesh.positions;
+    EXPECT_NEAR(energy.Evaluate(x), energy.Evaluate(mesh.positions),
+                1e-12 * energy.Evaluate(mesh.positions));
+    const SolveSummary scaled =
+        Minimize(energy, fixed, SolverOptions(), rules, &x);
+    EXPECT_EQ(scaled.trace.size(), base.trace.size()) << scale;
+    EXPECT_NEAR(scaled.final_W, base.final_W, 1e-9 * base.initial_W) << scale;
+    EXPECT_LT((x / scale - reference).norm(), 1e-9 * reference.norm()) << scale;
+  }
+}
+
+// Rough starts with nearly folded diamonds (beta close to pi): a vertex
+// pushed through the surface.  Every solver stays finite and lowers W.
+TEST(SolverTest, NearlyFoldedDiamondsAreHandled) {
+  TriangleMesh mesh = Icosphere(2);
+  // Fold one diamond over: put its l next to its k, so that the triangles
+  // (i, j, l) and (j, i, k) almost coincide with opposite orientations.
+  const Diamond folded = BuildTopology(mesh).diamonds[7];
+  mesh.positions.col(folded.l()) =
+      mesh.positions.col(folded.k()) + 0.02 * Eigen::Vector3d(0.3, -0.2, 0.5);
+  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
+  double max_beta = 0;
+  for (const DiamondTerm& term : energy.diamond_terms()) {
+    const auto& c = term.diamond.cycle;
+    max_beta = std::max(
+        max_beta,
+        DiamondAngle(mesh.positions.col(c[0]), mesh.positions.col(c[1]),
+                     mesh.positions.col(c[2]), mesh.positions.col(c[3])));
+  }
+  ASSERT_GT(max_beta, 3.0);
+  const std::vector<char> fixed(mesh.num_vertices(), 0);
+  for (const std::string& name : SolverNames()) {
+    SolverOptions options;
+    ASSERT_TRUE(ParseSolver(name, &options.solver));
+    StoppingRules rules;
+    rules.max_iterations = 10;
+    Eigen::Matrix3Xd x = mesh.positions;
+    const SolveSummary summary = Minimize(energy, fixed, options, rules, &x);
+    EXPECT_TRUE(x.allFinite()) << name;
+    EXPECT_LT(summary.final_W, summary.initial_W) << name;
+  }
+}
+
+}  // namespace
+}  // namespace willmore

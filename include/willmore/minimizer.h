@@ -58,8 +58,12 @@ struct SolverOptions {
       SemiImplicitLinearSolver::kLdlt;
   // 0: the hardware's thread count.
   int num_threads = 0;
-  // First dt of the semi-implicit scheme's flow to a steady state.
-  double initial_dt = 1e-2;
+  // First dt of the semi-implicit scheme's flow to a steady state, in units
+  // of the squared mean length of the interior edges.  The step scales like
+  // length^2 (K ~ 1/length^2, grad W ~ 1/length), so a relative dt makes the
+  // minimisation scale-equivariant: the mesh scaled by s gives the result
+  // scaled by s.  2 is dt = 0.0086 on ico4.
+  double relative_initial_dt = 2.0;
   // Relative decrease of W below which a solver has converged.
   double function_tolerance = 1e-14;
   double gradient_tolerance = 1e-12;

@@ -36,7 +36,7 @@ const std::vector<Command>& Commands() {
                        "trace",
                        "repair",
                        "overwrite"};
-  const Flags minimization = {"max_iterations", "dt"};
+  const Flags minimization = {"max_iterations", "relative_dt"};
   const Flags flow = {"integrator",
                       "dt",
                       "steps",

@@ -27,8 +27,12 @@ DEFINE_string(free_sphere, "",
 DEFINE_string(free_property, "",
               "restore: a PLY vertex property; non-zero means free.");
 DEFINE_double(dt, 1e-2,
-              "flow: the time step; minimize: the first time step of the "
-              "semi-implicit scheme's adaptive flow to a steady state.");
+              "flow: the time step (in the mesh's units of length squared).");
+DEFINE_double(
+    relative_dt, 2.0,
+    "minimize, restore: the first time step of the semi-implicit "
+    "scheme's adaptive flow to a steady state, in units of the squared "
+    "mean edge length (so that results scale with the mesh).");
 
 namespace willmore {
 namespace cli {
@@ -60,8 +64,8 @@ int RunMinimization(const std::string& command_name,
   const bool automatic = FLAGS_solver.empty() || FLAGS_solver == "auto";
   SolverOptions solver =
       SolverOptionsFromFlags(automatic ? "semi-implicit" : FLAGS_solver);
-  if (!(FLAGS_dt > 0)) throw UsageError("--dt must be > 0");
-  solver.initial_dt = FLAGS_dt;
+  if (!(FLAGS_relative_dt > 0)) throw UsageError("--relative_dt must be > 0");
+  solver.relative_initial_dt = FLAGS_relative_dt;
   const StoppingRules rules = StoppingRulesFromFlags(FLAGS_max_iterations);
   CheckOutputFlags();
   MeshRepairReport repair;
