@@ -63,3 +63,46 @@ TEST(LinearizedOperatorTest, CocircularDiamondsDropOut) {
 
 }  // namespace
 }  // namespace willmore
+
+namespace willmore {
+namespace {
+
+// Found by tests/fuzz/energy_fuzzer.cc: a planar fan with collinear points
+// and two nearly folded diamonds (beta ~ pi, sin beta ~ 1e-6), where the
+// gradient is a small difference of terms of order 1/sin beta.  K X must
+// still match it to roundoff of those terms.
+TEST(LinearizedOperatorTest, FoldedFanFoundByTheFuzzer) {
+  TriangleMesh mesh;
+  mesh.positions.resize(3, 4);
+  mesh.positions.col(0) << 0.09375, 0, 0;
+  mesh.positions.col(1) << 244, 0, 0.65625;
+  mesh.positions.col(2) << 0, 0, 0;
+  mesh.positions.col(3) << 0.578125, 0, 0;
+  mesh.triangles.resize(3, 3);
+  mesh.triangles.col(0) << 0, 3, 1;
+  mesh.triangles.col(1) << 2, 0, 1;
+  mesh.triangles.col(2) << 3, 2, 1;
+  EnergyOptions options;
+  options.boundary = BoundaryMode::kFree;
+  const WillmoreEnergy energy(BuildTopology(mesh), options);
+  Eigen::Matrix3Xd gradient;
+  energy.Evaluate(mesh.positions, &gradient);
+  const Eigen::SparseMatrix<double> K =
+      LinearizedOperator(energy, mesh.positions);
+  const Eigen::MatrixXd KX = K * mesh.positions.transpose();
+  double terms = 1;
+  DiamondAngleDerivative d;
+  for (const DiamondTerm& term : energy.diamond_terms()) {
+    Eigen::Vector3d p[4];
+    for (int m = 0; m < 4; ++m)
+      p[m] = mesh.positions.col(term.diamond.cycle[m]);
+    const Eigen::Vector3d* points[4] = {&p[0], &p[1], &p[2], &p[3]};
+    DiamondAngleAndDerivative(points, energy.singular_sin_threshold(), &d);
+    terms +=
+        term.weight * d.coefficients.cwiseAbs().sum() * mesh.positions.norm();
+  }
+  EXPECT_LT((KX - Eigen::MatrixXd(gradient.transpose())).norm(), 1e-12 * terms);
+}
+
+}  // namespace
+}  // namespace willmore

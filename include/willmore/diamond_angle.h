@@ -118,18 +118,41 @@ struct DiamondFrame {
   double cos_beta;
   double sin_beta;
 
+  // The arithmetic is written out exactly as in the batched kernel
+  // (src/diamond_batch.h), so that both decide the singular rule on the
+  // very same sin beta: K (built from this frame) and the gradient (from
+  // the batch) never disagree about which diamonds are singular.
   explicit DiamondFrame(const Eigen::Vector3d* const p[4]) {
+    double u[4][3];
     for (int m = 0; m < 4; ++m) {
-      edge[m] = *p[(m + 1) % 4] - *p[m];
-      inverse_length[m] = 1.0 / edge[m].norm();
-      unit[m] = edge[m] * inverse_length[m];
+      const Eigen::Vector3d& from = *p[m];
+      const Eigen::Vector3d& to = *p[(m + 1) & 3];
+      double e[3];
+      for (int c = 0; c < 3; ++c) e[c] = to[c] - from[c];
+      inverse_length[m] =
+          1.0 / std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+      for (int c = 0; c < 3; ++c) u[m][c] = e[c] * inverse_length[m];
+      edge[m] = Eigen::Vector3d(e[0], e[1], e[2]);
+      unit[m] = Eigen::Vector3d(u[m][0], u[m][1], u[m][2]);
     }
     // Q = (A B)(C D) with u v = (-<u,v>, u x v) for imaginary u, v.
-    const double r1 = -unit[0].dot(unit[1]), r2 = -unit[2].dot(unit[3]);
-    const Eigen::Vector3d i1 = unit[0].cross(unit[1]),
-                          i2 = unit[2].cross(unit[3]);
-    cos_beta = i1.dot(i2) - r1 * r2;                       // -Re Q
-    sin_beta = (r1 * i2 + r2 * i1 + i1.cross(i2)).norm();  // |Im Q|
+    const double r1 =
+        -(u[0][0] * u[1][0] + u[0][1] * u[1][1] + u[0][2] * u[1][2]);
+    const double r2 =
+        -(u[2][0] * u[3][0] + u[2][1] * u[3][1] + u[2][2] * u[3][2]);
+    const double i1[3] = {u[0][1] * u[1][2] - u[0][2] * u[1][1],
+                          u[0][2] * u[1][0] - u[0][0] * u[1][2],
+                          u[0][0] * u[1][1] - u[0][1] * u[1][0]};
+    const double i2[3] = {u[2][1] * u[3][2] - u[2][2] * u[3][1],
+                          u[2][2] * u[3][0] - u[2][0] * u[3][2],
+                          u[2][0] * u[3][1] - u[2][1] * u[3][0]};
+    cos_beta =
+        i1[0] * i2[0] + i1[1] * i2[1] + i1[2] * i2[2] - r1 * r2;  // -Re Q
+    const double q[3] = {
+        r1 * i2[0] + r2 * i1[0] + i1[1] * i2[2] - i1[2] * i2[1],
+        r1 * i2[1] + r2 * i1[1] + i1[2] * i2[0] - i1[0] * i2[2],
+        r1 * i2[2] + r2 * i1[2] + i1[0] * i2[1] - i1[1] * i2[0]};
+    sin_beta = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);  // |Im Q|
   }
 
   double beta() const { return Atan2NonNegative(sin_beta, cos_beta); }
@@ -158,8 +181,11 @@ struct DiamondFrame {
 
   void Dots(double dot[4][4]) const {
     for (int m = 0; m < 4; ++m) {
-      for (int n = m + 1; n < 4; ++n)
-        dot[m][n] = dot[n][m] = unit[m].dot(unit[n]);
+      for (int n = m + 1; n < 4; ++n) {
+        dot[m][n] = dot[n][m] = unit[m][0] * unit[n][0] +
+                                unit[m][1] * unit[n][1] +
+                                unit[m][2] * unit[n][2];
+      }
     }
   }
 };

@@ -4,7 +4,8 @@
 // Bytes become 4 to 19 vertices (coordinates from 16-bit integers, so that
 // they are finite but may coincide) and up to 32 triangles.  A mesh the
 // validator accepts must give a finite W, W_v, gradient and K under every
-// boundary convention, and K X must reproduce the gradient.
+// boundary convention, and K X must reproduce the gradient to roundoff of
+// the terms that make it up.
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -48,10 +49,29 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const double W = energy.Evaluate(mesh.positions, &gradient);
     if (!std::isfinite(W) || !gradient.allFinite()) __builtin_trap();
     if (!energy.VertexEnergies(mesh.positions).allFinite()) __builtin_trap();
-    const Eigen::SparseMatrix<double> K = LinearizedOperator(energy, mesh.positions);
+    const Eigen::SparseMatrix<double> K =
+        LinearizedOperator(energy, mesh.positions);
     const Eigen::MatrixXd KX = K * mesh.positions.transpose();
-    const double scale = 1 + gradient.norm() + K.norm() * mesh.positions.norm();
-    if (!((KX - Eigen::MatrixXd(gradient.transpose())).norm() <= 1e-9 * scale)) {
+    // Near folded diamonds (beta ~ pi) the gradient is a small difference of
+    // terms of order 1/sin beta, so K X and the gradient can only agree to
+    // roundoff of those terms: measure against their absolute sum.
+    double terms = 1;
+    DiamondAngleDerivative d;
+    for (const DiamondTerm& term : energy.diamond_terms()) {
+      Eigen::Vector3d p[4];
+      for (int m = 0; m < 4; ++m)
+        p[m] = mesh.positions.col(term.diamond.cycle[m]);
+      const Eigen::Vector3d* points[4] = {&p[0], &p[1], &p[2], &p[3]};
+      DiamondAngleAndDerivative(points, energy.singular_sin_threshold(), &d);
+      for (int s = 0; s < 4; ++s) {
+        for (int m = 0; m < 4; ++m) {
+          terms += term.weight * std::abs(d.coefficients(s, m)) *
+                   ((p[(m + 1) % 4] - p[m]).norm() + mesh.positions.norm());
+        }
+      }
+    }
+    if (!((KX - Eigen::MatrixXd(gradient.transpose())).norm() <=
+          1e-12 * terms)) {
       __builtin_trap();
     }
   }

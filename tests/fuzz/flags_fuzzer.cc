@@ -4,10 +4,10 @@
 // the values, as every command does before any work) and as a selection
 // index list.  Every outcome must be accepted values or a UsageError or
 // InputError: no crash.
+#include <gflags/gflags.h>
+
 #include <cstdint>
 #include <string>
-
-#include <gflags/gflags.h>
 
 #include "../../src/cli/common_flags.h"
 #include "../../src/cli/solve_flags.h"
@@ -20,6 +20,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     ParseIndexList("fuzz.txt", text);
   } catch (const InputError&) {
+  }
+  // gflags acts on its own flags (--help*, --version, --flagfile,
+  // --fromenv, ...) by printing, reading other files or exiting the
+  // process: gflags' behaviour, not the checks fuzzed here.
+  for (const char* builtin : {"help", "version", "flagfile", "fromenv"}) {
+    if (text.find(builtin) != std::string::npos) return 0;
   }
   gflags::FlagSaver saver;  // restores every flag afterwards
   gflags::ReadFlagsFromString(text, "fuzz", /*errors_are_fatal=*/false);

@@ -39,7 +39,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       options.repair = repair;
       const TriangleMesh mesh = BuildTriangleMesh(soup, "fuzz", options);
       const MeshTopology topology = BuildTopology(mesh);
-      const double W = WillmoreEnergy(topology, EnergyOptions()).Evaluate(mesh.positions);
+      const double W =
+          WillmoreEnergy(topology, EnergyOptions()).Evaluate(mesh.positions);
       if (std::isnan(W)) __builtin_trap();
     } catch (const InputError&) {
     }
