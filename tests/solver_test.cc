@@ -135,6 +135,48 @@ TEST(SolverTest, CocircularTorusGridStallsHonestlyAndChordDoglegMoves) {
   }
 }
 
+// A planar grid of squares, each cut by a diagonal (every diagonal diamond
+// exactly cocircular), bent into a paraboloid and held at its boundary:
+// every solver stays finite, none "converges" without lowering W.
+TEST(SolverTest, CocircularSquareGridStaysFinite) {
+  TriangleMesh grid;
+  const int n = 8;
+  grid.positions.resize(3, (n + 1) * (n + 1));
+  for (int i = 0; i <= n; ++i) {
+    for (int j = 0; j <= n; ++j) grid.positions.col(i * (n + 1) + j) << i, j, 0;
+  }
+  grid.triangles.resize(3, 2 * n * n);
+  for (int i = 0, f = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const int a = i * (n + 1) + j, b = a + n + 1, c = b + 1, d = a + 1;
+      grid.triangles.col(f++) << a, b, c;
+      grid.triangles.col(f++) << a, c, d;
+    }
+  }
+  const MeshTopology flat_topology = BuildTopology(grid);
+  const WillmoreEnergy flat(flat_topology, EnergyOptions());
+  EXPECT_GE(flat.Statistics(grid.positions).cocircular_edges, n * n - 4 * n);
+  for (int v = 0; v < grid.num_vertices(); ++v) {
+    const Eigen::Vector3d p = grid.positions.col(v);
+    grid.positions(2, v) =
+        0.05 * ((p.x() - 4) * (p.x() - 4) + (p.y() - 4) * (p.y() - 4));
+  }
+  const MeshTopology topology = BuildTopology(grid);
+  const WillmoreEnergy energy(topology, EnergyOptions());
+  const std::vector<char> fixed =
+      FixedVerticesFor(topology, EnergyOptions(), 1);
+  for (const std::string& name : SolverNames()) {
+    SolverOptions options;
+    ASSERT_TRUE(ParseSolver(name, &options.solver));
+    StoppingRules rules;
+    rules.max_iterations = 20;
+    Eigen::Matrix3Xd x = grid.positions;
+    const SolveSummary summary = Minimize(energy, fixed, options, rules, &x);
+    EXPECT_TRUE(x.allFinite()) << name;
+    EXPECT_LT(summary.final_W, summary.initial_W) << name;
+  }
+}
+
 // The paper's torus: a coarse torus of revolution subdivided linearly
 // twice flows by backward Euler with W falling at every step, and it
 // fattens: (R + r)/(R - r) = R/r-ish falls from 3.76 toward the Clifford
