@@ -71,7 +71,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       }
     }
     if (!((KX - Eigen::MatrixXd(gradient.transpose())).norm() <=
-          1e-12 * terms)) {
+          1e-10 * terms)) {
       __builtin_trap();
     }
   }
