@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "willmore/corner_angle.h"
 #include "willmore/linearized_operator.h"
 #include "willmore/mesh_validation.h"
 #include "willmore/topology.h"
@@ -52,9 +53,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const Eigen::SparseMatrix<double> K =
         LinearizedOperator(energy, mesh.positions);
     const Eigen::MatrixXd KX = K * mesh.positions.transpose();
-    // Near folded diamonds (beta ~ pi) the gradient is a small difference of
-    // terms of order 1/sin beta, so K X and the gradient can only agree to
-    // roundoff of those terms: measure against their absolute sum.
+    // Near folded diamonds (beta ~ pi) and nearly flat corners the gradient
+    // is a small difference of terms of order 1/sin, so K X and the gradient
+    // can only agree to roundoff of those terms: measure against their
+    // absolute sum, diamonds and free-boundary corners alike.
     double terms = 1;
     DiamondAngleDerivative d;
     for (const DiamondTerm& term : energy.diamond_terms()) {
@@ -69,6 +71,19 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                    ((p[(m + 1) % 4] - p[m]).norm() + mesh.positions.norm());
         }
       }
+    }
+    CornerAngleDerivative a;
+    for (const CornerTerm& term : energy.corner_terms()) {
+      const Eigen::Vector3d o = mesh.positions.col(term.apex);
+      const Eigen::Vector3d u = mesh.positions.col(term.a) - o;
+      const Eigen::Vector3d w = mesh.positions.col(term.b) - o;
+      CornerAngleTermAndDerivative(o, mesh.positions.col(term.a),
+                                   mesh.positions.col(term.b),
+                                   energy.singular_sin_threshold(), &a);
+      terms += term.weight *
+               (std::abs(a.arm_a_u) + std::abs(a.arm_a_w) +
+                std::abs(a.arm_b_u) + std::abs(a.arm_b_w)) *
+               (u.norm() + w.norm() + mesh.positions.norm());
     }
     if (!((KX - Eigen::MatrixXd(gradient.transpose())).norm() <=
           1e-10 * terms)) {
