@@ -11,7 +11,9 @@ tools/setup.sh
 tools/static_analysis.sh
 ctest --test-dir build --output-on-failure --timeout 600
 if [ "${WILLMORE_SKIP_SANITIZERS:-0}" != 1 ]; then
-  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  # -O1 without debug info: a third of the compile time of RelWithDebInfo,
+  # and the sanitizers still name the functions in their reports.
+  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O1 \
     -DWILLMORE_SANITIZE=ON -DWILLMORE_WERROR=ON -DWILLMORE_BUILD_BENCHMARKS=OFF >/dev/null
   cmake --build build-asan --parallel "$(nproc)"
   ctest --test-dir build-asan --output-on-failure --timeout 600 -j "$(nproc)"
