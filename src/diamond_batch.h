@@ -78,26 +78,15 @@ inline void EvaluateDiamondBatch(double singular_sin_threshold,
 #pragma GCC unroll 4
     for (int s = 0; s < 3; ++s) {
       const int a = s, b = (s + 1) & 3, c = (s + 2) & 3, d = (s + 3) & 3;
-      const double bc_over_ad =
-          dot[b][c] * inverse_length[a] * inverse_length[d];
-      const double alpha =
-          cos_beta * inverse_length[a] * inverse_length[a] - bc_over_ad;
-      const double beta_b = inverse_length[b] * (dot[a][c] * inverse_length[d] +
-                                                 dot[c][d] * inverse_length[a]);
-      const double gamma = inverse_length[c] * (dot[a][b] * inverse_length[d] +
-                                                dot[b][d] * inverse_length[a]);
-      const double delta =
-          cos_beta * inverse_length[d] * inverse_length[d] - bc_over_ad;
-      const double ka = minus_inverse_sin * alpha,
-                   kb = minus_inverse_sin * beta_b;
-      const double kc = -minus_inverse_sin * gamma,
-                   kd = -minus_inverse_sin * delta;
+      double k[4];
+      F1Coefficients(s, dot, inverse_length, cos_beta, minus_inverse_sin, k);
+      const double ka = k[0], kb = k[1], kc = k[2], kd = k[3];
 #pragma GCC unroll 4
-      for (int k = 0; k < 3; ++k) {
+      for (int q = 0; q < 3; ++q) {
         const double g =
-            ka * e[a][k] + kb * e[b][k] + kc * e[c][k] + kd * e[d][k];
-        batch->gradient[s][k][l] = g;
-        last[k] -= g;
+            ka * e[a][q] + kb * e[b][q] + kc * e[c][q] + kd * e[d][q];
+        batch->gradient[s][q][l] = g;
+        last[q] -= g;
       }
     }
 #pragma GCC unroll 4

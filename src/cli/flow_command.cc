@@ -40,10 +40,6 @@ DEFINE_string(resume, "",
 namespace willmore {
 namespace cli {
 
-int PrintOutcome(const std::string& output, const TriangleMesh& result,
-                 const MeshTopology& topology, const WillmoreEnergy& energy,
-                 const SolveSummary& summary);
-
 namespace {
 
 bool IsDefault(const char* flag) {

@@ -48,6 +48,12 @@ void WriteResults(const Command& command, const TriangleMesh& input,
                   const MeshTopology& topology, const WillmoreEnergy& energy,
                   const TriangleMesh& result, const SolveSummary& summary);
 
+// Prints the result's energy keys and the termination as one JSON line on
+// stdout; returns the exit status (130 when interrupted, else 0).
+int PrintOutcome(const std::string& output, const TriangleMesh& result,
+                 const MeshTopology& topology, const WillmoreEnergy& energy,
+                 const SolveSummary& summary);
+
 }  // namespace cli
 }  // namespace willmore
 
