@@ -74,6 +74,9 @@ add_library(willmore_core
   src/minimizer.cc
   src/flow.cc
   src/flow_checkpoint.cc
+  src/hole_filling.cc
+  src/fill_holes.cc
+  src/mesh_distance.cc
 )
 target_include_directories(willmore_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
@@ -92,6 +95,7 @@ add_library(willmore_cli STATIC
   src/cli/solve_flags.cc
   src/cli/minimize_command.cc
   src/cli/flow_command.cc
+  src/cli/fill_command.cc
 )
 target_link_libraries(willmore_cli PUBLIC willmore_core gflags glog::glog)
 target_compile_options(willmore_cli PRIVATE ${WILLMORE_WARNINGS})

@@ -1,6 +1,7 @@
 #include "willmore/mesh_measures.h"
 
 #include <Eigen/Geometry>
+#include <cmath>
 
 namespace willmore {
 
@@ -24,6 +25,13 @@ double SurfaceArea(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xi& t) {
 
 double BoundingBoxDiagonal(const Eigen::Matrix3Xd& x) {
   return (x.rowwise().maxCoeff() - x.rowwise().minCoeff()).norm();
+}
+
+double DihedralAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                     const Eigen::Vector3d& c, const Eigen::Vector3d& d) {
+  const Eigen::Vector3d n1 = (b - a).cross(c - a);
+  const Eigen::Vector3d n2 = (a - b).cross(d - b);
+  return std::atan2(n1.cross(n2).norm(), n1.dot(n2));
 }
 
 }  // namespace willmore

@@ -7,6 +7,7 @@
 
 #include <thread>
 
+#include "willmore/diamond_angle.h"
 #include "willmore/flow.h"
 
 namespace willmore {
@@ -241,7 +242,7 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
     flow.solver = options;
     flow.steady_state_tolerance = options.function_tolerance;
     summary = Flow(energy, fixed, flow, rules, positions);
-    MarkStallsAtSingularDiamonds(energy, options, *positions, &summary);
+    MarkStallsAtSingularDiamonds(energy, fixed, options, *positions, &summary);
     return summary;
   }
   ProgressTracker tracker(energy, fixed, rules, &summary);
@@ -290,11 +291,12 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
     SetTermination(s.termination_type, s.message, &summary);
   }
   tracker.Finish(positions);
-  MarkStallsAtSingularDiamonds(energy, options, *positions, &summary);
+  MarkStallsAtSingularDiamonds(energy, fixed, options, *positions, &summary);
   return summary;
 }
 
 void MarkStallsAtSingularDiamonds(const WillmoreEnergy& energy,
+                                  const std::vector<char>& fixed,
                                   const SolverOptions& options,
                                   const Eigen::Matrix3Xd& positions,
                                   SolveSummary* summary) {
@@ -305,7 +307,18 @@ void MarkStallsAtSingularDiamonds(const WillmoreEnergy& energy,
   // with cocircular diamonds (the cube) is a true minimum.
   if (summary->termination != "CONVERGENCE") return;
   if (summary->final_W <= 1e-9 * std::max(1.0, summary->initial_W)) return;
-  const int singular = energy.Statistics(positions).cocircular_edges;
+  // Only diamonds with a free vertex can hold a solver back.
+  int singular = 0;
+  DiamondAngleDerivative d;
+  for (const DiamondTerm& term : energy.diamond_terms()) {
+    const std::array<int, 4>& c = term.diamond.cycle;
+    if (fixed[c[0]] && fixed[c[1]] && fixed[c[2]] && fixed[c[3]]) continue;
+    const Eigen::Vector3d p[4] = {positions.col(c[0]), positions.col(c[1]),
+                                  positions.col(c[2]), positions.col(c[3])};
+    const Eigen::Vector3d* points[4] = {&p[0], &p[1], &p[2], &p[3]};
+    DiamondAngleAndDerivative(points, energy.singular_sin_threshold(), &d);
+    if (d.singular) ++singular;
+  }
   if (singular == 0) return;
   summary->termination = "STALLED";
   summary->message =

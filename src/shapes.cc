@@ -150,6 +150,78 @@ TriangleMesh RegularPolygonFan(int n) {
   return FromLists(points, faces);
 }
 
+TriangleMesh SphericalHexagon(int rings, int hole_rings, double sphere_radius) {
+  auto hex_distance = [](int a, int b) {
+    return std::max({std::abs(a), std::abs(b), std::abs(a + b)});
+  };
+  const double h = 1.0 / rings;
+  const double centre_z = -std::sqrt(sphere_radius * sphere_radius - 1);
+  std::vector<Eigen::Vector3d> points;
+  std::map<std::pair<int, int>, int> index;
+  for (int a = -rings; a <= rings; ++a) {
+    for (int b = -rings; b <= rings; ++b) {
+      if (hex_distance(a, b) > rings || hex_distance(a, b) < hole_rings)
+        continue;
+      const double x = h * (a + 0.5 * b), y = h * (std::sqrt(3.0) / 2 * b);
+      const double z =
+          centre_z + std::sqrt(sphere_radius * sphere_radius - x * x - y * y);
+      index[{a, b}] = static_cast<int>(points.size());
+      points.emplace_back(x, y, z);
+    }
+  }
+  std::vector<Eigen::Vector3i> faces;
+  auto add = [&](std::pair<int, int> p, std::pair<int, int> q,
+                 std::pair<int, int> r) {
+    if (index.count(p) && index.count(q) && index.count(r))
+      faces.emplace_back(index[p], index[q], index[r]);
+  };
+  for (int a = -rings; a < rings; ++a) {
+    for (int b = -rings; b < rings; ++b) {
+      add({a, b}, {a + 1, b}, {a, b + 1});
+      add({a + 1, b}, {a + 1, b + 1}, {a, b + 1});
+    }
+  }
+  return FromLists(points, faces);
+}
+
+TriangleMesh RemoveTriangles(const TriangleMesh& mesh,
+                             const std::vector<char>& remove) {
+  std::vector<int> new_index(mesh.num_vertices(), -1);
+  std::vector<int> kept_faces;
+  for (int t = 0; t < mesh.num_triangles(); ++t) {
+    if (remove[t]) continue;
+    kept_faces.push_back(t);
+    for (int s = 0; s < 3; ++s) new_index[mesh.triangles(s, t)] = 0;
+  }
+  TriangleMesh result;
+  int count = 0;
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    if (new_index[v] >= 0) new_index[v] = count++;
+  }
+  result.positions.resize(3, count);
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    if (new_index[v] < 0) continue;
+    result.positions.col(new_index[v]) = mesh.positions.col(v);
+    if (!mesh.file_vertex.empty())
+      result.file_vertex.push_back(mesh.file_vertex[v]);
+  }
+  for (const auto& [name, values] : mesh.vertex_properties) {
+    Eigen::VectorXd kept(count);
+    for (int v = 0; v < mesh.num_vertices(); ++v) {
+      if (new_index[v] >= 0) kept[new_index[v]] = values[v];
+    }
+    result.vertex_properties[name] = kept;
+  }
+  result.triangles.resize(3, static_cast<int>(kept_faces.size()));
+  for (size_t f = 0; f < kept_faces.size(); ++f) {
+    for (int s = 0; s < 3; ++s)
+      result.triangles(s, f) = new_index[mesh.triangles(s, kept_faces[f])];
+    if (!mesh.file_face.empty())
+      result.file_face.push_back(mesh.file_face[kept_faces[f]]);
+  }
+  return result;
+}
+
 void PerturbVertices(double amplitude, unsigned seed, TriangleMesh* mesh) {
   // mt19937's output is fixed by the standard; the distributions are not,
   // so the offset is formed here.

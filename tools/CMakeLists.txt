@@ -11,3 +11,7 @@ target_compile_options(solver_benchmark PRIVATE ${WILLMORE_WARNINGS})
 add_executable(make_shapes make_shapes.cc)
 target_link_libraries(make_shapes PRIVATE willmore_core)
 target_compile_options(make_shapes PRIVATE ${WILLMORE_WARNINGS})
+
+add_executable(fill_accuracy fill_accuracy.cc)
+target_link_libraries(fill_accuracy PRIVATE willmore_core gflags)
+target_compile_options(fill_accuracy PRIVATE ${WILLMORE_WARNINGS})

@@ -16,6 +16,12 @@ double SurfaceArea(const Eigen::Matrix3Xd& positions,
                    const Eigen::Matrix3Xi& triangles);
 double BoundingBoxDiagonal(const Eigen::Matrix3Xd& positions);
 
+// The angle between the normals of the triangles (a, b, c) and (b, a, d)
+// across their common edge (a, b): 0 where they are coplanar, positive
+// either way they bend.
+double DihedralAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                     const Eigen::Vector3d& c, const Eigen::Vector3d& d);
+
 }  // namespace willmore
 
 #endif  // WILLMORE_MESH_MEASURES_H_

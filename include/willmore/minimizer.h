@@ -78,9 +78,10 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
 
 // A gradient-driven solver can come to rest on cocircular diamonds, where
 // W has a kink, and call it convergence.  Such an ending (W > 0 with
-// singular diamonds left) is relabelled STALLED, with the count and a hint
-// (Minimize does this itself).
+// singular diamonds that touch a vertex not held in `fixed`) is relabelled
+// STALLED, with the count and a hint (Minimize does this itself).
 void MarkStallsAtSingularDiamonds(const WillmoreEnergy& energy,
+                                  const std::vector<char>& fixed,
                                   const SolverOptions& options,
                                   const Eigen::Matrix3Xd& positions,
                                   SolveSummary* summary);

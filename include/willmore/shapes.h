@@ -3,6 +3,8 @@
 #ifndef WILLMORE_SHAPES_H_
 #define WILLMORE_SHAPES_H_
 
+#include <vector>
+
 #include "willmore/mesh.h"
 
 namespace willmore {
@@ -37,6 +39,20 @@ TriangleMesh TorusPipe(double R, double r, int num_minor, int num_major,
 // A regular n-gon of circumradius 1 in the xy plane, fanned from its centre
 // (vertex 0).
 TriangleMesh RegularPolygonFan(int n);
+
+// A hexagonal patch of the regular triangular lattice with spacing
+// 1 / rings, lifted onto the sphere of radius `sphere_radius` centred at
+// (0, 0, -sqrt(sphere_radius^2 - 1)) (so that the outer corners lie at
+// height 0 and the centre on top), with the lattice points at hexagonal
+// distance below `hole_rings` from the centre cut out: a smooth curved
+// surface with a six-sided hole of 6 hole_rings edges.  hole_rings = 0
+// leaves it whole.
+TriangleMesh SphericalHexagon(int rings, int hole_rings, double sphere_radius);
+
+// The mesh without the triangles marked in `remove`; vertices no triangle
+// uses any more are dropped (file_vertex and file_face follow).
+TriangleMesh RemoveTriangles(const TriangleMesh& mesh,
+                             const std::vector<char>& remove);
 
 // Moves every vertex by a uniform random offset in [-amplitude, amplitude]^3
 // from a fixed seed, so that a test sees the same mesh on every machine.

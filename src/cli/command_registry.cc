@@ -127,6 +127,29 @@ const std::vector<Command>& Commands() {
        "from dt = 1e-4,\n"
        "100 steps.  Logs the change of enclosed volume for closed meshes.",
        join({solve, flow}), &RunDenoiseCommand},
+      {"fill", "fill holes: triangulate, refine, and Willmore-fair with G1",
+       "willmore fill --input=F --output=G [--holes=all|LIST] "
+       "[--max_hole_edges=N] [minimize's flags]",
+       "For each chosen boundary loop: a minimum-weight triangulation "
+       "(Liepa 2003: the\n"
+       "largest dihedral angle, then the area), refinement to the edge "
+       "density around the\n"
+       "hole with Delaunay edge swaps, a bi-Laplace start, then the "
+       "minimisation of W over\n"
+       "the new vertices with everything else held (G1 to the surroundings). "
+       " The log and\n"
+       "the report list each hole's loop number, length and new vertices.",
+       join({minimization, {"input",          "output",
+                            "solver",         "residual",
+                            "boundary",       "target_W",
+                            "max_time",       "linear_solver",
+                            "sparse_backend", "semi_implicit_solver",
+                            "num_threads",    "singular_sin",
+                            "report",         "trace",
+                            "repair",         "overwrite",
+                            "holes",          "max_hole_edges",
+                            "refine",         "fair"}}),
+       &RunFillCommand},
   };
   return commands;
 }

@@ -34,6 +34,7 @@ int RunMinimizeCommand();
 int RunFlowCommand();
 int RunRestoreCommand();
 int RunDenoiseCommand();
+int RunFillCommand();
 
 }  // namespace cli
 }  // namespace willmore

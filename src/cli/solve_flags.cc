@@ -67,8 +67,9 @@ void InstallInterruptHandlers() {
 
 SolverOptions SolverOptionsFromFlags(const std::string& default_solver) {
   SolverOptions options;
-  const std::string solver =
-      FLAGS_solver.empty() ? default_solver : FLAGS_solver;
+  const std::string solver = FLAGS_solver.empty() || FLAGS_solver == "auto"
+                                 ? default_solver
+                                 : FLAGS_solver;
   if (!ParseSolver(solver, &options.solver)) {
     std::string names;
     for (const std::string& name : SolverNames())
@@ -133,6 +134,16 @@ void CheckOutputFlags() {
 void WriteResults(const Command& command, const TriangleMesh& input,
                   const MeshTopology& topology, const WillmoreEnergy& energy,
                   const TriangleMesh& result, const SolveSummary& summary) {
+  WriteResults(command, input, topology, energy, result, topology, energy,
+               summary, nullptr);
+}
+
+void WriteResults(const Command& command, const TriangleMesh& input,
+                  const MeshTopology& input_topology,
+                  const WillmoreEnergy& input_energy,
+                  const TriangleMesh& result, const MeshTopology& topology,
+                  const WillmoreEnergy& energy, const SolveSummary& summary,
+                  const std::function<void(JsonWriter*)>& extra_keys) {
   std::map<std::string, Eigen::VectorXd> scalars;
   if (FileExtension(FLAGS_output) == "ply") {
     scalars["quality"] = energy.VertexEnergies(result.positions);
@@ -146,11 +157,12 @@ void WriteResults(const Command& command, const TriangleMesh& input,
     json.Key("output").String(FLAGS_output);
     WriteFlags(command, &json);
     json.Key("input_energy").BeginObject();
-    WriteEnergyKeys(FLAGS_input, input, topology, energy, &json);
+    WriteEnergyKeys(FLAGS_input, input, input_topology, input_energy, &json);
     json.EndObject();
     json.Key("result_energy").BeginObject();
     WriteEnergyKeys(FLAGS_output, result, topology, energy, &json);
     json.EndObject();
+    if (extra_keys) extra_keys(&json);
     json.Key("termination").String(summary.termination);
     json.Key("message").String(summary.message);
     json.Key("restored_best_iterate").Bool(summary.restored_best_iterate);

@@ -6,9 +6,11 @@
 #include <gflags/gflags.h>
 
 #include <atomic>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "willmore/json_writer.h"
 #include "willmore/mesh.h"
 #include "willmore/minimizer.h"
 #include "willmore/topology.h"
@@ -47,6 +49,14 @@ void CheckOutputFlags();
 void WriteResults(const Command& command, const TriangleMesh& input,
                   const MeshTopology& topology, const WillmoreEnergy& energy,
                   const TriangleMesh& result, const SolveSummary& summary);
+// The same where the result has another topology than the input (fill);
+// `extra_keys`, if set, adds keys to the report's top-level object.
+void WriteResults(const Command& command, const TriangleMesh& input,
+                  const MeshTopology& input_topology,
+                  const WillmoreEnergy& input_energy,
+                  const TriangleMesh& result, const MeshTopology& topology,
+                  const WillmoreEnergy& energy, const SolveSummary& summary,
+                  const std::function<void(JsonWriter*)>& extra_keys);
 
 // Prints the result's energy keys and the termination as one JSON line on
 // stdout; returns the exit status (130 when interrupted, else 0).

@@ -1,0 +1,51 @@
+// The whole hole filling of `willmore fill`: triangulate, refine, start from
+// the bi-Laplace solution, then minimise W over the new vertices with every
+// other vertex held (G1 to the surroundings).  The stages are in
+// hole_filling.h.
+#ifndef WILLMORE_FILL_HOLES_H_
+#define WILLMORE_FILL_HOLES_H_
+
+#include <vector>
+
+#include "willmore/hole_filling.h"
+#include "willmore/minimizer.h"
+
+namespace willmore {
+
+struct FillOptions {
+  bool refine = true;
+  RefinementOptions refinement;
+  // Minimise W over the new vertices; otherwise stop at the bi-Laplace
+  // start.
+  bool fair = true;
+  EnergyOptions energy;
+  SolverOptions solver;  // the semi-implicit flow to a steady state
+  StoppingRules rules;
+};
+
+struct FillResult {
+  TriangleMesh mesh;
+  std::vector<HolePatch> patches;
+  std::vector<char> new_vertex;  // per vertex of `mesh`
+  SolveSummary fairing;
+  double triangulation_seconds = 0;  // triangulation and refinement
+};
+
+// Fills the listed loops of `mesh` (whose topology is `topology`).  Throws
+// std::runtime_error for a hole that cannot be triangulated.
+FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
+                     const std::vector<int>& loops, const FillOptions& options);
+
+// G1 check of a filled hole: for each edge of the hole's loop, the dihedral
+// angle across it (mesh triangle against patch triangle) minus the mean
+// dihedral angle of the surrounding surface's edges at its two ends (the
+// loop's own edges excluded); returns the largest absolute difference, in
+// radians.  `original` is the topology before filling, `filled` the
+// topology of `mesh` after.
+double LargestDihedralJump(const MeshTopology& original, int loop,
+                           const TriangleMesh& mesh,
+                           const MeshTopology& filled);
+
+}  // namespace willmore
+
+#endif  // WILLMORE_FILL_HOLES_H_

@@ -1,0 +1,177 @@
+// willmore fill: close holes with Willmore patches, G1 to their
+// surroundings.
+#include <glog/logging.h>
+
+#include <algorithm>
+#include <chrono>
+#include <sstream>
+
+#include "command_registry.h"
+#include "common_flags.h"
+#include "solve_flags.h"
+#include "willmore/fill_holes.h"
+#include "willmore/mesh_validation.h"
+#include "willmore/minimizer.h"
+#include "willmore/topology.h"
+#include "willmore/vertex_selection.h"
+
+DECLARE_double(relative_dt);
+DEFINE_int32(max_hole_edges, 0,
+             "fill: only holes with at most this many boundary edges "
+             "(0: no limit).");
+DEFINE_string(holes, "all",
+              "fill: 'all', or a comma-separated list of boundary loop "
+              "numbers (0-based, as the log lists them).");
+DEFINE_bool(refine, true,
+            "fill: refine each patch to the edge density around its hole "
+            "(Liepa 2003).");
+DEFINE_bool(fair, true,
+            "fill: Willmore-fair the patches (otherwise only the bi-Laplace "
+            "start is written).");
+
+namespace willmore {
+namespace cli {
+namespace {
+
+std::vector<int> ChooseHoles(const MeshTopology& topology) {
+  const int num_loops = topology.num_boundary_loops();
+  std::vector<int> candidates;
+  if (FLAGS_holes == "all") {
+    for (int loop = 0; loop < num_loops; ++loop) candidates.push_back(loop);
+  } else {
+    std::stringstream stream(FLAGS_holes);
+    std::string item;
+    while (std::getline(stream, item, ',')) {
+      size_t used = 0;
+      int loop = -1;
+      try {
+        loop = std::stoi(item, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != item.size() || loop < 0) {
+        throw UsageError(
+            "--holes must be 'all' or loop numbers like 0,3,4, "
+            "not '" +
+            FLAGS_holes + "'");
+      }
+      if (loop >= num_loops) {
+        throw UsageError("--holes: " + FLAGS_input + " has " +
+                         std::to_string(num_loops) +
+                         " boundary loops (0-based), not " + item);
+      }
+      candidates.push_back(loop);
+    }
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()),
+                     candidates.end());
+  }
+  std::vector<int> chosen;
+  for (int loop : candidates) {
+    const int edges = static_cast<int>(topology.boundary_loops[loop].size());
+    if (FLAGS_max_hole_edges > 0 && edges > FLAGS_max_hole_edges) continue;
+    chosen.push_back(loop);
+  }
+  return chosen;
+}
+
+// A last check that the filled mesh is a valid manifold mesh, through the
+// same validation as every input.
+void CheckFilledMesh(const TriangleMesh& mesh) {
+  PolygonSoup soup;
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+    soup.AddPoint(mesh.positions.col(v), 0);
+  for (int t = 0; t < mesh.num_triangles(); ++t) {
+    soup.AddPolygon(
+        {mesh.triangles(0, t), mesh.triangles(1, t), mesh.triangles(2, t)}, 0);
+  }
+  try {
+    BuildTriangleMesh(soup, FLAGS_output);
+  } catch (const InputError& error) {
+    throw InputError(FLAGS_input + ": the filled mesh is not valid (" +
+                     error.what() + ")");
+  }
+}
+
+}  // namespace
+
+int RunFillCommand() {
+  if (FLAGS_max_hole_edges < 0)
+    throw UsageError("--max_hole_edges must be >= 0");
+  const bool automatic = FLAGS_solver.empty() || FLAGS_solver == "auto";
+  SolverOptions solver =
+      SolverOptionsFromFlags(automatic ? "semi-implicit" : FLAGS_solver);
+  if (!(FLAGS_relative_dt > 0)) throw UsageError("--relative_dt must be > 0");
+  solver.relative_initial_dt = FLAGS_relative_dt;
+  const StoppingRules rules = StoppingRulesFromFlags(FLAGS_max_iterations);
+  CheckOutputFlags();
+  MeshRepairReport repair;
+  const TriangleMesh input = LoadInputMesh(&repair);
+  const MeshTopology input_topology = BuildTopology(input);
+  EnergyOptions energy_options = EnergyOptionsFromFlags();
+  energy_options.num_threads = FLAGS_num_threads;
+  CheckFreeLoops(energy_options, input_topology.num_boundary_loops());
+  const WillmoreEnergy input_energy(input_topology, energy_options);
+  const std::vector<int> holes = ChooseHoles(input_topology);
+  if (holes.empty()) {
+    throw UsageError(FLAGS_input + ": no hole to fill (" +
+                     std::to_string(input_topology.num_boundary_loops()) +
+                     " boundary loops; see --holes and --max_hole_edges)");
+  }
+  if (automatic) {
+    // Measured on mech-holes-shark.off: the semi-implicit flow reaches
+    // W = 4099.9 in 0.4 s, dogleg 4096.4 in 2.4 s.
+    solver.solver = SolverKind::kSemiImplicit;
+    LOG(INFO) << "--solver=auto chose " << SolverName(solver.solver);
+  }
+  InstallInterruptHandlers();
+  FillOptions options;
+  options.refine = FLAGS_refine;
+  options.fair = FLAGS_fair;
+  options.energy = energy_options;
+  options.solver = solver;
+  options.rules = rules;
+  FillResult filled;
+  try {
+    filled = FillHoles(input, input_topology, holes, options);
+  } catch (const std::runtime_error& error) {
+    throw InputError(FLAGS_input + ": " + error.what());
+  }
+  CheckFilledMesh(filled.mesh);
+  const std::vector<HolePatch>& patches = filled.patches;
+  for (const HolePatch& patch : patches) {
+    const int first = input_topology.boundary_loops[patch.loop][0];
+    LOG(INFO) << "hole " << patch.loop << ": " << patch.boundary_edges
+              << " edges (from vertex "
+              << (input.file_vertex.empty() ? first : input.file_vertex[first])
+              << "), " << patch.num_triangles << " triangles, "
+              << patch.new_vertices.size() << " new vertices";
+  }
+  const TriangleMesh& result = filled.mesh;
+  const MeshTopology topology = BuildTopology(result);
+  const WillmoreEnergy energy(topology, energy_options);
+  const SolveSummary& summary = filled.fairing;
+  const double triangulation_time = filled.triangulation_seconds;
+  WriteResults(
+      *FindCommand("fill"), input, input_topology, input_energy, result,
+      topology, energy, summary, [&](JsonWriter* json) {
+        json->Key("triangulation_time").Number(triangulation_time);
+        json->Key("holes").BeginArray();
+        for (const HolePatch& patch : patches) {
+          json->BeginObject();
+          json->Key("loop").Integer(patch.loop);
+          json->Key("boundary_edges").Integer(patch.boundary_edges);
+          json->Key("triangles").Integer(patch.num_triangles);
+          json->Key("new_vertices")
+              .Integer(static_cast<long long>(patch.new_vertices.size()));
+          json->Key("largest_dihedral_of_triangulation")
+              .Number(patch.largest_dihedral);
+          json->EndObject();
+        }
+        json->EndArray();
+      });
+  return PrintOutcome(FLAGS_output, result, topology, energy, summary);
+}
+
+}  // namespace cli
+}  // namespace willmore

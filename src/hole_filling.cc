@@ -1,0 +1,464 @@
+#include "willmore/hole_filling.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace willmore {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::uint64_t UndirectedKey(int a, int b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
+}
+
+std::uint64_t DirectedKey(int from, int to) {
+  return (static_cast<std::uint64_t>(from) << 32) |
+         static_cast<std::uint32_t>(to);
+}
+
+// The unit normal of (a, b, c), or zero for a degenerate triangle.
+Eigen::Vector3d UnitNormal(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                           const Eigen::Vector3d& c) {
+  const Eigen::Vector3d n = (b - a).cross(c - a);
+  const double length = n.norm();
+  return length > 0 ? Eigen::Vector3d(n / length) : Eigen::Vector3d::Zero();
+}
+
+// The angle between two unit normals; pi where either is degenerate.
+double NormalAngle(const Eigen::Vector3d& n1, const Eigen::Vector3d& n2) {
+  if (n1.isZero() || n2.isZero()) return kPi;
+  return std::acos(std::clamp(n1.dot(n2), -1.0, 1.0));
+}
+
+// Liepa's weight of a (partial) triangulation: the largest dihedral angle,
+// then the area, compared lexicographically.
+struct Weight {
+  double angle = std::numeric_limits<double>::infinity();
+  double area = std::numeric_limits<double>::infinity();
+  bool operator<(const Weight& other) const {
+    // Angles within 1e-12 count as equal so that roundoff does not hide a
+    // smaller area.
+    if (std::abs(angle - other.angle) > 1e-12) return angle < other.angle;
+    return area < other.area;
+  }
+};
+
+}  // namespace
+
+std::vector<std::array<int, 3>> TriangulateHole(const TriangleMesh& mesh,
+                                                const MeshTopology& topology,
+                                                int loop,
+                                                double* largest_dihedral) {
+  const std::vector<int>& v = topology.boundary_loops[loop];
+  const int n = static_cast<int>(v.size());
+  auto p = [&](int s) -> Eigen::Vector3d { return mesh.positions.col(v[s]); };
+  // The mesh vertex opposite boundary edge v[s] -> v[s + 1].
+  std::unordered_map<std::uint64_t, int> opposite_of_edge;
+  for (const BoundaryEdge& e : topology.boundary_edges) {
+    opposite_of_edge[DirectedKey(e.from, e.to)] = e.opposite;
+  }
+  std::vector<Eigen::Vector3d> outside_normal(n);
+  for (int s = 0; s < n; ++s) {
+    const int t = (s + 1) % n;
+    const auto it = opposite_of_edge.find(DirectedKey(v[s], v[t]));
+    if (it == opposite_of_edge.end()) {
+      throw std::runtime_error("boundary loop " + std::to_string(loop) +
+                               " does not follow its boundary edges");
+    }
+    outside_normal[s] = UnitNormal(p(s), p(t), mesh.positions.col(it->second));
+  }
+  // Existing edges between loop vertices that are not loop edges: a chord
+  // along one would make that edge non-manifold.
+  std::unordered_map<int, int> loop_index;
+  for (int s = 0; s < n; ++s) loop_index[v[s]] = s;
+  std::unordered_set<std::uint64_t> forbidden;
+  for (int s = 0; s < n; ++s) {
+    const int vertex = v[s];
+    for (int r = topology.ring_offsets[vertex];
+         r < topology.ring_offsets[vertex + 1]; ++r) {
+      const auto it = loop_index.find(topology.ring_neighbors[r]);
+      if (it == loop_index.end()) continue;
+      const int t = it->second;
+      if (t == (s + 1) % n || s == (t + 1) % n) continue;
+      forbidden.insert(UndirectedKey(s, t));
+    }
+  }
+  // Coincident loop vertices (a hole cut through a vertex leaves two copies
+  // of it, as in elephant-with-holes.off): a chord between them would be a
+  // zero-length edge.
+  {
+    std::unordered_map<std::uint64_t, std::vector<int>> by_position;
+    for (int s = 0; s < n; ++s) {
+      const Eigen::Vector3d q = p(s);
+      std::uint64_t hash = 1469598103934665603ull;
+      for (int c = 0; c < 3; ++c) {
+        std::uint64_t bits;
+        std::memcpy(&bits, &q[c], sizeof(bits));
+        hash = (hash ^ bits) * 1099511628211ull;
+      }
+      by_position[hash].push_back(s);
+    }
+    for (const auto& [hash, group] : by_position) {
+      for (size_t a = 0; a < group.size(); ++a) {
+        for (size_t b = a + 1; b < group.size(); ++b) {
+          if (p(group[a]) == p(group[b]))
+            forbidden.insert(UndirectedKey(group[a], group[b]));
+        }
+      }
+    }
+  }
+  // The patch triangle over loop indices i < m < j runs (v_j, v_m, v_i):
+  // it contains v[i+1] -> v[i] when m = i + 1, the reverse of the boundary
+  // edge, so it is oriented like the mesh.
+  auto normal = [&](int i, int m, int j) {
+    return UnitNormal(p(j), p(m), p(i));
+  };
+  std::vector<Weight> weight(static_cast<size_t>(n) * n);
+  std::vector<int> best(static_cast<size_t>(n) * n, -1);
+  auto W = [&](int i, int j) -> Weight& { return weight[i * n + j]; };
+  auto B = [&](int i, int j) -> int& { return best[i * n + j]; };
+  for (int i = 0; i + 1 < n; ++i) W(i, i + 1) = Weight{0, 0};
+  // Normal of the triangle sitting on chord (i, j) in the best partial
+  // triangulation, or of the mesh triangle across a loop edge.
+  auto inner_normal = [&](int i, int j) -> Eigen::Vector3d {
+    if (j == i + 1) return outside_normal[i];
+    return normal(i, B(i, j), j);
+  };
+  for (int gap = 2; gap < n; ++gap) {
+    for (int i = 0; i + gap < n; ++i) {
+      const int j = i + gap;
+      if (j - i < n - 1 && forbidden.count(UndirectedKey(i, j))) continue;
+      Weight best_weight;
+      int best_m = -1;
+      for (int m = i + 1; m < j; ++m) {
+        const Weight& left = W(i, m);
+        const Weight& right = W(m, j);
+        if (!std::isfinite(left.angle) || !std::isfinite(right.angle)) continue;
+        const Eigen::Vector3d nt = normal(i, m, j);
+        double angle = std::max(left.angle, right.angle);
+        angle = std::max(angle, NormalAngle(nt, inner_normal(i, m)));
+        angle = std::max(angle, NormalAngle(nt, inner_normal(m, j)));
+        if (i == 0 && j == n - 1) {
+          angle = std::max(angle, NormalAngle(nt, outside_normal[n - 1]));
+        }
+        const double area = 0.5 * (p(m) - p(i)).cross(p(j) - p(i)).norm();
+        const Weight candidate{angle, left.area + right.area + area};
+        if (candidate < best_weight) {
+          best_weight = candidate;
+          best_m = m;
+        }
+      }
+      W(i, j) = best_weight;
+      B(i, j) = best_m;
+    }
+  }
+  if (B(0, n - 1) < 0) {
+    throw std::runtime_error("hole " + std::to_string(loop) + " (" +
+                             std::to_string(n) +
+                             " edges) cannot be triangulated without "
+                             "repeating an existing edge");
+  }
+  if (largest_dihedral) *largest_dihedral = W(0, n - 1).angle;
+  std::vector<std::array<int, 3>> triangles;
+  std::vector<std::pair<int, int>> stack = {{0, n - 1}};
+  while (!stack.empty()) {
+    const auto [i, j] = stack.back();
+    stack.pop_back();
+    if (j - i < 2) continue;
+    const int m = B(i, j);
+    triangles.push_back({v[j], v[m], v[i]});
+    stack.emplace_back(i, m);
+    stack.emplace_back(m, j);
+  }
+  return triangles;
+}
+
+std::vector<HolePatch> TriangulateHoles(const MeshTopology& topology,
+                                        const std::vector<int>& loops,
+                                        TriangleMesh* mesh) {
+  std::vector<HolePatch> patches;
+  std::vector<std::array<int, 3>> added;
+  for (int loop : loops) {
+    HolePatch patch;
+    patch.loop = loop;
+    patch.boundary_edges =
+        static_cast<int>(topology.boundary_loops[loop].size());
+    const std::vector<std::array<int, 3>> triangles =
+        TriangulateHole(*mesh, topology, loop, &patch.largest_dihedral);
+    patch.first_triangle =
+        mesh->num_triangles() + static_cast<int>(added.size());
+    patch.num_triangles = static_cast<int>(triangles.size());
+    added.insert(added.end(), triangles.begin(), triangles.end());
+    patches.push_back(patch);
+  }
+  const int old = mesh->num_triangles();
+  mesh->triangles.conservativeResize(3, old + static_cast<int>(added.size()));
+  for (size_t t = 0; t < added.size(); ++t) {
+    mesh->triangles.col(old + t) << added[t][0], added[t][1], added[t][2];
+  }
+  if (!mesh->file_face.empty())
+    mesh->file_face.resize(mesh->num_triangles(), -1);
+  return patches;
+}
+
+namespace {
+
+// One patch's triangles with their halfedges, for splits and swaps.
+class PatchTriangulation {
+ public:
+  PatchTriangulation(std::vector<std::array<int, 3>> triangles)
+      : triangles_(std::move(triangles)) {
+    for (size_t t = 0; t < triangles_.size(); ++t) Link(static_cast<int>(t));
+  }
+
+  const std::vector<std::array<int, 3>>& triangles() const {
+    return triangles_;
+  }
+
+  // Replaces triangle t = (a, b, c) by (a, b, m), (b, c, m), (c, a, m).
+  void Split(int t, int m) {
+    const std::array<int, 3> old = triangles_[t];
+    Unlink(t);
+    triangles_[t] = {old[0], old[1], m};
+    Link(t);
+    triangles_.push_back({old[1], old[2], m});
+    Link(static_cast<int>(triangles_.size()) - 1);
+    triangles_.push_back({old[2], old[0], m});
+    Link(static_cast<int>(triangles_.size()) - 1);
+  }
+
+  // Swaps the edge a -> b of triangle t if both its triangles are in the
+  // patch, the swapped edge is new, and the angles opposite (a, b) sum to
+  // more than pi (the edge is not locally Delaunay).  Returns whether it
+  // swapped.
+  bool RelaxEdge(int t, int corner, const Eigen::Matrix3Xd& x,
+                 const std::unordered_set<std::uint64_t>& mesh_edges) {
+    const int a = triangles_[t][corner], b = triangles_[t][(corner + 1) % 3];
+    const int c = triangles_[t][(corner + 2) % 3];
+    const auto it = halfedge_.find(DirectedKey(b, a));
+    if (it == halfedge_.end()) return false;  // a loop edge
+    const int u = it->second;
+    int d = -1;
+    for (int s = 0; s < 3; ++s) {
+      if (triangles_[u][s] != a && triangles_[u][s] != b) d = triangles_[u][s];
+    }
+    if (halfedge_.count(DirectedKey(c, d)) ||
+        halfedge_.count(DirectedKey(d, c)) ||
+        mesh_edges.count(UndirectedKey(c, d)) || x.col(c) == x.col(d)) {
+      return false;
+    }
+    auto angle = [&](int apex, int p, int q) {
+      const Eigen::Vector3d e1 = x.col(p) - x.col(apex);
+      const Eigen::Vector3d e2 = x.col(q) - x.col(apex);
+      return std::atan2(e1.cross(e2).norm(), e1.dot(e2));
+    };
+    if (angle(c, a, b) + angle(d, a, b) <= kPi + 1e-12) return false;
+    Unlink(t);
+    Unlink(u);
+    // (a, b, c) and (b, a, d) become (a, d, c) and (b, c, d).
+    triangles_[t] = {a, d, c};
+    triangles_[u] = {b, c, d};
+    Link(t);
+    Link(u);
+    return true;
+  }
+
+ private:
+  void Link(int t) {
+    for (int s = 0; s < 3; ++s) {
+      halfedge_[DirectedKey(triangles_[t][s], triangles_[t][(s + 1) % 3])] = t;
+    }
+  }
+  void Unlink(int t) {
+    for (int s = 0; s < 3; ++s) {
+      halfedge_.erase(
+          DirectedKey(triangles_[t][s], triangles_[t][(s + 1) % 3]));
+    }
+  }
+
+  std::vector<std::array<int, 3>> triangles_;
+  std::unordered_map<std::uint64_t, int> halfedge_;
+};
+
+// Swaps edges until every interior patch edge is locally Delaunay (or a
+// bounded number of sweeps has run).
+void RelaxAll(const Eigen::Matrix3Xd& x,
+              const std::unordered_set<std::uint64_t>& mesh_edges,
+              PatchTriangulation* patch) {
+  for (int sweep = 0; sweep < 100; ++sweep) {
+    bool swapped = false;
+    for (size_t t = 0; t < patch->triangles().size(); ++t) {
+      for (int corner = 0; corner < 3; ++corner) {
+        swapped |= patch->RelaxEdge(static_cast<int>(t), corner, x, mesh_edges);
+      }
+    }
+    if (!swapped) return;
+  }
+}
+
+}  // namespace
+
+void RefineHolePatches(const MeshTopology& topology,
+                       const RefinementOptions& options,
+                       std::vector<HolePatch>* patches, TriangleMesh* mesh) {
+  // sigma_v: the mean length of the mesh edges at each loop vertex.
+  std::vector<double> sigma(mesh->num_vertices(), 0.0);
+  std::unordered_set<std::uint64_t> mesh_edges;
+  for (int v = 0; v < topology.num_vertices; ++v) {
+    double sum = 0;
+    const int begin = topology.ring_offsets[v],
+              end = topology.ring_offsets[v + 1];
+    for (int r = begin; r < end; ++r) {
+      const int w = topology.ring_neighbors[r];
+      sum += (mesh->positions.col(w) - mesh->positions.col(v)).norm();
+      mesh_edges.insert(UndirectedKey(v, w));
+    }
+    if (end > begin) sigma[v] = sum / (end - begin);
+  }
+  std::vector<Eigen::Vector3d> new_points;
+  auto position = [&](int v) -> Eigen::Vector3d {
+    return v < mesh->num_vertices() ? Eigen::Vector3d(mesh->positions.col(v))
+                                    : new_points[v - mesh->num_vertices()];
+  };
+  std::vector<std::vector<std::array<int, 3>>> refined(patches->size());
+  for (size_t h = 0; h < patches->size(); ++h) {
+    HolePatch& hole = (*patches)[h];
+    std::vector<std::array<int, 3>> triangles;
+    for (int t = hole.first_triangle;
+         t < hole.first_triangle + hole.num_triangles; ++t) {
+      triangles.push_back({mesh->triangles(0, t), mesh->triangles(1, t),
+                           mesh->triangles(2, t)});
+    }
+    PatchTriangulation patch(std::move(triangles));
+    // Positions of the mesh and the points added so far, for the relaxation.
+    Eigen::Matrix3Xd x;
+    auto sync_positions = [&]() {
+      x.resize(3, mesh->num_vertices() + static_cast<int>(new_points.size()));
+      x.leftCols(mesh->num_vertices()) = mesh->positions;
+      for (size_t s = 0; s < new_points.size(); ++s)
+        x.col(mesh->num_vertices() + s) = new_points[s];
+    };
+    sync_positions();
+    RelaxAll(x, mesh_edges, &patch);
+    for (int round = 0; round < options.max_rounds; ++round) {
+      bool split = false;
+      const int count = static_cast<int>(patch.triangles().size());
+      for (int t = 0; t < count; ++t) {
+        const std::array<int, 3> tri = patch.triangles()[t];
+        const Eigen::Vector3d c =
+            (position(tri[0]) + position(tri[1]) + position(tri[2])) / 3;
+        const double sigma_c =
+            (sigma[tri[0]] + sigma[tri[1]] + sigma[tri[2]]) / 3;
+        bool dense_enough = false;
+        for (int s = 0; s < 3; ++s) {
+          const double d = options.density * (c - position(tri[s])).norm();
+          if (d <= sigma_c || d <= sigma[tri[s]]) dense_enough = true;
+        }
+        if (dense_enough) continue;
+        const int m =
+            mesh->num_vertices() + static_cast<int>(new_points.size());
+        new_points.push_back(c);
+        sigma.push_back(sigma_c);
+        hole.new_vertices.push_back(m);
+        patch.Split(t, m);
+        split = true;
+      }
+      if (!split) break;
+      sync_positions();
+      RelaxAll(x, mesh_edges, &patch);
+    }
+    refined[h] = patch.triangles();
+  }
+  // Rewrite: the mesh's own triangles, then each patch's.
+  const int kept =
+      patches->empty() ? mesh->num_triangles() : (*patches)[0].first_triangle;
+  int total = kept;
+  for (const auto& triangles : refined)
+    total += static_cast<int>(triangles.size());
+  mesh->triangles.conservativeResize(3, total);
+  int next = kept;
+  for (size_t h = 0; h < patches->size(); ++h) {
+    (*patches)[h].first_triangle = next;
+    (*patches)[h].num_triangles = static_cast<int>(refined[h].size());
+    for (const auto& t : refined[h]) {
+      mesh->triangles.col(next++) << t[0], t[1], t[2];
+    }
+  }
+  const int old_vertices = mesh->num_vertices();
+  mesh->positions.conservativeResize(
+      3, old_vertices + static_cast<int>(new_points.size()));
+  for (size_t s = 0; s < new_points.size(); ++s)
+    mesh->positions.col(old_vertices + s) = new_points[s];
+  for (auto& [name, values] : mesh->vertex_properties) {
+    values.conservativeResize(mesh->num_vertices());
+    values.tail(new_points.size()).setZero();
+  }
+  if (!mesh->file_vertex.empty())
+    mesh->file_vertex.resize(mesh->num_vertices(), -1);
+  if (!mesh->file_face.empty())
+    mesh->file_face.resize(mesh->num_triangles(), -1);
+}
+
+void InitialFairing(const MeshTopology& topology, const std::vector<char>& free,
+                    TriangleMesh* mesh) {
+  const int n = topology.num_vertices;
+  std::vector<int> free_index(n, -1);
+  int num_free = 0;
+  for (int v = 0; v < n; ++v) {
+    if (free[v]) free_index[v] = num_free++;
+  }
+  if (num_free == 0) return;
+  // Rows of the umbrella operator that touch a free vertex: L_f y + r = 0 in
+  // the least-squares sense, y the free positions, r the fixed part.
+  std::vector<Eigen::Triplet<double>> entries;
+  std::vector<Eigen::Vector3d> fixed_part;
+  int row = 0;
+  for (int v = 0; v < n; ++v) {
+    const int begin = topology.ring_offsets[v],
+              end = topology.ring_offsets[v + 1];
+    bool touches = free[v] != 0;
+    for (int r = begin; r < end && !touches; ++r)
+      touches = free[topology.ring_neighbors[r]] != 0;
+    if (!touches || end == begin) continue;
+    const double w = 1.0 / (end - begin);
+    Eigen::Vector3d fixed_sum = Eigen::Vector3d::Zero();
+    auto add = [&](int vertex, double coefficient) {
+      if (free_index[vertex] >= 0) {
+        entries.emplace_back(row, free_index[vertex], coefficient);
+      } else {
+        fixed_sum += coefficient * mesh->positions.col(vertex);
+      }
+    };
+    add(v, 1.0);
+    for (int r = begin; r < end; ++r) add(topology.ring_neighbors[r], -w);
+    fixed_part.push_back(fixed_sum);
+    ++row;
+  }
+  Eigen::SparseMatrix<double> L(row, num_free);
+  L.setFromTriplets(entries.begin(), entries.end());
+  Eigen::MatrixXd r(row, 3);
+  for (int s = 0; s < row; ++s) r.row(s) = fixed_part[s].transpose();
+  const Eigen::SparseMatrix<double> normal = L.transpose() * L;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(normal);
+  if (solver.info() != Eigen::Success) return;  // keep the start
+  const Eigen::MatrixXd rhs = -(L.transpose() * r);
+  const Eigen::MatrixXd y = solver.solve(rhs);
+  if (solver.info() != Eigen::Success || !y.allFinite()) return;
+  for (int v = 0; v < n; ++v) {
+    if (free_index[v] >= 0)
+      mesh->positions.col(v) = y.row(free_index[v]).transpose();
+  }
+}
+
+}  // namespace willmore

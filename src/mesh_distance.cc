@@ -1,0 +1,179 @@
+#include "willmore/mesh_distance.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <set>
+
+namespace willmore {
+
+double PointTriangleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                             const Eigen::Vector3d& b,
+                             const Eigen::Vector3d& c) {
+  // The closest point by Voronoi regions of the vertices, edges and face.
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return (p - a).norm();
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return (p - b).norm();
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+    return (p - (a + d1 / (d1 - d3) * ab)).norm();
+  }
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return (p - c).norm();
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+    return (p - (a + d2 / (d2 - d6) * ac)).norm();
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+    return (p - (b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b))).norm();
+  }
+  const double denominator = 1 / (va + vb + vc);
+  return (p - (a + ab * (vb * denominator) + ac * (vc * denominator))).norm();
+}
+
+SurfaceDistance::SurfaceDistance(const TriangleMesh& reference)
+    : reference_(reference) {
+  const Eigen::Vector3d lo = reference.positions.rowwise().minCoeff();
+  const Eigen::Vector3d hi = reference.positions.rowwise().maxCoeff();
+  // About one triangle per cell on a surface: cells of the mean edge size.
+  const double diagonal = (hi - lo).norm();
+  cell_ = std::max(diagonal / std::cbrt(std::max(1, reference.num_triangles())),
+                   1e-300);
+  cell_ = std::max(cell_, diagonal / 200);
+  origin_ = lo;
+  for (int c = 0; c < 3; ++c) {
+    size_[c] =
+        std::max(1, static_cast<int>(std::ceil((hi[c] - lo[c]) / cell_)));
+  }
+  cells_.resize(static_cast<size_t>(size_[0]) * size_[1] * size_[2]);
+  for (int t = 0; t < reference.num_triangles(); ++t) {
+    Eigen::Vector3d tlo = reference.positions.col(reference.triangles(0, t));
+    Eigen::Vector3d thi = tlo;
+    for (int s = 1; s < 3; ++s) {
+      tlo = tlo.cwiseMin(reference.positions.col(reference.triangles(s, t)));
+      thi = thi.cwiseMax(reference.positions.col(reference.triangles(s, t)));
+    }
+    Eigen::Vector3i a, b;
+    for (int c = 0; c < 3; ++c) {
+      a[c] = std::clamp(static_cast<int>((tlo[c] - origin_[c]) / cell_), 0,
+                        size_[c] - 1);
+      b[c] = std::clamp(static_cast<int>((thi[c] - origin_[c]) / cell_), 0,
+                        size_[c] - 1);
+    }
+    for (int x = a[0]; x <= b[0]; ++x)
+      for (int y = a[1]; y <= b[1]; ++y)
+        for (int z = a[2]; z <= b[2]; ++z)
+          cells_[(static_cast<size_t>(x) * size_[1] + y) * size_[2] + z]
+              .push_back(t);
+  }
+}
+
+double SurfaceDistance::operator()(const Eigen::Vector3d& p) const {
+  // Search shells of cells around p until the nearest triangle found is
+  // closer than anything an unsearched shell could hold.
+  Eigen::Vector3i centre;
+  for (int c = 0; c < 3; ++c) {
+    centre[c] =
+        std::clamp(static_cast<int>(std::floor((p[c] - origin_[c]) / cell_)), 0,
+                   size_[c] - 1);
+  }
+  // Distance from p to the grid's box, which every shell lies beyond.
+  Eigen::Vector3d outside = Eigen::Vector3d::Zero();
+  for (int c = 0; c < 3; ++c) {
+    const double hi = origin_[c] + size_[c] * cell_;
+    outside[c] = std::max({origin_[c] - p[c], p[c] - hi, 0.0});
+  }
+  const double offset = outside.norm();
+  double best = std::numeric_limits<double>::infinity();
+  const int max_shell = size_.maxCoeff();
+  for (int shell = 0; shell <= max_shell; ++shell) {
+    // Every cell of this shell is at least (shell - 1) cells away from p.
+    if (best < offset + (shell - 1) * cell_) break;
+    for (int x = centre[0] - shell; x <= centre[0] + shell; ++x) {
+      if (x < 0 || x >= size_[0]) continue;
+      for (int y = centre[1] - shell; y <= centre[1] + shell; ++y) {
+        if (y < 0 || y >= size_[1]) continue;
+        for (int z = centre[2] - shell; z <= centre[2] + shell; ++z) {
+          if (z < 0 || z >= size_[2]) continue;
+          if (std::max({std::abs(x - centre[0]), std::abs(y - centre[1]),
+                        std::abs(z - centre[2])}) != shell) {
+            continue;
+          }
+          for (int t :
+               cells_[(static_cast<size_t>(x) * size_[1] + y) * size_[2] + z]) {
+            const Eigen::Matrix3Xi& f = reference_.triangles;
+            best = std::min(best, PointTriangleDistance(
+                                      p, reference_.positions.col(f(0, t)),
+                                      reference_.positions.col(f(1, t)),
+                                      reference_.positions.col(f(2, t))));
+          }
+        }
+      }
+    }
+  }
+  return best;
+}
+
+namespace {
+
+using Corner = std::array<double, 3>;
+using CornerTriple = std::array<Corner, 3>;
+
+CornerTriple SortedCorners(const TriangleMesh& mesh, int t) {
+  CornerTriple corners;
+  for (int s = 0; s < 3; ++s) {
+    const Eigen::Vector3d p = mesh.positions.col(mesh.triangles(s, t));
+    corners[s] = {p[0], p[1], p[2]};
+  }
+  std::sort(corners.begin(), corners.end());
+  return corners;
+}
+
+}  // namespace
+
+std::vector<int> AddedTriangles(const TriangleMesh& filled,
+                                const TriangleMesh& original) {
+  std::set<CornerTriple> known;
+  for (int t = 0; t < original.num_triangles(); ++t)
+    known.insert(SortedCorners(original, t));
+  std::vector<int> added;
+  for (int t = 0; t < filled.num_triangles(); ++t) {
+    if (!known.count(SortedCorners(filled, t))) added.push_back(t);
+  }
+  return added;
+}
+
+DistanceStatistics TriangleDistances(const TriangleMesh& mesh,
+                                     const std::vector<int>& triangles,
+                                     const SurfaceDistance& reference) {
+  DistanceStatistics statistics;
+  double sum = 0;
+  auto sample = [&](const Eigen::Vector3d& p) {
+    const double d = reference(p);
+    sum += d;
+    if (d > statistics.max) {
+      statistics.max = d;
+      statistics.farthest = p;
+    }
+    ++statistics.samples;
+  };
+  for (int t : triangles) {
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (int s = 0; s < 3; ++s) {
+      const Eigen::Vector3d p = mesh.positions.col(mesh.triangles(s, t));
+      sample(p);
+      centroid += p / 3;
+    }
+    sample(centroid);
+  }
+  if (statistics.samples > 0) statistics.mean = sum / statistics.samples;
+  return statistics;
+}
+
+}  // namespace willmore

@@ -1,0 +1,210 @@
+// Hole filling: the minimum-weight triangulation, Liepa's refinement, and
+// the Willmore fairing with G1 continuity, on holes whose true surface is
+// known (a sphere).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_util.h"
+#include "willmore/fill_holes.h"
+#include "willmore/mesh_distance.h"
+#include "willmore/mesh_measures.h"
+#include "willmore/mesh_validation.h"
+#include "willmore/shapes.h"
+#include "willmore/topology.h"
+
+namespace willmore {
+namespace {
+
+constexpr double kSphereRadius = 1.2;
+
+// The loop with `edges` edges.
+int LoopWithEdges(const MeshTopology& topology, int edges) {
+  for (int l = 0; l < topology.num_boundary_loops(); ++l) {
+    if (static_cast<int>(topology.boundary_loops[l].size()) == edges) return l;
+  }
+  return -1;
+}
+
+// Throws unless the mesh passes the same validation as every input.
+void Validate(const TriangleMesh& mesh) {
+  PolygonSoup soup;
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+    soup.AddPoint(mesh.positions.col(v), 0);
+  for (int t = 0; t < mesh.num_triangles(); ++t) {
+    soup.AddPolygon(
+        {mesh.triangles(0, t), mesh.triangles(1, t), mesh.triangles(2, t)}, 0);
+  }
+  BuildTriangleMesh(soup, "filled");
+}
+
+// Largest distance of the new vertices from the sphere the surface lies on.
+double LargestSphereDistance(const FillResult& result) {
+  const Eigen::Vector3d centre(0, 0,
+                               -std::sqrt(kSphereRadius * kSphereRadius - 1));
+  double largest = 0;
+  for (int v = 0; v < result.mesh.num_vertices(); ++v) {
+    if (!result.new_vertex[v]) continue;
+    largest = std::max(largest,
+                       std::abs((result.mesh.positions.col(v) - centre).norm() -
+                                kSphereRadius));
+  }
+  return largest;
+}
+
+FillOptions QuietOptions() {
+  FillOptions options;
+  options.rules.max_iterations = 500;
+  return options;
+}
+
+TEST(TriangulateHoleTest, FlatHexagonalHoleGetsNMinus2FlatTriangles) {
+  // A (numerically) flat annulus with a six-sided hole of 18 edges.
+  const TriangleMesh mesh = SphericalHexagon(6, 3, 1e6);
+  const MeshTopology topology = BuildTopology(mesh);
+  const int hole = LoopWithEdges(topology, 18);
+  ASSERT_GE(hole, 0);
+  double largest_dihedral = -1;
+  const auto triangles =
+      TriangulateHole(mesh, topology, hole, &largest_dihedral);
+  EXPECT_EQ(triangles.size(), 16u);
+  EXPECT_LT(largest_dihedral, 1e-5);
+  TriangleMesh filled = mesh;
+  TriangulateHoles(topology, {hole}, &filled);
+  EXPECT_NO_THROW(Validate(filled));
+  const MeshTopology after = BuildTopology(filled);
+  EXPECT_EQ(after.num_boundary_loops(), 1);
+  // The patch covers the hole: the total area is that of the whole hexagon.
+  const double whole = SurfaceArea(SphericalHexagon(6, 0, 1e6).positions,
+                                   SphericalHexagon(6, 0, 1e6).triangles);
+  EXPECT_NEAR(SurfaceArea(filled.positions, filled.triangles), whole,
+              1e-9 * whole);
+}
+
+TEST(RefineHolePatchesTest, PatchGetsTheEdgeDensityAroundTheHole) {
+  const TriangleMesh mesh = SphericalHexagon(12, 5, kSphereRadius);
+  const MeshTopology topology = BuildTopology(mesh);
+  const int hole = LoopWithEdges(topology, 30);
+  ASSERT_GE(hole, 0);
+  TriangleMesh filled = mesh;
+  std::vector<HolePatch> patches = TriangulateHoles(topology, {hole}, &filled);
+  RefineHolePatches(topology, {}, &patches, &filled);
+  EXPECT_NO_THROW(Validate(filled));
+  // The lattice lost 61 vertices (hexagonal distance below 5); the patch
+  // should have about as many, with edges about as long as the lattice's.
+  EXPECT_GT(patches[0].new_vertices.size(), 30u);
+  EXPECT_LT(patches[0].new_vertices.size(), 150u);
+  double sum = 0;
+  int count = 0;
+  for (int t = patches[0].first_triangle;
+       t < patches[0].first_triangle + patches[0].num_triangles; ++t) {
+    for (int s = 0; s < 3; ++s) {
+      sum += (filled.positions.col(filled.triangles(s, t)) -
+              filled.positions.col(filled.triangles((s + 1) % 3, t)))
+                 .norm();
+      ++count;
+    }
+  }
+  const double lattice_spacing = 1.0 / 12;
+  EXPECT_GT(sum / count, 0.7 * lattice_spacing);
+  EXPECT_LT(sum / count, 1.5 * lattice_spacing);
+}
+
+TEST(FillHolesTest, SixSidedHoleInASphereIsFilledG1AndOnTheSphere) {
+  const TriangleMesh mesh = SphericalHexagon(12, 5, kSphereRadius);
+  const MeshTopology topology = BuildTopology(mesh);
+  const int hole = LoopWithEdges(topology, 30);
+  ASSERT_GE(hole, 0);
+  FillOptions options = QuietOptions();
+  options.fair = false;
+  const FillResult start = FillHoles(mesh, topology, {hole}, options);
+  options.fair = true;
+  const FillResult fair = FillHoles(mesh, topology, {hole}, options);
+  EXPECT_NO_THROW(Validate(fair.mesh));
+  EXPECT_LE(fair.fairing.final_W, fair.fairing.initial_W);
+  // The round sphere is a Willmore surface: the fairing finds it, where the
+  // bi-Laplace start sags (the hole's cap rises 0.085 above its border).
+  const double start_error = LargestSphereDistance(start);
+  const double fair_error = LargestSphereDistance(fair);
+  EXPECT_GT(start_error, 5e-3);
+  EXPECT_LT(fair_error, 0.25 * start_error);
+  EXPECT_LT(fair_error, 2e-3);
+  // G1: the dihedral angles across the border match those around it
+  // (0.07 rad on this lattice); the bare flat triangulation kinks by the
+  // cap's slope.
+  TriangleMesh flat = mesh;
+  TriangulateHoles(topology, {hole}, &flat);
+  const double flat_jump =
+      LargestDihedralJump(topology, hole, flat, BuildTopology(flat));
+  const double fair_jump =
+      LargestDihedralJump(topology, hole, fair.mesh, BuildTopology(fair.mesh));
+  EXPECT_GT(flat_jump, 0.2);
+  EXPECT_LT(fair_jump, 0.1 * flat_jump);
+  RecordProperty("start_error", std::to_string(start_error));
+  RecordProperty("fair_error", std::to_string(fair_error));
+  RecordProperty("flat_jump", std::to_string(flat_jump));
+  RecordProperty("largest_dihedral_jump", std::to_string(fair_jump));
+  RecordProperty("new_vertices",
+                 std::to_string(fair.patches[0].new_vertices.size()));
+  RecordProperty("iterations", std::to_string(fair.fairing.trace.size()));
+}
+
+TEST(FillHolesTest, WillmoreFillIsCloserToTheSphereThanBiLaplace) {
+  // A cap cut from a projected icosphere: the distances to the true
+  // surface (the unit sphere, measured against a finer icosphere).
+  TriangleMesh sphere = Icosphere(4);
+  std::vector<char> remove(sphere.num_triangles(), 0);
+  for (int t = 0; t < sphere.num_triangles(); ++t) {
+    for (int s = 0; s < 3; ++s)
+      remove[t] |= sphere.positions(2, sphere.triangles(s, t)) > 0.6;
+  }
+  const TriangleMesh cut = RemoveTriangles(sphere, remove);
+  const MeshTopology topology = BuildTopology(cut);
+  ASSERT_EQ(topology.num_boundary_loops(), 1);
+  FillOptions options = QuietOptions();
+  options.fair = false;
+  const FillResult start = FillHoles(cut, topology, {0}, options);
+  options.fair = true;
+  const FillResult fair = FillHoles(cut, topology, {0}, options);
+  const TriangleMesh truth = Icosphere(6);
+  const SurfaceDistance distance(truth);
+  const DistanceStatistics start_distance =
+      TriangleDistances(start.mesh, AddedTriangles(start.mesh, cut), distance);
+  const DistanceStatistics fair_distance =
+      TriangleDistances(fair.mesh, AddedTriangles(fair.mesh, cut), distance);
+  EXPECT_EQ(AddedTriangles(fair.mesh, cut).size(),
+            static_cast<size_t>(fair.patches[0].num_triangles));
+  EXPECT_LT(fair_distance.mean, 0.5 * start_distance.mean);
+  EXPECT_LT(fair_distance.max, 0.5 * start_distance.max);
+  RecordProperty("start_mean", std::to_string(start_distance.mean));
+  RecordProperty("start_max", std::to_string(start_distance.max));
+  RecordProperty("fair_mean", std::to_string(fair_distance.mean));
+  RecordProperty("fair_max", std::to_string(fair_distance.max));
+}
+
+TEST(MeshDistanceTest, PointTriangleDistanceMatchesClosedForms) {
+  const Eigen::Vector3d a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
+  EXPECT_DOUBLE_EQ(PointTriangleDistance({0.2, 0.2, 3}, a, b, c), 3);
+  EXPECT_DOUBLE_EQ(PointTriangleDistance({-3, -4, 0}, a, b, c), 5);
+  EXPECT_DOUBLE_EQ(PointTriangleDistance({0.5, -2, 0}, a, b, c), 2);
+  EXPECT_NEAR(PointTriangleDistance({1, 1, 0}, a, b, c), std::sqrt(0.5), 1e-15);
+  // The grid search agrees with brute force on a sphere.
+  const TriangleMesh sphere = Icosphere(3);
+  const SurfaceDistance distance(sphere);
+  for (const Eigen::Vector3d& p :
+       {Eigen::Vector3d(0.3, -0.2, 0.9), Eigen::Vector3d(2, 1, -1),
+        Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(-0.5, 0.5, 0.1)}) {
+    double brute = 1e300;
+    for (int t = 0; t < sphere.num_triangles(); ++t) {
+      brute = std::min(
+          brute,
+          PointTriangleDistance(p, sphere.positions.col(sphere.triangles(0, t)),
+                                sphere.positions.col(sphere.triangles(1, t)),
+                                sphere.positions.col(sphere.triangles(2, t))));
+    }
+    EXPECT_NEAR(distance(p), brute, 1e-14);
+  }
+}
+
+}  // namespace
+}  // namespace willmore
