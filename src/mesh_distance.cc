@@ -149,9 +149,9 @@ std::vector<int> AddedTriangles(const TriangleMesh& filled,
   return added;
 }
 
-DistanceStatistics TriangleDistances(const TriangleMesh& mesh,
-                                     const std::vector<int>& triangles,
-                                     const SurfaceDistance& reference) {
+DistanceStatistics TriangleDistances(
+    const TriangleMesh& mesh, const std::vector<int>& triangles,
+    const std::function<double(const Eigen::Vector3d&)>& reference) {
   DistanceStatistics statistics;
   double sum = 0;
   auto sample = [&](const Eigen::Vector3d& p) {

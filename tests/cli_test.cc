@@ -122,6 +122,8 @@ TEST_P(CliBadCallTest, FailsWithOneLineAndNoOutput) {
   testing::WriteText(folder_ + "/bad.off",
                      "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
   testing::WriteText(folder_ + "/sel.txt", "1\n99\n");
+  testing::WriteText(folder_ + "/bad.flags",
+                     "--input=" + folder_ + "/hexagon.off\n--frobnicate=2\n");
   const Result r = RunWillmore(arguments, folder_);
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find(GetParam().expected), std::string::npos) << r.err;
@@ -220,7 +222,30 @@ INSTANTIATE_TEST_SUITE_P(
                 "energy --input=$D/ico.obj --per_vertex=$D/out.obj",
                 "must name a .ply file"},
         BadCall{"StrayArgument", "energy --input=$D/ico.obj extra",
-                "unexpected argument 'extra'"}),
+                "unexpected argument 'extra'"},
+        BadCall{"FillClosedMesh", "fill --input=$D/ico.obj --output=$D/out.ply",
+                "ico.obj: no hole to fill (0 boundary loops"},
+        BadCall{"FillHoleOutOfRange",
+                "fill --input=$D/hexagon.off --output=$D/out.ply --holes=1",
+                "has 1 boundary loops (0-based), not 1"},
+        BadCall{"FillMalformedHoles",
+                "fill --input=$D/hexagon.off --output=$D/out.ply --holes=x",
+                "--holes must be 'all' or loop numbers"},
+        BadCall{"FillTooSmallLimit",
+                "fill --input=$D/hexagon.off --output=$D/out.ply "
+                "--max_hole_edges=5",
+                "no hole to fill"},
+        BadCall{"FillNegativeLimit",
+                "fill --input=$D/hexagon.off --output=$D/out.ply "
+                "--max_hole_edges=-1",
+                "--max_hole_edges must be >= 0"},
+        BadCall{"FillTakesNoFreeLoops",
+                "fill --input=$D/hexagon.off --output=$D/out.ply "
+                "--free_loops=0",
+                "--free_loops does not apply to 'willmore fill'"},
+        BadCall{"ConfigWithUnknownFlag",
+                "fill --flagfile=$D/bad.flags --output=$D/out.ply",
+                "frobnicate"}),
     [](const ::testing::TestParamInfo<BadCall>& info) {
       return info.param.name;
     });
@@ -409,6 +434,80 @@ TEST_F(CliTest, RestoreAndDenoiseRun) {
                   folder_);
   EXPECT_EQ(denoise.status, 0) << denoise.err;
   EXPECT_NE(denoise.err.find("enclosed volume"), std::string::npos);
+}
+
+TEST_F(CliTest, FillClosesTheChosenHolesOnly) {
+  // A spherical patch with a six-sided hole (30 edges) and an outer border
+  // (72 edges): --max_hole_edges=30 fills the hole and leaves the border.
+  WriteMesh(folder_ + "/hex.obj", SphericalHexagon(12, 5, 1.2));
+  const Result r = RunWillmore(
+      "fill --input=" + folder_ + "/hex.obj --output=" + folder_ +
+          "/filled.ply --max_hole_edges=30 --report=" + folder_ + "/r.json",
+      folder_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("\"boundary_loops\":1,"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("hole 1: 30 edges"), std::string::npos) << r.err;
+  const TriangleMesh filled = ReadMesh(folder_ + "/filled.ply");
+  const TriangleMesh input = ReadMesh(folder_ + "/hex.obj");
+  EXPECT_GT(filled.num_vertices(), input.num_vertices());
+  // The input's vertices stay where they were (they are all held).
+  for (int v = 0; v < input.num_vertices(); ++v)
+    EXPECT_EQ(filled.positions.col(v), input.positions.col(v)) << v;
+  std::ifstream report(folder_ + "/r.json");
+  std::stringstream text;
+  text << report.rdbuf();
+  for (const char* key :
+       {"\"holes\": [", "\"largest_dihedral_jump\": ", "\"input_energy\"",
+        "\"result_energy\"", "\"trace\"", "\"triangulation_time\""}) {
+    EXPECT_NE(text.str().find(key), std::string::npos) << key;
+  }
+}
+
+TEST_F(CliTest, FlagfilePathsResolveAgainstTheProjectRoot) {
+  // configs/X.flags names data/... and out/...: they resolve against the
+  // folder above configs/, from any working directory.
+  const std::string root = folder_ + "/project";
+  mkdir(root.c_str(), 0755);
+  mkdir((root + "/configs").c_str(), 0755);
+  mkdir((root + "/data").c_str(), 0755);
+  mkdir((root + "/out").c_str(), 0755);
+  WriteMesh(root + "/data/hexagon.off", RegularPolygonFan(6));
+  testing::WriteText(root + "/configs/e.flags",
+                     "--input=data/hexagon.off\n--per_vertex=out/w.ply\n");
+  const Result r =
+      RunWillmore("energy --flagfile=" + root + "/configs/e.flags", folder_);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(Exists(root + "/out/w.ply"));
+}
+
+TEST_F(CliTest, EveryShippedConfigParses) {
+  // Each config's flags exist and apply to its command (the command is on
+  // the config's usage line); --help stops before any work.
+  for (const char* config :
+       {"sphere", "cathead-fixed", "cathead-free", "torus", "pipe",
+        "shark-fill", "elephant-fill", "hexagon-hole-fill", "sphere-hole-fill",
+        "spot-restore", "bunny-denoise", "angel-denoise"}) {
+    const std::string path =
+        std::string(WILLMORE_DATA_DIR) + "/../configs/" + config + ".flags";
+    std::ifstream in(path);
+    ASSERT_TRUE(in.good()) << path;
+    std::string line, command;
+    while (std::getline(in, line) && command.empty()) {
+      const size_t at = line.find("build/willmore ");
+      if (at != std::string::npos) {
+        std::stringstream words(line.substr(at + 15));
+        words >> command;
+      }
+    }
+    ASSERT_FALSE(command.empty()) << path;
+    const Result r = RunWillmore(
+        command + " --flagfile=" + path + " --max_time=-1", folder_);
+    // A bad --max_time is refused after the flags were checked, before any
+    // work: so every flag of the config was accepted.
+    EXPECT_NE(r.status, 0) << config;
+    EXPECT_NE(r.err.find("--max_time must be >= 0"), std::string::npos)
+        << config << ": " << r.err;
+  }
 }
 
 TEST_F(CliTest, FlagfileWorks) {

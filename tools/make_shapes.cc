@@ -8,6 +8,12 @@
 //                    split linearly twice (the paper's torus example)
 // pipe.obj           half of a torus R = 1, r = 0.25 (8 x 8 grid, split
 //                    once) between two circular boundaries
+// hexagon-hole.obj   a hexagonal patch of the triangular lattice (12 rings)
+//                    on a sphere of radius 1.2 with a six-sided hole of 30
+//                    edges (the paper's n-sided hole filling)
+// sphere-hole.off    the projected icosphere of 4 levels with the cap
+//                    z > 0.6 cut out (a curved hole with a known truth: the
+//                    unit sphere)
 #include <cstdio>
 #include <string>
 
@@ -29,5 +35,13 @@ int main(int argc, char** argv) {
       SubdivideMidpoint(SubdivideMidpoint(TorusOfRevolution(1, 0.25, 6, 12))));
   WriteMesh(folder + "/pipe.obj",
             SubdivideMidpoint(TorusPipe(1, 0.25, 8, 8, M_PI)));
+  WriteMesh(folder + "/hexagon-hole.obj", SphericalHexagon(12, 5, 1.2));
+  const TriangleMesh sphere = Icosphere(4);
+  std::vector<char> cap(sphere.num_triangles(), 0);
+  for (int t = 0; t < sphere.num_triangles(); ++t) {
+    for (int s = 0; s < 3; ++s)
+      cap[t] |= sphere.positions(2, sphere.triangles(s, t)) > 0.6;
+  }
+  WriteMesh(folder + "/sphere-hole.off", RemoveTriangles(sphere, cap));
   return 0;
 }

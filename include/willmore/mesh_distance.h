@@ -4,6 +4,7 @@
 #define WILLMORE_MESH_DISTANCE_H_
 
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 #include "willmore/mesh.h"
@@ -44,11 +45,12 @@ struct DistanceStatistics {
   Eigen::Vector3d farthest = Eigen::Vector3d::Zero();  // where max is met
 };
 
-// Distances to `reference` of the corners and centroids of the listed
+// Distances to `reference` (a SurfaceDistance, or any distance function)
+// of the corners and centroids of the listed
 // triangles of `mesh`.
-DistanceStatistics TriangleDistances(const TriangleMesh& mesh,
-                                     const std::vector<int>& triangles,
-                                     const SurfaceDistance& reference);
+DistanceStatistics TriangleDistances(
+    const TriangleMesh& mesh, const std::vector<int>& triangles,
+    const std::function<double(const Eigen::Vector3d&)>& reference);
 
 }  // namespace willmore
 

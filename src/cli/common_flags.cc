@@ -2,9 +2,13 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <sstream>
+#include <vector>
 
 #include "willmore/mesh_io.h"
 
@@ -29,6 +33,95 @@ DEFINE_bool(overwrite, false, "Allow an output file to replace the input.");
 
 namespace willmore {
 namespace cli {
+
+void CheckFlagfiles(int argc, char** argv) {
+  static const char* const kPathFlags[] = {
+      "input",         "output",     "report",       "trace",
+      "free_vertices", "free_faces", "snapshot_dir", "checkpoint",
+      "resume",        "per_vertex", "render",       "out_dir"};
+  auto is_path_flag = [](const std::string& name) {
+    for (const char* flag : kPathFlags) {
+      if (name == flag) return true;
+    }
+    return false;
+  };
+  // "--name=value" or "-name=value" -> name, value.
+  auto split = [](const std::string& arg, std::string* name,
+                  std::string* value) {
+    size_t start = arg.rfind("--", 0) == 0 ? 2 : arg.rfind("-", 0) == 0 ? 1 : 0;
+    if (start == 0) return false;
+    const size_t equals = arg.find('=');
+    if (equals == std::string::npos) return false;
+    *name = arg.substr(start, equals - start);
+    *value = arg.substr(equals + 1);
+    return true;
+  };
+  std::vector<std::string> flagfiles, direct;
+  for (int i = 1; i < argc; ++i) {
+    std::string name, value;
+    if (!split(argv[i], &name, &value)) continue;
+    if (name == "flagfile") {
+      flagfiles.push_back(value);
+    } else {
+      direct.push_back(name);
+    }
+  }
+  for (const std::string& flagfile : flagfiles) {
+    std::string folder = ".";
+    const size_t slash = flagfile.rfind('/');
+    if (slash != std::string::npos) folder = flagfile.substr(0, slash);
+    if (folder.empty()) folder = "/";
+    const size_t last = folder.rfind('/');
+    const std::string base =
+        last == std::string::npos ? folder : folder.substr(last + 1);
+    std::string root = folder;
+    if (base == "configs") {
+      root = last == std::string::npos ? "." : folder.substr(0, last);
+      if (root.empty()) root = "/";
+    }
+    std::ifstream in(flagfile);
+    std::string line;
+    int line_number = 0;
+    while (std::getline(in, line)) {
+      ++line_number;
+      while (!line.empty() &&
+             std::isspace(static_cast<unsigned char>(line.back()))) {
+        line.pop_back();
+      }
+      size_t first = 0;
+      while (first < line.size() &&
+             std::isspace(static_cast<unsigned char>(line[first]))) {
+        ++first;
+      }
+      line = line.substr(first);
+      if (line.empty() || line[0] == '#') continue;
+      // gflags skips unknown flags and bare words in a flagfile without a
+      // word; a config must not fail silently.
+      const std::string where =
+          flagfile + ": line " + std::to_string(line_number) + ": ";
+      std::string name, value;
+      if (!split(line, &name, &value)) {
+        name = line.substr(line.rfind("--", 0) == 0 ? 2 : line[0] == '-');
+        if (line[0] != '-' || name.empty()) {
+          throw UsageError(where + "expected --flag=value, not '" + line + "'");
+        }
+      }
+      gflags::CommandLineFlagInfo info;
+      const bool known =
+          gflags::GetCommandLineFlagInfo(name.c_str(), &info) ||
+          (name.rfind("no", 0) == 0 &&
+           gflags::GetCommandLineFlagInfo(name.substr(2).c_str(), &info) &&
+           info.type == "bool");
+      if (!known) throw UsageError(where + "unknown flag --" + name);
+      if (root == ".") continue;  // already relative to the working folder
+      if (!is_path_flag(name)) continue;
+      if (value.empty() || value[0] == '/') continue;
+      if (std::find(direct.begin(), direct.end(), name) != direct.end())
+        continue;
+      gflags::SetCommandLineOption(name.c_str(), (root + "/" + value).c_str());
+    }
+  }
+}
 
 TriangleMesh LoadInputMesh(MeshRepairReport* report) {
   if (FLAGS_input.empty()) throw UsageError("--input is required");

@@ -26,6 +26,15 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Refuses a flagfile line that is not a known --flag[=value] (gflags itself
+// skips unknown flags there).  Relative paths in a flagfile resolve against
+// the project root: the
+// folder above the flagfile's configs/ folder (or the flagfile's own folder
+// when it is not in one named configs), so that `--flagfile=configs/X.flags`
+// works from any working directory.  Path flags also given directly on the
+// command line are left alone.  Call after gflags has parsed `argv`.
+void CheckFlagfiles(int argc, char** argv);
+
 // Reads --input (with --repair); the repair summary goes to stderr.
 TriangleMesh LoadInputMesh(MeshRepairReport* report);
 

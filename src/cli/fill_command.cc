@@ -166,6 +166,10 @@ int RunFillCommand() {
               .Integer(static_cast<long long>(patch.new_vertices.size()));
           json->Key("largest_dihedral_of_triangulation")
               .Number(patch.largest_dihedral);
+          // G1: the dihedral angles across the loop against those around.
+          json->Key("largest_dihedral_jump")
+              .Number(LargestDihedralJump(input_topology, patch.loop, result,
+                                          topology));
           json->EndObject();
         }
         json->EndArray();

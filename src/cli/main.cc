@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
                                       arg_pointer[1] +
                                       "' (flags take the form --name=value)");
     }
+    willmore::cli::CheckFlagfiles(argc, argv);
     willmore::cli::CheckFlagsApply(*command);
     return command->run();
   } catch (const std::exception& error) {

@@ -1,0 +1,41 @@
+#!/bin/bash
+# Hole filling side by side: `willmore fill` against CGAL's
+# triangulate_refine_and_fair_hole, on the shared hole-filling inputs.
+#
+#   tools/compare_fill_cgal.sh [OUT_DIR]     (default out/compare-fill)
+#
+# Installs libcgal-dev if missing, builds tools/cgal into build-cgal/ (about
+# a minute: CGAL is header-only and heavy), fills every hole of
+# mech-holes-shark.off, elephant-with-holes.off and data/sphere-hole.off
+# with both, and prints the times and the distances of the patches to the
+# ground truth (elephant.off; the unit sphere) as fractions of the truth's
+# bounding-box diagonal.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=${1:-out/compare-fill}
+meshes=../shared/meshes
+mkdir -p "$out"
+if ! dpkg -s libcgal-dev >/dev/null 2>&1; then
+  apt-get install -y --no-install-recommends libcgal-dev
+fi
+[ -x build/willmore ] || tools/setup.sh
+cmake -S . -B build-cgal -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DWILLMORE_BUILD_TESTS=OFF -DWILLMORE_BUILD_CGAL_TOOLS=ON >/dev/null
+cmake --build build-cgal --target cgal_fill fill_accuracy
+for name in mech-holes-shark elephant-with-holes sphere-hole; do
+  echo "== $name"
+  input=$meshes/$name.off
+  [ -f "$input" ] || input=data/$name.off
+  build/willmore fill --input=$input --output="$out/$name-willmore.off" \
+    --report="$out/$name-willmore.json" --overwrite 2>/dev/null >/dev/null
+  seconds=$(sed -n 's/.*"total": \([0-9.e-]*\).*/\1/p' "$out/$name-willmore.json")
+  echo "willmore fill: $seconds s (triangulation, refinement and fairing)"
+  echo "CGAL: $(build-cgal/tools/cgal/cgal_fill $input "$out/$name-cgal.off")"
+done
+echo "== distances to the truth"
+build-cgal/tools/fill_accuracy --original=$meshes/elephant-with-holes.off \
+  --truth=$meshes/elephant.off "$out/elephant-with-holes-willmore.off" \
+  "$out/elephant-with-holes-cgal.off"
+build-cgal/tools/fill_accuracy --original=data/sphere-hole.off \
+  --truth_sphere_radius=1 "$out/sphere-hole-willmore.off" \
+  "$out/sphere-hole-cgal.off"
