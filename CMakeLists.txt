@@ -78,6 +78,7 @@ add_library(willmore_core
   src/hole_filling.cc
   src/fill_holes.cc
   src/mesh_distance.cc
+  src/mean_curvature_flow.cc
 )
 target_include_directories(willmore_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

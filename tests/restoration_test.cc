@@ -2,10 +2,12 @@
 // and Willmore flow that smooths without shrinking.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "test_util.h"
 #include "willmore/flow.h"
+#include "willmore/mean_curvature_flow.h"
 #include "willmore/mesh_io.h"
 #include "willmore/mesh_measures.h"
 #include "willmore/minimizer.h"
@@ -118,8 +120,45 @@ TEST(DenoisingTest, WillmoreFlowDoesNotShrink) {
   const SolveSummary summary = Flow(energy, fixed, flow, rules, &x);
   EXPECT_LT(summary.final_W, 0.1 * summary.initial_W);
   const double volume = EnclosedVolume(sphere.positions, sphere.triangles);
-  EXPECT_LT(std::abs(EnclosedVolume(x, sphere.triangles) - volume),
-            0.01 * volume);
+  const double willmore_change = EnclosedVolume(x, sphere.triangles) - volume;
+  EXPECT_LT(std::abs(willmore_change), 0.01 * volume);
+  // Mean-curvature flow until it has removed as much of the noise: W down
+  // to Willmore flow's final W or to 1% of the start, whichever is larger.
+  const double target = std::max(summary.final_W, 0.01 * summary.initial_W);
+  Eigen::Matrix3Xd y = sphere.positions;
+  int steps = 0;
+  while (energy.Evaluate(y) > target && steps < 1000) {
+    ASSERT_TRUE(ImplicitMeanCurvatureStep(sphere.triangles, 1e-4, {}, &y));
+    ++steps;
+  }
+  ASSERT_LE(energy.Evaluate(y), target);
+  const double mcf_change = EnclosedVolume(y, sphere.triangles) - volume;
+  EXPECT_LT(mcf_change, -0.01 * volume);
+  EXPECT_GT(std::abs(mcf_change), 5 * std::abs(willmore_change));
+  RecordProperty("willmore_volume_change",
+                 std::to_string(willmore_change / volume));
+  RecordProperty("mcf_volume_change", std::to_string(mcf_change / volume));
+  RecordProperty("mcf_steps", std::to_string(steps));
+  RecordProperty("W", std::to_string(summary.initial_W) + " -> " +
+                          std::to_string(summary.final_W) + " / mcf " +
+                          std::to_string(energy.Evaluate(y)));
+}
+
+// The cotan Laplacian of a linear function vanishes at interior vertices,
+// and implicit mean-curvature flow shrinks a round sphere at the rate of
+// the smooth flow: r' = -2 / r, so r(t)^2 = r0^2 - 4 t.
+TEST(MeanCurvatureFlowTest, ShrinksASphereAtTheSmoothRate) {
+  const TriangleMesh sphere = Icosphere(4);
+  const Eigen::SparseMatrix<double> L =
+      CotanLaplacian(sphere.positions, sphere.triangles);
+  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(sphere.num_vertices());
+  EXPECT_LT((L * ones).cwiseAbs().maxCoeff(), 1e-12);
+  Eigen::Matrix3Xd x = sphere.positions;
+  const double dt = 1e-3;
+  for (int step = 0; step < 50; ++step)
+    ASSERT_TRUE(ImplicitMeanCurvatureStep(sphere.triangles, dt, {}, &x));
+  const double radius = x.colwise().norm().mean();
+  EXPECT_NEAR(radius, std::sqrt(1 - 4 * 50 * dt), 0.01);
 }
 
 }  // namespace

@@ -15,3 +15,7 @@ target_compile_options(make_shapes PRIVATE ${WILLMORE_WARNINGS})
 add_executable(fill_accuracy fill_accuracy.cc)
 target_link_libraries(fill_accuracy PRIVATE willmore_core gflags)
 target_compile_options(fill_accuracy PRIVATE ${WILLMORE_WARNINGS})
+
+add_executable(restoration_benchmark restoration_benchmark.cc)
+target_link_libraries(restoration_benchmark PRIVATE willmore_core gflags)
+target_compile_options(restoration_benchmark PRIVATE ${WILLMORE_WARNINGS})

@@ -1,0 +1,171 @@
+// Timings and outcomes of the restoration issue's examples, as a table.
+//
+//   build/tools/restoration_benchmark [--cases=shark,elephant,sphere,bunny]
+//                                     [--meshes=../shared/meshes]
+//
+// shark     fill the 4 holes of mech-holes-shark.off (target: 2 s)
+// elephant  fill the 106 holes of elephant-with-holes.off, distances of the
+//           patches to elephant.off
+// sphere    denoise sphere-noisy.obj by 100 steps of the adaptive
+//           semi-implicit flow (the `denoise` defaults), and implicit
+//           mean-curvature flow (cotan Laplacian, dt = 1e-4) run until it
+//           has lowered W as far or to 0.1%: the change of enclosed volume
+// bunny     denoise stanford-bunny-zipper.obj, 100 steps (target: 5 s)
+//
+// Times are of the library calls (reading the mesh excluded).
+#include <gflags/gflags.h>
+
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+#include <string>
+
+#include "../src/cli/allocator_tuning.h"
+#include "willmore/fill_holes.h"
+#include "willmore/flow.h"
+#include "willmore/mean_curvature_flow.h"
+#include "willmore/mesh_distance.h"
+#include "willmore/mesh_io.h"
+#include "willmore/mesh_measures.h"
+#include "willmore/vertex_constraints.h"
+
+DEFINE_string(cases, "shark,elephant,sphere,bunny", "comma-separated cases");
+DEFINE_string(meshes, "../shared/meshes", "folder of the shared meshes");
+
+namespace willmore {
+namespace {
+
+double Seconds(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+void Row(const std::string& name, int vertices, double seconds, double w0,
+         double w1, const std::string& notes) {
+  std::printf("| %s | %d | %.3f | %.6g | %.6g | %s |\n", name.c_str(), vertices,
+              seconds, w0, w1, notes.c_str());
+}
+
+void Fill(const std::string& name, const std::string& path,
+          const std::string& truth_path) {
+  const TriangleMesh mesh = ReadMesh(path);
+  const MeshTopology topology = BuildTopology(mesh);
+  std::vector<int> loops;
+  for (int l = 0; l < topology.num_boundary_loops(); ++l) loops.push_back(l);
+  FillOptions options;
+  const auto start = std::chrono::steady_clock::now();
+  const FillResult result = FillHoles(mesh, topology, loops, options);
+  const double seconds = Seconds(start);
+  std::ostringstream notes;
+  notes << loops.size() << " holes, "
+        << result.mesh.num_vertices() - mesh.num_vertices()
+        << " new vertices, triangulation " << result.triangulation_seconds
+        << " s, " << result.fairing.termination;
+  if (!truth_path.empty()) {
+    const TriangleMesh truth = ReadMesh(truth_path);
+    const SurfaceDistance distance(truth);
+    const DistanceStatistics d = TriangleDistances(
+        result.mesh, AddedTriangles(result.mesh, mesh), distance);
+    const double diagonal = BoundingBoxDiagonal(truth.positions);
+    notes << ", patch distance to truth mean " << d.mean / diagonal << " max "
+          << d.max / diagonal << " of the diagonal";
+  }
+  Row(name, result.mesh.num_vertices(), seconds, result.fairing.initial_W,
+      result.fairing.final_W, notes.str());
+}
+
+// The `denoise` command's defaults.
+SolveSummary Denoise(const TriangleMesh& mesh, Eigen::Matrix3Xd* x,
+                     double* seconds) {
+  const MeshTopology topology = BuildTopology(mesh);
+  const WillmoreEnergy energy(topology, EnergyOptions());
+  const std::vector<char> fixed =
+      FixedVerticesFor(topology, EnergyOptions(), 1);
+  FlowOptions flow;
+  flow.integrator = Integrator::kSemiImplicit;
+  flow.dt = 1e-4;
+  flow.adaptive_dt = true;
+  StoppingRules rules;
+  rules.max_iterations = 100;
+  *x = mesh.positions;
+  const auto start = std::chrono::steady_clock::now();
+  const SolveSummary summary = Flow(energy, fixed, flow, rules, x);
+  *seconds = Seconds(start);
+  return summary;
+}
+
+void DenoiseSphere(const std::string& path) {
+  const TriangleMesh mesh = ReadMesh(path);
+  Eigen::Matrix3Xd x;
+  double seconds = 0;
+  const SolveSummary summary = Denoise(mesh, &x, &seconds);
+  const double volume = EnclosedVolume(mesh.positions, mesh.triangles);
+  std::ostringstream notes;
+  notes << "100 steps, volume change "
+        << 100 * (EnclosedVolume(x, mesh.triangles) - volume) / volume << "%";
+  Row("sphere-noisy willmore denoise", mesh.num_vertices(), seconds,
+      summary.initial_W, summary.final_W, notes.str());
+  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
+  const double target = std::max(summary.final_W, 1e-3 * summary.initial_W);
+  Eigen::Matrix3Xd y = mesh.positions;
+  int steps = 0;
+  const auto start = std::chrono::steady_clock::now();
+  while (energy.Evaluate(y) > target && steps < 2000 &&
+         ImplicitMeanCurvatureStep(mesh.triangles, 1e-4, {}, &y)) {
+    ++steps;
+  }
+  const double mcf_seconds = Seconds(start);
+  std::ostringstream mcf;
+  mcf << steps << " steps of dt 1e-4, volume change "
+      << 100 * (EnclosedVolume(y, mesh.triangles) - volume) / volume << "%";
+  Row("sphere-noisy mean-curvature flow", mesh.num_vertices(), mcf_seconds,
+      summary.initial_W, energy.Evaluate(y), mcf.str());
+}
+
+void DenoiseBunny(const std::string& path) {
+  const TriangleMesh mesh = ReadMesh(path);
+  Eigen::Matrix3Xd x;
+  double seconds = 0;
+  const SolveSummary summary = Denoise(mesh, &x, &seconds);
+  std::ostringstream notes;
+  notes << summary.trace.size() - 1 << " steps, linear solves "
+        << summary.linear_solver_time << " s";
+  Row("bunny willmore denoise", mesh.num_vertices(), seconds, summary.initial_W,
+      summary.final_W, notes.str());
+}
+
+}  // namespace
+}  // namespace willmore
+
+int main(int argc, char** argv) {
+  gflags::ParseCommandLineFlags(&argc, &argv, true);
+  willmore::KeepLargeAllocationsOnTheHeap();
+  std::printf(
+      "| case | vertices | seconds | W before | W after | notes |\n"
+      "|---|---|---|---|---|---|\n");
+  std::stringstream cases(FLAGS_cases);
+  std::string name;
+  const std::string m = FLAGS_meshes + "/";
+  try {
+    while (std::getline(cases, name, ',')) {
+      if (name == "shark") {
+        willmore::Fill("shark fill", m + "mech-holes-shark.off", "");
+      } else if (name == "elephant") {
+        willmore::Fill("elephant fill", m + "elephant-with-holes.off",
+                       m + "elephant.off");
+      } else if (name == "sphere") {
+        willmore::DenoiseSphere(m + "sphere-noisy.obj");
+      } else if (name == "bunny") {
+        willmore::DenoiseBunny(m + "stanford-bunny-zipper.obj");
+      } else {
+        std::fprintf(stderr, "restoration_benchmark: unknown case '%s'\n",
+                     name.c_str());
+        return 1;
+      }
+    }
+  } catch (const willmore::InputError& error) {
+    std::fprintf(stderr, "restoration_benchmark: %s\n", error.what());
+    return 1;
+  }
+  return 0;
+}
