@@ -79,6 +79,7 @@ add_library(willmore_core
   src/fill_holes.cc
   src/mesh_distance.cc
   src/mean_curvature_flow.cc
+  src/solver_comparison.cc
 )
 target_include_directories(willmore_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
@@ -98,6 +99,8 @@ add_library(willmore_cli STATIC
   src/cli/minimize_command.cc
   src/cli/flow_command.cc
   src/cli/fill_command.cc
+  src/cli/compare_command.cc
+  src/cli/python_plots.cc
 )
 target_link_libraries(willmore_cli PUBLIC willmore_core gflags glog::glog)
 target_compile_options(willmore_cli PRIVATE ${WILLMORE_WARNINGS})

@@ -5,6 +5,7 @@
 #include <ceres/iteration_callback.h>
 #include <glog/logging.h>
 
+#include <algorithm>
 #include <thread>
 
 #include "willmore/diamond_angle.h"
@@ -95,6 +96,30 @@ class FreeVertexEnergy : public ceres::FirstOrderFunction {
   mutable Eigen::Matrix3Xd gradient_;  // kept to avoid reallocation
 };
 
+int Threads(int requested) {
+  if (requested > 0) return requested;
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+void CopyCounts(const ceres::Solver::Summary& s, SolveSummary* summary) {
+  summary->residual_evaluations += s.num_residual_evaluations;
+  summary->jacobian_evaluations += s.num_jacobian_evaluations;
+  summary->evaluation_time += s.residual_evaluation_time_in_seconds +
+                              s.jacobian_evaluation_time_in_seconds;
+  // Ceres reports -1 for solvers without a linear solve (line search).
+  summary->linear_solver_time += std::max(0.0, s.linear_solver_time_in_seconds);
+}
+
+void SetTermination(ceres::TerminationType type, const std::string& message,
+                    SolveSummary* summary) {
+  // A stop of ours (target, time, signal) already named itself.
+  if (type == ceres::USER_SUCCESS && !summary->termination.empty()) return;
+  summary->termination = ceres::TerminationTypeToString(type);
+  summary->message = message;
+}
+
+}  // namespace
+
 // The squared mean length of the edges of the energy's diamonds.
 double MeanInteriorEdgeLengthSquared(const WillmoreEnergy& energy,
                                      const Eigen::Matrix3Xd& x) {
@@ -108,29 +133,6 @@ double MeanInteriorEdgeLengthSquared(const WillmoreEnergy& energy,
           : sum / static_cast<double>(energy.diamond_terms().size());
   return mean * mean;
 }
-
-int Threads(int requested) {
-  if (requested > 0) return requested;
-  return std::max(1u, std::thread::hardware_concurrency());
-}
-
-void CopyCounts(const ceres::Solver::Summary& s, SolveSummary* summary) {
-  summary->residual_evaluations += s.num_residual_evaluations;
-  summary->jacobian_evaluations += s.num_jacobian_evaluations;
-  summary->evaluation_time += s.residual_evaluation_time_in_seconds +
-                              s.jacobian_evaluation_time_in_seconds;
-  summary->linear_solver_time += s.linear_solver_time_in_seconds;
-}
-
-void SetTermination(ceres::TerminationType type, const std::string& message,
-                    SolveSummary* summary) {
-  // A stop of ours (target, time, signal) already named itself.
-  if (type == ceres::USER_SUCCESS && !summary->termination.empty()) return;
-  summary->termination = ceres::TerminationTypeToString(type);
-  summary->message = message;
-}
-
-}  // namespace
 
 std::string SolverName(SolverKind kind) {
   for (const auto& [k, name] : kSolverNames) {

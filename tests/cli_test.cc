@@ -243,6 +243,18 @@ INSTANTIATE_TEST_SUITE_P(
                 "fill --input=$D/hexagon.off --output=$D/out.ply "
                 "--free_loops=0",
                 "--free_loops does not apply to 'willmore fill'"},
+        BadCall{"CompareWithoutOutDir", "compare --input=$D/ico.obj",
+                "--out_dir is required"},
+        BadCall{"CompareUnknownSolver",
+                "compare --input=$D/ico.obj --out_dir=$D/c --solvers=magic",
+                "--solvers: unknown solver 'magic'"},
+        BadCall{"CompareBadResidual",
+                "compare --input=$D/ico.obj --out_dir=$D/c --residuals=cube",
+                "--residuals: 'chord' or 'scalar', not 'cube'"},
+        BadCall{"RenderBeforeWithoutRender",
+                "minimize --input=$D/ico.obj --output=$D/out.ply "
+                "--render_before",
+                "--render_before needs --render"},
         BadCall{"ConfigWithUnknownFlag",
                 "fill --flagfile=$D/bad.flags --output=$D/out.ply",
                 "frobnicate"}),
@@ -508,6 +520,65 @@ TEST_F(CliTest, EveryShippedConfigParses) {
     EXPECT_NE(r.err.find("--max_time must be >= 0"), std::string::npos)
         << config << ": " << r.err;
   }
+}
+
+bool IsPng(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char magic[8] = {};
+  in.read(magic, 8);
+  return in.gcount() == 8 && std::string(magic + 1, 3) == "PNG";
+}
+
+TEST_F(CliTest, CompareRunsEverySolverFromTheSameStart) {
+  // ico4 (2562 vertices): each run from the same positions, under the same
+  // cap; the table has one row per run, the plots exist.
+  TriangleMesh ico = Icosahedron();
+  for (int i = 0; i < 2; ++i) ico = SubdivideMidpoint(ico);
+  WriteMesh(folder_ + "/ico2.obj", ico);
+  const std::string out = folder_ + "/cmp";
+  const Result r = RunWillmore(
+      "compare --input=" + folder_ + "/ico2.obj --out_dir=" + out +
+          " --solvers=semi-implicit,dogleg,gradient-ncg,backward-euler"
+          " --residuals=chord,scalar --max_iterations=20 --target_W=1e-6",
+      folder_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream md(out + "/compare.md");
+  std::stringstream table;
+  table << md.rdbuf();
+  for (const char* row :
+       {"| semi-implicit | - |", "| dogleg | chord |", "| dogleg | scalar |",
+        "| gradient-ncg | - |", "| backward-euler | chord |",
+        "| backward-euler | scalar |"}) {
+    EXPECT_NE(table.str().find(row), std::string::npos) << row;
+  }
+  std::ifstream json(out + "/compare.json");
+  std::stringstream text;
+  text << json.rdbuf();
+  size_t runs = 0;
+  for (size_t at = 0;
+       (at = text.str().find("\"solver\":", at)) != std::string::npos; ++at) {
+    ++runs;
+  }
+  EXPECT_EQ(runs, 6u);
+  EXPECT_TRUE(IsPng(out + "/compare.png"));
+  EXPECT_TRUE(IsPng(out + "/iterations.png"));
+}
+
+TEST_F(CliTest, RenderWritesAPicture) {
+  const Result r = RunWillmore(
+      "minimize --input=" + folder_ + "/hexagon.off --output=" + folder_ +
+          "/m.obj --boundary=free --render=" + folder_ +
+          "/m.png --render_before",
+      folder_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(IsPng(folder_ + "/m.png"));
+  const Result bad = RunWillmore("minimize --input=" + folder_ +
+                                     "/hexagon.off --output=" + folder_ +
+                                     "/n.obj --render=" + folder_ + "/m.jpg",
+                                 folder_);
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find("must end in .png"), std::string::npos) << bad.err;
+  EXPECT_FALSE(Exists(folder_ + "/n.obj"));
 }
 
 TEST_F(CliTest, FlagfileWorks) {

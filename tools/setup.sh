@@ -7,7 +7,8 @@ cd "$(dirname "$0")/.."
 
 packages=(cmake g++ ninja-build pkg-config libeigen3-dev libceres-dev
           libgoogle-glog-dev libgflags-dev libopenmesh-dev libgtest-dev
-          libgmock-dev libbenchmark-dev clang libclang-rt-14-dev cppcheck)
+          libgmock-dev libbenchmark-dev clang libclang-rt-14-dev cppcheck
+          python3 python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" ||

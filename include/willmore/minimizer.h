@@ -86,6 +86,11 @@ void MarkStallsAtSingularDiamonds(const WillmoreEnergy& energy,
                                   const Eigen::Matrix3Xd& positions,
                                   SolveSummary* summary);
 
+// The squared mean length of the interior edges (the unit of
+// SolverOptions::relative_initial_dt).
+double MeanInteriorEdgeLengthSquared(const WillmoreEnergy& energy,
+                                     const Eigen::Matrix3Xd& positions);
+
 // The ceres::Solver::Options for a trust-region or line-search kind.
 ceres::Solver::Options CeresSolverOptions(const SolverOptions& options,
                                           int max_iterations);

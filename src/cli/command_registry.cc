@@ -34,6 +34,8 @@ const std::vector<Command>& Commands() {
                        "singular_sin",
                        "report",
                        "trace",
+                       "render",
+                       "render_before",
                        "repair",
                        "overwrite"};
   const Flags minimization = {"max_iterations", "relative_dt"};
@@ -66,8 +68,8 @@ const std::vector<Command>& Commands() {
        "per-vertex energy W_v as the 'quality' property and the discrete "
        "Gauss\n"
        "curvature as 'gauss_curvature'.",
-       {"input", "boundary", "free_loops", "per_vertex", "singular_sin",
-        "repair", "overwrite"},
+       {"input", "boundary", "free_loops", "per_vertex", "render",
+        "singular_sin", "repair", "overwrite"},
        &RunEnergyCommand},
       {"minimize", "compute a Willmore surface: minimise W with any solver",
        "willmore minimize --input=F --output=G [--solver=NAME] "
@@ -148,8 +150,35 @@ const std::vector<Command>& Commands() {
                             "report",         "trace",
                             "repair",         "overwrite",
                             "holes",          "max_hole_edges",
-                            "refine",         "fair"}}),
+                            "refine",         "fair",
+                            "render",         "render_before"}}),
        &RunFillCommand},
+      {"compare", "run many solvers from the same start, side by side",
+       "willmore compare --input=F --out_dir=D [--solvers=LIST] "
+       "[--residuals=chord,scalar]\n"
+       "       [--max_time=S] [--max_iterations=N] [--target_W=X] [boundary "
+       "and selection flags]",
+       "Runs every requested solver (and, for the Ceres ones and backward "
+       "Euler, every\n"
+       "residual form) from the same positions with the same stopping rules, "
+       "and writes\n"
+       "D/compare.json (every run's trace), D/compare.md (one table row per "
+       "run), and\n"
+       "D/compare.png and D/iterations.png (W on a log scale against time and "
+       "iteration;\n"
+       "matplotlib).  W is recomputed from the positions.  A run that fails "
+       "keeps its best\n"
+       "iterate and its message.  Without a selection flag, the boundary is "
+       "held as in\n"
+       "minimize (--boundary, --fixed_rings); with one, everything outside it "
+       "is.",
+       join({{"input", "boundary", "free_loops", "fixed_rings", "target_W",
+              "max_time", "max_iterations", "relative_dt", "linear_solver",
+              "sparse_backend", "semi_implicit_solver", "num_threads",
+              "singular_sin", "repair", "solvers", "residuals", "out_dir",
+              "run_time"},
+             selection}),
+       &RunCompareCommand},
   };
   return commands;
 }

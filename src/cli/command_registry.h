@@ -35,6 +35,7 @@ int RunFlowCommand();
 int RunRestoreCommand();
 int RunDenoiseCommand();
 int RunFillCommand();
+int RunCompareCommand();
 
 }  // namespace cli
 }  // namespace willmore

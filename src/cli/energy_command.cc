@@ -7,6 +7,8 @@
 #include "command_registry.h"
 #include "common_flags.h"
 #include "energy_report.h"
+#include "python_plots.h"
+#include "solve_flags.h"
 #include "willmore/json_writer.h"
 #include "willmore/mesh_io.h"
 #include "willmore/topology.h"
@@ -29,6 +31,12 @@ int RunEnergyCommand() {
     }
     CheckOutputPath("per_vertex", FLAGS_per_vertex);
   }
+  if (!FLAGS_render.empty()) {
+    if (FileExtension(FLAGS_render) != "png")
+      throw UsageError("--render=" + FLAGS_render + " must end in .png");
+    CheckOutputPath("render", FLAGS_render);
+    CheckMatplotlib("--render");
+  }
   MeshRepairReport repair;
   const TriangleMesh mesh = LoadInputMesh(&repair);
   const MeshTopology topology = BuildTopology(mesh);
@@ -46,6 +54,14 @@ int RunEnergyCommand() {
     scalars["quality"] = energy.VertexEnergies(mesh.positions);
     scalars["gauss_curvature"] = GaussCurvature(mesh);
     WriteMesh(FLAGS_per_vertex, mesh, scalars);
+  }
+  if (!FLAGS_render.empty()) {
+    const Eigen::VectorXd w = energy.VertexEnergies(mesh.positions);
+    RenderMesh(mesh, std::vector<double>(w.data(), w.data() + w.size()),
+               nullptr, nullptr,
+               FLAGS_input +
+                   ": W = " + std::to_string(energy.Evaluate(mesh.positions)),
+               FLAGS_render);
   }
   std::cout << json.text() << std::endl;
   return 0;

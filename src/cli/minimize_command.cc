@@ -108,18 +108,23 @@ int RunMinimizeCommand() {
       });
 }
 
-int RunRestoreCommand() {
+bool SelectionFlagGiven() {
+  return !FLAGS_free_vertices.empty() || !FLAGS_free_faces.empty() ||
+         !FLAGS_free_sphere.empty() || !FLAGS_free_property.empty();
+}
+
+void CheckSelectionFlags() {
   const int chosen = !FLAGS_free_vertices.empty() + !FLAGS_free_faces.empty() +
                      !FLAGS_free_sphere.empty() + !FLAGS_free_property.empty();
-  if (chosen != 1) {
+  if (chosen > 1) {
     throw UsageError(
-        "restore needs exactly one of --free_vertices, --free_faces, "
-        "--free_sphere and --free_property");
+        "give at most one of --free_vertices, --free_faces, --free_sphere "
+        "and --free_property");
   }
-  Eigen::Vector4d sphere = Eigen::Vector4d::Zero();
   if (!FLAGS_free_sphere.empty()) {
     std::stringstream stream(FLAGS_free_sphere);
     char comma[3];
+    Eigen::Vector4d sphere;
     if (!(stream >> sphere[0] >> comma[0] >> sphere[1] >> comma[1] >>
           sphere[2] >> comma[2] >> sphere[3]) ||
         comma[0] != ',' || comma[1] != ',' || comma[2] != ',' ||
@@ -128,27 +133,47 @@ int RunRestoreCommand() {
                        FLAGS_free_sphere + "'");
     }
   }
-  return RunMinimization(
-      "restore",
-      [&](const TriangleMesh& mesh, const MeshTopology&, const EnergyOptions&) {
-        std::vector<char> free;
-        if (!FLAGS_free_vertices.empty()) {
-          free = FreeVerticesFromFile(FLAGS_free_vertices, mesh);
-        } else if (!FLAGS_free_faces.empty()) {
-          free = FreeFaceVerticesFromFile(FLAGS_free_faces, mesh);
-        } else if (!FLAGS_free_sphere.empty()) {
-          free = FreeVerticesInSphere(mesh, sphere.head<3>(), sphere[3]);
-        } else {
-          try {
-            free = FreeVerticesFromProperty(mesh, FLAGS_free_property);
-          } catch (const InputError& error) {
-            throw InputError(FLAGS_input + ": " + error.what());
-          }
-        }
-        std::vector<char> fixed(free.size());
-        for (size_t v = 0; v < free.size(); ++v) fixed[v] = !free[v];
-        return fixed;
-      });
+}
+
+std::vector<char> FixedVerticesFromFlags(const TriangleMesh& mesh,
+                                         const MeshTopology& topology,
+                                         const EnergyOptions& options) {
+  if (!SelectionFlagGiven())
+    return FixedVerticesFor(topology, options, FLAGS_fixed_rings);
+  std::vector<char> free;
+  if (!FLAGS_free_vertices.empty()) {
+    free = FreeVerticesFromFile(FLAGS_free_vertices, mesh);
+  } else if (!FLAGS_free_faces.empty()) {
+    free = FreeFaceVerticesFromFile(FLAGS_free_faces, mesh);
+  } else if (!FLAGS_free_sphere.empty()) {
+    std::stringstream stream(FLAGS_free_sphere);
+    char comma;
+    Eigen::Vector4d sphere;
+    stream >> sphere[0] >> comma >> sphere[1] >> comma >> sphere[2] >> comma >>
+        sphere[3];
+    free = FreeVerticesInSphere(mesh, sphere.head<3>(), sphere[3]);
+  } else {
+    try {
+      free = FreeVerticesFromProperty(mesh, FLAGS_free_property);
+    } catch (const InputError& error) {
+      throw InputError(FLAGS_input + ": " + error.what());
+    }
+  }
+  std::vector<char> fixed(free.size());
+  for (size_t v = 0; v < free.size(); ++v) fixed[v] = !free[v];
+  return fixed;
+}
+
+int RunRestoreCommand() {
+  const int chosen = !FLAGS_free_vertices.empty() + !FLAGS_free_faces.empty() +
+                     !FLAGS_free_sphere.empty() + !FLAGS_free_property.empty();
+  if (chosen != 1) {
+    throw UsageError(
+        "restore needs exactly one of --free_vertices, --free_faces, "
+        "--free_sphere and --free_property");
+  }
+  CheckSelectionFlags();
+  return RunMinimization("restore", FixedVerticesFromFlags);
 }
 
 }  // namespace cli

@@ -6,6 +6,7 @@
 #include "command_registry.h"
 #include "common_flags.h"
 #include "energy_report.h"
+#include "python_plots.h"
 #include "willmore/atomic_file.h"
 #include "willmore/json_writer.h"
 #include "willmore/mesh_io.h"
@@ -37,6 +38,12 @@ DEFINE_double(target_W, -1, "Stop as soon as W falls to this (negative: off).");
 DEFINE_double(max_time, 0, "Stop after this many seconds (0: no limit).");
 DEFINE_string(report, "", "Write a JSON report here.");
 DEFINE_string(trace, "", "Write the per-iteration trace as CSV here.");
+DEFINE_string(render, "",
+              "Write a shaded picture of the result, coloured by W_v with a "
+              "colour bar, to this .png (headless, through matplotlib).");
+DEFINE_bool(render_before, false,
+            "With --render: the input beside the result, on one colour "
+            "scale.");
 
 namespace willmore {
 namespace cli {
@@ -129,6 +136,14 @@ void CheckOutputFlags() {
   if (!FLAGS_report.empty()) CheckOutputPath("report", FLAGS_report);
   if (!FLAGS_trace.empty()) CheckOutputPath("trace", FLAGS_trace);
   if (FLAGS_fixed_rings < 0) throw UsageError("--fixed_rings must be >= 0");
+  if (!FLAGS_render.empty()) {
+    if (FileExtension(FLAGS_render) != "png")
+      throw UsageError("--render=" + FLAGS_render + " must end in .png");
+    CheckOutputPath("render", FLAGS_render);
+    CheckMatplotlib("--render");
+  } else if (FLAGS_render_before) {
+    throw UsageError("--render_before needs --render");
+  }
 }
 
 void WriteResults(const Command& command, const TriangleMesh& input,
@@ -149,6 +164,24 @@ void WriteResults(const Command& command, const TriangleMesh& input,
     scalars["quality"] = energy.VertexEnergies(result.positions);
   }
   WriteMesh(FLAGS_output, result, scalars);
+  if (!FLAGS_render.empty()) {
+    const Eigen::VectorXd after = energy.VertexEnergies(result.positions);
+    const std::vector<double> after_values(after.data(),
+                                           after.data() + after.size());
+    std::vector<double> before_values;
+    if (FLAGS_render_before) {
+      const Eigen::VectorXd before =
+          input_energy.VertexEnergies(input.positions);
+      before_values.assign(before.data(), before.data() + before.size());
+    }
+    char title[256];
+    std::snprintf(title, sizeof(title), "willmore %s: W %.6g -> %.6g",
+                  command.name.c_str(), input_energy.Evaluate(input.positions),
+                  energy.Evaluate(result.positions));
+    RenderMesh(result, after_values, FLAGS_render_before ? &input : nullptr,
+               FLAGS_render_before ? &before_values : nullptr, title,
+               FLAGS_render);
+  }
   if (!FLAGS_report.empty()) {
     JsonWriter json(2);
     json.BeginObject();
