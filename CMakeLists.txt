@@ -80,6 +80,8 @@ add_library(willmore_core
   src/mesh_distance.cc
   src/mean_curvature_flow.cc
   src/solver_comparison.cc
+  src/evolver_format.cc
+  src/bilaplace_preconditioner.cc
 )
 target_include_directories(willmore_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

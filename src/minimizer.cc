@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <thread>
 
+#include "willmore/bilaplace_preconditioner.h"
 #include "willmore/diamond_angle.h"
 #include "willmore/flow.h"
 
@@ -23,6 +24,8 @@ const std::pair<SolverKind, const char*> kSolverNames[] = {
     {SolverKind::kSteepestDescent, "steepest"},
     {SolverKind::kGradientLbfgs, "gradient-lbfgs"},
     {SolverKind::kGradientNcg, "gradient-ncg"},
+    {SolverKind::kPreconditionedLbfgs, "preconditioned-lbfgs"},
+    {SolverKind::kPreconditionedNcg, "preconditioned-ncg"},
     {SolverKind::kSemiImplicit, "semi-implicit"},
 };
 
@@ -31,23 +34,37 @@ class TrackingCallback : public ceres::IterationCallback {
  public:
   // With `cost_is_W` the solver's cost is W itself (GradientProblemSolver
   // on the energy), so the record takes it instead of re-evaluating.
+  // Without `gradient_is_W` (preconditioned variables) |grad W| is
+  // recomputed too.
+  // `known`, if set, may supply W and |grad W| of the synced state (it
+  // returns false when it cannot).
   TrackingCallback(ProgressTracker* tracker, Eigen::Matrix3Xd* positions,
-                   std::function<void()> sync = nullptr, bool cost_is_W = false)
+                   std::function<void()> sync = nullptr, bool cost_is_W = false,
+                   bool gradient_is_W = true,
+                   std::function<bool(double* known)> known = nullptr)
       : tracker_(tracker),
         positions_(positions),
         sync_(std::move(sync)),
-        cost_is_W_(cost_is_W) {}
+        cost_is_W_(cost_is_W),
+        gradient_is_W_(gradient_is_W),
+        known_(std::move(known)) {}
 
   ceres::CallbackReturnType operator()(
       const ceres::IterationSummary& s) override {
     if (sync_) sync_();
     const double step = s.step_size > 0 ? s.step_size : s.trust_region_radius;
     const bool accepted = s.iteration == 0 || s.step_is_successful;
-    const double known[2] = {s.cost, s.gradient_norm};
+    double known[2] = {s.cost, s.gradient_norm};
+    if (known_ && known_(known)) {
+      return tracker_->Record(s.iteration, *positions_, step, accepted, known)
+                 ? ceres::SOLVER_CONTINUE
+                 : ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    }
     // Ceres' cost is W up to a constant, so its gradient is W's (over the
     // free vertices); W itself is recomputed from the positions.
     return tracker_->Record(s.iteration, *positions_, step, accepted,
-                            cost_is_W_ ? known : nullptr, &s.gradient_norm)
+                            cost_is_W_ ? known : nullptr,
+                            gradient_is_W_ ? &s.gradient_norm : nullptr)
                ? ceres::SOLVER_CONTINUE
                : ceres::SOLVER_TERMINATE_SUCCESSFULLY;
   }
@@ -57,6 +74,8 @@ class TrackingCallback : public ceres::IterationCallback {
   Eigen::Matrix3Xd* positions_;
   std::function<void()> sync_;
   bool cost_is_W_;
+  bool gradient_is_W_;
+  std::function<bool(double* known)> known_;
 };
 
 // W and its gradient over the free vertices' coordinates.
@@ -118,6 +137,104 @@ void SetTermination(ceres::TerminationType type, const std::string& message,
   summary->message = message;
 }
 
+// W over the preconditioned variables y (bilaplace_preconditioner.h): the
+// parameters are the three columns of y, one coordinate after another.
+class PreconditionedEnergy : public ceres::FirstOrderFunction {
+ public:
+  PreconditionedEnergy(const WillmoreEnergy& energy,
+                       std::vector<int> free_vertices,
+                       const Eigen::Matrix3Xd& positions,
+                       const BiLaplacePreconditioner* preconditioner)
+      : energy_(energy),
+        free_(std::move(free_vertices)),
+        preconditioner_(preconditioner),
+        scratch_(positions) {}
+
+  bool Evaluate(const double* parameters, double* cost,
+                double* gradient) const override {
+    Scatter(parameters, &scratch_);
+    *cost = energy_.Evaluate(scratch_, gradient ? &gradient_ : nullptr);
+    if (gradient) {
+      const int n = static_cast<int>(free_.size());
+      Eigen::MatrixXd g(n, 3);
+      for (int i = 0; i < n; ++i)
+        g.row(i) = gradient_.col(free_[i]).transpose();
+      Eigen::Map<Eigen::MatrixXd>(gradient, n, 3) =
+          preconditioner_->GradientToPreconditioned(g);
+      // Remembered for the iteration callback, which sees this state next
+      // when Ceres accepts it.
+      known_W_ = *cost;
+      known_gradient_norm_ = g.norm();
+      known_parameters_.assign(parameters, parameters + NumParameters());
+    }
+    return std::isfinite(*cost);
+  }
+
+  // W and |grad W| (over the free vertices) if the last evaluation with a
+  // gradient was at `parameters`.
+  bool Known(const double* parameters, double* known) const {
+    if (known_parameters_.size() != static_cast<size_t>(NumParameters()) ||
+        !std::equal(known_parameters_.begin(), known_parameters_.end(),
+                    parameters)) {
+      return false;
+    }
+    known[0] = known_W_;
+    known[1] = known_gradient_norm_;
+    return true;
+  }
+  int NumParameters() const override {
+    return 3 * static_cast<int>(free_.size());
+  }
+
+  void Gather(const Eigen::Matrix3Xd& positions, double* parameters) const {
+    const int n = static_cast<int>(free_.size());
+    Eigen::MatrixXd x(n, 3);
+    for (int i = 0; i < n; ++i) x.row(i) = positions.col(free_[i]).transpose();
+    Eigen::Map<Eigen::MatrixXd>(parameters, n, 3) =
+        preconditioner_->ToPreconditioned(x);
+  }
+  // x from y: a solve with the preconditioner, skipped when `parameters`
+  // are those of the last scatter (the callback after an evaluation).
+  void Scatter(const double* parameters, Eigen::Matrix3Xd* positions) const {
+    const int n = static_cast<int>(free_.size());
+    if (scattered_parameters_.size() != static_cast<size_t>(3 * n) ||
+        !std::equal(scattered_parameters_.begin(), scattered_parameters_.end(),
+                    parameters)) {
+      scattered_x_ = preconditioner_->FromPreconditioned(
+          Eigen::Map<const Eigen::MatrixXd>(parameters, n, 3));
+      scattered_parameters_.assign(parameters, parameters + 3 * n);
+    }
+    for (int i = 0; i < n; ++i)
+      positions->col(free_[i]) = scattered_x_.row(i).transpose();
+  }
+
+ private:
+  const WillmoreEnergy& energy_;
+  std::vector<int> free_;
+  const BiLaplacePreconditioner* preconditioner_;
+  mutable Eigen::Matrix3Xd scratch_;
+  mutable Eigen::Matrix3Xd gradient_;
+  mutable std::vector<double> scattered_parameters_, known_parameters_;
+  mutable Eigen::MatrixXd scattered_x_;
+  mutable double known_W_ = 0, known_gradient_norm_ = 0;
+};
+
+// Every edge of the energy's diamonds, once.
+std::vector<std::pair<int, int>> DiamondEdges(const WillmoreEnergy& energy) {
+  std::vector<std::pair<int, int>> edges;
+  for (const DiamondTerm& term : energy.diamond_terms()) {
+    const std::array<int, 4>& c = term.diamond.cycle;
+    edges.emplace_back(std::min(c[1], c[3]), std::max(c[1], c[3]));
+    for (int s = 0; s < 4; ++s) {
+      edges.emplace_back(std::min(c[s], c[(s + 1) % 4]),
+                         std::max(c[s], c[(s + 1) % 4]));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
 }  // namespace
 
 // The squared mean length of the edges of the energy's diamonds.
@@ -159,7 +276,10 @@ std::vector<std::string> SolverNames() {
 
 bool IsCeresProblemSolver(SolverKind kind) {
   return kind != SolverKind::kGradientLbfgs &&
-         kind != SolverKind::kGradientNcg && kind != SolverKind::kSemiImplicit;
+         kind != SolverKind::kGradientNcg &&
+         kind != SolverKind::kPreconditionedLbfgs &&
+         kind != SolverKind::kPreconditionedNcg &&
+         kind != SolverKind::kSemiImplicit;
 }
 
 ceres::Solver::Options CeresSolverOptions(const SolverOptions& options,
@@ -262,30 +382,64 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
     for (int v = 0; v < positions->cols(); ++v) {
       if (!fixed[v]) free_vertices.push_back(v);
     }
-    auto* function = new FreeVertexEnergy(energy, free_vertices, *positions);
-    ceres::GradientProblem problem(function);
-    std::vector<double> parameters(3 * free_vertices.size());
-    for (size_t i = 0; i < free_vertices.size(); ++i) {
-      for (int c = 0; c < 3; ++c)
-        parameters[3 * i + c] = (*positions)(c, free_vertices[i]);
+    const bool preconditioned =
+        options.solver == SolverKind::kPreconditionedLbfgs ||
+        options.solver == SolverKind::kPreconditionedNcg;
+    std::unique_ptr<BiLaplacePreconditioner> preconditioner;
+    if (preconditioned) {
+      preconditioner = std::make_unique<BiLaplacePreconditioner>(
+          static_cast<int>(positions->cols()), DiamondEdges(energy),
+          free_vertices, MeanInteriorEdgeLengthSquared(energy, *positions),
+          options.preconditioner_shift);
+      CHECK(preconditioner->ok())
+          << "the bi-Laplace preconditioner is singular";
     }
+    std::vector<double> parameters(3 * free_vertices.size());
+    ceres::FirstOrderFunction* function = nullptr;
+    std::function<void()> scatter;
+    std::function<bool(double*)> known;
+    if (preconditioned) {
+      auto* f = new PreconditionedEnergy(energy, free_vertices, *positions,
+                                         preconditioner.get());
+      f->Gather(*positions, parameters.data());
+      scatter = [f, &parameters, positions] {
+        f->Scatter(parameters.data(), positions);
+      };
+      known = [f, &parameters](double* values) {
+        return f->Known(parameters.data(), values);
+      };
+      function = f;
+    } else {
+      auto* f = new FreeVertexEnergy(energy, free_vertices, *positions);
+      for (size_t i = 0; i < free_vertices.size(); ++i) {
+        for (int c = 0; c < 3; ++c)
+          parameters[3 * i + c] = (*positions)(c, free_vertices[i]);
+      }
+      scatter = [f, &parameters, positions] {
+        f->Scatter(parameters.data(), positions);
+      };
+      function = f;
+    }
+    ceres::GradientProblem problem(function);
     ceres::GradientProblemSolver::Options o;
-    o.line_search_direction_type = options.solver == SolverKind::kGradientNcg
-                                       ? ceres::NONLINEAR_CONJUGATE_GRADIENT
-                                       : ceres::LBFGS;
+    o.line_search_direction_type =
+        options.solver == SolverKind::kGradientNcg ||
+                options.solver == SolverKind::kPreconditionedNcg
+            ? ceres::NONLINEAR_CONJUGATE_GRADIENT
+            : ceres::LBFGS;
     o.max_num_iterations = rules.max_iterations;
     o.function_tolerance = options.function_tolerance;
     o.gradient_tolerance = options.gradient_tolerance;
     o.parameter_tolerance = 1e-14;
     o.logging_type = ceres::SILENT;
     o.update_state_every_iteration = true;
-    TrackingCallback callback(&tracker, positions, [&] {
-      function->Scatter(parameters.data(), positions);
-    });
+    TrackingCallback callback(&tracker, positions, scatter,
+                              /*cost_is_W=*/false,
+                              /*gradient_is_W=*/!preconditioned, known);
     o.callbacks.push_back(&callback);
     ceres::GradientProblemSolver::Summary s;
     ceres::Solve(o, problem, parameters.data(), &s);
-    function->Scatter(parameters.data(), positions);
+    scatter();
     summary.residual_evaluations = s.num_cost_evaluations;
     summary.jacobian_evaluations = s.num_gradient_evaluations;
     summary.evaluation_time = s.cost_evaluation_time_in_seconds +

@@ -19,3 +19,7 @@ target_compile_options(fill_accuracy PRIVATE ${WILLMORE_WARNINGS})
 add_executable(restoration_benchmark restoration_benchmark.cc)
 target_link_libraries(restoration_benchmark PRIVATE willmore_core gflags)
 target_compile_options(restoration_benchmark PRIVATE ${WILLMORE_WARNINGS})
+
+add_executable(evolver_benchmark evolver_benchmark.cc)
+target_link_libraries(evolver_benchmark PRIVATE willmore_core gflags)
+target_compile_options(evolver_benchmark PRIVATE ${WILLMORE_WARNINGS})

@@ -37,6 +37,8 @@ DEFINE_string(sparse, "suitesparse", "suitesparse or eigen (trust region)");
 DEFINE_string(ncg, "fletcher-reeves",
               "fletcher-reeves, polak-ribiere or hestenes-stiefel");
 DEFINE_string(linear_solver, "cholesky", "cholesky or cgnr (trust region)");
+DEFINE_double(preconditioner_shift, 1e-4,
+              "mu of the bi-Laplace preconditioner (preconditioned-*)");
 
 namespace willmore {
 namespace {
@@ -82,6 +84,7 @@ void RunCase(const std::string& name, const TriangleMesh& mesh,
       continue;
     }
     options.num_threads = FLAGS_num_threads;
+    options.preconditioner_shift = FLAGS_preconditioner_shift;
     ParseSemiImplicitLinearSolver(FLAGS_semi_implicit_solver,
                                   &options.semi_implicit_solver);
     if (FLAGS_sparse == "eigen") options.sparse_backend = SparseBackend::kEigen;

@@ -13,13 +13,17 @@
 namespace willmore {
 
 struct FillOptions {
+  // LBFGS in the bi-Laplace-preconditioned variables: the fastest and
+  // lowest on the shark and the elephant (README, "willmore fill").
+  FillOptions() { solver.solver = SolverKind::kPreconditionedLbfgs; }
+
   bool refine = true;
   RefinementOptions refinement;
   // Minimise W over the new vertices; otherwise stop at the bi-Laplace
   // start.
   bool fair = true;
   EnergyOptions energy;
-  SolverOptions solver;  // the semi-implicit flow to a steady state
+  SolverOptions solver;
   StoppingRules rules;
 };
 

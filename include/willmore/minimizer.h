@@ -4,7 +4,8 @@
 //     dogleg, with SPARSE_NORMAL_CHOLESKY (SuiteSparse or Eigen) or CGNR;
 //   line search (ceres::Solver on the same Problem): LBFGS, BFGS (dense:
 //     warned above 1000 unknowns), nonlinear CG, steepest descent;
-//   ceres::GradientProblemSolver on the energy alone: LBFGS and nonlinear CG;
+//   ceres::GradientProblemSolver on the energy alone: LBFGS and nonlinear CG,
+//     plain or preconditioned by the bi-Laplacian (bilaplace_preconditioner.h);
 //   the paper's semi-implicit scheme, flowing to a steady state with an
 //     adaptive dt (flow.h).
 //
@@ -35,11 +36,14 @@ enum class SolverKind {
   kSteepestDescent,
   kGradientLbfgs,  // GradientProblemSolver
   kGradientNcg,    // GradientProblemSolver
+  // GradientProblemSolver in the variables of bilaplace_preconditioner.h.
+  kPreconditionedLbfgs,
+  kPreconditionedNcg,
   kSemiImplicit,
 };
 
 // lm, dogleg, lbfgs, bfgs, ncg, steepest, gradient-lbfgs, gradient-ncg,
-// semi-implicit.
+// preconditioned-lbfgs, preconditioned-ncg, semi-implicit.
 std::string SolverName(SolverKind kind);
 bool ParseSolver(const std::string& text, SolverKind* kind);
 std::vector<std::string> SolverNames();
@@ -67,6 +71,8 @@ struct SolverOptions {
   // Relative decrease of W below which a solver has converged.
   double function_tolerance = 1e-14;
   double gradient_tolerance = 1e-12;
+  // mu of the bi-Laplace preconditioner, in units of 1 / h^2.
+  double preconditioner_shift = 1e-4;
   // Nonlinear CG update (ncg, gradient-ncg).
   ceres::NonlinearConjugateGradientType ncg_type = ceres::FLETCHER_REEVES;
 };

@@ -18,11 +18,13 @@
 #include "willmore/topology.h"
 
 DECLARE_double(relative_dt);
-DEFINE_string(solvers,
-              "semi-implicit,backward-euler,lm,dogleg,lbfgs,ncg,steepest,"
-              "gradient-lbfgs,gradient-ncg",
-              "compare: comma-separated solvers (any --solver name, and "
-              "backward-euler); bfgs is dense, so not in the default.");
+DEFINE_string(
+    solvers,
+    "preconditioned-lbfgs,preconditioned-ncg,semi-implicit,backward-euler,lm,"
+    "dogleg,lbfgs,ncg,steepest,"
+    "gradient-lbfgs,gradient-ncg",
+    "compare: comma-separated solvers (any --solver name, and "
+    "backward-euler); bfgs is dense, so not in the default.");
 DEFINE_string(residuals, "chord",
               "compare: comma-separated residual forms (chord, scalar) for "
               "the Ceres solvers and backward Euler.");

@@ -119,9 +119,10 @@ int RunFillCommand() {
                      " boundary loops; see --holes and --max_hole_edges)");
   }
   if (automatic) {
-    // Measured on mech-holes-shark.off: the semi-implicit flow reaches
-    // W = 4099.9 in 0.4 s, dogleg 4096.4 in 2.4 s.
-    solver.solver = SolverKind::kSemiImplicit;
+    // Measured on mech-holes-shark.off: preconditioned LBFGS reaches
+    // W = 4097.7 in 0.25 s, the semi-implicit flow 4099.9 in 0.4 s, dogleg
+    // 4096.4 in 2 s; on the elephant 1839.9 against 1853.0 (semi-implicit).
+    solver.solver = SolverKind::kPreconditionedLbfgs;
     LOG(INFO) << "--solver=auto chose " << SolverName(solver.solver);
   }
   InstallInterruptHandlers();

@@ -14,10 +14,11 @@
 DEFINE_string(output, "", "Output mesh (.obj, .off or .ply).");
 DEFINE_string(solver, "",
               "lm, dogleg, lbfgs, bfgs, ncg, steepest, gradient-lbfgs, "
-              "gradient-ncg or semi-implicit; minimize also takes 'auto' (the "
-              "default): semi-implicit for closed meshes without cocircular "
-              "diamonds, dogleg otherwise.  flow --integrator=backward-euler "
-              "defaults to lm.");
+              "gradient-ncg, preconditioned-lbfgs, preconditioned-ncg or "
+              "semi-implicit; minimize, restore and fill also take 'auto' (the "
+              "default): preconditioned-lbfgs for closed meshes without "
+              "cocircular diamonds and for fill, dogleg otherwise.  flow "
+              "--integrator=backward-euler defaults to lm.");
 DEFINE_string(residual, "chord",
               "Residual form of the Ceres problem: 'chord' (Q + 1 with the "
               "angle loss, smooth at beta = 0) or 'scalar' (sqrt(2 beta)).");
