@@ -8,8 +8,8 @@ namespace willmore {
 BiLaplacePreconditioner::BiLaplacePreconditioner(
     int num_vertices, const std::vector<std::pair<int, int>>& edges,
     const std::vector<int>& free_vertices, double mean_edge_length_squared,
-    double relative_shift)
-    : size_(static_cast<int>(free_vertices.size())) {
+    double relative_shift, int num_threads)
+    : size_(static_cast<int>(free_vertices.size())), num_threads_(num_threads) {
   std::vector<int> column(num_vertices, -1);
   for (int i = 0; i < size_; ++i) column[free_vertices[i]] = i;
   // L_f: the graph Laplacian, free columns only.
@@ -62,8 +62,10 @@ Eigen::MatrixXd BiLaplacePreconditioner::GradientToPreconditioned(
 Eigen::MatrixXd BiLaplacePreconditioner::Solve(const Eigen::MatrixXd& b) const {
   // The triangular solves are memory-bound and one column at a time: on a
   // large mesh the last column goes to a second thread (2 cores: 1.4x).
-  if (size_ < 20000 || b.cols() < 2 || std::thread::hardware_concurrency() < 2)
-    return llt_.solve(b);
+  const int threads =
+      num_threads_ > 0 ? num_threads_
+                       : static_cast<int>(std::thread::hardware_concurrency());
+  if (size_ < 20000 || b.cols() < 2 || threads < 2) return llt_.solve(b);
   Eigen::MatrixXd x(b.rows(), b.cols());
   const Eigen::Index last = b.cols() - 1;
   std::thread other([&] { x.col(last) = llt_.solve(b.col(last)); });

@@ -2,6 +2,7 @@
 
 #include <glog/logging.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -84,8 +85,14 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
         target = *positions;
         SolverOptions inner = options.solver;
         inner.function_tolerance = options.inner_function_tolerance;
-        SolveWithCeres(CeresSolverOptions(inner, options.inner_iterations),
-                       &problem->problem(), positions, nullptr, &summary);
+        ceres::Solver::Options ceres_options =
+            CeresSolverOptions(inner, options.inner_iterations);
+        // The step's inner solve stops with the flow's time limit.
+        ceres_options.max_solver_time_in_seconds = std::max(
+            1e-3, std::min(ceres_options.max_solver_time_in_seconds,
+                           rules.max_time_seconds - tracker.Elapsed()));
+        SolveWithCeres(ceres_options, &problem->problem(), positions, nullptr,
+                       &summary);
         candidate = *positions;
         *positions = target;
         break;

@@ -390,7 +390,7 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
       preconditioner = std::make_unique<BiLaplacePreconditioner>(
           static_cast<int>(positions->cols()), DiamondEdges(energy),
           free_vertices, MeanInteriorEdgeLengthSquared(energy, *positions),
-          options.preconditioner_shift);
+          options.preconditioner_shift, options.num_threads);
       CHECK(preconditioner->ok())
           << "the bi-Laplace preconditioner is singular";
     }

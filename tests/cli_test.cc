@@ -243,6 +243,10 @@ INSTANTIATE_TEST_SUITE_P(
                 "fill --input=$D/hexagon.off --output=$D/out.ply "
                 "--free_loops=0",
                 "--free_loops does not apply to 'willmore fill'"},
+        BadCall{"DoglegWithCgnr",
+                "minimize --input=$D/ico.obj --output=$D/out.ply "
+                "--solver=dogleg --linear_solver=cgnr",
+                "--solver=dogleg needs --linear_solver=cholesky"},
         BadCall{"CompareWithoutOutDir", "compare --input=$D/ico.obj",
                 "--out_dir is required"},
         BadCall{"CompareUnknownSolver",
@@ -498,7 +502,7 @@ TEST_F(CliTest, EveryShippedConfigParses) {
   for (const char* config :
        {"sphere", "cathead-fixed", "cathead-free", "torus", "pipe",
         "shark-fill", "elephant-fill", "hexagon-hole-fill", "sphere-hole-fill",
-        "spot-restore", "bunny-denoise", "angel-denoise"}) {
+        "spot-restore", "bunny-denoise", "angel-denoise", "compare-ico4"}) {
     const std::string path =
         std::string(WILLMORE_DATA_DIR) + "/../configs/" + config + ".flags";
     std::ifstream in(path);

@@ -34,6 +34,7 @@ DEFINE_string(solvers, "preconditioned-lbfgs,semi-implicit,gradient-ncg",
 DEFINE_string(evolver, "evolver-nox-d", "the Evolver executable");
 DEFINE_int32(max_evolver_iterations, 3000, "cap on Evolver's g steps");
 DEFINE_double(max_time, 120, "time cap per run of ours, seconds");
+DEFINE_int32(num_threads, 0, "threads of our energy (0: the hardware's)");
 
 namespace willmore {
 namespace {
@@ -84,7 +85,9 @@ EvolverResult RunEvolver(const TriangleMesh& mesh, double target_W_bobenko) {
 
 void RunCase(const std::string& name, const TriangleMesh& mesh,
              double target_W) {
-  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
+  EnergyOptions energy_options;
+  energy_options.num_threads = FLAGS_num_threads;
+  const WillmoreEnergy energy(BuildTopology(mesh), energy_options);
   std::printf(
       "\n%s: %d vertices, W0 = %.6g, target W <= %.4g (W_bobenko <= "
       "%.4g)\n",
@@ -108,6 +111,7 @@ void RunCase(const std::string& name, const TriangleMesh& mesh,
   std::stringstream list(FLAGS_solvers);
   for (std::string solver; std::getline(list, solver, ',');) {
     SolverOptions options;
+    options.num_threads = FLAGS_num_threads;
     if (!ParseSolver(solver, &options.solver)) {
       std::fprintf(stderr, "unknown solver %s\n", solver.c_str());
       continue;

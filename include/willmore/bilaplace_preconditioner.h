@@ -34,7 +34,7 @@ class BiLaplacePreconditioner {
                           const std::vector<std::pair<int, int>>& edges,
                           const std::vector<int>& free_vertices,
                           double mean_edge_length_squared,
-                          double relative_shift);
+                          double relative_shift, int num_threads = 0);
 
   bool ok() const { return ok_; }
   int size() const { return size_; }
@@ -48,6 +48,7 @@ class BiLaplacePreconditioner {
   Eigen::MatrixXd Solve(const Eigen::MatrixXd& b) const;
 
   int size_ = 0;
+  int num_threads_ = 0;  // 0: the hardware's
   bool ok_ = false;
   Eigen::SparseMatrix<double> a_;
   Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt_;

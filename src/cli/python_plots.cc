@@ -24,18 +24,25 @@ data = json.load(open(sys.argv[1]))
 for key, xlabel, out in (("wall_time", "wall time (s)", sys.argv[2]),
                          ("iteration", "iteration", sys.argv[3])):
     fig, ax = plt.subplots(figsize=(8, 5), dpi=110)
-    for run in data["runs"]:
+    palette = plt.get_cmap("tab20").colors
+    styles = ["-", "--", "-.", ":"]
+    for index, run in enumerate(data["runs"]):
         trace = [r for r in run["trace"] if r["accepted"]]
-        xs = [r[key] for r in trace]
+        # Time on a log axis: the first record (t = 0) is drawn at 1 ms.
+        xs = [max(r[key], 1e-3) if key == "wall_time" else r[key] for r in trace]
         ys = [max(r["W"], 1e-16) for r in trace]
         label = run["solver"] + ("" if run["residual"] == "-" else " / " + run["residual"])
         if run["termination"] not in ("CONVERGENCE", "TARGET_REACHED"):
             label += " (" + run["termination"] + ")"
-        ax.plot(xs, ys, marker=".", markersize=3, linewidth=1.2, label=label)
+        ax.plot(xs, ys, marker=".", markersize=3, linewidth=1.2, label=label,
+                color=palette[(2 * index) % 20 + (index // 10) % 2],
+                linestyle=styles[(index // 5) % 4])
     if data.get("target_W", -1) > 0:
         ax.axhline(data["target_W"], color="gray", linestyle="--", linewidth=0.8,
                    label="target W")
     ax.set_yscale("log")
+    if key == "wall_time":
+        ax.set_xscale("log")
     ax.set_xlabel(xlabel)
     ax.set_ylabel("W (recomputed from the positions)")
     ax.set_title(data["input"] + ": %d vertices, W0 = %.6g" % (data["vertices"], data["initial_W"]))

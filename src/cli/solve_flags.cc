@@ -96,6 +96,12 @@ SolverOptions SolverOptionsFromFlags(const std::string& default_solver) {
   } else {
     throw UsageError("--linear_solver must be 'cholesky' or 'cgnr'");
   }
+  if (options.solver == SolverKind::kDogleg &&
+      options.linear_solver == TrustRegionLinearSolver::kCgnr) {
+    throw UsageError(
+        "--solver=dogleg needs --linear_solver=cholesky (Ceres' dogleg "
+        "needs an exact factorisation; lm takes cgnr)");
+  }
   if (FLAGS_sparse_backend == "suitesparse") {
     options.sparse_backend = SparseBackend::kSuiteSparse;
   } else if (FLAGS_sparse_backend == "eigen") {
