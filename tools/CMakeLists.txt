@@ -23,3 +23,7 @@ target_compile_options(restoration_benchmark PRIVATE ${WILLMORE_WARNINGS})
 add_executable(evolver_benchmark evolver_benchmark.cc)
 target_link_libraries(evolver_benchmark PRIVATE willmore_core gflags)
 target_compile_options(evolver_benchmark PRIVATE ${WILLMORE_WARNINGS})
+
+add_executable(scaling_benchmark scaling_benchmark.cc)
+target_link_libraries(scaling_benchmark PRIVATE willmore_core gflags)
+target_compile_options(scaling_benchmark PRIVATE ${WILLMORE_WARNINGS})

@@ -5,15 +5,19 @@
 //
 // The mesh is an icosphere of 8 subdivision levels (1,310,720 faces,
 // 1,966,080 diamonds), perturbed so that no diamond is cocircular.
+// BM_CeresProblemEvaluate runs the same energy through
+// ceres::Problem::Evaluate, for comparison.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <map>
+#include <vector>
 
 #include "willmore/linearized_operator.h"
 #include "willmore/shapes.h"
 #include "willmore/topology.h"
 #include "willmore/willmore_energy.h"
+#include "willmore/willmore_problem.h"
 
 namespace willmore {
 namespace {
@@ -63,6 +67,36 @@ BENCHMARK(BM_EnergyAndGradientTwoThreads)
     ->Arg(8)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// The same mesh through ceres::Problem::Evaluate (cost and gradient, one
+// thread): the per-diamond cost functors of willmore_problem.h, for each
+// residual form.
+void BM_CeresProblemEvaluate(benchmark::State& state) {
+  const TriangleMesh& mesh = Mesh(static_cast<int>(state.range(0)));
+  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
+  Eigen::Matrix3Xd positions = mesh.positions;
+  const ResidualForm form =
+      state.range(1) == 0 ? ResidualForm::kChord : ResidualForm::kScalar;
+  WillmoreProblem problem(energy, std::vector<char>(mesh.num_vertices(), 0),
+                          form, &positions);
+  ceres::Problem::EvaluateOptions options;
+  options.num_threads = 1;
+  double cost = 0;
+  std::vector<double> gradient;
+  for (auto _ : state) {
+    problem.problem().Evaluate(options, &cost, nullptr, &gradient, nullptr);
+    benchmark::DoNotOptimize(cost);
+  }
+  state.SetLabel(ResidualFormName(form));
+  state.counters["diamonds_per_second"] =
+      benchmark::Counter(static_cast<double>(energy.diamond_terms().size()),
+                         benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_CeresProblemEvaluate)
+    ->Args({6, 0})
+    ->Args({6, 1})
+    ->Args({8, 0})
+    ->Unit(benchmark::kMillisecond);
 
 void BM_EnergyOnly(benchmark::State& state) {
   const TriangleMesh& mesh = Mesh(static_cast<int>(state.range(0)));
