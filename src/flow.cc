@@ -3,9 +3,13 @@
 #include <glog/logging.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
+
+#include "willmore/bilaplace_preconditioner.h"
+#include "willmore/mesh_measures.h"
 
 namespace willmore {
 
@@ -17,13 +21,16 @@ std::string IntegratorName(Integrator integrator) {
       return "semi-implicit";
     case Integrator::kForwardEuler:
       return "forward-euler";
+    case Integrator::kPreconditionedGradient:
+      return "preconditioned-gradient";
   }
   return "?";
 }
 
 bool ParseIntegrator(const std::string& text, Integrator* integrator) {
-  for (Integrator i : {Integrator::kBackwardEuler, Integrator::kSemiImplicit,
-                       Integrator::kForwardEuler}) {
+  for (Integrator i :
+       {Integrator::kBackwardEuler, Integrator::kSemiImplicit,
+        Integrator::kForwardEuler, Integrator::kPreconditionedGradient}) {
     if (text == IntegratorName(i)) {
       *integrator = i;
       return true;
@@ -38,8 +45,25 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
   SolveSummary summary;
   ProgressTracker tracker(energy, fixed, rules, &summary);
   double dt = options.dt;
-  SemiImplicitStepper stepper(energy, fixed,
-                              options.solver.semi_implicit_solver);
+  std::unique_ptr<SemiImplicitStepper> stepper;
+  if (options.integrator == Integrator::kSemiImplicit ||
+      options.integrator == Integrator::kForwardEuler) {
+    stepper = std::make_unique<SemiImplicitStepper>(
+        energy, fixed, options.solver.semi_implicit_solver);
+  }
+  // The preconditioned gradient flow: A factorised once.
+  std::vector<int> free_vertices;
+  for (int v = 0; v < positions->cols(); ++v) {
+    if (!fixed[v]) free_vertices.push_back(v);
+  }
+  std::unique_ptr<BiLaplacePreconditioner> preconditioner;
+  if (options.integrator == Integrator::kPreconditionedGradient) {
+    preconditioner = std::make_unique<BiLaplacePreconditioner>(
+        static_cast<int>(positions->cols()), DiamondEdges(energy),
+        free_vertices, MeanInteriorEdgeLengthSquared(energy, *positions),
+        options.solver.preconditioner_shift, options.solver.num_threads);
+    CHECK(preconditioner->ok()) << "the bi-Laplace preconditioner is singular";
+  }
 
   // Backward Euler: one Problem for the whole flow; the proximal terms read
   // `target` and `dt` through pointers.
@@ -75,12 +99,37 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
     bool ok = true;
     switch (options.integrator) {
       case Integrator::kSemiImplicit:
-        ok = stepper.Step(*positions, dt, &candidate,
-                          &summary.linear_solver_time);
+        ok = stepper->Step(*positions, dt, &candidate,
+                           &summary.linear_solver_time);
         break;
       case Integrator::kForwardEuler:
-        stepper.ExplicitStep(*positions, dt, &candidate);
+        stepper->ExplicitStep(*positions, dt, &candidate);
         break;
+      case Integrator::kPreconditionedGradient: {
+        Eigen::Matrix3Xd gradient;
+        energy.Evaluate(*positions, &gradient);
+        const int n = static_cast<int>(free_vertices.size());
+        Eigen::MatrixXd g(n, 3);
+        for (int i = 0; i < n; ++i)
+          g.row(i) = gradient.col(free_vertices[i]).transpose();
+        const auto start = std::chrono::steady_clock::now();
+        const Eigen::MatrixXd direction = preconditioner->FromPreconditioned(
+            preconditioner->GradientToPreconditioned(g));
+        summary.linear_solver_time +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                          start)
+                .count();
+        candidate = *positions;
+        for (int i = 0; i < n; ++i) {
+          candidate.col(free_vertices[i]) -= dt * direction.row(i).transpose();
+        }
+        // With nothing held, each step keeps the centroid and size: W is
+        // invariant under similarities, and the metric lets the scale
+        // drift (the noisy 10k sphere grew 6700-fold in volume).
+        if (n == positions->cols())
+          MatchCentroidAndSize(*positions, &candidate);
+        break;
+      }
       case Integrator::kBackwardEuler: {
         target = *positions;
         SolverOptions inner = options.solver;

@@ -27,6 +27,19 @@ double BoundingBoxDiagonal(const Eigen::Matrix3Xd& x) {
   return (x.rowwise().maxCoeff() - x.rowwise().minCoeff()).norm();
 }
 
+void MatchCentroidAndSize(const Eigen::Matrix3Xd& reference,
+                          Eigen::Matrix3Xd* positions) {
+  if (reference.cols() == 0 || positions->cols() != reference.cols()) return;
+  const Eigen::Vector3d reference_centre = reference.rowwise().mean();
+  const Eigen::Vector3d centre = positions->rowwise().mean();
+  const double reference_size =
+      (reference.colwise() - reference_centre).squaredNorm();
+  const double size = (positions->colwise() - centre).squaredNorm();
+  const double scale = size > 0 ? std::sqrt(reference_size / size) : 1.0;
+  *positions =
+      ((positions->colwise() - centre) * scale).colwise() + reference_centre;
+}
+
 double DihedralAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                      const Eigen::Vector3d& c, const Eigen::Vector3d& d) {
   const Eigen::Vector3d n1 = (b - a).cross(c - a);

@@ -11,6 +11,7 @@
 #include "willmore/bilaplace_preconditioner.h"
 #include "willmore/diamond_angle.h"
 #include "willmore/flow.h"
+#include "willmore/mesh_measures.h"
 
 namespace willmore {
 namespace {
@@ -219,22 +220,6 @@ class PreconditionedEnergy : public ceres::FirstOrderFunction {
   mutable double known_W_ = 0, known_gradient_norm_ = 0;
 };
 
-// Every edge of the energy's diamonds, once.
-std::vector<std::pair<int, int>> DiamondEdges(const WillmoreEnergy& energy) {
-  std::vector<std::pair<int, int>> edges;
-  for (const DiamondTerm& term : energy.diamond_terms()) {
-    const std::array<int, 4>& c = term.diamond.cycle;
-    edges.emplace_back(std::min(c[1], c[3]), std::max(c[1], c[3]));
-    for (int s = 0; s < 4; ++s) {
-      edges.emplace_back(std::min(c[s], c[(s + 1) % 4]),
-                         std::max(c[s], c[(s + 1) % 4]));
-    }
-  }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  return edges;
-}
-
 }  // namespace
 
 // The squared mean length of the edges of the energy's diamonds.
@@ -368,6 +353,8 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
     return summary;
   }
   ProgressTracker tracker(energy, fixed, rules, &summary);
+  // Set where the result gets back the input's centroid and size.
+  Eigen::Matrix3Xd start_positions;
   if (IsCeresProblemSolver(options.solver)) {
     WillmoreProblem problem(energy, fixed, options.residual, positions);
     if (options.solver == SolverKind::kBfgs &&
@@ -385,6 +372,10 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
     const bool preconditioned =
         options.solver == SolverKind::kPreconditionedLbfgs ||
         options.solver == SolverKind::kPreconditionedNcg;
+    if (preconditioned &&
+        free_vertices.size() == static_cast<size_t>(positions->cols())) {
+      start_positions = *positions;
+    }
     std::unique_ptr<BiLaplacePreconditioner> preconditioner;
     if (preconditioned) {
       preconditioner = std::make_unique<BiLaplacePreconditioner>(
@@ -447,6 +438,13 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
     SetTermination(s.termination_type, s.message, &summary);
   }
   tracker.Finish(positions);
+  // The preconditioned steps drift along W's similarity null space (the
+  // noisy 10k sphere grew twelvefold): with nothing held, the result gets
+  // back the input's centroid and size.
+  if (start_positions.cols() > 0) {
+    MatchCentroidAndSize(start_positions, positions);
+    summary.final_W = energy.Evaluate(*positions);
+  }
   MarkStallsAtSingularDiamonds(energy, fixed, options, *positions, &summary);
   return summary;
 }

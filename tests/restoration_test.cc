@@ -144,6 +144,41 @@ TEST(DenoisingTest, WillmoreFlowDoesNotShrink) {
                           std::to_string(energy.Evaluate(y)));
 }
 
+// The preconditioned gradient flow (bi-Laplace metric): the same check, and
+// W never rises over an accepted step; with nothing held the centroid and
+// size stay.
+TEST(DenoisingTest, PreconditionedGradientFlowDoesNotShrink) {
+  TriangleMesh sphere = Icosphere(4);
+  TriangleMesh noise = sphere;
+  noise.positions.setZero();
+  PerturbVertices(0.01, 3, &noise);
+  for (int v = 0; v < sphere.num_vertices(); ++v) {
+    sphere.positions.col(v) *= 1 + noise.positions(0, v);
+  }
+  const WillmoreEnergy energy(BuildTopology(sphere), EnergyOptions());
+  const std::vector<char> fixed(sphere.num_vertices(), 0);
+  FlowOptions flow;
+  flow.integrator = Integrator::kPreconditionedGradient;
+  flow.dt = 1e-4;
+  flow.adaptive_dt = true;
+  StoppingRules rules;
+  rules.max_iterations = 100;
+  Eigen::Matrix3Xd x = sphere.positions;
+  const SolveSummary summary = Flow(energy, fixed, flow, rules, &x);
+  EXPECT_LT(summary.final_W, 0.1 * summary.initial_W);
+  const double volume = EnclosedVolume(sphere.positions, sphere.triangles);
+  EXPECT_LT(std::abs(EnclosedVolume(x, sphere.triangles) - volume),
+            0.01 * volume);
+  EXPECT_LT((x.rowwise().mean() - sphere.positions.rowwise().mean()).norm(),
+            1e-12);
+  double W = summary.trace.front().W;
+  for (const IterationRecord& r : summary.trace) {
+    if (!r.accepted) continue;
+    EXPECT_LE(r.W, W * (1 + 1e-12)) << r.iteration;
+    W = r.W;
+  }
+}
+
 // The cotan Laplacian of a linear function vanishes at interior vertices,
 // and implicit mean-curvature flow shrinks a round sphere at the rate of
 // the smooth flow: r' = -2 / r, so r(t)^2 = r0^2 - 4 t.

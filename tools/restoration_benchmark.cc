@@ -10,7 +10,9 @@
 //           semi-implicit flow (the `denoise` defaults), and implicit
 //           mean-curvature flow (cotan Laplacian, dt = 1e-4) run until it
 //           has lowered W as far or to 0.1%: the change of enclosed volume
-// bunny     denoise stanford-bunny-zipper.obj, 100 steps (target: 5 s)
+// bunny     denoise stanford-bunny-zipper.obj, 100 steps (target: 5 s), with
+//           the default semi-implicit flow and the preconditioned gradient
+//           flow
 //
 // Times are of the library calls (reading the mesh excluded).
 #include <gflags/gflags.h>
@@ -74,15 +76,16 @@ void Fill(const std::string& name, const std::string& path,
       result.fairing.final_W, notes.str());
 }
 
-// The `denoise` command's defaults.
+// The `denoise` command's defaults (or another integrator).
 SolveSummary Denoise(const TriangleMesh& mesh, Eigen::Matrix3Xd* x,
-                     double* seconds) {
+                     double* seconds,
+                     Integrator integrator = Integrator::kSemiImplicit) {
   const MeshTopology topology = BuildTopology(mesh);
   const WillmoreEnergy energy(topology, EnergyOptions());
   const std::vector<char> fixed =
       FixedVerticesFor(topology, EnergyOptions(), 1);
   FlowOptions flow;
-  flow.integrator = Integrator::kSemiImplicit;
+  flow.integrator = integrator;
   flow.dt = 1e-4;
   flow.adaptive_dt = true;
   StoppingRules rules;

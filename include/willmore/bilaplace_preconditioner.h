@@ -24,7 +24,13 @@
 #include <utility>
 #include <vector>
 
+#include "willmore/willmore_energy.h"
+
 namespace willmore {
+
+// Every edge of the energy's diamonds (interior edges and the rims of their
+// two triangles), once: the graph of the preconditioner.
+std::vector<std::pair<int, int>> DiamondEdges(const WillmoreEnergy& energy);
 
 class BiLaplacePreconditioner {
  public:

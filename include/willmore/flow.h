@@ -6,6 +6,10 @@
 //   steps (the target and dt are read through pointers).
 // Semi-implicit: (I/dt + K) dX = -grad W (semi_implicit.h).
 // Forward Euler: X <- X - dt grad W.
+// Preconditioned gradient: X <- X - dt A^{-2} grad W (a gradient flow of W
+//   in the bi-Laplace metric: each step costs one energy evaluation and two
+//   sparse triangular solves, and damps the noise's stiff modes as much as
+//   the smooth ones).
 // Adaptive dt: double dt after a step that lowered W; otherwise reject the
 // step, quarter dt and retry.  With a fixed dt every step is taken.
 #ifndef WILLMORE_FLOW_H_
@@ -20,7 +24,15 @@
 
 namespace willmore {
 
-enum class Integrator { kBackwardEuler, kSemiImplicit, kForwardEuler };
+enum class Integrator {
+  kBackwardEuler,
+  kSemiImplicit,
+  kForwardEuler,
+  // Gradient flow of W in the bi-Laplace metric (bilaplace_preconditioner.h):
+  // X <- X - dt A^{-2} grad W, with A factorised once; dt is dimensionless
+  // (A^{-2} grad W is a length).
+  kPreconditionedGradient,
+};
 
 std::string IntegratorName(Integrator integrator);
 bool ParseIntegrator(const std::string& text, Integrator* integrator);

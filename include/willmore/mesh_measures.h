@@ -16,6 +16,15 @@ double SurfaceArea(const Eigen::Matrix3Xd& positions,
                    const Eigen::Matrix3Xi& triangles);
 double BoundingBoxDiagonal(const Eigen::Matrix3Xd& positions);
 
+// Translates and scales `positions` about their centroid so that the
+// centroid and the root-mean-square distance from it equal those of
+// `reference`.  W is invariant under similarities, so this changes nothing
+// but where the mesh sits and how large it is: solvers whose steps drift
+// along those null directions (the preconditioned ones, on a mesh with
+// nothing held) use it to keep the input's place and size.
+void MatchCentroidAndSize(const Eigen::Matrix3Xd& reference,
+                          Eigen::Matrix3Xd* positions);
+
 // The angle between the normals of the triangles (a, b, c) and (b, a, d)
 // across their common edge (a, b): 0 where they are coplanar, positive
 // either way they bend.

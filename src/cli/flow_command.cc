@@ -18,7 +18,9 @@
 DECLARE_double(dt);
 DEFINE_string(integrator, "semi-implicit",
               "backward-euler (a Ceres solve per step), semi-implicit (the "
-              "paper's linearised step) or forward-euler.");
+              "paper's linearised step), forward-euler, or "
+              "preconditioned-gradient (gradient flow in the bi-Laplace "
+              "metric; --dt is then dimensionless).");
 DEFINE_int32(steps, 10, "Number of time steps (accepted or rejected).");
 DEFINE_bool(adaptive_dt, false,
             "Double dt after a step that lowers W; otherwise reject the step "
@@ -62,7 +64,8 @@ int RunFlowPipeline(const std::string& command_name, bool denoise) {
   FlowOptions flow;
   if (!ParseIntegrator(FLAGS_integrator, &flow.integrator)) {
     throw UsageError(
-        "--integrator must be backward-euler, semi-implicit or forward-euler");
+        "--integrator must be backward-euler, semi-implicit, forward-euler "
+        "or preconditioned-gradient");
   }
   flow.solver = SolverOptionsFromFlags("lm");
   if (flow.integrator == Integrator::kBackwardEuler &&
