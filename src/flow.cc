@@ -63,6 +63,15 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
         free_vertices, MeanInteriorEdgeLengthSquared(energy, *positions),
         options.solver.preconditioner_shift, options.solver.num_threads);
     CHECK(preconditioner->ok()) << "the bi-Laplace preconditioner is singular";
+    if (free_vertices.size() < static_cast<size_t>(positions->cols())) {
+      // Measured on the bunny (5 small held loops): 100 steps grew it from
+      // 0.156 to 0.275 across.  The metric speeds up the smooth modes as
+      // much as the noise, and inflating lowers W when little is held.
+      LOG(WARNING) << "preconditioned-gradient moves the smooth modes as fast "
+                      "as the noise: with a few held vertices the surface may "
+                      "inflate (W falls that way); semi-implicit keeps its "
+                      "shape";
+    }
   }
 
   // Backward Euler: one Problem for the whole flow; the proximal terms read
