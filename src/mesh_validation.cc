@@ -525,4 +525,15 @@ TriangleMesh BuildTriangleMesh(const PolygonSoup& soup, const std::string& path,
   return validator.Run();
 }
 
+void CheckTriangleMesh(const TriangleMesh& mesh, const std::string& name) {
+  PolygonSoup soup;
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+    soup.AddPoint(mesh.positions.col(v), 0);
+  for (int t = 0; t < mesh.num_triangles(); ++t) {
+    soup.AddPolygon(
+        {mesh.triangles(0, t), mesh.triangles(1, t), mesh.triangles(2, t)}, 0);
+  }
+  BuildTriangleMesh(soup, name);
+}
+
 }  // namespace willmore

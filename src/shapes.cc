@@ -222,6 +222,16 @@ TriangleMesh RemoveTriangles(const TriangleMesh& mesh,
   return result;
 }
 
+TriangleMesh NoisyIcosphere(int levels, double amplitude, unsigned seed) {
+  TriangleMesh mesh = Icosphere(levels);
+  TriangleMesh noise = mesh;
+  noise.positions.setZero();
+  PerturbVertices(amplitude, seed, &noise);
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+    mesh.positions.col(v) *= 1 + noise.positions(0, v);
+  return mesh;
+}
+
 void PerturbVertices(double amplitude, unsigned seed, TriangleMesh* mesh) {
   // mt19937's output is fixed by the standard; the distributions are not,
   // so the offset is formed here.

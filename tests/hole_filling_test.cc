@@ -27,16 +27,7 @@ int LoopWithEdges(const MeshTopology& topology, int edges) {
 }
 
 // Throws unless the mesh passes the same validation as every input.
-void Validate(const TriangleMesh& mesh) {
-  PolygonSoup soup;
-  for (int v = 0; v < mesh.num_vertices(); ++v)
-    soup.AddPoint(mesh.positions.col(v), 0);
-  for (int t = 0; t < mesh.num_triangles(); ++t) {
-    soup.AddPolygon(
-        {mesh.triangles(0, t), mesh.triangles(1, t), mesh.triangles(2, t)}, 0);
-  }
-  BuildTriangleMesh(soup, "filled");
-}
+void Validate(const TriangleMesh& mesh) { CheckTriangleMesh(mesh, "filled"); }
 
 // Largest distance of the new vertices from the sphere the surface lies on.
 double LargestSphereDistance(const FillResult& result) {

@@ -101,13 +101,7 @@ TEST(RestorationTest, NoisyPatchOfASphereIsRestored) {
 // stays within 1%; implicit mean-curvature flow removing the same noise
 // (cotan Laplacian, backward Euler) shrinks it.
 TEST(DenoisingTest, WillmoreFlowDoesNotShrink) {
-  TriangleMesh sphere = Icosphere(4);
-  TriangleMesh noise = sphere;
-  noise.positions.setZero();
-  PerturbVertices(0.01, 3, &noise);
-  for (int v = 0; v < sphere.num_vertices(); ++v) {
-    sphere.positions.col(v) *= 1 + noise.positions(0, v);
-  }
+  const TriangleMesh sphere = NoisyIcosphere(4, 0.01, 3);
   const WillmoreEnergy energy(BuildTopology(sphere), EnergyOptions());
   const std::vector<char> fixed(sphere.num_vertices(), 0);
   FlowOptions flow;
@@ -148,13 +142,7 @@ TEST(DenoisingTest, WillmoreFlowDoesNotShrink) {
 // W never rises over an accepted step; with nothing held the centroid and
 // size stay.
 TEST(DenoisingTest, PreconditionedGradientFlowDoesNotShrink) {
-  TriangleMesh sphere = Icosphere(4);
-  TriangleMesh noise = sphere;
-  noise.positions.setZero();
-  PerturbVertices(0.01, 3, &noise);
-  for (int v = 0; v < sphere.num_vertices(); ++v) {
-    sphere.positions.col(v) *= 1 + noise.positions(0, v);
-  }
+  const TriangleMesh sphere = NoisyIcosphere(4, 0.01, 3);
   const WillmoreEnergy energy(BuildTopology(sphere), EnergyOptions());
   const std::vector<char> fixed(sphere.num_vertices(), 0);
   FlowOptions flow;

@@ -139,16 +139,6 @@ void RunCase(const std::string& name, const TriangleMesh& mesh,
   }
 }
 
-TriangleMesh NoisySphere(int levels, double amplitude, unsigned seed) {
-  TriangleMesh mesh = Icosphere(levels);
-  TriangleMesh noise = mesh;
-  noise.positions.setZero();
-  PerturbVertices(amplitude, seed, &noise);
-  for (int v = 0; v < mesh.num_vertices(); ++v)
-    mesh.positions.col(v) *= 1 + noise.positions(0, v);
-  return mesh;
-}
-
 }  // namespace
 }  // namespace willmore
 
@@ -162,7 +152,7 @@ int main(int argc, char** argv) {
     RunCase("ico4", ico4, 1e-7);
   }
   if (FLAGS_case_name == "all" || FLAGS_case_name == "sphere41k") {
-    RunCase("sphere41k", NoisySphere(6, 0.0095, 1), 2 * 0.0127);
+    RunCase("sphere41k", NoisyIcosphere(6, 0.0095, 1), 2 * 0.0127);
   }
   return 0;
 }

@@ -113,13 +113,8 @@ double Seconds(std::chrono::steady_clock::time_point start) {
 }
 
 void RunLevel(int level) {
-  TriangleMesh mesh = Icosphere(level);
-  TriangleMesh noise = mesh;
-  noise.positions.setZero();
   const double edge = 1.1 * std::pow(0.5, level);
-  PerturbVertices(0.2 * edge, 1, &noise);
-  for (int v = 0; v < mesh.num_vertices(); ++v)
-    mesh.positions.col(v) *= 1 + noise.positions(0, v);
+  TriangleMesh mesh = NoisyIcosphere(level, 0.2 * edge, 1);
   if (FLAGS_spatial_order) mesh = SpatiallyOrdered(mesh);
   const int n = mesh.num_vertices();
   const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());

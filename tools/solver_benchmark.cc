@@ -51,18 +51,6 @@ std::vector<std::string> Split(const std::string& text) {
   return parts;
 }
 
-TriangleMesh NoisySphere(int levels, double amplitude, unsigned seed) {
-  TriangleMesh mesh = Icosphere(levels);
-  TriangleMesh noise = mesh;
-  noise.positions.setZero();
-  PerturbVertices(amplitude, seed, &noise);
-  for (int v = 0; v < mesh.num_vertices(); ++v) {
-    const Eigen::Vector3d p = mesh.positions.col(v);
-    mesh.positions.col(v) = p * (1 + noise.positions(0, v));
-  }
-  return mesh;
-}
-
 void RunCase(const std::string& name, const TriangleMesh& mesh,
              double target_W) {
   const MeshTopology topology = BuildTopology(mesh);
@@ -136,7 +124,7 @@ int main(int argc, char** argv) {
     RunCase("ico4", ico4, 1e-7);
   }
   if (FLAGS_case_name == "all" || FLAGS_case_name == "sphere41k") {
-    RunCase("sphere41k", NoisySphere(6, 0.0095, 1), 2 * 0.0127);
+    RunCase("sphere41k", NoisyIcosphere(6, 0.0095, 1), 2 * 0.0127);
   }
   return 0;
 }

@@ -59,6 +59,11 @@ TriangleMesh BuildTriangleMesh(const PolygonSoup& soup, const std::string& path,
                                const MeshRepairOptions& options = {},
                                MeshRepairReport* report = nullptr);
 
+// Runs a mesh made in memory (a filled mesh, say) through the same checks
+// as every input; throws InputError naming `name` and the first offending
+// element.
+void CheckTriangleMesh(const TriangleMesh& mesh, const std::string& name);
+
 }  // namespace willmore
 
 #endif  // WILLMORE_MESH_VALIDATION_H_

@@ -54,6 +54,11 @@ TriangleMesh SphericalHexagon(int rings, int hole_rings, double sphere_radius);
 TriangleMesh RemoveTriangles(const TriangleMesh& mesh,
                              const std::vector<char>& remove);
 
+// Icosphere(levels) with every vertex moved radially by the factor
+// 1 + u, u uniform in [-amplitude, amplitude] (the x offset of
+// PerturbVertices with `seed`): the noisy spheres of the issues' targets.
+TriangleMesh NoisyIcosphere(int levels, double amplitude, unsigned seed);
+
 // Moves every vertex by a uniform random offset in [-amplitude, amplitude]^3
 // from a fixed seed, so that a test sees the same mesh on every machine.
 void PerturbVertices(double amplitude, unsigned seed, TriangleMesh* mesh);

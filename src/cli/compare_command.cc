@@ -117,18 +117,8 @@ void WriteJson(const std::string& path, const TriangleMesh& mesh,
     json.Key("termination").String(s.termination);
     json.Key("message").String(s.message);
     json.Key("restored_best_iterate").Bool(s.restored_best_iterate);
-    json.Key("trace").BeginArray();
-    for (const IterationRecord& r : s.trace) {
-      json.BeginObject();
-      json.Key("iteration").Integer(r.iteration);
-      json.Key("W").Number(r.W);
-      json.Key("gradient_norm").Number(r.gradient_norm);
-      json.Key("step").Number(r.step);
-      json.Key("accepted").Bool(r.accepted);
-      json.Key("wall_time").Number(r.wall_time);
-      json.EndObject();
-    }
-    json.EndArray();
+    json.Key("trace");
+    WriteTrace(s.trace, &json);
     json.EndObject();
   }
   json.EndArray();

@@ -75,24 +75,6 @@ std::vector<int> ChooseHoles(const MeshTopology& topology) {
   return chosen;
 }
 
-// A last check that the filled mesh is a valid manifold mesh, through the
-// same validation as every input.
-void CheckFilledMesh(const TriangleMesh& mesh) {
-  PolygonSoup soup;
-  for (int v = 0; v < mesh.num_vertices(); ++v)
-    soup.AddPoint(mesh.positions.col(v), 0);
-  for (int t = 0; t < mesh.num_triangles(); ++t) {
-    soup.AddPolygon(
-        {mesh.triangles(0, t), mesh.triangles(1, t), mesh.triangles(2, t)}, 0);
-  }
-  try {
-    BuildTriangleMesh(soup, FLAGS_output);
-  } catch (const InputError& error) {
-    throw InputError(FLAGS_input + ": the filled mesh is not valid (" +
-                     error.what() + ")");
-  }
-}
-
 }  // namespace
 
 int RunFillCommand() {
@@ -138,7 +120,14 @@ int RunFillCommand() {
   } catch (const std::runtime_error& error) {
     throw InputError(FLAGS_input + ": " + error.what());
   }
-  CheckFilledMesh(filled.mesh);
+  // A last check that the filled mesh is a valid manifold mesh, through the
+  // same validation as every input.
+  try {
+    CheckTriangleMesh(filled.mesh, FLAGS_output);
+  } catch (const InputError& error) {
+    throw InputError(FLAGS_input + ": the filled mesh is not valid (" +
+                     error.what() + ")");
+  }
   const std::vector<HolePatch>& patches = filled.patches;
   for (const HolePatch& patch : patches) {
     const int first = input_topology.boundary_loops[patch.loop][0];

@@ -153,6 +153,21 @@ void CheckOutputFlags() {
   }
 }
 
+void WriteTrace(const std::vector<IterationRecord>& trace, JsonWriter* json) {
+  json->BeginArray();
+  for (const IterationRecord& r : trace) {
+    json->BeginObject();
+    json->Key("iteration").Integer(r.iteration);
+    json->Key("W").Number(r.W);
+    json->Key("gradient_norm").Number(r.gradient_norm);
+    json->Key("step").Number(r.step);
+    json->Key("accepted").Bool(r.accepted);
+    json->Key("wall_time").Number(r.wall_time);
+    json->EndObject();
+  }
+  json->EndArray();
+}
+
 void WriteResults(const Command& command, const TriangleMesh& input,
                   const MeshTopology& topology, const WillmoreEnergy& energy,
                   const TriangleMesh& result, const SolveSummary& summary) {
@@ -213,18 +228,8 @@ void WriteResults(const Command& command, const TriangleMesh& input,
     json.Key("linear_solve").Number(summary.linear_solver_time);
     json.Key("total").Number(summary.total_time);
     json.EndObject();
-    json.Key("trace").BeginArray();
-    for (const IterationRecord& r : summary.trace) {
-      json.BeginObject();
-      json.Key("iteration").Integer(r.iteration);
-      json.Key("W").Number(r.W);
-      json.Key("gradient_norm").Number(r.gradient_norm);
-      json.Key("step").Number(r.step);
-      json.Key("accepted").Bool(r.accepted);
-      json.Key("wall_time").Number(r.wall_time);
-      json.EndObject();
-    }
-    json.EndArray();
+    json.Key("trace");
+    WriteTrace(summary.trace, &json);
     json.EndObject();
     WriteFileAtomically(FLAGS_report, json.text() + "\n");
   }

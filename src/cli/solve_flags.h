@@ -47,6 +47,10 @@ StoppingRules StoppingRulesFromFlags(int max_iterations);
 // Checks --output, --report and --trace before any work starts.
 void CheckOutputFlags();
 
+// The per-iteration trace as a JSON array (iteration, W, gradient_norm,
+// step, accepted, wall_time), the value of the key just written.
+void WriteTrace(const std::vector<IterationRecord>& trace, JsonWriter* json);
+
 // Writes the mesh, the report (--report) and the trace (--trace).
 void WriteResults(const Command& command, const TriangleMesh& input,
                   const MeshTopology& topology, const WillmoreEnergy& energy,
