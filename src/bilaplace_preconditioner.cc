@@ -24,8 +24,8 @@ std::vector<std::pair<int, int>> DiamondEdges(const WillmoreEnergy& energy) {
 
 BiLaplacePreconditioner::BiLaplacePreconditioner(
     int num_vertices, const std::vector<std::pair<int, int>>& edges,
-    const std::vector<int>& free_vertices, double mean_edge_length_squared,
-    double relative_shift, int num_threads)
+    const std::vector<int>& free_vertices, double identity, double weight,
+    double shift, int num_threads)
     : size_(static_cast<int>(free_vertices.size())), num_threads_(num_threads) {
   std::vector<int> column(num_vertices, -1);
   for (int i = 0; i < size_; ++i) column[free_vertices[i]] = i;
@@ -49,11 +49,15 @@ BiLaplacePreconditioner::BiLaplacePreconditioner(
         square.emplace_back(row, static_cast<int>(it.col()), it.value());
     }
   }
-  for (int i = 0; i < size_; ++i) square.emplace_back(i, i, relative_shift);
+  for (int i = 0; i < size_; ++i) square.emplace_back(i, i, shift);
   a_.resize(size_, size_);
   a_.setFromTriplets(square.begin(), square.end());
-  // Scaled so that y has the units of x / h.
-  a_ /= std::sqrt(mean_edge_length_squared);
+  a_ *= weight;
+  if (identity != 0) {
+    Eigen::SparseMatrix<double> eye(size_, size_);
+    eye.setIdentity();
+    a_ += identity * eye;
+  }
   llt_.compute(a_);
   ok_ = llt_.info() == Eigen::Success;
 }

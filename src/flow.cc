@@ -60,18 +60,9 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
   if (options.integrator == Integrator::kPreconditionedGradient) {
     preconditioner = std::make_unique<BiLaplacePreconditioner>(
         static_cast<int>(positions->cols()), DiamondEdges(energy),
-        free_vertices, MeanInteriorEdgeLengthSquared(energy, *positions),
-        options.solver.preconditioner_shift, options.solver.num_threads);
+        free_vertices, /*identity=*/1, /*weight=*/options.metric_strength,
+        /*shift=*/0, options.solver.num_threads);
     CHECK(preconditioner->ok()) << "the bi-Laplace preconditioner is singular";
-    if (free_vertices.size() < static_cast<size_t>(positions->cols())) {
-      // Measured on the bunny (5 small held loops): 100 steps grew it from
-      // 0.156 to 0.275 across.  The metric speeds up the smooth modes as
-      // much as the noise, and inflating lowers W when little is held.
-      LOG(WARNING) << "preconditioned-gradient moves the smooth modes as fast "
-                      "as the noise: with a few held vertices the surface may "
-                      "inflate (W falls that way); semi-implicit keeps its "
-                      "shape";
-    }
   }
 
   // Backward Euler: one Problem for the whole flow; the proximal terms read
@@ -133,8 +124,8 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
           candidate.col(free_vertices[i]) -= dt * direction.row(i).transpose();
         }
         // With nothing held, each step keeps the centroid and size: W is
-        // invariant under similarities, and the metric lets the scale
-        // drift (the noisy 10k sphere grew 6700-fold in volume).
+        // invariant under similarities, so this only stops a drift along
+        // them.
         if (n == positions->cols())
           MatchCentroidAndSize(*positions, &candidate);
         break;

@@ -380,7 +380,9 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
     if (preconditioned) {
       preconditioner = std::make_unique<BiLaplacePreconditioner>(
           static_cast<int>(positions->cols()), DiamondEdges(energy),
-          free_vertices, MeanInteriorEdgeLengthSquared(energy, *positions),
+          free_vertices, /*identity=*/0,
+          /*weight=*/1 /
+              std::sqrt(MeanInteriorEdgeLengthSquared(energy, *positions)),
           options.preconditioner_shift, options.num_threads);
       CHECK(preconditioner->ok())
           << "the bi-Laplace preconditioner is singular";

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include "test_util.h"
 #include "willmore/minimizer.h"
 #include "willmore/shapes.h"
@@ -37,39 +39,44 @@ TEST(BiLaplacePreconditionerTest, RoundTripAndChainRule) {
       fixed[v] = 0;
     }
   }
-  const BiLaplacePreconditioner p(mesh.num_vertices(), Edges(topology),
-                                  free_vertices, 0.05, 1e-4);
-  ASSERT_TRUE(p.ok());
-  const int n = static_cast<int>(free_vertices.size());
-  Eigen::MatrixXd x(n, 3);
-  for (int i = 0; i < n; ++i)
-    x.row(i) = mesh.positions.col(free_vertices[i]).transpose();
-  const Eigen::MatrixXd y = p.ToPreconditioned(x);
-  EXPECT_LT((p.FromPreconditioned(y) - x).norm(), 1e-12 * x.norm());
-  // dW/dy by central differences of W(x(y)) against the transformed
-  // gradient.
-  const WillmoreEnergy energy(topology, EnergyOptions());
-  auto W_of_y = [&](const Eigen::VectorXd& flat) {
-    const Eigen::MatrixXd xs = p.FromPreconditioned(
-        Eigen::Map<const Eigen::MatrixXd>(flat.data(), n, 3));
-    Eigen::Matrix3Xd positions = mesh.positions;
+  // Both settings: the minimisers' (identity 0, weight 1/h, a shift) and
+  // the denoising flow's (identity 1, weight kappa).
+  for (const auto& [identity, weight, shift] :
+       {std::tuple{0.0, 4.5, 1e-4}, std::tuple{1.0, 3.0, 0.0}}) {
+    const BiLaplacePreconditioner p(mesh.num_vertices(), Edges(topology),
+                                    free_vertices, identity, weight, shift);
+    ASSERT_TRUE(p.ok());
+    const int n = static_cast<int>(free_vertices.size());
+    Eigen::MatrixXd x(n, 3);
     for (int i = 0; i < n; ++i)
-      positions.col(free_vertices[i]) = xs.row(i).transpose();
-    return energy.Evaluate(positions);
-  };
-  Eigen::Matrix3Xd gradient;
-  energy.Evaluate(mesh.positions, &gradient);
-  Eigen::MatrixXd g(n, 3);
-  for (int i = 0; i < n; ++i)
-    g.row(i) = gradient.col(free_vertices[i]).transpose();
-  const Eigen::MatrixXd gy = p.GradientToPreconditioned(g);
-  const Eigen::VectorXd flat_y =
-      Eigen::Map<const Eigen::VectorXd>(y.data(), y.size());
-  const Eigen::VectorXd numeric =
-      testing::CentralDifferences(W_of_y, flat_y, 1e-6);
-  const Eigen::VectorXd analytic =
-      Eigen::Map<const Eigen::VectorXd>(gy.data(), gy.size());
-  EXPECT_LT((numeric - analytic).norm(), 1e-5 * analytic.norm());
+      x.row(i) = mesh.positions.col(free_vertices[i]).transpose();
+    const Eigen::MatrixXd y = p.ToPreconditioned(x);
+    EXPECT_LT((p.FromPreconditioned(y) - x).norm(), 1e-12 * x.norm());
+    // dW/dy by central differences of W(x(y)) against the transformed
+    // gradient.
+    const WillmoreEnergy energy(topology, EnergyOptions());
+    auto W_of_y = [&](const Eigen::VectorXd& flat) {
+      const Eigen::MatrixXd xs = p.FromPreconditioned(
+          Eigen::Map<const Eigen::MatrixXd>(flat.data(), n, 3));
+      Eigen::Matrix3Xd positions = mesh.positions;
+      for (int i = 0; i < n; ++i)
+        positions.col(free_vertices[i]) = xs.row(i).transpose();
+      return energy.Evaluate(positions);
+    };
+    Eigen::Matrix3Xd gradient;
+    energy.Evaluate(mesh.positions, &gradient);
+    Eigen::MatrixXd g(n, 3);
+    for (int i = 0; i < n; ++i)
+      g.row(i) = gradient.col(free_vertices[i]).transpose();
+    const Eigen::MatrixXd gy = p.GradientToPreconditioned(g);
+    const Eigen::VectorXd flat_y =
+        Eigen::Map<const Eigen::VectorXd>(y.data(), y.size());
+    const Eigen::VectorXd numeric =
+        testing::CentralDifferences(W_of_y, flat_y, 1e-6);
+    const Eigen::VectorXd analytic =
+        Eigen::Map<const Eigen::VectorXd>(gy.data(), gy.size());
+    EXPECT_LT((numeric - analytic).norm(), 1e-5 * analytic.norm());
+  }
 }
 
 TEST(BiLaplacePreconditionerTest, PreconditionedLbfgsReachesTheSphereFast) {

@@ -6,13 +6,14 @@
 // shark     fill the 4 holes of mech-holes-shark.off (target: 2 s)
 // elephant  fill the 106 holes of elephant-with-holes.off, distances of the
 //           patches to elephant.off
-// sphere    denoise sphere-noisy.obj by 100 steps of the adaptive
-//           semi-implicit flow (the `denoise` defaults), and implicit
-//           mean-curvature flow (cotan Laplacian, dt = 1e-4) run until it
-//           has lowered W as far or to 0.1%: the change of enclosed volume
+// sphere    denoise sphere-noisy.obj by 100 adaptive steps with the
+//           preconditioned gradient flow (the `denoise` default) and the
+//           semi-implicit one, and implicit mean-curvature flow (cotan
+//           Laplacian, dt = 1e-4) run until W is down to 0.1%: the change
+//           of enclosed volume
 // bunny     denoise stanford-bunny-zipper.obj, 100 steps (target: 5 s), with
-//           the default semi-implicit flow and the preconditioned gradient
-//           flow
+//           both integrators: W, time, and the change of its size, with
+//           both integrators: W, time, and the change of its size
 //
 // Times are of the library calls (reading the mesh excluded).
 #include <gflags/gflags.h>
@@ -76,10 +77,10 @@ void Fill(const std::string& name, const std::string& path,
       result.fairing.final_W, notes.str());
 }
 
-// The `denoise` command's defaults (or another integrator).
-SolveSummary Denoise(const TriangleMesh& mesh, Eigen::Matrix3Xd* x,
-                     double* seconds,
-                     Integrator integrator = Integrator::kSemiImplicit) {
+// 100 adaptive steps from dt = 1e-4 with every boundary loop and the ring
+// next to it held: the `denoise` command's defaults, with `integrator`.
+SolveSummary Denoise(const TriangleMesh& mesh, Integrator integrator,
+                     Eigen::Matrix3Xd* x, double* seconds) {
   const MeshTopology topology = BuildTopology(mesh);
   const WillmoreEnergy energy(topology, EnergyOptions());
   const std::vector<char> fixed =
@@ -97,23 +98,44 @@ SolveSummary Denoise(const TriangleMesh& mesh, Eigen::Matrix3Xd* x,
   return summary;
 }
 
+// Both integrators on one mesh: W, time, and the change of the enclosed
+// volume (closed meshes) or of the bounding-box diagonal (open ones).
+void DenoiseRows(const std::string& name, const TriangleMesh& mesh) {
+  const bool closed = BuildTopology(mesh).is_closed();
+  for (Integrator integrator :
+       {Integrator::kPreconditionedGradient, Integrator::kSemiImplicit}) {
+    Eigen::Matrix3Xd x;
+    double seconds = 0;
+    const SolveSummary s = Denoise(mesh, integrator, &x, &seconds);
+    std::ostringstream notes;
+    notes << s.trace.size() - 1 << " steps, linear solves "
+          << s.linear_solver_time << " s, ";
+    if (closed) {
+      const double volume = EnclosedVolume(mesh.positions, mesh.triangles);
+      notes << "volume change "
+            << 100 * (EnclosedVolume(x, mesh.triangles) - volume) / volume
+            << "%";
+    } else {
+      const double size = BoundingBoxDiagonal(mesh.positions);
+      notes << "size change " << 100 * (BoundingBoxDiagonal(x) - size) / size
+            << "%";
+    }
+    Row(name + " denoise --integrator=" + IntegratorName(integrator),
+        mesh.num_vertices(), seconds, s.initial_W, s.final_W, notes.str());
+  }
+}
+
 void DenoiseSphere(const std::string& path) {
   const TriangleMesh mesh = ReadMesh(path);
-  Eigen::Matrix3Xd x;
-  double seconds = 0;
-  const SolveSummary summary = Denoise(mesh, &x, &seconds);
-  const double volume = EnclosedVolume(mesh.positions, mesh.triangles);
-  std::ostringstream notes;
-  notes << "100 steps, volume change "
-        << 100 * (EnclosedVolume(x, mesh.triangles) - volume) / volume << "%";
-  Row("sphere-noisy willmore denoise", mesh.num_vertices(), seconds,
-      summary.initial_W, summary.final_W, notes.str());
+  DenoiseRows("sphere-noisy", mesh);
+  // Implicit mean-curvature flow until W is down to 0.1% of its start.
   const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
-  const double target = std::max(summary.final_W, 1e-3 * summary.initial_W);
+  const double initial_W = energy.Evaluate(mesh.positions);
+  const double volume = EnclosedVolume(mesh.positions, mesh.triangles);
   Eigen::Matrix3Xd y = mesh.positions;
   int steps = 0;
   const auto start = std::chrono::steady_clock::now();
-  while (energy.Evaluate(y) > target && steps < 2000 &&
+  while (energy.Evaluate(y) > 1e-3 * initial_W && steps < 2000 &&
          ImplicitMeanCurvatureStep(mesh.triangles, 1e-4, {}, &y)) {
     ++steps;
   }
@@ -122,19 +144,11 @@ void DenoiseSphere(const std::string& path) {
   mcf << steps << " steps of dt 1e-4, volume change "
       << 100 * (EnclosedVolume(y, mesh.triangles) - volume) / volume << "%";
   Row("sphere-noisy mean-curvature flow", mesh.num_vertices(), mcf_seconds,
-      summary.initial_W, energy.Evaluate(y), mcf.str());
+      initial_W, energy.Evaluate(y), mcf.str());
 }
 
 void DenoiseBunny(const std::string& path) {
-  const TriangleMesh mesh = ReadMesh(path);
-  Eigen::Matrix3Xd x;
-  double seconds = 0;
-  const SolveSummary summary = Denoise(mesh, &x, &seconds);
-  std::ostringstream notes;
-  notes << summary.trace.size() - 1 << " steps, linear solves "
-        << summary.linear_solver_time << " s";
-  Row("bunny willmore denoise", mesh.num_vertices(), seconds, summary.initial_W,
-      summary.final_W, notes.str());
+  DenoiseRows("bunny", ReadMesh(path));
 }
 
 }  // namespace

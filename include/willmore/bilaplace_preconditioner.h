@@ -1,20 +1,30 @@
-// A change of variables that preconditions first-order methods on W.
+// A change of variables that preconditions first-order methods on W, and
+// the metric of a fast denoising flow.
 //
-// On a fine noisy mesh the Hessian of W behaves like the bi-Laplacian:
-// a bump of height e and width w costs about (e / w^2)^2 w^2, so its
-// stiffness grows like 1 / w^2 from the smooth modes to the noise.  Plain
-// gradient methods then take as many steps as that spread demands (776
-// NCG iterations on the noisy 41k sphere).  With the graph Laplacian L of
-// the mesh (degree minus adjacency) and the squared mean edge length h^2,
+// On a fine noisy mesh the Hessian of W behaves like the bi-Laplacian: a
+// bump of height e and width w costs about (e / w^2)^2 w^2, so its
+// stiffness grows like 1 / w^2 from the smooth modes to the noise, and plain
+// gradient methods take as many steps as that spread demands (776 NCG
+// iterations on the noisy 41k sphere).  With L the graph Laplacian of the
+// mesh (degree minus adjacency) restricted to the free vertices,
 //
-//   P = (L_f^T L_f) / h^2 + mu I,      L_f = L restricted to free columns,
+//   A = identity I + weight (L + shift I)
 //
-// is symmetric positive definite and matches that spread; in the variables
-// y = R^T x (P = R R^T, sparse Cholesky with a fill-reducing permutation)
-// W's Hessian is close to a multiple of the identity on the noise, and
-// LBFGS or nonlinear CG on y converge in far fewer steps.  mu (in units of
-// 1 / h^2) keeps P definite along the rigid motions, which L does not see.
-// The same P serves all three coordinates.
+// is symmetric positive definite, A^2 spans the bi-Laplacian's spread, and
+// in the variables y = A x (x = A^{-1} y, dW/dy = A^{-1} dW/dx) W's Hessian
+// A^{-1} H A^{-1} is much flatter.  A is factorised once (sparse Cholesky);
+// each use costs a triangular solve pair.  The same A serves all three
+// coordinates.  Two settings:
+//
+//   minimisation (preconditioned-lbfgs, -ncg): identity 0, weight 1 / h
+//     (h the mean edge length), shift 1e-4 to keep A definite along the
+//     translations, which L does not see: flat on every mode;
+//   denoising flow (preconditioned-gradient): identity 1, weight kappa,
+//     shift 0, so that X <- X - dt A^{-2} grad W is the L^2 Willmore flow on
+//     the smooth modes (kappa lambda_L << 1) and a bi-Laplace-preconditioned
+//     one on the noise.  (With identity 0 the smooth modes move as fast as
+//     the noise and a surface held at a few small loops inflates: the bunny
+//     grew from 0.156 to 0.275 across in 100 steps.)
 #ifndef WILLMORE_BILAPLACE_PRECONDITIONER_H_
 #define WILLMORE_BILAPLACE_PRECONDITIONER_H_
 
@@ -35,19 +45,20 @@ std::vector<std::pair<int, int>> DiamondEdges(const WillmoreEnergy& energy);
 class BiLaplacePreconditioner {
  public:
   // The graph is given by its undirected `edges` (each once); the
-  // variables are the vertices of `free_vertices`, in order.
+  // variables are the vertices of `free_vertices`, in order.  num_threads 0
+  // means the hardware's (the solves of large meshes use two).
   BiLaplacePreconditioner(int num_vertices,
                           const std::vector<std::pair<int, int>>& edges,
                           const std::vector<int>& free_vertices,
-                          double mean_edge_length_squared,
-                          double relative_shift, int num_threads = 0);
+                          double identity, double weight, double shift,
+                          int num_threads = 0);
 
   bool ok() const { return ok_; }
   int size() const { return size_; }
-  // y = R^T x and back, column by column (one column per coordinate).
+  // y = A x and back, column by column (one column per coordinate).
   Eigen::MatrixXd ToPreconditioned(const Eigen::MatrixXd& x) const;
   Eigen::MatrixXd FromPreconditioned(const Eigen::MatrixXd& y) const;
-  // The gradient in y from the gradient in x: R^{-1} g.
+  // The gradient in y from the gradient in x: A^{-1} g.
   Eigen::MatrixXd GradientToPreconditioned(const Eigen::MatrixXd& g) const;
 
  private:

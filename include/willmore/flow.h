@@ -6,10 +6,9 @@
 //   steps (the target and dt are read through pointers).
 // Semi-implicit: (I/dt + K) dX = -grad W (semi_implicit.h).
 // Forward Euler: X <- X - dt grad W.
-// Preconditioned gradient: X <- X - dt A^{-2} grad W (a gradient flow of W
-//   in the bi-Laplace metric: each step costs one energy evaluation and two
-//   sparse triangular solves, and damps the noise's stiff modes as much as
-//   the smooth ones).
+// Preconditioned gradient: X <- X - dt A^{-2} grad W, A = I + kappa L: each
+//   step costs one energy evaluation and two sparse triangular solves with a
+//   factor computed once, and the noise's stiff modes no longer limit dt.
 // Adaptive dt: double dt after a step that lowered W; otherwise reject the
 // step, quarter dt and retry.  With a fixed dt every step is taken.
 #ifndef WILLMORE_FLOW_H_
@@ -28,9 +27,10 @@ enum class Integrator {
   kBackwardEuler,
   kSemiImplicit,
   kForwardEuler,
-  // Gradient flow of W in the bi-Laplace metric (bilaplace_preconditioner.h):
-  // X <- X - dt A^{-2} grad W, with A factorised once; dt is dimensionless
-  // (A^{-2} grad W is a length).
+  // Gradient flow of W in the metric A^2, A = I + kappa L (L the graph
+  // Laplacian; bilaplace_preconditioner.h): X <- X - dt A^{-2} grad W with A
+  // factorised once.  The L^2 flow on the smooth modes, preconditioned on
+  // the noise.
   kPreconditionedGradient,
 };
 
@@ -45,6 +45,10 @@ struct FlowOptions {
   // kind) and the semi-implicit linear solver.
   SolverOptions solver;
   int inner_iterations = 50;
+  // kappa of the preconditioned gradient flow (dimensionless): 3 was the
+  // best of 1, 3 and 10 on the bunny (W 4744 -> 504, 415, 390 in 100 steps;
+  // 10 grew it by 0.6%, 3 kept its size).
+  double metric_strength = 3;
   // Relative cost decrease at which an inner backward-Euler solve stops.
   double inner_function_tolerance = 1e-10;
   // A flow to a steady state (minimisation) stops when an accepted step

@@ -40,6 +40,7 @@ const std::vector<Command>& Commands() {
                        "overwrite"};
   const Flags minimization = {"max_iterations", "relative_dt"};
   const Flags flow = {"integrator",
+                      "metric_strength",
                       "dt",
                       "steps",
                       "adaptive_dt",
@@ -126,9 +127,13 @@ const std::vector<Command>& Commands() {
        "[--boundary=fixed|free] [flow's flags]",
        "Willmore flow with every boundary loop and --fixed_rings rings held "
        "(or free loops\n"
-       "with --boundary=free).  Defaults: the adaptive semi-implicit scheme "
+       "with --boundary=free).  Defaults: the adaptive preconditioned "
+       "gradient flow\n"
+       "(the L^2 Willmore flow on smooth modes, preconditioned on the noise) "
        "from dt = 1e-4,\n"
-       "100 steps.  Logs the change of enclosed volume for closed meshes.",
+       "100 steps; --integrator=semi-implicit is the paper's scheme.  Logs "
+       "the change of\n"
+       "enclosed volume for closed meshes.",
        join({solve, flow}), &RunDenoiseCommand},
       {"fill", "fill holes: triangulate, refine, and Willmore-fair with G1",
        "willmore fill --input=F --output=G [--holes=all|LIST] "

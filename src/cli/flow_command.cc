@@ -19,8 +19,12 @@ DECLARE_double(dt);
 DEFINE_string(integrator, "semi-implicit",
               "backward-euler (a Ceres solve per step), semi-implicit (the "
               "paper's linearised step), forward-euler, or "
-              "preconditioned-gradient (gradient flow in the bi-Laplace "
-              "metric; --dt is then dimensionless).");
+              "preconditioned-gradient (gradient flow in the metric "
+              "(I + kappa L)^2: the L^2 flow on smooth modes, preconditioned "
+              "on the noise; denoise's default).");
+DEFINE_double(metric_strength, 3,
+              "preconditioned-gradient: kappa, how far (in edges) the metric "
+              "reaches.");
 DEFINE_int32(steps, 10, "Number of time steps (accepted or rejected).");
 DEFINE_bool(adaptive_dt, false,
             "Double dt after a step that lowers W; otherwise reject the step "
@@ -51,10 +55,12 @@ bool IsDefault(const char* flag) {
 // The pipeline of flow and denoise.
 int RunFlowPipeline(const std::string& command_name, bool denoise) {
   if (denoise) {
-    // Denoising defaults, where the user left the flags alone: the adaptive
-    // semi-implicit flow from a small step (sphere-noisy.obj: W 7818 -> 2e-12
-    // in 100 steps without shrinking).
-    if (IsDefault("integrator")) FLAGS_integrator = "semi-implicit";
+    // Denoising defaults, where the user left the flags alone, chosen by
+    // measurement (README): the adaptive preconditioned gradient flow from
+    // a small step.  Bunny, 100 steps: W 4744 -> 387 in 2.3 s, size kept;
+    // the semi-implicit flow reached 596 in 33 s.  sphere-noisy.obj: W 7818
+    // -> 0.08 in 1 s, volume +0.013%.
+    if (IsDefault("integrator")) FLAGS_integrator = "preconditioned-gradient";
     if (IsDefault("adaptive_dt")) FLAGS_adaptive_dt = true;
     if (IsDefault("dt")) FLAGS_dt = 1e-4;
     if (IsDefault("steps")) FLAGS_steps = 100;
@@ -88,6 +94,9 @@ int RunFlowPipeline(const std::string& command_name, bool denoise) {
   flow.dt = FLAGS_dt;
   flow.adaptive_dt = FLAGS_adaptive_dt;
   flow.inner_iterations = FLAGS_inner_iterations;
+  if (!(FLAGS_metric_strength > 0))
+    throw UsageError("--metric_strength must be > 0");
+  flow.metric_strength = FLAGS_metric_strength;
   const StoppingRules rules = StoppingRulesFromFlags(FLAGS_steps);
   CheckOutputFlags();
   if (FLAGS_snapshot_every > 0) {
