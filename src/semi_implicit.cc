@@ -3,6 +3,7 @@
 #include <Eigen/IterativeLinearSolvers>
 #include <algorithm>
 #include <chrono>
+#include <thread>
 #include <vector>
 
 #include "willmore/linearized_operator.h"
@@ -149,6 +150,119 @@ void SemiImplicitStepper::ExplicitStep(const Eigen::Matrix3Xd& x, double dt,
   }
 }
 
+namespace {
+
+using RowMatrixX3 = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+
+// Runs work(begin, end, part) over rows [0, n) in two halves, on two
+// threads for large n: once the system leaves the caches one core cannot
+// draw all the memory bandwidth (on one thread the CG step's time per
+// vertex grew 1.55 times from 10k to 655k vertices).
+template <typename Work>
+void OverRows(int n, const Work& work) {
+  if (n < 100000 || std::thread::hardware_concurrency() < 2) {
+    work(0, n, 0);
+    return;
+  }
+  const int middle = n / 2;
+  std::thread other([&] { work(middle, n, 1); });
+  work(0, middle, 0);
+  other.join();
+}
+
+}  // namespace
+
+bool ThreeColumnConjugateGradient(const Eigen::SparseMatrix<double>& A,
+                                  const Eigen::MatrixXd& b, double tolerance,
+                                  int max_iterations, Eigen::MatrixXd* x) {
+  const int n = static_cast<int>(A.rows());
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  const double* values = A.valuePtr();
+  Eigen::VectorXd inverse_diagonal(n);
+  for (int c = 0; c < n; ++c) {
+    double d = 0;
+    for (int k = outer[c]; k < outer[c + 1]; ++k) {
+      if (inner[k] == c) d = values[k];
+    }
+    if (!(d > 0)) return false;
+    inverse_diagonal[c] = 1 / d;
+  }
+  RowMatrixX3 X = RowMatrixX3::Zero(n, 3), R = b, Z(n, 3), P(n, 3), Q(n, 3);
+  const Eigen::Array3d b_norm = b.colwise().norm().transpose().array();
+  Z = inverse_diagonal.asDiagonal() * R;
+  P = Z;
+  Eigen::Array3d rz = (R.array() * Z.array()).colwise().sum().transpose();
+  Eigen::Array3d r_norm = R.colwise().norm().transpose().array();
+  // Per-half partial sums of the reductions.
+  Eigen::Array3d part_pq[2], part_rz[2], part_rr[2];
+  for (int iteration = 0; iteration < max_iterations; ++iteration) {
+    if ((r_norm <= tolerance * b_norm).all()) {
+      *x = X;
+      return true;
+    }
+    // Q = A P (column c of the symmetric A is row c: one pass over A for
+    // all three coordinates) and P . Q.
+    OverRows(n, [&](int begin, int end, int part) {
+      Eigen::Array3d pq = Eigen::Array3d::Zero();
+      for (int c = begin; c < end; ++c) {
+        double q0 = 0, q1 = 0, q2 = 0;
+        for (int k = outer[c]; k < outer[c + 1]; ++k) {
+          const double a = values[k];
+          const double* p = P.data() + 3 * inner[k];
+          q0 += a * p[0];
+          q1 += a * p[1];
+          q2 += a * p[2];
+        }
+        Q(c, 0) = q0;
+        Q(c, 1) = q1;
+        Q(c, 2) = q2;
+        pq += P.row(c).transpose().array() * Eigen::Array3d(q0, q1, q2);
+      }
+      part_pq[part] = pq;
+    });
+    const Eigen::Array3d pq =
+        part_pq[0] + (n < 100000 || std::thread::hardware_concurrency() < 2
+                          ? Eigen::Array3d::Zero()
+                          : part_pq[1]);
+    Eigen::Array3d alpha = Eigen::Array3d::Zero();
+    for (int c = 0; c < 3; ++c) {
+      if (r_norm[c] <= tolerance * b_norm[c]) continue;  // converged column
+      if (!(pq[c] > 0)) return false;
+      alpha[c] = rz[c] / pq[c];
+    }
+    OverRows(n, [&](int begin, int end, int part) {
+      Eigen::Array3d rz_part = Eigen::Array3d::Zero();
+      Eigen::Array3d rr_part = Eigen::Array3d::Zero();
+      for (int c = begin; c < end; ++c) {
+        X.row(c) += (alpha * P.row(c).transpose().array()).matrix().transpose();
+        R.row(c) -= (alpha * Q.row(c).transpose().array()).matrix().transpose();
+        Z.row(c) = inverse_diagonal[c] * R.row(c);
+        rz_part += R.row(c).transpose().array() * Z.row(c).transpose().array();
+        rr_part += R.row(c).transpose().array().square();
+      }
+      part_rz[part] = rz_part;
+      part_rr[part] = rr_part;
+    });
+    const bool two = !(n < 100000 || std::thread::hardware_concurrency() < 2);
+    const Eigen::Array3d rz_next =
+        part_rz[0] + (two ? part_rz[1] : Eigen::Array3d::Zero());
+    r_norm = (part_rr[0] + (two ? part_rr[1] : Eigen::Array3d::Zero())).sqrt();
+    Eigen::Array3d beta = Eigen::Array3d::Zero();
+    for (int c = 0; c < 3; ++c) {
+      if (rz[c] != 0) beta[c] = rz_next[c] / rz[c];
+    }
+    OverRows(n, [&](int begin, int end, int) {
+      for (int c = begin; c < end; ++c) {
+        P.row(c) = Z.row(c) +
+                   (beta * P.row(c).transpose().array()).matrix().transpose();
+      }
+    });
+    rz = rz_next;
+  }
+  return false;
+}
+
 bool SemiImplicitStepper::Step(const Eigen::Matrix3Xd& x, double dt,
                                Eigen::Matrix3Xd* out, double* linear_time) {
   Eigen::Matrix3Xd gradient;
@@ -171,14 +285,7 @@ bool SemiImplicitStepper::Step(const Eigen::Matrix3Xd& x, double dt,
       break;
     }
     case SemiImplicitLinearSolver::kConjugateGradient: {
-      Eigen::ConjugateGradient<Eigen::SparseMatrix<double>,
-                               Eigen::Lower | Eigen::Upper>
-          cg;
-      cg.setTolerance(1e-10);
-      cg.setMaxIterations(500);
-      cg.compute(A);
-      dx = cg.solve(rhs);
-      ok = cg.info() == Eigen::Success && dx.allFinite();
+      ok = ThreeColumnConjugateGradient(A, rhs, 1e-10, 500, &dx);
       if (ok) break;
       // Not positive definite at this dt, or too slow: factorise instead.
       if (!ldlt_) {

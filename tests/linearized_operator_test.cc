@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/SparseCholesky>
+
+#include "willmore/semi_implicit.h"
 #include "willmore/shapes.h"
 #include "willmore/topology.h"
 
@@ -102,6 +105,72 @@ TEST(LinearizedOperatorTest, FoldedFanFoundByTheFuzzer) {
         term.weight * d.coefficients.cwiseAbs().sum() * mesh.positions.norm();
   }
   EXPECT_LT((KX - Eigen::MatrixXd(gradient.transpose())).norm(), 1e-12 * terms);
+}
+
+}  // namespace
+}  // namespace willmore
+
+namespace willmore {
+namespace {
+
+// I + L (L the graph Laplacian of an icosphere): symmetric positive definite.
+Eigen::SparseMatrix<double> ShiftedLaplacian(int levels) {
+  const MeshTopology topology = BuildTopology(Icosphere(levels));
+  std::vector<Eigen::Triplet<double>> entries;
+  for (int v = 0; v < topology.num_vertices; ++v) {
+    const int degree = topology.ring_offsets[v + 1] - topology.ring_offsets[v];
+    entries.emplace_back(v, v, 1.0 + degree);
+    for (int r = topology.ring_offsets[v]; r < topology.ring_offsets[v + 1];
+         ++r) {
+      entries.emplace_back(v, topology.ring_neighbors[r], -1.0);
+    }
+  }
+  Eigen::SparseMatrix<double> A(topology.num_vertices, topology.num_vertices);
+  A.setFromTriplets(entries.begin(), entries.end());
+  return A;
+}
+
+TEST(ThreeColumnConjugateGradientTest, MatchesAFactorisation) {
+  // Level 3 runs on one thread, level 7 (163,842 rows) on two.
+  for (int levels : {3, 7}) {
+    const Eigen::SparseMatrix<double> A = ShiftedLaplacian(levels);
+    Eigen::MatrixXd b = Eigen::MatrixXd::Random(A.rows(), 3);
+    b.col(2).setZero();  // a column that is solved from the start
+    Eigen::MatrixXd x;
+    ASSERT_TRUE(ThreeColumnConjugateGradient(A, b, 1e-12, 500, &x));
+    // The residual through Eigen's own product, column by column.
+    for (int c = 0; c < 2; ++c) {
+      const Eigen::VectorXd r = A * x.col(c) - b.col(c);
+      EXPECT_LT(r.norm(), 1e-11 * b.col(c).norm()) << levels;
+    }
+    if (levels == 3) {
+      const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
+      const Eigen::MatrixXd expected = ldlt.solve(b);
+      EXPECT_LT((x - expected).norm(), 1e-9 * expected.norm());
+    }
+    EXPECT_EQ(x.col(2).norm(), 0);
+  }
+  // Indefinite: refused rather than answered.
+  Eigen::SparseMatrix<double> indefinite = ShiftedLaplacian(2);
+  indefinite.coeffRef(0, 0) = -5;
+  Eigen::MatrixXd x;
+  EXPECT_FALSE(ThreeColumnConjugateGradient(
+      indefinite, Eigen::MatrixXd::Ones(indefinite.rows(), 3), 1e-12, 500, &x));
+}
+
+TEST(SemiImplicitStepperTest, ConjugateGradientStepMatchesLdlt) {
+  TriangleMesh mesh = Icosphere(3);
+  PerturbVertices(0.01, 2, &mesh);
+  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
+  const std::vector<char> fixed(mesh.num_vertices(), 0);
+  SemiImplicitStepper cg(energy, fixed,
+                         SemiImplicitLinearSolver::kConjugateGradient);
+  SemiImplicitStepper ldlt(energy, fixed, SemiImplicitLinearSolver::kLdlt);
+  Eigen::Matrix3Xd a, b;
+  double seconds = 0;
+  ASSERT_TRUE(cg.Step(mesh.positions, 1e-3, &a, &seconds));
+  ASSERT_TRUE(ldlt.Step(mesh.positions, 1e-3, &b, &seconds));
+  EXPECT_LT((a - b).norm(), 1e-8 * (b - mesh.positions).norm());
 }
 
 }  // namespace

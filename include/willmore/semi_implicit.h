@@ -26,15 +26,25 @@ enum class SemiImplicitLinearSolver {
   kSparseLu,  // Eigen::SparseLU
   kLdlt,  // Eigen::SimplicialLDLT (K is symmetric; see linearized_operator.h)
   kBiCgStab,  // Eigen::BiCGSTAB with an incomplete LUT preconditioner
-  // Eigen::ConjugateGradient with a Jacobi preconditioner (I/dt + K is
-  // symmetric, and positive definite while 1/dt dominates K's negative
-  // part); falls back to kLdlt when it does not converge.
+  // Conjugate gradients with a Jacobi preconditioner, the three
+  // coordinates at once (I/dt + K is symmetric, and positive definite while
+  // 1/dt dominates K's negative part); falls back to kLdlt when it does not
+  // converge.
   kConjugateGradient,
 };
 
 std::string SemiImplicitLinearSolverName(SemiImplicitLinearSolver solver);
 bool ParseSemiImplicitLinearSolver(const std::string& text,
                                    SemiImplicitLinearSolver* solver);
+
+// Conjugate gradients with a Jacobi preconditioner on the three columns of
+// b at once (one pass over A serves all three coordinates; two threads for
+// large systems), for the symmetric positive definite A stored in full;
+// each column to |r| <= tolerance |b|.  False if A is not positive definite
+// along a search direction or max_iterations pass.
+bool ThreeColumnConjugateGradient(const Eigen::SparseMatrix<double>& A,
+                                  const Eigen::MatrixXd& b, double tolerance,
+                                  int max_iterations, Eigen::MatrixXd* x);
 
 class SemiImplicitStepper {
  public:
