@@ -6,9 +6,14 @@ include(GoogleTest)
 get_filename_component(WILLMORE_SHARED_MESHES
   "${PROJECT_SOURCE_DIR}/../shared/meshes" ABSOLUTE)
 
+# The helpers every test shares, compiled once.
+add_library(willmore_test_util STATIC test_util.cc bad_meshes.cc)
+target_link_libraries(willmore_test_util PUBLIC willmore_core GTest::gtest)
+target_compile_options(willmore_test_util PRIVATE ${WILLMORE_WARNINGS})
+
 function(willmore_test name)
-  add_executable(${name} ${name}.cc test_util.cc bad_meshes.cc)
-  target_link_libraries(${name} PRIVATE willmore_core GTest::gtest GTest::gtest_main)
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE willmore_test_util GTest::gtest_main)
   target_compile_options(${name} PRIVATE ${WILLMORE_WARNINGS})
   target_compile_definitions(${name} PRIVATE
     WILLMORE_SHARED_MESHES="${WILLMORE_SHARED_MESHES}"

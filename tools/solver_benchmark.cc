@@ -25,7 +25,8 @@
 
 DEFINE_string(case_name, "all", "ico4, sphere41k or all");
 DEFINE_string(solvers,
-              "semi-implicit,lm,dogleg,lbfgs,ncg,gradient-lbfgs,gradient-ncg",
+              "preconditioned-lbfgs,semi-implicit,lm,dogleg,lbfgs,ncg,"
+              "gradient-lbfgs,gradient-ncg",
               "comma-separated solver names");
 DEFINE_string(residuals, "chord",
               "comma-separated residual forms for Ceres solvers");
