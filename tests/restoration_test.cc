@@ -97,21 +97,31 @@ TEST(RestorationTest, NoisyPatchOfASphereIsRestored) {
   }
 }
 
+// 100 adaptive denoising steps from dt = 1e-4 on a noisy icosphere.
+SolveSummary DenoiseNoisySphere(Integrator integrator,
+                                const TriangleMesh& sphere,
+                                Eigen::Matrix3Xd* x) {
+  const WillmoreEnergy energy(BuildTopology(sphere), EnergyOptions());
+  FlowOptions flow;
+  flow.integrator = integrator;
+  flow.dt = 1e-4;
+  flow.adaptive_dt = true;
+  StoppingRules rules;
+  rules.max_iterations = 100;
+  *x = sphere.positions;
+  return Flow(energy, std::vector<char>(sphere.num_vertices(), 0), flow, rules,
+              x);
+}
+
 // Denoising a noisy sphere: W falls by far more than 90% and the volume
 // stays within 1%; implicit mean-curvature flow removing the same noise
 // (cotan Laplacian, backward Euler) shrinks it.
 TEST(DenoisingTest, WillmoreFlowDoesNotShrink) {
   const TriangleMesh sphere = NoisyIcosphere(4, 0.01, 3);
   const WillmoreEnergy energy(BuildTopology(sphere), EnergyOptions());
-  const std::vector<char> fixed(sphere.num_vertices(), 0);
-  FlowOptions flow;
-  flow.integrator = Integrator::kSemiImplicit;
-  flow.dt = 1e-4;
-  flow.adaptive_dt = true;
-  StoppingRules rules;
-  rules.max_iterations = 100;
-  Eigen::Matrix3Xd x = sphere.positions;
-  const SolveSummary summary = Flow(energy, fixed, flow, rules, &x);
+  Eigen::Matrix3Xd x;
+  const SolveSummary summary =
+      DenoiseNoisySphere(Integrator::kSemiImplicit, sphere, &x);
   EXPECT_LT(summary.final_W, 0.1 * summary.initial_W);
   const double volume = EnclosedVolume(sphere.positions, sphere.triangles);
   const double willmore_change = EnclosedVolume(x, sphere.triangles) - volume;
@@ -138,21 +148,14 @@ TEST(DenoisingTest, WillmoreFlowDoesNotShrink) {
                           std::to_string(energy.Evaluate(y)));
 }
 
-// The preconditioned gradient flow (bi-Laplace metric): the same check, and
+// The preconditioned gradient flow (denoise's default): the same check, and
 // W never rises over an accepted step; with nothing held the centroid and
 // size stay.
 TEST(DenoisingTest, PreconditionedGradientFlowDoesNotShrink) {
   const TriangleMesh sphere = NoisyIcosphere(4, 0.01, 3);
-  const WillmoreEnergy energy(BuildTopology(sphere), EnergyOptions());
-  const std::vector<char> fixed(sphere.num_vertices(), 0);
-  FlowOptions flow;
-  flow.integrator = Integrator::kPreconditionedGradient;
-  flow.dt = 1e-4;
-  flow.adaptive_dt = true;
-  StoppingRules rules;
-  rules.max_iterations = 100;
-  Eigen::Matrix3Xd x = sphere.positions;
-  const SolveSummary summary = Flow(energy, fixed, flow, rules, &x);
+  Eigen::Matrix3Xd x;
+  const SolveSummary summary =
+      DenoiseNoisySphere(Integrator::kPreconditionedGradient, sphere, &x);
   EXPECT_LT(summary.final_W, 0.1 * summary.initial_W);
   const double volume = EnclosedVolume(sphere.positions, sphere.triangles);
   EXPECT_LT(std::abs(EnclosedVolume(x, sphere.triangles) - volume),
