@@ -53,7 +53,7 @@ double AllocatedBytes() {
   return static_cast<double>(info.uordblks) + static_cast<double>(info.hblkhd);
 }
 
-double PeakAllocatedBytes() {
+double PeakResidentBytes() {
   rusage usage;
   getrusage(RUSAGE_SELF, &usage);
   return usage.ru_maxrss * 1024.0;
@@ -159,7 +159,7 @@ void RunLevel(int level) {
                   1e6 * ldlt / n);
   std::printf("| %d | %d | %.0f | %.3f (%.2f) | %.3f (%.2f) | %s | %.0f |\n",
               level, n, ceres_bytes / n, be_seconds, 1e6 * be_seconds / n, cg,
-              1e6 * cg / n, ldlt_text, PeakAllocatedBytes() / (1 << 20));
+              1e6 * cg / n, ldlt_text, PeakResidentBytes() / (1 << 20));
   std::fflush(stdout);
 }
 
