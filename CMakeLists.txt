@@ -73,10 +73,12 @@ add_library(willmore_core
   src/solve_summary.cc
   src/semi_implicit.cc
   src/minimizer.cc
+  src/nested_dissection.cc
   src/flow.cc
   src/flow_checkpoint.cc
   src/hole_filling.cc
   src/fill_holes.cc
+  src/gradient_equations.cc
   src/mesh_distance.cc
   src/mean_curvature_flow.cc
   src/solver_comparison.cc

@@ -69,6 +69,8 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
   // `target` and `dt` through pointers.
   Eigen::Matrix3Xd target = *positions;
   std::unique_ptr<WillmoreProblem> problem;
+  // The fill-reducing order, computed once for the whole flow.
+  ceres::Solver::Options ordered;
   if (options.integrator == Integrator::kBackwardEuler) {
     CHECK(IsCeresProblemSolver(options.solver.solver))
         << "backward Euler needs a ceres::Solver kind, not "
@@ -76,6 +78,9 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
     problem = std::make_unique<WillmoreProblem>(
         energy, fixed, options.solver.residual, positions);
     problem->AddProximalTerms(&target, &dt);
+    ordered = CeresSolverOptions(options.solver, options.inner_iterations);
+    SetFillReducingOrdering(energy, fixed, options.solver.residual, positions,
+                            &ordered);
   }
 
   int first_step = 1;
@@ -136,6 +141,7 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
         inner.function_tolerance = options.inner_function_tolerance;
         ceres::Solver::Options ceres_options =
             CeresSolverOptions(inner, options.inner_iterations);
+        ceres_options.linear_solver_ordering = ordered.linear_solver_ordering;
         // The step's inner solve stops with the flow's time limit.
         ceres_options.max_solver_time_in_seconds = std::max(
             1e-3, std::min(ceres_options.max_solver_time_in_seconds,

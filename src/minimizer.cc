@@ -3,15 +3,19 @@
 #include <ceres/gradient_problem.h>
 #include <ceres/gradient_problem_solver.h>
 #include <ceres/iteration_callback.h>
+#include <ceres/ordered_groups.h>
 #include <glog/logging.h>
 
 #include <algorithm>
+#include <memory>
 #include <thread>
 
 #include "willmore/bilaplace_preconditioner.h"
 #include "willmore/diamond_angle.h"
 #include "willmore/flow.h"
+#include "willmore/gradient_equations.h"
 #include "willmore/mesh_measures.h"
+#include "willmore/nested_dissection.h"
 
 namespace willmore {
 namespace {
@@ -220,6 +224,38 @@ class PreconditionedEnergy : public ceres::FirstOrderFunction {
   mutable double known_W_ = 0, known_gradient_norm_ = 0;
 };
 
+// The free vertices' parameter blocks grouped by the parts of a nested
+// dissection (nested_dissection.h), the groups in elimination order; Ceres
+// orders within each group by constrained minimum degree (CAMD).  One group
+// per block would fix the order completely, but CAMD's time grows with the
+// number of groups: 14 s for the 122,886 one-coordinate blocks of the
+// gradient equations on the 41k sphere.  graph_power 1: the per-term
+// residuals' 3-blocks; 2: the gradient equations' one-coordinate blocks,
+// x, then y, then z.
+std::shared_ptr<ceres::ParameterBlockOrdering> NestedDissectionBlockOrdering(
+    const WillmoreEnergy& energy, const std::vector<char>& fixed,
+    int graph_power, Eigen::Matrix3Xd* positions) {
+  std::vector<int> free_vertices;
+  for (int v = 0; v < positions->cols(); ++v) {
+    if (!fixed[v]) free_vertices.push_back(v);
+  }
+  const std::vector<std::vector<int>> parts =
+      NestedDissectionParts(energy, *positions, free_vertices, graph_power);
+  const int num_parts = static_cast<int>(parts.size());
+  auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
+  for (int p = 0; p < num_parts; ++p) {
+    for (int v : parts[p]) {
+      if (graph_power == 1) {
+        ordering->AddElementToGroup(positions->col(v).data(), p);
+      } else {
+        for (int c = 0; c < 3; ++c)
+          ordering->AddElementToGroup(&(*positions)(c, v), c * num_parts + p);
+      }
+    }
+  }
+  return ordering;
+}
+
 }  // namespace
 
 // The squared mean length of the edges of the energy's diamonds.
@@ -265,6 +301,10 @@ bool IsCeresProblemSolver(SolverKind kind) {
          kind != SolverKind::kPreconditionedLbfgs &&
          kind != SolverKind::kPreconditionedNcg &&
          kind != SolverKind::kSemiImplicit;
+}
+
+bool IsTrustRegionSolver(SolverKind kind) {
+  return kind == SolverKind::kLevenbergMarquardt || kind == SolverKind::kDogleg;
 }
 
 ceres::Solver::Options CeresSolverOptions(const SolverOptions& options,
@@ -318,16 +358,36 @@ ceres::Solver::Options CeresSolverOptions(const SolverOptions& options,
   return o;
 }
 
+void SetFillReducingOrdering(const WillmoreEnergy& energy,
+                             const std::vector<char>& fixed,
+                             ResidualForm residual, Eigen::Matrix3Xd* positions,
+                             ceres::Solver::Options* ceres_options) {
+  if (ceres_options->minimizer_type != ceres::TRUST_REGION ||
+      ceres_options->linear_solver_type != ceres::SPARSE_NORMAL_CHOLESKY)
+    return;
+  ceres_options->linear_solver_ordering = NestedDissectionBlockOrdering(
+      energy, fixed,
+      /*graph_power=*/residual == ResidualForm::kGradient ? 2 : 1, positions);
+}
+
 void SolveWithCeres(ceres::Solver::Options ceres_options,
                     ceres::Problem* problem, Eigen::Matrix3Xd* positions,
-                    ProgressTracker* tracker, SolveSummary* summary) {
-  TrackingCallback callback(tracker, positions);
+                    ProgressTracker* tracker, SolveSummary* summary,
+                    bool gradient_is_W) {
+  TrackingCallback callback(tracker, positions, nullptr, /*cost_is_W=*/false,
+                            gradient_is_W);
   if (tracker != nullptr) {
     ceres_options.update_state_every_iteration = true;
     ceres_options.callbacks.push_back(&callback);
   }
   ceres::Solver::Summary ceres_summary;
   ceres::Solve(ceres_options, problem, &ceres_summary);
+  VLOG(1) << ceres_summary.BriefReport() << "; seconds: preprocessor "
+          << ceres_summary.preprocessor_time_in_seconds << ", residuals "
+          << ceres_summary.residual_evaluation_time_in_seconds << ", jacobians "
+          << ceres_summary.jacobian_evaluation_time_in_seconds
+          << ", linear solver " << ceres_summary.linear_solver_time_in_seconds
+          << ", minimizer " << ceres_summary.minimizer_time_in_seconds;
   CopyCounts(ceres_summary, summary);
   if (tracker != nullptr) {
     SetTermination(ceres_summary.termination_type, ceres_summary.message,
@@ -356,14 +416,28 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
   // Set where the result gets back the input's centroid and size.
   Eigen::Matrix3Xd start_positions;
   if (IsCeresProblemSolver(options.solver)) {
-    WillmoreProblem problem(energy, fixed, options.residual, positions);
-    if (options.solver == SolverKind::kBfgs &&
-        3 * problem.num_free_vertices() > 1000) {
-      LOG(WARNING) << "dense BFGS on " << 3 * problem.num_free_vertices()
-                   << " unknowns: expect it to be slow; lbfgs scales";
+    ceres::Solver::Options ceres_options =
+        CeresSolverOptions(options, rules.max_iterations);
+    SetFillReducingOrdering(energy, fixed, options.residual, positions,
+                            &ceres_options);
+    if (options.residual == ResidualForm::kGradient) {
+      CHECK(ceres_options.minimizer_type == ceres::TRUST_REGION)
+          << "the gradient residual takes lm or dogleg, not "
+          << SolverName(options.solver);
+      GradientEquationProblem problem(energy, fixed, positions);
+      // Ceres' cost and gradient are those of |grad W|^2 / 2.
+      SolveWithCeres(ceres_options, &problem.problem(), positions, &tracker,
+                     &summary, /*gradient_is_W=*/false);
+    } else {
+      WillmoreProblem problem(energy, fixed, options.residual, positions);
+      if (options.solver == SolverKind::kBfgs &&
+          3 * problem.num_free_vertices() > 1000) {
+        LOG(WARNING) << "dense BFGS on " << 3 * problem.num_free_vertices()
+                     << " unknowns: expect it to be slow; lbfgs scales";
+      }
+      SolveWithCeres(ceres_options, &problem.problem(), positions, &tracker,
+                     &summary);
     }
-    SolveWithCeres(CeresSolverOptions(options, rules.max_iterations),
-                   &problem.problem(), positions, &tracker, &summary);
   } else {
     std::vector<int> free_vertices;
     for (int v = 0; v < positions->cols(); ++v) {

@@ -1,5 +1,7 @@
 #include "willmore/willmore_problem.h"
 
+#include <glog/logging.h>
+
 #include "willmore/corner_angle.h"
 #include "willmore/corner_costs.h"
 #include "willmore/diamond_costs.h"
@@ -8,7 +10,15 @@
 namespace willmore {
 
 std::string ResidualFormName(ResidualForm form) {
-  return form == ResidualForm::kScalar ? "scalar" : "chord";
+  switch (form) {
+    case ResidualForm::kScalar:
+      return "scalar";
+    case ResidualForm::kChord:
+      return "chord";
+    case ResidualForm::kGradient:
+      return "gradient";
+  }
+  return "?";
 }
 
 bool ParseResidualForm(const std::string& text, ResidualForm* form) {
@@ -16,6 +26,8 @@ bool ParseResidualForm(const std::string& text, ResidualForm* form) {
     *form = ResidualForm::kScalar;
   } else if (text == "chord") {
     *form = ResidualForm::kChord;
+  } else if (text == "gradient") {
+    *form = ResidualForm::kGradient;
   } else {
     return false;
   }
@@ -42,6 +54,8 @@ WillmoreProblem::WillmoreProblem(const WillmoreEnergy& energy,
       chord_loss_(std::make_unique<ChordLoss>()),
       positions_(positions),
       fixed_(fixed) {
+  CHECK(form != ResidualForm::kGradient)
+      << "the gradient residual is a GradientEquationProblem";
   ceres::LossFunction* base =
       form == ResidualForm::kChord ? chord_loss_.get() : nullptr;
   // Weights are the number of counted endpoints: 1 or 2.

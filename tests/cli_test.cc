@@ -12,6 +12,8 @@
 #include "test_util.h"
 #include "willmore/mesh_io.h"
 #include "willmore/shapes.h"
+#include "willmore/topology.h"
+#include "willmore/willmore_energy.h"
 
 namespace willmore {
 namespace {
@@ -144,6 +146,14 @@ INSTANTIATE_TEST_SUITE_P(
             "MinimizeBadResidual",
             "minimize --input=$D/ico.obj --output=$D/out.ply --residual=cube",
             "--residual"},
+        BadCall{"GradientResidualWithALineSearch",
+                "minimize --input=$D/ico.obj --output=$D/out.ply "
+                "--solver=lbfgs --residual=gradient",
+                "--residual=gradient takes --solver=lm or dogleg"},
+        BadCall{"GradientResidualInABackwardEulerFlow",
+                "flow --input=$D/ico.obj --output=$D/out.ply "
+                "--integrator=backward-euler --residual=gradient",
+                "--residual=gradient solves the static problem"},
         BadCall{"MinimizeNothingFree",
                 "minimize --input=$D/hexagon.off --output=$D/out.ply "
                 "--fixed_rings=1",
@@ -254,7 +264,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "--solvers: unknown solver 'magic'"},
         BadCall{"CompareBadResidual",
                 "compare --input=$D/ico.obj --out_dir=$D/c --residuals=cube",
-                "--residuals: 'chord' or 'scalar', not 'cube'"},
+                "--residuals: 'chord', 'scalar' or 'gradient', not 'cube'"},
         BadCall{"RenderBeforeWithoutRender",
                 "minimize --input=$D/ico.obj --output=$D/out.ply "
                 "--render_before",
@@ -405,6 +415,23 @@ TEST_F(CliTest, MinimizeWritesMeshReportAndTrace) {
   EXPECT_EQ(header, "iteration,W,gradient_norm,step,accepted,wall_time");
   // Progress went to stderr, one line per iteration.
   EXPECT_NE(r.err.find("iteration 1: W"), std::string::npos);
+}
+
+// Dogleg on the gradient equations from the command line: the icosahedron
+// subdivided twice (the paper's start, flat faces) becomes round.
+TEST_F(CliTest, MinimizeWithTheGradientResidual) {
+  const TriangleMesh start =
+      SubdivideMidpoint(SubdivideMidpoint(Icosahedron()));
+  WriteMesh(folder_ + "/start.obj", start);
+  const Result r = RunWillmore(
+      "minimize --input=" + folder_ + "/start.obj --output=" + folder_ +
+          "/round.ply --solver=dogleg --residual=gradient --max_iterations=60",
+      folder_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const TriangleMesh round = ReadMesh(folder_ + "/round.ply");
+  const WillmoreEnergy energy(BuildTopology(round), EnergyOptions());
+  EXPECT_LT(energy.Evaluate(round.positions),
+            1e-6 * energy.Evaluate(start.positions));
 }
 
 TEST_F(CliTest, InterruptedFlowKeepsItsBestStateAndExits130) {

@@ -12,6 +12,8 @@
 #include "willmore/chord_loss.h"
 #include "willmore/corner_costs.h"
 #include "willmore/diamond_costs.h"
+#include "willmore/gradient_equations.h"
+#include "willmore/minimizer.h"
 #include "willmore/proximal_cost.h"
 #include "willmore/shapes.h"
 #include "willmore/topology.h"
@@ -157,6 +159,154 @@ TEST(WillmoreProblemTest, CostPlusConstantIsTheEnergy) {
         EXPECT_NEAR(cost + problem.constant(), W, 1e-10 * std::abs(W))
             << ResidualFormName(form) << " " << BoundaryModeName(mode);
       }
+    }
+  }
+}
+
+// The gradient equations' residuals are grad W (checked against central
+// differences of W) on the free vertices, and their Jacobian applied to the
+// positions gives the residuals back (K X = grad W, the identity behind
+// Equation (1): each gradient is a combination of edge vectors), for both
+// boundaries and with a held ring.
+TEST(GradientEquationsTest, ResidualsAreTheGradientAndJacobianIsK) {
+  TriangleMesh sphere = Icosphere(1);
+  PerturbVertices(0.05, 3, &sphere);
+  TriangleMesh disk = SubdivideMidpoint(RegularPolygonFan(7));
+  PerturbVertices(0.05, 4, &disk);
+  const TriangleMesh* meshes[] = {&sphere, &disk};
+  for (const TriangleMesh* mesh : meshes) {
+    for (BoundaryMode mode : {BoundaryMode::kFixed, BoundaryMode::kFree}) {
+      EnergyOptions options;
+      options.boundary = mode;
+      const MeshTopology topology = BuildTopology(*mesh);
+      const WillmoreEnergy energy(topology, options);
+      Eigen::Matrix3Xd x = mesh->positions;
+      const std::vector<char> fixed = FixedVerticesFor(topology, options, 1);
+      GradientEquationProblem problem(energy, fixed, &x);
+      int num_free = 0;
+      for (char f : fixed) num_free += !f;
+      ASSERT_EQ(problem.num_free_vertices(), num_free);
+
+      double cost = 0;
+      std::vector<double> residuals;
+      ceres::CRSMatrix jacobian;
+      ceres::Problem::EvaluateOptions evaluate;
+      problem.problem().GetParameterBlocks(&evaluate.parameter_blocks);
+      problem.problem().Evaluate(evaluate, &cost, &residuals, nullptr,
+                                 &jacobian);
+      ASSERT_EQ(static_cast<int>(residuals.size()), 3 * num_free);
+      // Residual blocks in order: vertex by vertex, x, y, z.
+      const double h = 1e-6;
+      double max_gradient = 0, max_error = 0;
+      int row = 0;
+      for (int v = 0; v < x.cols(); ++v) {
+        if (fixed[v]) continue;
+        for (int c = 0; c < 3; ++c, ++row) {
+          Eigen::Matrix3Xd plus = x, minus = x;
+          plus(c, v) += h;
+          minus(c, v) -= h;
+          const double numeric =
+              (energy.Evaluate(plus) - energy.Evaluate(minus)) / (2 * h);
+          max_gradient = std::max(max_gradient, std::abs(numeric));
+          max_error = std::max(max_error, std::abs(residuals[row] - numeric));
+        }
+      }
+      EXPECT_LT(max_error, 1e-6 * max_gradient) << BoundaryModeName(mode);
+      // J X over the free coordinates, plus K's columns of the held ones
+      // (absent from the problem), is grad W: check J X = r - (held part)
+      // through the full K instead, on a mesh with nothing held.
+      if (num_free == x.cols()) {
+        std::vector<double> values(evaluate.parameter_blocks.size());
+        for (size_t b = 0; b < values.size(); ++b)
+          values[b] = *evaluate.parameter_blocks[b];
+        for (int r = 0; r < jacobian.num_rows; ++r) {
+          double sum = 0;
+          for (int k = jacobian.rows[r]; k < jacobian.rows[r + 1]; ++k)
+            sum += jacobian.values[k] * values[jacobian.cols[k]];
+          EXPECT_NEAR(sum, residuals[r], 1e-9 * max_gradient) << "row " << r;
+        }
+      }
+      EXPECT_NEAR(
+          cost,
+          0.5 * Eigen::Map<Eigen::VectorXd>(residuals.data(), residuals.size())
+                    .squaredNorm(),
+          1e-12 * (1 + cost));
+    }
+  }
+}
+
+// A trial point where W rose fails to evaluate (Ceres then shrinks its
+// trust region): the safeguard that keeps the gradient equations a
+// minimisation of W.
+TEST(GradientEquationsTest, PointsWhereWRoseFailToEvaluate) {
+  TriangleMesh sphere = Icosphere(1);
+  PerturbVertices(0.05, 3, &sphere);
+  const WillmoreEnergy energy(BuildTopology(sphere), EnergyOptions());
+  Eigen::Matrix3Xd x = sphere.positions;
+  GradientEquationState state(energy, &x);
+  state.PrepareForEvaluation(/*evaluate_jacobians=*/true,
+                             /*new_evaluation_point=*/true);
+  EXPECT_TRUE(state.acceptable());
+  const double W0 = state.W();
+  Eigen::Matrix3Xd gradient = state.gradient();
+  x += 1e-4 * gradient;  // uphill
+  state.PrepareForEvaluation(false, true);
+  EXPECT_GT(state.W(), W0);
+  EXPECT_FALSE(state.acceptable());
+  x -= 2e-4 * gradient;  // downhill from the accepted point
+  state.PrepareForEvaluation(false, true);
+  EXPECT_LT(state.W(), W0);
+  EXPECT_TRUE(state.acceptable());
+}
+
+// Dogleg on the gradient equations: ico3 to W < 1e-7 in a handful of
+// iterations (the chord residual's LM needs hundreds: see solver_test), W
+// never rising over an accepted step; with a held ring the held vertices do
+// not move.
+TEST(GradientEquationsTest, DoglegConvergesLikeNewton) {
+  TriangleMesh ico = Icosahedron();
+  for (int i = 0; i < 3; ++i) ico = SubdivideMidpoint(ico);
+  const WillmoreEnergy energy(BuildTopology(ico), EnergyOptions());
+  for (SolverKind kind :
+       {SolverKind::kDogleg, SolverKind::kLevenbergMarquardt}) {
+    SolverOptions options;
+    options.solver = kind;
+    options.residual = ResidualForm::kGradient;
+    options.num_threads = 1;
+    StoppingRules rules;
+    rules.max_iterations = 40;
+    rules.target_W = 1e-7;
+    Eigen::Matrix3Xd x = ico.positions;
+    const SolveSummary summary =
+        Minimize(energy, std::vector<char>(x.cols(), 0), options, rules, &x);
+    EXPECT_EQ(summary.termination, "TARGET_REACHED") << SolverName(kind);
+    EXPECT_LE(summary.trace.size(), 25u) << SolverName(kind);
+    double previous = summary.initial_W;
+    for (const IterationRecord& r : summary.trace) {
+      if (!r.accepted) continue;
+      EXPECT_LE(r.W, previous) << SolverName(kind) << " " << r.iteration;
+      previous = r.W;
+    }
+  }
+  // A disk with its boundary and the next ring held.
+  TriangleMesh disk =
+      SubdivideMidpoint(SubdivideMidpoint(RegularPolygonFan(7)));
+  PerturbVertices(0.05, 4, &disk);
+  const MeshTopology topology = BuildTopology(disk);
+  const WillmoreEnergy disk_energy(topology, EnergyOptions());
+  const std::vector<char> fixed =
+      FixedVerticesFor(topology, EnergyOptions(), 1);
+  SolverOptions options;
+  options.solver = SolverKind::kDogleg;
+  options.residual = ResidualForm::kGradient;
+  StoppingRules rules;
+  rules.max_iterations = 30;
+  Eigen::Matrix3Xd x = disk.positions;
+  const SolveSummary summary = Minimize(disk_energy, fixed, options, rules, &x);
+  EXPECT_LT(summary.final_W, summary.initial_W);
+  for (int v = 0; v < x.cols(); ++v) {
+    if (fixed[v]) {
+      EXPECT_EQ(x.col(v), disk.positions.col(v)) << v;
     }
   }
 }

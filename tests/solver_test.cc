@@ -1,12 +1,16 @@
 // The paper's examples and the solvers' contracts, on small meshes.
 #include <gtest/gtest.h>
 
+#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 
 #include "willmore/flow.h"
+#include "willmore/linearized_operator.h"
 #include "willmore/minimizer.h"
+#include "willmore/nested_dissection.h"
 #include "willmore/polygon_soup.h"
 #include "willmore/shapes.h"
 #include "willmore/topology.h"
@@ -77,6 +81,67 @@ TEST(SolverTest, Ico4ReachesTheTargetWithACeresSolver) {
   EXPECT_LT(energy.Evaluate(mesh.positions), 1e-7);
 }
 
+// The nonzeros of the Cholesky factor of `pattern` (symmetric, any values)
+// eliminated in `order`: the fill the trust region's factorisation pays.
+long CholeskyFill(const Eigen::SparseMatrix<double>& pattern,
+                  const std::vector<int>& order) {
+  const int n = static_cast<int>(pattern.rows());
+  // An SPD matrix with that pattern: the graph Laplacian plus the identity.
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (int col = 0; col < n; ++col) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(pattern, col); it;
+         ++it) {
+      if (it.row() != col) {
+        triplets.emplace_back(it.row(), col, -1.0);
+        triplets.emplace_back(col, col, 1.0);
+      }
+    }
+    triplets.emplace_back(col, col, 1.0);
+  }
+  Eigen::SparseMatrix<double> A(n, n);
+  A.setFromTriplets(triplets.begin(), triplets.end());
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P(n);
+  for (int rank = 0; rank < n; ++rank) P.indices()[order[rank]] = rank;
+  Eigen::SparseMatrix<double> permuted;
+  permuted = A.twistedBy(P);
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower,
+                       Eigen::NaturalOrdering<int>>
+      llt(permuted);
+  EXPECT_EQ(llt.info(), Eigen::Success);
+  return llt.matrixL().nestedExpression().nonZeros();
+}
+
+// Nested dissection gives a permutation with far less fill than the
+// icosphere's own numbering, on the term graph (the chord problem's J^T J)
+// and, with graph_power 2, on its square (K^T K, the gradient equations');
+// there the two-layer separators matter.
+TEST(NestedDissectionTest, ReducesFillOnTheTermGraphAndItsSquare) {
+  const TriangleMesh mesh = Icosphere(4);  // 2562 vertices
+  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
+  const int n = mesh.num_vertices();
+  std::vector<int> vertices(n);
+  std::iota(vertices.begin(), vertices.end(), 0);
+  const Eigen::SparseMatrix<double> K =
+      LinearizedOperator(energy, mesh.positions);
+  const Eigen::SparseMatrix<double> K2 = K * K;
+  for (int power : {1, 2}) {
+    std::vector<int> order =
+        NestedDissectionOrder(energy, mesh.positions, vertices, power);
+    std::vector<int> sorted = order;
+    std::sort(sorted.begin(), sorted.end());
+    EXPECT_EQ(sorted, vertices) << "not a permutation, power " << power;
+    const Eigen::SparseMatrix<double>& pattern = power == 1 ? K : K2;
+    const long natural = CholeskyFill(pattern, vertices);
+    const long dissected = CholeskyFill(pattern, order);
+    EXPECT_LT(dissected, natural / 2) << "power " << power;
+    if (power == 2) {
+      const std::vector<int> one_layer =
+          NestedDissectionOrder(energy, mesh.positions, vertices, 1);
+      EXPECT_LT(dissected, CholeskyFill(pattern, one_layer));
+    }
+  }
+}
+
 // Every solver, a few iterations on a noisy sphere: W recomputed from the
 // positions never rises over an accepted step, and the result is the best
 // iterate seen.
@@ -86,11 +151,14 @@ TEST(SolverTest, EnergyNeverRisesForAnySolver) {
   const WillmoreEnergy energy(BuildTopology(start), EnergyOptions());
   const std::vector<char> fixed(start.num_vertices(), 0);
   for (const std::string& name : SolverNames()) {
-    for (ResidualForm form : {ResidualForm::kChord, ResidualForm::kScalar}) {
+    for (ResidualForm form : {ResidualForm::kChord, ResidualForm::kScalar,
+                              ResidualForm::kGradient}) {
       SolverOptions options;
       ASSERT_TRUE(ParseSolver(name, &options.solver));
-      if (!IsCeresProblemSolver(options.solver) &&
-          form == ResidualForm::kScalar)
+      if (!IsCeresProblemSolver(options.solver) && form != ResidualForm::kChord)
+        continue;
+      if (form == ResidualForm::kGradient &&
+          !IsTrustRegionSolver(options.solver))
         continue;
       options.residual = form;
       StoppingRules rules;

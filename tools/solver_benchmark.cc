@@ -29,7 +29,8 @@ DEFINE_string(solvers,
               "gradient-lbfgs,gradient-ncg",
               "comma-separated solver names");
 DEFINE_string(residuals, "chord",
-              "comma-separated residual forms for Ceres solvers");
+              "comma-separated residual forms for Ceres solvers (chord, "
+              "scalar; gradient for lm and dogleg)");
 DEFINE_double(max_time, 30, "time cap per run, seconds");
 DEFINE_int32(max_iterations, 2000, "iteration cap per run");
 DEFINE_int32(num_threads, 0, "threads (0: hardware)");
@@ -86,6 +87,9 @@ void RunCase(const std::string& name, const TriangleMesh& mesh,
     for (const std::string& residual :
          Split(uses_residual ? FLAGS_residuals : "-")) {
       if (uses_residual) ParseResidualForm(residual, &options.residual);
+      if (options.residual == ResidualForm::kGradient &&
+          !IsTrustRegionSolver(options.solver))
+        continue;  // the gradient equations are for lm and dogleg
       StoppingRules rules;
       rules.max_iterations = FLAGS_max_iterations;
       rules.max_time_seconds = FLAGS_max_time;

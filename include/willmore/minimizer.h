@@ -48,6 +48,7 @@ std::string SolverName(SolverKind kind);
 bool ParseSolver(const std::string& text, SolverKind* kind);
 std::vector<std::string> SolverNames();
 bool IsCeresProblemSolver(SolverKind kind);  // trust region or line search
+bool IsTrustRegionSolver(SolverKind kind);   // lm or dogleg
 
 enum class TrustRegionLinearSolver { kSparseNormalCholesky, kCgnr };
 enum class SparseBackend { kSuiteSparse, kEigen };
@@ -101,12 +102,25 @@ double MeanInteriorEdgeLengthSquared(const WillmoreEnergy& energy,
 ceres::Solver::Options CeresSolverOptions(const SolverOptions& options,
                                           int max_iterations);
 
+// For the trust region's SPARSE_NORMAL_CHOLESKY: groups the problem's
+// parameter blocks (those of WillmoreProblem, or of GradientEquationProblem
+// for `residual` kGradient) by a nested dissection of the mesh
+// (nested_dissection.h), which halves the factorisation time against Ceres'
+// own AMD order (41k sphere: 9.7 s against 19.1 s for two LM steps).  Leaves
+// any other kind of options alone.
+void SetFillReducingOrdering(const WillmoreEnergy& energy,
+                             const std::vector<char>& fixed,
+                             ResidualForm residual, Eigen::Matrix3Xd* positions,
+                             ceres::Solver::Options* ceres_options);
+
 // Runs ceres::Solve on `problem` (whose parameter blocks point into
 // `positions`), recording every iteration in `tracker`; fills the summary's
-// evaluation counts, timings and termination.
+// evaluation counts, timings and termination.  `gradient_is_W`: Ceres'
+// gradient is W's (else |grad W| is recomputed for the record).
 void SolveWithCeres(ceres::Solver::Options ceres_options,
                     ceres::Problem* problem, Eigen::Matrix3Xd* positions,
-                    ProgressTracker* tracker, SolveSummary* summary);
+                    ProgressTracker* tracker, SolveSummary* summary,
+                    bool gradient_is_W = true);
 
 }  // namespace willmore
 

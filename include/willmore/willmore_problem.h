@@ -32,6 +32,9 @@ namespace willmore {
 enum class ResidualForm {
   kScalar,  // r = sqrt(2 beta): the paper's scalar form
   kChord,   // r = Q + 1 with ChordLoss: smooth at beta = 0
+  // r_v = grad_v W with Jacobian K: the static trust-region solves only,
+  // through GradientEquationProblem (gradient_equations.h), not this class.
+  kGradient,
 };
 
 std::string ResidualFormName(ResidualForm form);

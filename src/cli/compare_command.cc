@@ -26,8 +26,9 @@ DEFINE_string(
     "compare: comma-separated solvers (any --solver name, and "
     "backward-euler); bfgs is dense, so not in the default.");
 DEFINE_string(residuals, "chord",
-              "compare: comma-separated residual forms (chord, scalar) for "
-              "the Ceres solvers and backward Euler.");
+              "compare: comma-separated residual forms (chord, scalar, "
+              "gradient) for the Ceres solvers and backward Euler; gradient "
+              "runs lm and dogleg only.");
 DEFINE_string(out_dir, "",
               "compare: folder for compare.json, compare.md, compare.png and "
               "iterations.png (created if its parent exists).");
@@ -53,7 +54,8 @@ std::vector<ComparisonRunSpec> RunsFromFlags() {
   for (const std::string& name : SplitList(FLAGS_residuals)) {
     ResidualForm form;
     if (!ParseResidualForm(name, &form)) {
-      throw UsageError("--residuals: 'chord' or 'scalar', not '" + name + "'");
+      throw UsageError("--residuals: 'chord', 'scalar' or 'gradient', not '" +
+                       name + "'");
     }
     residuals.push_back(form);
   }
@@ -75,7 +77,13 @@ std::vector<ComparisonRunSpec> RunsFromFlags() {
       runs.push_back({name, ResidualForm::kChord, false});
       continue;
     }
-    for (ResidualForm form : residuals) runs.push_back({name, form, true});
+    for (ResidualForm form : residuals) {
+      // The gradient equations are for the trust region's static solves.
+      if (form == ResidualForm::kGradient &&
+          !(ParseSolver(name, &kind) && IsTrustRegionSolver(kind)))
+        continue;
+      runs.push_back({name, form, true});
+    }
   }
   if (runs.empty()) throw UsageError("--solvers is empty");
   return runs;

@@ -78,8 +78,13 @@ int RunFlowPipeline(const std::string& command_name, bool denoise) {
       !IsCeresProblemSolver(flow.solver.solver)) {
     throw UsageError(
         "--integrator=backward-euler needs a Ceres --solver (lm, dogleg, "
-        "lbfgs, "
-        "bfgs, ncg or steepest)");
+        "lbfgs, bfgs, ncg or steepest)");
+  }
+  if (flow.integrator == Integrator::kBackwardEuler &&
+      flow.solver.residual == ResidualForm::kGradient) {
+    throw UsageError(
+        "--residual=gradient solves the static problem (minimize); "
+        "backward-euler takes 'chord' or 'scalar'");
   }
   if (!(FLAGS_dt > 0)) throw UsageError("--dt must be > 0");
   if (FLAGS_inner_iterations <= 0)

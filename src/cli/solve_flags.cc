@@ -21,7 +21,9 @@ DEFINE_string(solver, "",
               "--integrator=backward-euler defaults to lm.");
 DEFINE_string(residual, "chord",
               "Residual form of the Ceres problem: 'chord' (Q + 1 with the "
-              "angle loss, smooth at beta = 0) or 'scalar' (sqrt(2 beta)).");
+              "angle loss, smooth at beta = 0), 'scalar' (sqrt(2 beta)), or "
+              "'gradient' (grad W with Jacobian K: Gauss-Newton on the "
+              "gradient equations, for lm and dogleg in minimize).");
 DEFINE_string(linear_solver, "cholesky",
               "Trust-region linear solver: 'cholesky' (SPARSE_NORMAL_CHOLESKY) "
               "or 'cgnr'.");
@@ -86,8 +88,17 @@ SolverOptions SolverOptionsFromFlags(const std::string& default_solver) {
                      "'");
   }
   if (!ParseResidualForm(FLAGS_residual, &options.residual)) {
-    throw UsageError("--residual must be 'chord' or 'scalar', not '" +
-                     FLAGS_residual + "'");
+    throw UsageError(
+        "--residual must be 'chord', 'scalar' or 'gradient', "
+        "not '" +
+        FLAGS_residual + "'");
+  }
+  if (options.residual == ResidualForm::kGradient &&
+      IsCeresProblemSolver(options.solver) &&
+      !IsTrustRegionSolver(options.solver)) {
+    throw UsageError("--residual=gradient takes --solver=lm or dogleg, not " +
+                     SolverName(options.solver) +
+                     " (a line search would minimise |grad W|^2, not W)");
   }
   if (FLAGS_linear_solver == "cholesky") {
     options.linear_solver = TrustRegionLinearSolver::kSparseNormalCholesky;
