@@ -514,6 +514,8 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
     SetTermination(s.termination_type, s.message, &summary);
   }
   tracker.Finish(positions);
+  if (options.residual == ResidualForm::kGradient)
+    MarkFalseConvergenceOfTheGradientEquations(&summary);
   // The preconditioned steps drift along W's similarity null space (the
   // noisy 10k sphere grew twelvefold): with nothing held, the result gets
   // back the input's centroid and size.
@@ -523,6 +525,26 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
   }
   MarkStallsAtSingularDiamonds(energy, fixed, options, *positions, &summary);
   return summary;
+}
+
+void MarkFalseConvergenceOfTheGradientEquations(SolveSummary* summary) {
+  // Ceres' CONVERGENCE on |grad W|^2 / 2 also comes where its gradient
+  // K grad W vanishes with grad W itself not zero (grad W in K's null
+  // space): a minimum of |grad W|, not a critical point of W.  Measured on
+  // a noisy 642-vertex icosphere: dogleg "converged" at W = 27.9.
+  if (summary->termination != "CONVERGENCE" || summary->trace.empty()) return;
+  const double start = summary->trace.front().gradient_norm;
+  double end = summary->trace.back().gradient_norm;
+  for (const IterationRecord& r : summary->trace) {
+    if (r.W == summary->final_W) end = r.gradient_norm;
+  }
+  if (end <= 1e-6 * start) return;
+  summary->termination = "STALLED";
+  summary->message =
+      "the gradient equations came to rest where |grad W| = " +
+      std::to_string(end) + " (" + std::to_string(end / start) +
+      " of the start) is not zero: a minimum of |grad W|, not of W; "
+      "--residual=chord can move on from here";
 }
 
 void MarkStallsAtSingularDiamonds(const WillmoreEnergy& energy,

@@ -311,6 +311,43 @@ TEST(GradientEquationsTest, DoglegConvergesLikeNewton) {
   }
 }
 
+// From a noisy start the gradient equations can come to rest at a minimum
+// of |grad W| that is no critical point of W; that is never reported as
+// CONVERGENCE.
+TEST(GradientEquationsTest, RestWithANonzeroGradientIsNoConvergence) {
+  TriangleMesh noisy = Icosphere(3);
+  PerturbVertices(0.03, 5, &noisy);
+  const WillmoreEnergy energy(BuildTopology(noisy), EnergyOptions());
+  SolverOptions options;
+  options.solver = SolverKind::kDogleg;
+  options.residual = ResidualForm::kGradient;
+  options.num_threads = 1;
+  StoppingRules rules;
+  rules.max_iterations = 60;
+  Eigen::Matrix3Xd x = noisy.positions;
+  const SolveSummary summary =
+      Minimize(energy, std::vector<char>(x.cols(), 0), options, rules, &x);
+  if (summary.termination == "CONVERGENCE") {
+    EXPECT_LE(summary.trace.back().gradient_norm,
+              1e-6 * summary.trace.front().gradient_norm);
+  }
+
+  SolveSummary resting;
+  resting.termination = "CONVERGENCE";
+  resting.final_W = 27.9;
+  resting.trace.resize(2);
+  resting.trace[0].W = 100;
+  resting.trace[0].gradient_norm = 50;
+  resting.trace[1].W = 27.9;
+  resting.trace[1].gradient_norm = 20;
+  MarkFalseConvergenceOfTheGradientEquations(&resting);
+  EXPECT_EQ(resting.termination, "STALLED");
+  resting.termination = "CONVERGENCE";
+  resting.trace[1].gradient_norm = 1e-9;
+  MarkFalseConvergenceOfTheGradientEquations(&resting);
+  EXPECT_EQ(resting.termination, "CONVERGENCE");
+}
+
 TEST(VertexConstraintsTest, RingsAroundFixedLoops) {
   const TriangleMesh disk =
       SubdivideMidpoint(SubdivideMidpoint(RegularPolygonFan(6)));

@@ -14,6 +14,8 @@
 // sphere-hole.off    the projected icosphere of 4 levels with the cap
 //                    z > 0.6 cut out (a curved hole with a known truth: the
 //                    unit sphere)
+// sphere41k.obj      the noisy 40,962-vertex sphere of solver_benchmark
+//                    (6 projected levels, radial noise 0.0095, seed 1)
 #include <cstdio>
 #include <string>
 
@@ -30,6 +32,7 @@ int main(int argc, char** argv) {
   TriangleMesh ico4 = Icosahedron();
   for (int i = 0; i < 4; ++i) ico4 = SubdivideMidpoint(ico4);
   WriteMesh(folder + "/ico4.obj", ico4);
+  WriteMesh(folder + "/sphere41k.obj", NoisyIcosphere(6, 0.0095, 1));
   WriteMesh(
       folder + "/torus-coarse.obj",
       SubdivideMidpoint(SubdivideMidpoint(TorusOfRevolution(1, 0.25, 6, 12))));

@@ -5,13 +5,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-# libopenblas0-pthread becomes the system BLAS (through Debian's
-# alternatives) under CHOLMOD's supernodal factorisations, the trust
-# region's linear solves: 16% faster than ATLAS on the 41k sphere.
 packages=(cmake g++ ninja-build pkg-config libeigen3-dev libceres-dev
           libgoogle-glog-dev libgflags-dev libopenmesh-dev libgtest-dev
           libgmock-dev libbenchmark-dev clang libclang-rt-14-dev cppcheck
-          python3 python3-matplotlib libopenblas0-pthread)
+          python3 python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" ||

@@ -93,6 +93,12 @@ void MarkStallsAtSingularDiamonds(const WillmoreEnergy& energy,
                                   const Eigen::Matrix3Xd& positions,
                                   SolveSummary* summary);
 
+// Gauss-Newton on the gradient equations (gradient_equations.h) can end in
+// Ceres' CONVERGENCE at a minimum of |grad W| where grad W is not zero;
+// such an ending (|grad W| above 1e-6 of its start) is relabelled STALLED
+// (Minimize does this itself).
+void MarkFalseConvergenceOfTheGradientEquations(SolveSummary* summary);
+
 // The squared mean length of the interior edges (the unit of
 // SolverOptions::relative_initial_dt).
 double MeanInteriorEdgeLengthSquared(const WillmoreEnergy& energy,
