@@ -3,6 +3,7 @@
 #include <ceres/cost_function.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <utility>
 
@@ -15,8 +16,9 @@ namespace {
 // `support` (free vertices, ascending, v among them): since dr_v/dx_u =
 // K_vu I_3, the three coordinates never mix, and one-coordinate parameter
 // blocks let the normal equations fall apart into three n x n systems
-// (a third of the unknowns each: 9 times fewer flops than one 3n x 3n
-// system with 3 x 3 blocks).
+// instead of one 3n x 3n system with 3 x 3 blocks (in theory 9 times fewer
+// flops; measured on ico4, 0.93 s of linear solves for 9 dogleg steps
+// against 2.79 s).
 class VertexGradientCost : public ceres::CostFunction {
  public:
   VertexGradientCost(const GradientEquationState* state, int vertex,

@@ -212,9 +212,8 @@ TEST(GradientEquationsTest, ResidualsAreTheGradientAndJacobianIsK) {
         }
       }
       EXPECT_LT(max_error, 1e-6 * max_gradient) << BoundaryModeName(mode);
-      // J X over the free coordinates, plus K's columns of the held ones
-      // (absent from the problem), is grad W: check J X = r - (held part)
-      // through the full K instead, on a mesh with nothing held.
+      // With nothing held the Jacobian is all of K, and J X = K X = grad W.
+      // (With held vertices their columns of K are absent from J.)
       if (num_free == x.cols()) {
         std::vector<double> values(evaluate.parameter_blocks.size());
         for (size_t b = 0; b < values.size(); ++b)
