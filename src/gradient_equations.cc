@@ -95,27 +95,16 @@ GradientEquationProblem::GradientEquationProblem(const WillmoreEnergy& energy,
 
   // The support of r_v: the free vertices that share an energy term with v.
   const int n = static_cast<int>(positions->cols());
-  std::vector<std::vector<int>> support(n);
-  auto add_term = [&](const int* v, int count) {
-    for (int a = 0; a < count; ++a) {
-      if (fixed[v[a]]) continue;
-      for (int b = 0; b < count; ++b) {
-        if (!fixed[v[b]]) support[v[a]].push_back(v[b]);
-      }
-    }
-  };
-  for (const DiamondTerm& term : energy.diamond_terms())
-    add_term(term.diamond.cycle.data(), 4);
-  for (const CornerTerm& term : energy.corner_terms()) {
-    const int v[3] = {term.apex, term.a, term.b};
-    add_term(v, 3);
-  }
+  supports_ = TermNeighbourhoods(energy);
   for (int v = 0; v < n; ++v) {
-    std::vector<int>& s = support[v];
-    std::sort(s.begin(), s.end());
-    s.erase(std::unique(s.begin(), s.end()), s.end());
+    std::vector<int>& s = supports_[v];
+    if (fixed[v]) {
+      s.clear();
+      continue;
+    }
+    s.erase(std::remove_if(s.begin(), s.end(), [&](int u) { return fixed[u]; }),
+            s.end());
   }
-  supports_ = std::move(support);
   for (int v = 0; v < n; ++v) {
     const std::vector<int>& s = supports_[v];
     if (s.empty()) continue;

@@ -13,33 +13,18 @@ struct Graph {
   std::vector<int> adjacency;
 };
 
-Graph TermGraph(const WillmoreEnergy& energy, int num_vertices) {
-  std::vector<std::pair<int, int>> edges;
-  auto add_clique = [&edges](const int* v, int count) {
-    for (int a = 0; a < count; ++a) {
-      for (int b = 0; b < count; ++b) {
-        if (a != b && v[a] != v[b]) edges.emplace_back(v[a], v[b]);
-      }
-    }
-  };
-  for (const DiamondTerm& term : energy.diamond_terms()) {
-    const int v[4] = {term.diamond.k(), term.diamond.j(), term.diamond.l(),
-                      term.diamond.i()};
-    add_clique(v, 4);
-  }
-  for (const CornerTerm& term : energy.corner_terms()) {
-    const int v[3] = {term.apex, term.a, term.b};
-    add_clique(v, 3);
-  }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+Graph TermGraph(const WillmoreEnergy& energy) {
+  const std::vector<std::vector<int>> neighbourhoods =
+      TermNeighbourhoods(energy);
+  const int num_vertices = static_cast<int>(neighbourhoods.size());
   Graph graph;
   graph.offsets.assign(num_vertices + 1, 0);
-  for (const auto& [u, v] : edges) ++graph.offsets[u + 1];
-  for (int v = 0; v < num_vertices; ++v)
-    graph.offsets[v + 1] += graph.offsets[v];
-  graph.adjacency.reserve(edges.size());
-  for (const auto& edge : edges) graph.adjacency.push_back(edge.second);
+  for (int v = 0; v < num_vertices; ++v) {
+    for (int u : neighbourhoods[v]) {
+      if (u != v) graph.adjacency.push_back(u);
+    }
+    graph.offsets[v + 1] = static_cast<int>(graph.adjacency.size());
+  }
   return graph;
 }
 
@@ -121,7 +106,7 @@ class Dissection {
 std::vector<std::vector<int>> NestedDissectionParts(
     const WillmoreEnergy& energy, const Eigen::Matrix3Xd& positions,
     const std::vector<int>& vertices, int graph_power, int leaf_size) {
-  const Graph graph = TermGraph(energy, static_cast<int>(positions.cols()));
+  const Graph graph = TermGraph(energy);
   Dissection dissection(graph, positions, graph_power, leaf_size);
   std::vector<std::vector<int>> parts;
   dissection.Order(vertices, &parts);

@@ -263,6 +263,26 @@ EnergyStatistics WillmoreEnergy::Statistics(const Eigen::Matrix3Xd& x) const {
   return statistics;
 }
 
+std::vector<std::vector<int>> TermNeighbourhoods(const WillmoreEnergy& energy) {
+  std::vector<std::vector<int>> neighbourhoods(energy.num_vertices());
+  auto add_clique = [&neighbourhoods](const int* v, int count) {
+    for (int a = 0; a < count; ++a) {
+      for (int b = 0; b < count; ++b) neighbourhoods[v[a]].push_back(v[b]);
+    }
+  };
+  for (const DiamondTerm& term : energy.diamond_terms())
+    add_clique(term.diamond.cycle.data(), 4);
+  for (const CornerTerm& term : energy.corner_terms()) {
+    const int v[3] = {term.apex, term.a, term.b};
+    add_clique(v, 3);
+  }
+  for (std::vector<int>& n : neighbourhoods) {
+    std::sort(n.begin(), n.end());
+    n.erase(std::unique(n.begin(), n.end()), n.end());
+  }
+  return neighbourhoods;
+}
+
 Eigen::VectorXd GaussCurvature(const TriangleMesh& mesh) {
   Eigen::VectorXd curvature =
       Eigen::VectorXd::Constant(mesh.num_vertices(), 2 * M_PI);

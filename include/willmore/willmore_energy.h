@@ -125,6 +125,12 @@ class WillmoreEnergy {
   std::vector<CornerTerm> corners_;
 };
 
+// For every vertex, the vertices that share an energy term (a diamond or a
+// corner term) with it, itself included when it is in a term, ascending:
+// the pattern of K's rows (linearized_operator.h), of the Hessian, and of
+// J^T J for the per-term residuals.
+std::vector<std::vector<int>> TermNeighbourhoods(const WillmoreEnergy& energy);
+
 // Discrete Gauss curvature K_v = 2 pi - (sum of the triangle angles at v),
 // for every vertex (boundary vertices included: there it is the angle
 // defect against a full turn, not the geodesic curvature).
