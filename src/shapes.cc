@@ -222,6 +222,14 @@ TriangleMesh RemoveTriangles(const TriangleMesh& mesh,
   return result;
 }
 
+TriangleMesh SubdividedIcosahedron(int levels) {
+  TriangleMesh mesh = Icosahedron();
+  for (int i = 0; i < levels; ++i) mesh = SubdivideMidpoint(mesh);
+  return mesh;
+}
+
+TriangleMesh NoisySphere41k() { return NoisyIcosphere(6, 0.0095, 1); }
+
 TriangleMesh NoisyIcosphere(int levels, double amplitude, unsigned seed) {
   TriangleMesh mesh = Icosphere(levels);
   TriangleMesh noise = mesh;

@@ -82,8 +82,7 @@ TEST(BiLaplacePreconditionerTest, RoundTripAndChainRule) {
 TEST(BiLaplacePreconditionerTest, PreconditionedLbfgsReachesTheSphereFast) {
   // ico4 to W < 1e-7: preconditioned LBFGS needs tens of iterations where
   // plain LBFGS stalls short of the target after thousands.
-  TriangleMesh mesh = Icosahedron();
-  for (int i = 0; i < 4; ++i) mesh = SubdivideMidpoint(mesh);
+  const TriangleMesh mesh = SubdividedIcosahedron(4);
   const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
   const std::vector<char> fixed(mesh.num_vertices(), 0);
   for (SolverKind kind :

@@ -420,8 +420,7 @@ TEST_F(CliTest, MinimizeWritesMeshReportAndTrace) {
 // Dogleg on the gradient equations from the command line: the icosahedron
 // subdivided twice (the paper's start, flat faces) becomes round.
 TEST_F(CliTest, MinimizeWithTheGradientResidual) {
-  const TriangleMesh start =
-      SubdivideMidpoint(SubdivideMidpoint(Icosahedron()));
+  const TriangleMesh start = SubdividedIcosahedron(2);
   WriteMesh(folder_ + "/start.obj", start);
   const Result r = RunWillmore(
       "minimize --input=" + folder_ + "/start.obj --output=" + folder_ +

@@ -263,8 +263,7 @@ TEST(GradientEquationsTest, PointsWhereWRoseFailToEvaluate) {
 // never rising over an accepted step; with a held ring the held vertices do
 // not move.
 TEST(GradientEquationsTest, DoglegConvergesLikeNewton) {
-  TriangleMesh ico = Icosahedron();
-  for (int i = 0; i < 3; ++i) ico = SubdivideMidpoint(ico);
+  const TriangleMesh ico = SubdividedIcosahedron(3);
   const WillmoreEnergy energy(BuildTopology(ico), EnergyOptions());
   for (SolverKind kind :
        {SolverKind::kDogleg, SolverKind::kLevenbergMarquardt}) {

@@ -19,11 +19,7 @@
 namespace willmore {
 namespace {
 
-TriangleMesh Ico4() {
-  TriangleMesh mesh = Icosahedron();
-  for (int i = 0; i < 4; ++i) mesh = SubdivideMidpoint(mesh);
-  return mesh;
-}
+TriangleMesh Ico4() { return SubdividedIcosahedron(4); }
 
 // (R + r) / (R - r) from the extent of the vertices around the z axis.
 double AspectRatio(const Eigen::Matrix3Xd& x) {

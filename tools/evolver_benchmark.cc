@@ -147,12 +147,10 @@ int main(int argc, char** argv) {
   using namespace willmore;
   KeepLargeAllocationsOnTheHeap();
   if (FLAGS_case_name == "all" || FLAGS_case_name == "ico4") {
-    TriangleMesh ico4 = Icosahedron();
-    for (int i = 0; i < 4; ++i) ico4 = SubdivideMidpoint(ico4);
-    RunCase("ico4", ico4, 1e-7);
+    RunCase("ico4", SubdividedIcosahedron(4), 1e-7);
   }
   if (FLAGS_case_name == "all" || FLAGS_case_name == "sphere41k") {
-    RunCase("sphere41k", NoisyIcosphere(6, 0.0095, 1), 2 * 0.0127);
+    RunCase("sphere41k", NoisySphere41k(), 2 * 0.0127);
   }
   return 0;
 }

@@ -29,10 +29,8 @@ int main(int argc, char** argv) {
   }
   using namespace willmore;
   const std::string folder = argv[1];
-  TriangleMesh ico4 = Icosahedron();
-  for (int i = 0; i < 4; ++i) ico4 = SubdivideMidpoint(ico4);
-  WriteMesh(folder + "/ico4.obj", ico4);
-  WriteMesh(folder + "/sphere41k.obj", NoisyIcosphere(6, 0.0095, 1));
+  WriteMesh(folder + "/ico4.obj", SubdividedIcosahedron(4));
+  WriteMesh(folder + "/sphere41k.obj", NoisySphere41k());
   WriteMesh(
       folder + "/torus-coarse.obj",
       SubdivideMidpoint(SubdivideMidpoint(TorusOfRevolution(1, 0.25, 6, 12))));

@@ -11,6 +11,10 @@ namespace willmore {
 
 // Regular icosahedron inscribed in the unit sphere (12 vertices, 20 faces).
 TriangleMesh Icosahedron();
+
+// The icosahedron split linearly `levels` times (midpoints left on the flat
+// faces): the paper's ico4 start for levels = 4 (2562 vertices, W = 188.5).
+TriangleMesh SubdividedIcosahedron(int levels);
 // Regular octahedron with vertices +-e_x, +-e_y, +-e_z.
 TriangleMesh Octahedron();
 // The cube [-1, 1]^3, each square cut into two triangles by a diagonal.
@@ -58,6 +62,10 @@ TriangleMesh RemoveTriangles(const TriangleMesh& mesh,
 // 1 + u, u uniform in [-amplitude, amplitude] (the x offset of
 // PerturbVertices with `seed`): the noisy spheres of the issues' targets.
 TriangleMesh NoisyIcosphere(int levels, double amplitude, unsigned seed);
+
+// The benchmarks' noisy 40,962-vertex sphere: NoisyIcosphere(6, 0.0095, 1),
+// W0 = 29259 (the sphere had 27994).
+TriangleMesh NoisySphere41k();
 
 // Moves every vertex by a uniform random offset in [-amplitude, amplitude]^3
 // from a fixed seed, so that a test sees the same mesh on every machine.
