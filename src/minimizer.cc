@@ -362,8 +362,12 @@ void SetFillReducingOrdering(const WillmoreEnergy& energy,
                              const std::vector<char>& fixed,
                              ResidualForm residual, Eigen::Matrix3Xd* positions,
                              ceres::Solver::Options* ceres_options) {
+  // Ceres 2.1 honours the groups only with SuiteSparse (constrained AMD);
+  // under EIGEN_SPARSE it orders by Eigen's AMD on the block Hessian and
+  // ignores them, so the dissection would be computed for nothing there.
   if (ceres_options->minimizer_type != ceres::TRUST_REGION ||
-      ceres_options->linear_solver_type != ceres::SPARSE_NORMAL_CHOLESKY)
+      ceres_options->linear_solver_type != ceres::SPARSE_NORMAL_CHOLESKY ||
+      ceres_options->sparse_linear_algebra_library_type != ceres::SUITE_SPARSE)
     return;
   ceres_options->linear_solver_ordering = NestedDissectionBlockOrdering(
       energy, fixed,

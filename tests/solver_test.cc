@@ -138,6 +138,47 @@ TEST(NestedDissectionTest, ReducesFillOnTheTermGraphAndItsSquare) {
   }
 }
 
+// The dissection's groups go to Ceres only where Ceres uses them: the trust
+// region's sparse Cholesky over SuiteSparse.  Every free parameter block is
+// in exactly one group, and held vertices in none.
+TEST(NestedDissectionTest, OrderingGoesOnlyToSuiteSparseCholesky) {
+  TriangleMesh mesh = Icosphere(2);  // 162 vertices
+  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
+  std::vector<char> fixed(mesh.num_vertices(), 0);
+  fixed[0] = fixed[7] = 1;
+  const int num_free = mesh.num_vertices() - 2;
+  for (ResidualForm form : {ResidualForm::kChord, ResidualForm::kGradient}) {
+    SolverOptions options;
+    options.solver = SolverKind::kLevenbergMarquardt;
+    ceres::Solver::Options ceres_options = CeresSolverOptions(options, 10);
+    SetFillReducingOrdering(energy, fixed, form, &mesh.positions,
+                            &ceres_options);
+    ASSERT_NE(ceres_options.linear_solver_ordering, nullptr);
+    const ceres::ParameterBlockOrdering& ordering =
+        *ceres_options.linear_solver_ordering;
+    const int blocks_per_vertex = form == ResidualForm::kGradient ? 3 : 1;
+    EXPECT_EQ(ordering.NumElements(), blocks_per_vertex * num_free);
+    EXPECT_GT(ordering.NumGroups(), 1);
+    EXPECT_FALSE(ordering.IsMember(mesh.positions.col(0).data()));
+    EXPECT_FALSE(ordering.IsMember(&mesh.positions(1, 7)));
+  }
+  SolverOptions eigen;
+  eigen.solver = SolverKind::kDogleg;
+  eigen.sparse_backend = SparseBackend::kEigen;
+  SolverOptions cgnr;
+  cgnr.solver = SolverKind::kLevenbergMarquardt;
+  cgnr.linear_solver = TrustRegionLinearSolver::kCgnr;
+  SolverOptions lbfgs;
+  lbfgs.solver = SolverKind::kLbfgs;
+  for (const SolverOptions& options : {eigen, cgnr, lbfgs}) {
+    ceres::Solver::Options ceres_options = CeresSolverOptions(options, 10);
+    SetFillReducingOrdering(energy, fixed, ResidualForm::kChord,
+                            &mesh.positions, &ceres_options);
+    EXPECT_EQ(ceres_options.linear_solver_ordering, nullptr)
+        << SolverName(options.solver);
+  }
+}
+
 // Every solver, a few iterations on a noisy sphere: W recomputed from the
 // positions never rises over an accepted step, and the result is the best
 // iterate seen.

@@ -108,12 +108,13 @@ double MeanInteriorEdgeLengthSquared(const WillmoreEnergy& energy,
 ceres::Solver::Options CeresSolverOptions(const SolverOptions& options,
                                           int max_iterations);
 
-// For the trust region's SPARSE_NORMAL_CHOLESKY: groups the problem's
-// parameter blocks (those of WillmoreProblem, or of GradientEquationProblem
-// for `residual` kGradient) by a nested dissection of the mesh
-// (nested_dissection.h), which halves the factorisation time against Ceres'
-// own AMD order (41k sphere: 9.7 s against 19.1 s for two LM steps).  Leaves
-// any other kind of options alone.
+// For the trust region's SPARSE_NORMAL_CHOLESKY over SuiteSparse: groups the
+// problem's parameter blocks (those of WillmoreProblem, or of
+// GradientEquationProblem for `residual` kGradient) by a nested dissection of
+// the mesh (nested_dissection.h), which halves the factorisation time against
+// Ceres' own AMD order (41k sphere: 9.7 s against 19.1 s for two LM steps).
+// Leaves any other kind of options alone, EIGEN_SPARSE included: Ceres 2.1
+// orders that backend by Eigen's AMD whatever the groups say.
 void SetFillReducingOrdering(const WillmoreEnergy& energy,
                              const std::vector<char>& fixed,
                              ResidualForm residual, Eigen::Matrix3Xd* positions,
