@@ -17,6 +17,7 @@
 // sphere41k.obj      the noisy 40,962-vertex sphere of solver_benchmark
 //                    (6 projected levels, radial noise 0.0095, seed 1)
 #include <cstdio>
+#include <exception>
 #include <string>
 
 #include "willmore/mesh_io.h"
@@ -27,22 +28,27 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: make_shapes FOLDER\n");
     return 1;
   }
-  using namespace willmore;
-  const std::string folder = argv[1];
-  WriteMesh(folder + "/ico4.obj", SubdividedIcosahedron(4));
-  WriteMesh(folder + "/sphere41k.obj", NoisySphere41k());
-  WriteMesh(
-      folder + "/torus-coarse.obj",
-      SubdivideMidpoint(SubdivideMidpoint(TorusOfRevolution(1, 0.25, 6, 12))));
-  WriteMesh(folder + "/pipe.obj",
-            SubdivideMidpoint(TorusPipe(1, 0.25, 8, 8, M_PI)));
-  WriteMesh(folder + "/hexagon-hole.obj", SphericalHexagon(12, 5, 1.2));
-  const TriangleMesh sphere = Icosphere(4);
-  std::vector<char> cap(sphere.num_triangles(), 0);
-  for (int t = 0; t < sphere.num_triangles(); ++t) {
-    for (int s = 0; s < 3; ++s)
-      cap[t] |= sphere.positions(2, sphere.triangles(s, t)) > 0.6;
+  try {
+    using namespace willmore;
+    const std::string folder = argv[1];
+    WriteMesh(folder + "/ico4.obj", SubdividedIcosahedron(4));
+    WriteMesh(folder + "/sphere41k.obj", NoisySphere41k());
+    WriteMesh(folder + "/torus-coarse.obj",
+              SubdivideMidpoint(
+                  SubdivideMidpoint(TorusOfRevolution(1, 0.25, 6, 12))));
+    WriteMesh(folder + "/pipe.obj",
+              SubdivideMidpoint(TorusPipe(1, 0.25, 8, 8, M_PI)));
+    WriteMesh(folder + "/hexagon-hole.obj", SphericalHexagon(12, 5, 1.2));
+    const TriangleMesh sphere = Icosphere(4);
+    std::vector<char> cap(sphere.num_triangles(), 0);
+    for (int t = 0; t < sphere.num_triangles(); ++t) {
+      for (int s = 0; s < 3; ++s)
+        cap[t] |= sphere.positions(2, sphere.triangles(s, t)) > 0.6;
+    }
+    WriteMesh(folder + "/sphere-hole.off", RemoveTriangles(sphere, cap));
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "make_shapes: %s\n", error.what());
+    return 1;
   }
-  WriteMesh(folder + "/sphere-hole.off", RemoveTriangles(sphere, cap));
   return 0;
 }

@@ -1,29 +1,38 @@
 // Time to a target energy for every solver, on the test inputs.
 //
-//   build/tools/solver_benchmark [--case=ico4|sphere41k|all] [--solvers=a,b]
-//                                [--max_time=S]
+//   build/tools/solver_benchmark [--case_name=ico4|sphere41k|spot|all]
+//                                [--solvers=a,b] [--max_time=S]
 //
 // ico4: the icosahedron split linearly four times (2562 vertices), to
 //   W < 1e-7.
 // sphere41k: an icosphere of 6 projected levels (40,962 vertices) with
 //   radial noise of relative amplitude 0.0095 (seed 1; W0 = 28070, the
 //   issue's sphere had 27994), to W/2 = 0.0127.
+// spot: a restoration, data/spot.obj (2930 vertices) with the vertices within
+//   0.15 of a horn's tip free and the rest held (configs/spot-restore.flags),
+//   to W <= 559.5: 0.1% above the lowest W found there (558.940, dogleg on
+//   the chord residual after 3000 iterations).
 // Prints one table row per solver: final W, iterations, time, and the time
 // at which the target was first reached (from the trace).
 #include <gflags/gflags.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <exception>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "../src/cli/allocator_tuning.h"
+#include "willmore/mesh_io.h"
 #include "willmore/minimizer.h"
 #include "willmore/shapes.h"
 #include "willmore/topology.h"
 #include "willmore/vertex_constraints.h"
+#include "willmore/vertex_selection.h"
 
-DEFINE_string(case_name, "all", "ico4, sphere41k or all");
+DEFINE_string(case_name, "all", "ico4, sphere41k, spot or all");
+DEFINE_string(data_dir, "data", "the project's data folder (for spot)");
 DEFINE_string(solvers,
               "preconditioned-lbfgs,semi-implicit,lm,dogleg,lbfgs,ncg,"
               "gradient-lbfgs,gradient-ncg",
@@ -53,15 +62,18 @@ std::vector<std::string> Split(const std::string& text) {
   return parts;
 }
 
-void RunCase(const std::string& name, const TriangleMesh& mesh,
-             double target_W) {
+// `fixed`: the held vertices (empty: none).
+void RunCase(const std::string& name, const TriangleMesh& mesh, double target_W,
+             std::vector<char> fixed = {}) {
   const MeshTopology topology = BuildTopology(mesh);
   EnergyOptions energy_options;
   energy_options.num_threads = FLAGS_num_threads;
   const WillmoreEnergy energy(topology, energy_options);
-  const std::vector<char> fixed(mesh.num_vertices(), 0);
-  std::printf("\n%s: %d vertices, W0 = %.6g, target W <= %.3g\n", name.c_str(),
-              mesh.num_vertices(), energy.Evaluate(mesh.positions), target_W);
+  if (fixed.empty()) fixed.assign(mesh.num_vertices(), 0);
+  const long num_free = std::count(fixed.begin(), fixed.end(), 0);
+  std::printf("\n%s: %d vertices (%ld free), W0 = %.6g, target W <= %.4g\n",
+              name.c_str(), mesh.num_vertices(), num_free,
+              energy.Evaluate(mesh.positions), target_W);
   std::printf(
       "| solver | residual | final W | iterations | evaluations "
       "(cost/gradient) | time (s) | time to target "
@@ -128,6 +140,20 @@ int main(int argc, char** argv) {
   }
   if (FLAGS_case_name == "all" || FLAGS_case_name == "sphere41k") {
     RunCase("sphere41k", NoisySphere41k(), 2 * 0.0127);
+  }
+  if (FLAGS_case_name == "all" || FLAGS_case_name == "spot") {
+    TriangleMesh spot;
+    try {
+      spot = ReadMesh(FLAGS_data_dir + "/spot.obj");
+    } catch (const std::exception& error) {
+      std::fprintf(stderr, "solver_benchmark: %s\n", error.what());
+      return 1;
+    }
+    const std::vector<char> free = FreeVerticesInSphere(
+        spot, Eigen::Vector3d(0.17745, 0.953646, -0.260405), 0.15);
+    std::vector<char> fixed(free.size());
+    for (size_t v = 0; v < free.size(); ++v) fixed[v] = !free[v];
+    RunCase("spot", spot, 559.5, fixed);
   }
   return 0;
 }

@@ -161,7 +161,7 @@ const std::vector<Command>& Commands() {
        &RunFillCommand},
       {"compare", "run many solvers from the same start, side by side",
        "willmore compare --input=F --out_dir=D [--solvers=LIST] "
-       "[--residuals=chord,scalar]\n"
+       "[--residuals=chord,scalar,gradient]\n"
        "       [--max_time=S] [--max_iterations=N] [--target_W=X] [boundary "
        "and selection flags]",
        "Runs every requested solver (and, for the Ceres ones and backward "
