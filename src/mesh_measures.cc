@@ -1,7 +1,9 @@
 #include "willmore/mesh_measures.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace willmore {
 
@@ -38,6 +40,26 @@ void MatchCentroidAndSize(const Eigen::Matrix3Xd& reference,
   const double scale = size > 0 ? std::sqrt(reference_size / size) : 1.0;
   *positions =
       ((positions->colwise() - centre) * scale).colwise() + reference_centre;
+}
+
+EdgeLengthSummary SummarizeEdgeLengths(const Eigen::Matrix3Xd& positions,
+                                       const Eigen::Matrix3Xi& triangles) {
+  EdgeLengthSummary summary;
+  std::vector<double> lengths;
+  lengths.reserve(3 * triangles.cols());
+  for (int t = 0; t < triangles.cols(); ++t) {
+    for (int s = 0; s < 3; ++s) {
+      lengths.push_back((positions.col(triangles(s, t)) -
+                         positions.col(triangles((s + 1) % 3, t)))
+                            .norm());
+    }
+  }
+  if (lengths.empty()) return summary;
+  summary.shortest = *std::min_element(lengths.begin(), lengths.end());
+  auto middle = lengths.begin() + lengths.size() / 2;
+  std::nth_element(lengths.begin(), middle, lengths.end());
+  summary.median = *middle;
+  return summary;
 }
 
 double DihedralAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,

@@ -11,6 +11,7 @@
 #include "bad_meshes.h"
 #include "test_util.h"
 #include "willmore/mesh_io.h"
+#include "willmore/mesh_measures.h"
 #include "willmore/shapes.h"
 #include "willmore/topology.h"
 #include "willmore/willmore_energy.h"
@@ -66,7 +67,7 @@ TEST_F(CliTest, EnergyPrintsTheContractKeys) {
        {"\"input\":", "\"vertices\":12", "\"faces\":20",
         "\"interior_edges\":30", "\"boundary_edges\":0", "\"boundary_loops\":0",
         "\"boundary\":\"none\"", "\"W\":", "\"W_bobenko\":", "\"min_beta\":",
-        "\"cocircular_edges\":0"}) {
+        "\"cocircular_edges\":0", "\"shortest_edge\":", "\"median_edge\":"}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
   }
   // Exactly one line of JSON.
@@ -476,6 +477,37 @@ TEST_F(CliTest, RestoreAndDenoiseRun) {
                   folder_);
   EXPECT_EQ(denoise.status, 0) << denoise.err;
   EXPECT_NE(denoise.err.find("enclosed volume"), std::string::npos);
+}
+
+// W sees circles, not lengths: past about 400 dogleg iterations the horn of
+// Spot lowers W by shrinking an edge of the free region to nothing.  The
+// result says so on stderr and in the report; the default run does not.
+TEST_F(CliTest, RestoreWarnsOfACollapsedEdge) {
+  const std::string common =
+      "restore --input=" + std::string(WILLMORE_DATA_DIR) +
+      "/spot.obj --free_sphere=0.17745,0.953646,"
+      "-0.260405,0.15 --solver=dogleg --num_threads=1 ";
+  const Result long_run =
+      RunWillmore(common + "--max_iterations=800 --output=" + folder_ +
+                      "/long.obj --report=" + folder_ + "/long.json",
+                  folder_);
+  ASSERT_EQ(long_run.status, 0) << long_run.err;
+  EXPECT_NE(long_run.err.find("long.obj: an edge shrank to"), std::string::npos)
+      << long_run.err;
+  const TriangleMesh result = ReadMesh(folder_ + "/long.obj");
+  const EdgeLengthSummary edges =
+      SummarizeEdgeLengths(result.positions, result.triangles);
+  EXPECT_LT(edges.shortest, 1e-3 * edges.median);
+  std::ifstream report_file(folder_ + "/long.json");
+  std::stringstream report;
+  report << report_file.rdbuf();
+  EXPECT_NE(report.str().find("\"shortest_edge\""), std::string::npos);
+
+  const Result default_run =
+      RunWillmore(common + "--output=" + folder_ + "/short.obj", folder_);
+  ASSERT_EQ(default_run.status, 0) << default_run.err;
+  EXPECT_EQ(default_run.err.find("an edge shrank"), std::string::npos)
+      << default_run.err;
 }
 
 TEST_F(CliTest, FillClosesTheChosenHolesOnly) {

@@ -61,6 +61,24 @@ double MaxDistanceToUnitSphere(const Eigen::Matrix3Xd& x) {
 
 // Noise on a patch of a round sphere, restored with everything else held:
 // the patch goes back towards the sphere, its W falls, the rest stays.
+// The icosahedron has 30 edges of one length, 4 / sqrt(10 + 2 sqrt 5) on the
+// unit sphere; moving one vertex to the centre shortens its five edges to 1
+// and leaves the other 25, so the median stays.
+TEST(MeshMeasuresTest, EdgeLengthSummary) {
+  TriangleMesh mesh = Icosahedron();
+  const double edge = 4 / std::sqrt(10 + 2 * std::sqrt(5.0));
+  EdgeLengthSummary summary =
+      SummarizeEdgeLengths(mesh.positions, mesh.triangles);
+  EXPECT_NEAR(summary.shortest, edge, 1e-12);
+  EXPECT_NEAR(summary.median, edge, 1e-12);
+  mesh.positions.col(0) *= 0;
+  summary = SummarizeEdgeLengths(mesh.positions, mesh.triangles);
+  EXPECT_NEAR(summary.shortest, 1, 1e-12);
+  EXPECT_NEAR(summary.median, edge, 1e-12);
+  EXPECT_EQ(
+      SummarizeEdgeLengths(mesh.positions, Eigen::Matrix3Xi(3, 0)).shortest, 0);
+}
+
 TEST(RestorationTest, NoisyPatchOfASphereIsRestored) {
   const TriangleMesh truth = Icosphere(3);
   const Eigen::Vector3d centre(0, 0, 1);

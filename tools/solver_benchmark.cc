@@ -11,7 +11,8 @@
 // spot: a restoration, data/spot.obj (2930 vertices) with the vertices within
 //   0.15 of a horn's tip free and the rest held (configs/spot-restore.flags),
 //   to W <= 559.5: 0.1% above the lowest W found there (558.940, dogleg on
-//   the chord residual after 3000 iterations).
+//   the chord residual after 3000 iterations), which it reaches only by
+//   shrinking an edge to 4e-9; no edge has shrunk when W passes 559.5.
 // Prints one table row per solver: final W, iterations, time, and the time
 // at which the target was first reached (from the trace).
 #include <gflags/gflags.h>

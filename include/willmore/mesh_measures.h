@@ -25,6 +25,17 @@ double BoundingBoxDiagonal(const Eigen::Matrix3Xd& positions);
 void MatchCentroidAndSize(const Eigen::Matrix3Xd& reference,
                           Eigen::Matrix3Xd* positions);
 
+// The shortest and the median length over the triangles' sides (an
+// interior edge counts twice).  W sees circles, not lengths, so a minimiser
+// can lower it by shrinking an edge to nothing; the command line compares
+// these before and after to say when it did.
+struct EdgeLengthSummary {
+  double shortest = 0;
+  double median = 0;
+};
+EdgeLengthSummary SummarizeEdgeLengths(const Eigen::Matrix3Xd& positions,
+                                       const Eigen::Matrix3Xi& triangles);
+
 // The angle between the normals of the triangles (a, b, c) and (b, a, d)
 // across their common edge (a, b): 0 where they are coplanar, positive
 // either way they bend.

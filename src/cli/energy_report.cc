@@ -1,5 +1,7 @@
 #include "energy_report.h"
 
+#include "willmore/mesh_measures.h"
+
 namespace willmore {
 namespace cli {
 
@@ -18,6 +20,10 @@ void WriteEnergyKeys(const std::string& input, const TriangleMesh& mesh,
   json->Key("W_bobenko").Number(statistics.W / 2);
   json->Key("min_beta").Number(statistics.min_beta);
   json->Key("cocircular_edges").Integer(statistics.cocircular_edges);
+  const EdgeLengthSummary edges =
+      SummarizeEdgeLengths(mesh.positions, mesh.triangles);
+  json->Key("shortest_edge").Number(edges.shortest);
+  json->Key("median_edge").Number(edges.median);
 }
 
 }  // namespace cli

@@ -1,5 +1,7 @@
 #include "solve_flags.h"
 
+#include <glog/logging.h>
+
 #include <csignal>
 #include <cstdio>
 
@@ -10,6 +12,7 @@
 #include "willmore/atomic_file.h"
 #include "willmore/json_writer.h"
 #include "willmore/mesh_io.h"
+#include "willmore/mesh_measures.h"
 
 DEFINE_string(output, "", "Output mesh (.obj, .off or .ply).");
 DEFINE_string(solver, "",
@@ -179,6 +182,29 @@ void WriteTrace(const std::vector<IterationRecord>& trace, JsonWriter* json) {
   json->EndArray();
 }
 
+namespace {
+
+void WarnOfCollapsedEdges(const TriangleMesh& input,
+                          const TriangleMesh& result) {
+  // Flagged when an edge has become a thousandth of the median and a tenth
+  // of the input's shortest (spot's horn, dogleg: 2.4e-2 of the median
+  // after 400 iterations, 1.5e-5 after 800, against 9.1e-2 in the input).
+  const EdgeLengthSummary before =
+      SummarizeEdgeLengths(input.positions, input.triangles);
+  const EdgeLengthSummary after =
+      SummarizeEdgeLengths(result.positions, result.triangles);
+  if (after.shortest < 1e-3 * after.median &&
+      after.shortest < 0.1 * before.shortest) {
+    LOG(WARNING) << FLAGS_output << ": an edge shrank to " << after.shortest
+                 << " (the median is " << after.median
+                 << ", the input's shortest " << before.shortest
+                 << "): W fell by collapsing it; fewer iterations or "
+                    "--target_W stop before that";
+  }
+}
+
+}  // namespace
+
 void WriteResults(const Command& command, const TriangleMesh& input,
                   const MeshTopology& topology, const WillmoreEnergy& energy,
                   const TriangleMesh& result, const SolveSummary& summary) {
@@ -192,6 +218,7 @@ void WriteResults(const Command& command, const TriangleMesh& input,
                   const TriangleMesh& result, const MeshTopology& topology,
                   const WillmoreEnergy& energy, const SolveSummary& summary,
                   const std::function<void(JsonWriter*)>& extra_keys) {
+  WarnOfCollapsedEdges(input, result);
   std::map<std::string, Eigen::VectorXd> scalars;
   if (FileExtension(FLAGS_output) == "ply") {
     scalars["quality"] = energy.VertexEnergies(result.positions);
