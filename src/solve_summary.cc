@@ -2,7 +2,10 @@
 
 #include <glog/logging.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace willmore {
@@ -16,7 +19,30 @@ ProgressTracker::ProgressTracker(const WillmoreEnergy& energy,
       rules_(rules),
       summary_(summary),
       start_(std::chrono::steady_clock::now()),
-      best_W_(std::numeric_limits<double>::infinity()) {}
+      best_W_(std::numeric_limits<double>::infinity()) {
+  if (rules_.min_edge_ratio > 0) {
+    // Every side of every triangle with an interior edge: the diamond's
+    // diagonal and its four sides.
+    for (const DiamondTerm& term : energy.diamond_terms()) {
+      const std::array<int, 4>& c = term.diamond.cycle;
+      const std::pair<int, int> segments[5] = {
+          {c[0], c[1]}, {c[1], c[2]}, {c[2], c[3]}, {c[3], c[0]}, {c[1], c[3]}};
+      for (auto [a, b] : segments) {
+        if (fixed_[a] && fixed_[b]) continue;
+        edges_.emplace_back(std::min(a, b), std::max(a, b));
+      }
+    }
+    std::sort(edges_.begin(), edges_.end());
+    edges_.erase(std::unique(edges_.begin(), edges_.end()), edges_.end());
+  }
+}
+
+double ProgressTracker::ShortestEdge(const Eigen::Matrix3Xd& positions) const {
+  double shortest = std::numeric_limits<double>::infinity();
+  for (auto [a, b] : edges_)
+    shortest = std::min(shortest, (positions.col(a) - positions.col(b)).norm());
+  return shortest;
+}
 
 double ProgressTracker::Elapsed() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() -
@@ -52,6 +78,24 @@ bool ProgressTracker::Record(int iteration, const Eigen::Matrix3Xd& positions,
   summary_->trace.push_back(record);
   if (summary_->trace.size() == 1) summary_->initial_W = W;
   last_W_ = W;
+  if (!edges_.empty()) {
+    const double shortest = ShortestEdge(positions);
+    if (summary_->trace.size() == 1) {
+      initial_shortest_edge_ = shortest;
+    } else if (shortest < rules_.min_edge_ratio * initial_shortest_edge_) {
+      collapsed_ = true;
+      char message[256];
+      std::snprintf(message, sizeof(message),
+                    "stopped before an edge at a free vertex collapsed: it "
+                    "fell to %.3g, below %g of the shortest at the start "
+                    "(%.3g); W does not see lengths (--min_edge_ratio=0 goes "
+                    "on)",
+                    shortest, rules_.min_edge_ratio, initial_shortest_edge_);
+      summary_->termination = "EDGE_COLLAPSE";
+      summary_->message = message;
+      return false;
+    }
+  }
   if (std::isfinite(W) && W < best_W_) {
     best_W_ = W;
     best_ = positions;
@@ -86,7 +130,8 @@ bool ProgressTracker::Record(int iteration, const Eigen::Matrix3Xd& positions,
 
 void ProgressTracker::Finish(Eigen::Matrix3Xd* positions) {
   const double W = energy_.Evaluate(*positions);
-  if (best_.cols() == positions->cols() && (!std::isfinite(W) || best_W_ < W)) {
+  if (best_.cols() == positions->cols() &&
+      (collapsed_ || !std::isfinite(W) || best_W_ < W)) {
     *positions = best_;
     summary_->restored_best_iterate = true;
   }

@@ -14,6 +14,7 @@
 #include "willmore/mesh_measures.h"
 #include "willmore/shapes.h"
 #include "willmore/topology.h"
+#include "willmore/vertex_selection.h"
 #include "willmore/willmore_energy.h"
 
 namespace willmore {
@@ -480,34 +481,77 @@ TEST_F(CliTest, RestoreAndDenoiseRun) {
 }
 
 // W sees circles, not lengths: past about 400 dogleg iterations the horn of
-// Spot lowers W by shrinking an edge of the free region to nothing.  The
-// result says so on stderr and in the report; the default run does not.
-TEST_F(CliTest, RestoreWarnsOfACollapsedEdge) {
+// Spot lowers W by shrinking an edge of the free region to nothing.  By
+// default the run stops before an edge at a free vertex falls below 0.01 of
+// the shortest such edge at the start, and keeps the iterate before; with
+// --min_edge_ratio=0 it goes on, and the result says on stderr that an edge
+// collapsed.
+TEST_F(CliTest, RestoreStopsBeforeAnEdgeCollapses) {
   const std::string common =
       "restore --input=" + std::string(WILLMORE_DATA_DIR) +
-      "/spot.obj --free_sphere=0.17745,0.953646,"
-      "-0.260405,0.15 --solver=dogleg --num_threads=1 ";
-  const Result long_run =
-      RunWillmore(common + "--max_iterations=800 --output=" + folder_ +
-                      "/long.obj --report=" + folder_ + "/long.json",
+      "/spot.obj --free_sphere=0.17745,0.953646,-0.260405,0.15 "
+      "--solver=dogleg --num_threads=1 --max_iterations=800 ";
+  const TriangleMesh input =
+      ReadMesh(std::string(WILLMORE_DATA_DIR) + "/spot.obj");
+  const std::vector<char> free = FreeVerticesInSphere(
+      input, Eigen::Vector3d(0.17745, 0.953646, -0.260405), 0.15);
+  // The shortest edge with a free end, independently of the tracker.
+  auto shortest_free_edge = [&free](const TriangleMesh& mesh) {
+    double shortest = 1e300;
+    for (int t = 0; t < mesh.num_triangles(); ++t) {
+      for (int s = 0; s < 3; ++s) {
+        const int a = mesh.triangles(s, t), b = mesh.triangles((s + 1) % 3, t);
+        if (free[a] || free[b])
+          shortest = std::min(
+              shortest, (mesh.positions.col(a) - mesh.positions.col(b)).norm());
+      }
+    }
+    return shortest;
+  };
+  const double start = shortest_free_edge(input);
+
+  const Result guarded =
+      RunWillmore(common + "--output=" + folder_ +
+                      "/guarded.obj --report=" + folder_ + "/guarded.json",
                   folder_);
-  ASSERT_EQ(long_run.status, 0) << long_run.err;
-  EXPECT_NE(long_run.err.find("long.obj: an edge shrank to"), std::string::npos)
-      << long_run.err;
-  const TriangleMesh result = ReadMesh(folder_ + "/long.obj");
-  const EdgeLengthSummary edges =
-      SummarizeEdgeLengths(result.positions, result.triangles);
-  EXPECT_LT(edges.shortest, 1e-3 * edges.median);
-  std::ifstream report_file(folder_ + "/long.json");
+  ASSERT_EQ(guarded.status, 0) << guarded.err;
+  EXPECT_NE(guarded.out.find("\"termination\":\"EDGE_COLLAPSE\""),
+            std::string::npos)
+      << guarded.out;
+  EXPECT_EQ(guarded.err.find("an edge shrank"), std::string::npos)
+      << guarded.err;
+  const TriangleMesh kept = ReadMesh(folder_ + "/guarded.obj");
+  EXPECT_GE(shortest_free_edge(kept), 0.01 * start);
+  std::ifstream report_file(folder_ + "/guarded.json");
   std::stringstream report;
   report << report_file.rdbuf();
   EXPECT_NE(report.str().find("\"shortest_edge\""), std::string::npos);
 
-  const Result default_run =
-      RunWillmore(common + "--output=" + folder_ + "/short.obj", folder_);
-  ASSERT_EQ(default_run.status, 0) << default_run.err;
-  EXPECT_EQ(default_run.err.find("an edge shrank"), std::string::npos)
-      << default_run.err;
+  const Result unguarded = RunWillmore(
+      common + "--min_edge_ratio=0 --output=" + folder_ + "/unguarded.obj",
+      folder_);
+  ASSERT_EQ(unguarded.status, 0) << unguarded.err;
+  EXPECT_NE(unguarded.err.find("unguarded.obj: an edge shrank to"),
+            std::string::npos)
+      << unguarded.err;
+  const TriangleMesh collapsed = ReadMesh(folder_ + "/unguarded.obj");
+  const EdgeLengthSummary edges =
+      SummarizeEdgeLengths(collapsed.positions, collapsed.triangles);
+  EXPECT_LT(edges.shortest, 1e-3 * edges.median);
+  EXPECT_LT(shortest_free_edge(collapsed), 0.01 * start);
+  // The guard gave up a little W to keep the mesh.
+  const WillmoreEnergy energy(BuildTopology(input), EnergyOptions());
+  EXPECT_GT(energy.Evaluate(kept.positions),
+            energy.Evaluate(collapsed.positions));
+  EXPECT_LT(energy.Evaluate(kept.positions), energy.Evaluate(input.positions));
+
+  const Result bad = RunWillmore(
+      common + "--min_edge_ratio=1 --output=" + folder_ + "/bad.obj", folder_);
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("--min_edge_ratio must be in [0, 1)"),
+            std::string::npos)
+      << bad.err;
+  EXPECT_FALSE(Exists(folder_ + "/bad.obj"));
 }
 
 TEST_F(CliTest, FillClosesTheChosenHolesOnly) {

@@ -179,6 +179,63 @@ TEST(NestedDissectionTest, OrderingGoesOnlyToSuiteSparseCholesky) {
   }
 }
 
+// The collapse guard: a record whose shortest edge at a free vertex falls
+// below min_edge_ratio of the shortest at the start stops the run with
+// EDGE_COLLAPSE, and Finish puts back the best iterate before it even though
+// the collapsed one may have the lower W.  Edges between held vertices do
+// not count, and with the ratio 0 nothing is checked.  The default is 0.01,
+// as on the command line.
+TEST(SolverTest, ProgressTrackerStopsBeforeAnEdgeCollapses) {
+  EXPECT_EQ(StoppingRules().min_edge_ratio, 0.01);
+  const TriangleMesh mesh = Icosphere(1);  // 42 vertices
+  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
+  const int v = mesh.triangles(0, 0), u = mesh.triangles(1, 0);
+  double shortest = 1e300;
+  for (int t = 0; t < mesh.num_triangles(); ++t) {
+    for (int s = 0; s < 3; ++s) {
+      shortest = std::min(shortest,
+                          (mesh.positions.col(mesh.triangles(s, t)) -
+                           mesh.positions.col(mesh.triangles((s + 1) % 3, t)))
+                              .norm());
+    }
+  }
+  // v moved along the edge (v, u) until that edge is 0.4 of the shortest.
+  Eigen::Matrix3Xd squeezed = mesh.positions;
+  const Eigen::Vector3d along = mesh.positions.col(v) - mesh.positions.col(u);
+  squeezed.col(v) = mesh.positions.col(u) + 0.4 * shortest * along.normalized();
+
+  for (double ratio : {0.5, 0.3, 0.0}) {
+    StoppingRules rules;
+    rules.min_edge_ratio = ratio;
+    SolveSummary summary;
+    const std::vector<char> fixed(mesh.num_vertices(), 0);
+    ProgressTracker tracker(energy, fixed, rules, &summary);
+    ASSERT_TRUE(tracker.Record(0, mesh.positions, 0, true));
+    const bool go_on = tracker.Record(1, squeezed, 0, true);
+    Eigen::Matrix3Xd result = squeezed;
+    tracker.Finish(&result);
+    if (ratio == 0.5) {
+      EXPECT_FALSE(go_on);
+      EXPECT_EQ(summary.termination, "EDGE_COLLAPSE");
+      EXPECT_NE(summary.message.find("--min_edge_ratio=0"), std::string::npos);
+      EXPECT_TRUE(summary.restored_best_iterate);
+      EXPECT_EQ(result, mesh.positions);
+    } else {
+      EXPECT_TRUE(go_on) << ratio;
+      EXPECT_TRUE(summary.termination.empty()) << summary.termination;
+    }
+  }
+  // Held at both ends, the squeezed edge is not watched.
+  std::vector<char> fixed(mesh.num_vertices(), 0);
+  fixed[v] = fixed[u] = 1;
+  StoppingRules rules;
+  rules.min_edge_ratio = 0.5;
+  SolveSummary summary;
+  ProgressTracker tracker(energy, fixed, rules, &summary);
+  ASSERT_TRUE(tracker.Record(0, mesh.positions, 0, true));
+  EXPECT_TRUE(tracker.Record(1, squeezed, 0, true));
+}
+
 // Every solver, a few iterations on a noisy sphere: W recomputed from the
 // positions never rises over an accepted step, and the result is the best
 // iterate seen.

@@ -12,6 +12,7 @@
 #include <atomic>
 #include <chrono>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "willmore/willmore_energy.h"
@@ -50,6 +51,13 @@ struct StoppingRules {
   double max_time_seconds = 1e30;
   // Stop as soon as W <= target_W.
   double target_W = -1e300;
+  // Stop before an edge at a free vertex becomes shorter than this fraction
+  // of the shortest such edge at the start (0: never).  W sees circles, not
+  // lengths, and some meshes lower it by shrinking an edge to nothing (a
+  // hole of the elephant under fill: from 3.9e-3 to 5.5e-7 in 200
+  // iterations); the iterate before the one that crossed the line is kept,
+  // with termination EDGE_COLLAPSE.
+  double min_edge_ratio = 0.01;
   // Set from a signal handler to stop at the next iteration boundary.
   const std::atomic<bool>* interrupt = nullptr;
   // One glog line per iteration.
@@ -82,9 +90,17 @@ class ProgressTracker {
   StoppingRules rules_;
   SolveSummary* summary_;
   std::chrono::steady_clock::time_point start_;
+  // The shortest of `edges_` at `positions`.
+  double ShortestEdge(const Eigen::Matrix3Xd& positions) const;
+
   Eigen::Matrix3Xd best_;
   double best_W_;
   double last_W_ = 0;
+  // The edges with a free end (only for min_edge_ratio > 0), the shortest
+  // of them at the first record, and whether a later one fell below.
+  std::vector<std::pair<int, int>> edges_;
+  double initial_shortest_edge_ = 0;
+  bool collapsed_ = false;
 };
 
 }  // namespace willmore

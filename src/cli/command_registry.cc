@@ -26,6 +26,7 @@ const std::vector<Command>& Commands() {
                        "boundary",
                        "free_loops",
                        "target_W",
+                       "min_edge_ratio",
                        "max_time",
                        "linear_solver",
                        "sparse_backend",
@@ -150,6 +151,7 @@ const std::vector<Command>& Commands() {
        join({minimization, {"input",          "output",
                             "solver",         "residual",
                             "boundary",       "target_W",
+                            "min_edge_ratio",
                             "max_time",       "linear_solver",
                             "sparse_backend", "semi_implicit_solver",
                             "num_threads",    "singular_sin",
@@ -179,6 +181,7 @@ const std::vector<Command>& Commands() {
        "minimize (--boundary, --fixed_rings); with one, everything outside it "
        "is.",
        join({{"input", "boundary", "free_loops", "fixed_rings", "target_W",
+              "min_edge_ratio",
               "max_time", "max_iterations", "relative_dt", "linear_solver",
               "sparse_backend", "semi_implicit_solver", "num_threads",
               "singular_sin", "repair", "solvers", "residuals", "out_dir",

@@ -42,6 +42,11 @@ DEFINE_int32(fixed_rings, 1,
              "next to it (G1: position and tangent); 0 holds the loop only.");
 DEFINE_double(target_W, -1, "Stop as soon as W falls to this (negative: off).");
 DEFINE_double(max_time, 0, "Stop after this many seconds (0: no limit).");
+DEFINE_double(min_edge_ratio, 0.01,
+              "Stop before an edge at a free vertex becomes shorter than this "
+              "fraction of the shortest such edge at the start, and keep the "
+              "iterate before (termination EDGE_COLLAPSE): W does not see "
+              "lengths, and can fall by collapsing an edge.  0: never.");
 DEFINE_string(report, "", "Write a JSON report here.");
 DEFINE_string(trace, "", "Write the per-iteration trace as CSV here.");
 DEFINE_string(render, "",
@@ -141,6 +146,9 @@ StoppingRules StoppingRulesFromFlags(int max_iterations) {
   rules.max_iterations = max_iterations;
   rules.max_time_seconds = FLAGS_max_time > 0 ? FLAGS_max_time : 1e30;
   rules.target_W = FLAGS_target_W >= 0 ? FLAGS_target_W : -1e300;
+  if (!(FLAGS_min_edge_ratio >= 0 && FLAGS_min_edge_ratio < 1))
+    throw UsageError("--min_edge_ratio must be in [0, 1)");
+  rules.min_edge_ratio = FLAGS_min_edge_ratio;
   rules.interrupt = InterruptFlag();
   rules.log_progress = true;
   return rules;
