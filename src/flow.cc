@@ -91,6 +91,7 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
     consecutive_rejections = options.resume->consecutive_rejections;
     accepted_steps = options.resume->accepted_steps;
     dt = options.resume->dt;
+    tracker.set_reference_edge(options.resume->reference_edge);
   }
   if (!tracker.Record(first_step - 1, *positions, dt, true)) {
     tracker.Finish(positions);
@@ -98,7 +99,8 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
   }
   double W = tracker.last_W();
   Eigen::Matrix3Xd candidate;
-  FlowState state{first_step - 1, accepted_steps, consecutive_rejections, dt};
+  FlowState state{first_step - 1, accepted_steps, consecutive_rejections, dt,
+                  tracker.reference_edge()};
   for (int step = first_step; step <= rules.max_iterations; ++step) {
     const double step_dt = dt;
     bool ok = true;
@@ -169,7 +171,8 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
       ++consecutive_rejections;
       if (options.adaptive_dt) dt /= 4;
     }
-    state = FlowState{step, accepted_steps, consecutive_rejections, dt};
+    state = FlowState{step, accepted_steps, consecutive_rejections, dt,
+                      tracker.reference_edge()};
     if (options.checkpoint && options.checkpoint_every > 0 &&
         step % options.checkpoint_every == 0) {
       options.checkpoint(state, *positions);

@@ -9,7 +9,9 @@
 namespace willmore {
 namespace {
 
-constexpr char kMagic[] = "willmore flow checkpoint 1\n";
+// Format 2 adds FlowState::reference_edge after dt; format 1 is still read.
+constexpr char kMagic[] = "willmore flow checkpoint 2\n";
+constexpr char kMagicFormat1[] = "willmore flow checkpoint 1\n";
 
 // FNV-1a over the vertex count and the triangles.
 uint64_t Fingerprint(const TriangleMesh& mesh) {
@@ -46,6 +48,7 @@ void WriteFlowCheckpoint(const std::string& path, const TriangleMesh& mesh,
   Put<int64_t>(&out, state.accepted_steps);
   Put<int64_t>(&out, state.consecutive_rejections);
   Put<double>(&out, state.dt);
+  Put<double>(&out, state.reference_edge);
   Put<int64_t>(&out, positions.cols());
   out.append(reinterpret_cast<const char*>(positions.data()),
              sizeof(double) * positions.size());
@@ -56,8 +59,11 @@ void ReadFlowCheckpoint(const std::string& path, const TriangleMesh& mesh,
                         FlowState* state, Eigen::Matrix3Xd* positions) {
   const std::string in = ReadWholeFile(path);
   const size_t magic = sizeof(kMagic) - 1;
-  const size_t header = magic + 8 * 6;
-  if (in.size() < header || in.compare(0, magic, kMagic) != 0) {
+  static_assert(sizeof(kMagic) == sizeof(kMagicFormat1));
+  const bool format1 =
+      in.size() >= magic && in.compare(0, magic, kMagicFormat1) == 0;
+  const size_t header = magic + 8 * (format1 ? 6 : 7);
+  if (in.size() < header || (!format1 && in.compare(0, magic, kMagic) != 0)) {
     throw InputError(path + ": not a willmore flow checkpoint");
   }
   size_t at = magic;
@@ -67,24 +73,27 @@ void ReadFlowCheckpoint(const std::string& path, const TriangleMesh& mesh,
   };
   uint64_t fingerprint;
   int64_t step, accepted, rejections, cols;
-  double dt;
+  double dt, reference_edge = 0;
   get(&fingerprint);
   get(&step);
   get(&accepted);
   get(&rejections);
   get(&dt);
+  if (!format1) get(&reference_edge);
   get(&cols);
   if (fingerprint != Fingerprint(mesh) || cols != mesh.num_vertices()) {
     throw InputError(path + ": the checkpoint belongs to another mesh");
   }
   if (in.size() != header + sizeof(double) * 3 * static_cast<size_t>(cols) ||
-      step < 0 || accepted < 0 || rejections < 0 || !(dt > 0)) {
+      step < 0 || accepted < 0 || rejections < 0 || !(dt > 0) ||
+      !(reference_edge >= 0)) {
     throw InputError(path + ": the checkpoint is truncated or corrupt");
   }
   state->step = static_cast<int>(step);
   state->accepted_steps = static_cast<int>(accepted);
   state->consecutive_rejections = static_cast<int>(rejections);
   state->dt = dt;
+  state->reference_edge = reference_edge;
   positions->resize(3, cols);
   std::memcpy(positions->data(), in.data() + header,
               sizeof(double) * positions->size());

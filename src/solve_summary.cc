@@ -80,7 +80,7 @@ bool ProgressTracker::Record(int iteration, const Eigen::Matrix3Xd& positions,
   last_W_ = W;
   if (!edges_.empty()) {
     const double shortest = ShortestEdge(positions);
-    if (summary_->trace.size() == 1) {
+    if (initial_shortest_edge_ == 0) {
       initial_shortest_edge_ = shortest;
     } else if (shortest < rules_.min_edge_ratio * initial_shortest_edge_) {
       collapsed_ = true;

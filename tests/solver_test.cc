@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <numeric>
 
+#include "test_util.h"
 #include "willmore/flow.h"
 #include "willmore/linearized_operator.h"
 #include "willmore/minimizer.h"
@@ -224,6 +225,21 @@ TEST(SolverTest, ProgressTrackerStopsBeforeAnEdgeCollapses) {
       EXPECT_TRUE(go_on) << ratio;
       EXPECT_TRUE(summary.termination.empty()) << summary.termination;
     }
+  }
+  // A yardstick set before the first record (a resumed flow's) is used from
+  // that record on.
+  {
+    StoppingRules rules;
+    rules.min_edge_ratio = 0.5;
+    SolveSummary summary;
+    const std::vector<char> fixed(mesh.num_vertices(), 0);
+    ProgressTracker tracker(energy, fixed, rules, &summary);
+    tracker.set_reference_edge(shortest);
+    EXPECT_FALSE(tracker.Record(0, squeezed, 0, true));
+    EXPECT_EQ(summary.termination, "EDGE_COLLAPSE");
+    ProgressTracker fresh(energy, fixed, rules, &summary);
+    ASSERT_TRUE(fresh.Record(0, squeezed, 0, true));
+    EXPECT_NEAR(fresh.reference_edge(), 0.4 * shortest, 1e-12);
   }
   // Held at both ends, the squeezed edge is not watched.
   std::vector<char> fixed(mesh.num_vertices(), 0);
@@ -457,6 +473,17 @@ TEST(FlowTest, ResumedFlowEndsWhereAnUninterruptedOneDoes) {
     first_rules.max_iterations = 5;
     Flow(energy, fixed, flow, first_rules, &first);
     ASSERT_EQ(saved.step, 4);
+    // The checkpoint keeps the collapse guard's yardstick from the start.
+    double shortest = 1e300;
+    for (int t = 0; t < mesh.num_triangles(); ++t) {
+      for (int s = 0; s < 3; ++s) {
+        shortest = std::min(shortest,
+                            (mesh.positions.col(mesh.triangles(s, t)) -
+                             mesh.positions.col(mesh.triangles((s + 1) % 3, t)))
+                                .norm());
+      }
+    }
+    EXPECT_NEAR(saved.reference_edge, shortest, 1e-15);
     flow.checkpoint = nullptr;
     flow.resume = &saved;
     Eigen::Matrix3Xd resumed = saved_positions;
@@ -469,7 +496,7 @@ TEST(FlowTest, ResumedFlowEndsWhereAnUninterruptedOneDoes) {
 TEST(FlowCheckpointTest, RoundTripAndRefusals) {
   const std::string folder = "/tmp";
   const TriangleMesh mesh = Icosphere(1);
-  const FlowState state{7, 5, 1, 0.125};
+  const FlowState state{7, 5, 1, 0.125, 0.03125};
   const std::string path = folder + "/willmore_checkpoint_test.bin";
   WriteFlowCheckpoint(path, mesh, state, mesh.positions);
   FlowState back;
@@ -479,8 +506,23 @@ TEST(FlowCheckpointTest, RoundTripAndRefusals) {
   EXPECT_EQ(back.accepted_steps, 5);
   EXPECT_EQ(back.consecutive_rejections, 1);
   EXPECT_EQ(back.dt, 0.125);
+  EXPECT_EQ(back.reference_edge, 0.03125);
   EXPECT_EQ(x, mesh.positions);
   EXPECT_THROW(ReadFlowCheckpoint(path, Icosphere(2), &back, &x), InputError);
+
+  // Format 1 (no reference edge, which then reads as 0) is still read.
+  std::string bytes = testing::ReadText(path);
+  const std::string magic = "willmore flow checkpoint 2\n";
+  ASSERT_EQ(bytes.compare(0, magic.size(), magic), 0);
+  bytes[magic.size() - 2] = '1';
+  bytes.erase(magic.size() + 8 * 5, 8);  // after fingerprint, 3 counts, dt
+  testing::WriteText(path, bytes);
+  FlowState old;
+  ReadFlowCheckpoint(path, mesh, &old, &x);
+  EXPECT_EQ(old.step, 7);
+  EXPECT_EQ(old.dt, 0.125);
+  EXPECT_EQ(old.reference_edge, 0);
+  EXPECT_EQ(x, mesh.positions);
   std::remove(path.c_str());
 }
 

@@ -23,8 +23,9 @@ TriangleMesh CloseLoopsWithVertex(const TriangleMesh& mesh,
 // A fresh empty folder under the test temporary directory.
 std::string MakeTemporaryFolder();
 
-// Writes `contents` to `path` (test fixtures).
+// Writes `contents` to `path` (test fixtures), and reads a whole file back.
 void WriteText(const std::string& path, const std::string& contents);
+std::string ReadText(const std::string& path);
 
 }  // namespace testing
 }  // namespace willmore

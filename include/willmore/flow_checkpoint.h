@@ -21,6 +21,11 @@ struct FlowState {
   int accepted_steps = 0;
   int consecutive_rejections = 0;
   double dt = 0;
+  // The shortest edge with a free end when the flow began: the collapse
+  // guard's yardstick (StoppingRules::min_edge_ratio), kept so that a
+  // resumed flow stops where an uninterrupted one would.  0: not known (a
+  // checkpoint of format 1), then measured again on resuming.
+  double reference_edge = 0;
 };
 
 void WriteFlowCheckpoint(const std::string& path, const TriangleMesh& mesh,

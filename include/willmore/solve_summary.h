@@ -80,6 +80,11 @@ class ProgressTracker {
               const double* known_gradient_norm = nullptr);
   // W and |grad W| of the last record.
   double last_W() const { return last_W_; }
+  // The collapse guard's yardstick: the shortest edge with a free end at
+  // the first record, unless set before it (a resumed flow passes the one
+  // its checkpoint kept; 0 leaves it to the first record).
+  double reference_edge() const { return initial_shortest_edge_; }
+  void set_reference_edge(double length) { initial_shortest_edge_ = length; }
   // Puts the best recorded iterate into `positions` if it beats them.
   void Finish(Eigen::Matrix3Xd* positions);
   double Elapsed() const;
