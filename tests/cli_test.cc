@@ -14,7 +14,6 @@
 #include "willmore/mesh_measures.h"
 #include "willmore/shapes.h"
 #include "willmore/topology.h"
-#include "willmore/vertex_selection.h"
 #include "willmore/willmore_energy.h"
 
 namespace willmore {
@@ -480,35 +479,39 @@ TEST_F(CliTest, RestoreAndDenoiseRun) {
   EXPECT_NE(denoise.err.find("enclosed volume"), std::string::npos);
 }
 
-// W sees circles, not lengths: past about 400 dogleg iterations the horn of
-// Spot lowers W by shrinking an edge of the free region to nothing.  By
-// default the run stops before an edge at a free vertex falls below 0.01 of
-// the shortest such edge at the start, and keeps the iterate before; with
-// --min_edge_ratio=0 it goes on, and the result says on stderr that an edge
+// W sees circles, not lengths: fairing the elephant's 106 holes lowers W by
+// shrinking an edge of one patch to nothing (from 3.9e-3 to 5.5e-7 in 200
+// iterations).  By default the run stops before an edge with a free end (a
+// new vertex) falls below 0.01 of the shortest such edge at the start (the
+// bi-Laplace patches, which --nofair writes), and keeps the iterate before;
+// with --min_edge_ratio=0 it goes on, and says on stderr that an edge
 // collapsed.
-TEST_F(CliTest, RestoreStopsBeforeAnEdgeCollapses) {
-  const std::string common =
-      "restore --input=" + std::string(WILLMORE_DATA_DIR) +
-      "/spot.obj --free_sphere=0.17745,0.953646,-0.260405,0.15 "
-      "--solver=dogleg --num_threads=1 --max_iterations=800 ";
-  const TriangleMesh input =
-      ReadMesh(std::string(WILLMORE_DATA_DIR) + "/spot.obj");
-  const std::vector<char> free = FreeVerticesInSphere(
-      input, Eigen::Vector3d(0.17745, 0.953646, -0.260405), 0.15);
-  // The shortest edge with a free end, independently of the tracker.
-  auto shortest_free_edge = [&free](const TriangleMesh& mesh) {
+TEST_F(CliTest, FillStopsBeforeAnEdgeCollapses) {
+  const std::string input =
+      std::string(WILLMORE_DATA_DIR) + "/elephant-with-holes.off";
+  const int num_input_vertices = ReadMesh(input).num_vertices();
+  const std::string common = "fill --input=" + input + " --num_threads=1 ";
+  // The shortest edge with an end at a new vertex, independently of the
+  // tracker.
+  auto shortest_free_edge = [num_input_vertices](const TriangleMesh& mesh) {
     double shortest = 1e300;
     for (int t = 0; t < mesh.num_triangles(); ++t) {
       for (int s = 0; s < 3; ++s) {
         const int a = mesh.triangles(s, t), b = mesh.triangles((s + 1) % 3, t);
-        if (free[a] || free[b])
+        if (a >= num_input_vertices || b >= num_input_vertices)
           shortest = std::min(
               shortest, (mesh.positions.col(a) - mesh.positions.col(b)).norm());
       }
     }
     return shortest;
   };
-  const double start = shortest_free_edge(input);
+  ASSERT_EQ(RunWillmore(common + "--nofair --output=" + folder_ + "/start.obj",
+                        folder_)
+                .status,
+            0);
+  const TriangleMesh start = ReadMesh(folder_ + "/start.obj");
+  ASSERT_GT(start.num_vertices(), num_input_vertices);
+  const double start_edge = shortest_free_edge(start);
 
   const Result guarded =
       RunWillmore(common + "--output=" + folder_ +
@@ -521,11 +524,10 @@ TEST_F(CliTest, RestoreStopsBeforeAnEdgeCollapses) {
   EXPECT_EQ(guarded.err.find("an edge shrank"), std::string::npos)
       << guarded.err;
   const TriangleMesh kept = ReadMesh(folder_ + "/guarded.obj");
-  EXPECT_GE(shortest_free_edge(kept), 0.01 * start);
-  std::ifstream report_file(folder_ + "/guarded.json");
-  std::stringstream report;
-  report << report_file.rdbuf();
-  EXPECT_NE(report.str().find("\"shortest_edge\""), std::string::npos);
+  EXPECT_GE(shortest_free_edge(kept), 0.01 * start_edge);
+  EXPECT_NE(
+      testing::ReadText(folder_ + "/guarded.json").find("\"shortest_edge\""),
+      std::string::npos);
 
   const Result unguarded = RunWillmore(
       common + "--min_edge_ratio=0 --output=" + folder_ + "/unguarded.obj",
@@ -538,12 +540,12 @@ TEST_F(CliTest, RestoreStopsBeforeAnEdgeCollapses) {
   const EdgeLengthSummary edges =
       SummarizeEdgeLengths(collapsed.positions, collapsed.triangles);
   EXPECT_LT(edges.shortest, 1e-3 * edges.median);
-  EXPECT_LT(shortest_free_edge(collapsed), 0.01 * start);
+  EXPECT_LT(shortest_free_edge(collapsed), 0.01 * start_edge);
   // The guard gave up a little W to keep the mesh.
-  const WillmoreEnergy energy(BuildTopology(input), EnergyOptions());
+  const WillmoreEnergy energy(BuildTopology(start), EnergyOptions());
   EXPECT_GT(energy.Evaluate(kept.positions),
             energy.Evaluate(collapsed.positions));
-  EXPECT_LT(energy.Evaluate(kept.positions), energy.Evaluate(input.positions));
+  EXPECT_LT(energy.Evaluate(kept.positions), energy.Evaluate(start.positions));
 
   const Result bad = RunWillmore(
       common + "--min_edge_ratio=1 --output=" + folder_ + "/bad.obj", folder_);
