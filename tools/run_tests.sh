@@ -9,7 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/setup.sh
 tools/static_analysis.sh
-ctest --test-dir build --output-on-failure --timeout 600
+ctest --test-dir build --output-on-failure --timeout 600 -j "$(nproc)"
 if [ "${WILLMORE_SKIP_SANITIZERS:-0}" != 1 ]; then
   # -O1 without debug info: a third of the compile time of RelWithDebInfo,
   # and the sanitizers still name the functions in their reports.
