@@ -10,6 +10,7 @@
 #include "test_util.h"
 #include "willmore/flow.h"
 #include "willmore/linearized_operator.h"
+#include "willmore/mesh_measures.h"
 #include "willmore/minimizer.h"
 #include "willmore/nested_dissection.h"
 #include "willmore/polygon_soup.h"
@@ -191,15 +192,9 @@ TEST(SolverTest, ProgressTrackerStopsBeforeAnEdgeCollapses) {
   const TriangleMesh mesh = Icosphere(1);  // 42 vertices
   const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
   const int v = mesh.triangles(0, 0), u = mesh.triangles(1, 0);
-  double shortest = 1e300;
-  for (int t = 0; t < mesh.num_triangles(); ++t) {
-    for (int s = 0; s < 3; ++s) {
-      shortest = std::min(shortest,
-                          (mesh.positions.col(mesh.triangles(s, t)) -
-                           mesh.positions.col(mesh.triangles((s + 1) % 3, t)))
-                              .norm());
-    }
-  }
+  // Over the triangles' sides (mesh_measures), not the tracker's diamonds.
+  const double shortest =
+      SummarizeEdgeLengths(mesh.positions, mesh.triangles).shortest;
   // v moved along the edge (v, u) until that edge is 0.4 of the shortest.
   Eigen::Matrix3Xd squeezed = mesh.positions;
   const Eigen::Vector3d along = mesh.positions.col(v) - mesh.positions.col(u);
@@ -474,16 +469,9 @@ TEST(FlowTest, ResumedFlowEndsWhereAnUninterruptedOneDoes) {
     Flow(energy, fixed, flow, first_rules, &first);
     ASSERT_EQ(saved.step, 4);
     // The checkpoint keeps the collapse guard's yardstick from the start.
-    double shortest = 1e300;
-    for (int t = 0; t < mesh.num_triangles(); ++t) {
-      for (int s = 0; s < 3; ++s) {
-        shortest = std::min(shortest,
-                            (mesh.positions.col(mesh.triangles(s, t)) -
-                             mesh.positions.col(mesh.triangles((s + 1) % 3, t)))
-                                .norm());
-      }
-    }
-    EXPECT_NEAR(saved.reference_edge, shortest, 1e-15);
+    EXPECT_NEAR(saved.reference_edge,
+                SummarizeEdgeLengths(mesh.positions, mesh.triangles).shortest,
+                1e-15);
     flow.checkpoint = nullptr;
     flow.resume = &saved;
     Eigen::Matrix3Xd resumed = saved_positions;
