@@ -7,21 +7,6 @@
 
 namespace willmore {
 
-std::vector<std::pair<int, int>> DiamondEdges(const WillmoreEnergy& energy) {
-  std::vector<std::pair<int, int>> edges;
-  for (const DiamondTerm& term : energy.diamond_terms()) {
-    const std::array<int, 4>& c = term.diamond.cycle;
-    edges.emplace_back(std::min(c[1], c[3]), std::max(c[1], c[3]));
-    for (int s = 0; s < 4; ++s) {
-      edges.emplace_back(std::min(c[s], c[(s + 1) % 4]),
-                         std::max(c[s], c[(s + 1) % 4]));
-    }
-  }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  return edges;
-}
-
 BiLaplacePreconditioner::BiLaplacePreconditioner(
     int num_vertices, const std::vector<std::pair<int, int>>& edges,
     const std::vector<int>& free_vertices, double identity, double weight,

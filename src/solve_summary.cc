@@ -3,7 +3,6 @@
 #include <glog/logging.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -21,19 +20,9 @@ ProgressTracker::ProgressTracker(const WillmoreEnergy& energy,
       start_(std::chrono::steady_clock::now()),
       best_W_(std::numeric_limits<double>::infinity()) {
   if (rules_.min_edge_ratio > 0) {
-    // Every side of every triangle with an interior edge: the diamond's
-    // diagonal and its four sides.
-    for (const DiamondTerm& term : energy.diamond_terms()) {
-      const std::array<int, 4>& c = term.diamond.cycle;
-      const std::pair<int, int> segments[5] = {
-          {c[0], c[1]}, {c[1], c[2]}, {c[2], c[3]}, {c[3], c[0]}, {c[1], c[3]}};
-      for (auto [a, b] : segments) {
-        if (fixed_[a] && fixed_[b]) continue;
-        edges_.emplace_back(std::min(a, b), std::max(a, b));
-      }
+    for (const auto& [a, b] : DiamondEdges(energy)) {
+      if (!fixed_[a] || !fixed_[b]) edges_.emplace_back(a, b);
     }
-    std::sort(edges_.begin(), edges_.end());
-    edges_.erase(std::unique(edges_.begin(), edges_.end()), edges_.end());
   }
 }
 

@@ -263,6 +263,21 @@ EnergyStatistics WillmoreEnergy::Statistics(const Eigen::Matrix3Xd& x) const {
   return statistics;
 }
 
+std::vector<std::pair<int, int>> DiamondEdges(const WillmoreEnergy& energy) {
+  std::vector<std::pair<int, int>> edges;
+  for (const DiamondTerm& term : energy.diamond_terms()) {
+    const std::array<int, 4>& c = term.diamond.cycle;
+    edges.emplace_back(std::min(c[1], c[3]), std::max(c[1], c[3]));
+    for (int s = 0; s < 4; ++s) {
+      edges.emplace_back(std::min(c[s], c[(s + 1) % 4]),
+                         std::max(c[s], c[(s + 1) % 4]));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
 std::vector<std::vector<int>> TermNeighbourhoods(const WillmoreEnergy& energy) {
   std::vector<std::vector<int>> neighbourhoods(energy.num_vertices());
   auto add_clique = [&neighbourhoods](const int* v, int count) {

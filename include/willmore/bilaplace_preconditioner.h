@@ -38,10 +38,6 @@
 
 namespace willmore {
 
-// Every edge of the energy's diamonds (interior edges and the rims of their
-// two triangles), once: the graph of the preconditioner.
-std::vector<std::pair<int, int>> DiamondEdges(const WillmoreEnergy& energy);
-
 class BiLaplacePreconditioner {
  public:
   // The graph is given by its undirected `edges` (each once); the

@@ -27,6 +27,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "willmore/diamond_angle.h"
@@ -124,6 +125,11 @@ class WillmoreEnergy {
   std::vector<DiamondTerm> diamonds_;
   std::vector<CornerTerm> corners_;
 };
+
+// Every edge of the energy's diamonds (interior edges and the rims of their
+// two triangles), once, as (smaller, larger) in ascending order: the graph of
+// the bi-Laplace preconditioner and the edges the collapse guard watches.
+std::vector<std::pair<int, int>> DiamondEdges(const WillmoreEnergy& energy);
 
 // For every vertex, the vertices that share an energy term (a diamond or a
 // corner term) with it, itself included when it is in a term, ascending:
