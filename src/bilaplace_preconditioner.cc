@@ -1,7 +1,5 @@
 #include "willmore/bilaplace_preconditioner.h"
 
-#include <algorithm>
-#include <array>
 #include <cmath>
 #include <thread>
 
