@@ -84,6 +84,8 @@ add_library(willmore_core
   src/solver_comparison.cc
   src/evolver_format.cc
   src/bilaplace_preconditioner.cc
+  src/denoise.cc
+  src/classical_smoothing.cc
 )
 target_include_directories(willmore_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
@@ -102,6 +104,7 @@ add_library(willmore_cli STATIC
   src/cli/solve_flags.cc
   src/cli/minimize_command.cc
   src/cli/flow_command.cc
+  src/cli/denoise_command.cc
   src/cli/fill_command.cc
   src/cli/compare_command.cc
   src/cli/python_plots.cc

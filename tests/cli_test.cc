@@ -200,8 +200,26 @@ INSTANTIATE_TEST_SUITE_P(
                 "--free_property=mask",
                 "has no vertex property 'mask'"},
         BadCall{"DenoiseZeroSteps",
-                "denoise --input=$D/ico.obj --output=$D/out.ply --steps=0",
-                "must be > 0"},
+                "denoise --input=$D/ico.obj --output=$D/out.ply "
+                "--scale=1 --time_steps=0",
+                "--time_steps must be > 0"},
+        BadCall{"DenoiseNegativeScale",
+                "denoise --input=$D/ico.obj --output=$D/out.ply --scale=-1",
+                "--scale must be a number >= 0"},
+        BadCall{"DenoiseNegativeNoise",
+                "denoise --input=$D/ico.obj --output=$D/out.ply --noise=-0.1",
+                "--noise must be a number >= 0"},
+        BadCall{"DenoiseZeroDiscrepancy",
+                "denoise --input=$D/ico.obj --output=$D/out.ply "
+                "--discrepancy=0",
+                "--discrepancy must be > 0"},
+        BadCall{"DenoiseTakesNoFlowSteps",
+                "denoise --input=$D/ico.obj --output=$D/out.ply --steps=5",
+                "--steps does not apply to 'willmore denoise'"},
+        BadCall{"RenderColourUnknown",
+                "denoise --input=$D/ico.obj --output=$D/out.ply "
+                "--render_colour=pink",
+                "--render_colour must be energy or grey"},
         BadCall{"FreeLoopOutOfRange",
                 "energy --input=$D/hexagon.off --free_loops=3",
                 "--free_loops names loop 3, but"},
@@ -473,10 +491,20 @@ TEST_F(CliTest, RestoreAndDenoiseRun) {
   EXPECT_LE(moved, 4);
   const Result denoise =
       RunWillmore("denoise --input=" + folder_ + "/s.obj --output=" + folder_ +
-                      "/d.obj --steps=5",
+                      "/d.obj --report=" + folder_ + "/d.json",
                   folder_);
   EXPECT_EQ(denoise.status, 0) << denoise.err;
   EXPECT_NE(denoise.err.find("enclosed volume"), std::string::npos);
+  // The result read back: as many vertices, the input's volume (a closed
+  // mesh with nothing held is rescaled to it), and some vertex moved.
+  const TriangleMesh denoised = ReadMesh(folder_ + "/d.obj");
+  ASSERT_EQ(denoised.num_vertices(), sphere.num_vertices());
+  EXPECT_NEAR(EnclosedVolume(denoised.positions, denoised.triangles) /
+                  EnclosedVolume(sphere.positions, sphere.triangles),
+              1, 1e-9);
+  EXPECT_GT((denoised.positions - sphere.positions).norm(), 0);
+  EXPECT_NE(testing::ReadText(folder_ + "/d.json").find("\"volume_rescaled\": true"),
+            std::string::npos);
 }
 
 // W sees circles, not lengths: fairing the elephant's 106 holes lowers W by
@@ -606,7 +634,8 @@ TEST_F(CliTest, EveryShippedConfigParses) {
   for (const char* config :
        {"sphere", "cathead-fixed", "cathead-free", "torus", "pipe",
         "shark-fill", "elephant-fill", "hexagon-hole-fill", "sphere-hole-fill",
-        "spot-restore", "bunny-denoise", "angel-denoise", "compare-ico4"}) {
+        "spot-restore", "bunny-denoise", "angel-denoise", "elephant-denoise",
+        "compare-ico4"}) {
     const std::string path =
         std::string(WILLMORE_DATA_DIR) + "/../configs/" + config + ".flags";
     std::ifstream in(path);

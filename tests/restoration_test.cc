@@ -166,7 +166,7 @@ TEST(DenoisingTest, WillmoreFlowDoesNotShrink) {
                           std::to_string(energy.Evaluate(y)));
 }
 
-// The preconditioned gradient flow (denoise's default): the same check, and
+// The preconditioned gradient flow (denoise's former default): the same check, and
 // W never rises over an accepted step; with nothing held the centroid and
 // size stay.
 TEST(DenoisingTest, PreconditionedGradientFlowDoesNotShrink) {

@@ -7,7 +7,7 @@
 // elephant  fill the 106 holes of elephant-with-holes.off, distances of the
 //           patches to elephant.off
 // sphere    denoise sphere-noisy.obj by 100 adaptive steps with the
-//           preconditioned gradient flow (the `denoise` default) and the
+//           preconditioned gradient flow (denoise's former default) and the
 //           semi-implicit one, and implicit mean-curvature flow (cotan
 //           Laplacian, dt = 1e-4) run until W is down to 0.1%: the change
 //           of enclosed volume

@@ -36,6 +36,7 @@ const std::vector<Command>& Commands() {
                        "report",
                        "trace",
                        "render",
+                       "render_colour",
                        "render_before",
                        "repair",
                        "overwrite"};
@@ -123,19 +124,34 @@ const std::vector<Command>& Commands() {
        "inside it are\n"
        "allowed.  Index files use the mesh file's 0-based numbers, one a line.",
        join({solve, minimization, selection}), &RunRestoreCommand},
-      {"denoise", "smooth a mesh by Willmore flow without shrinking it",
-       "willmore denoise --input=F --output=G [--steps=N] "
-       "[--boundary=fixed|free] [flow's flags]",
-       "Willmore flow with every boundary loop and --fixed_rings rings held "
-       "(or free loops\n"
-       "with --boundary=free).  Defaults: the adaptive preconditioned "
-       "gradient flow\n"
-       "(the L^2 Willmore flow on smooth modes, preconditioned on the noise) "
-       "from dt = 1e-4,\n"
-       "100 steps; --integrator=semi-implicit is the paper's scheme.  Logs "
-       "the change of\n"
-       "enclosed volume for closed meshes.",
-       join({solve, flow}), &RunDenoiseCommand},
+      {"denoise",
+       "remove noise by Willmore flow along the normals, volume held",
+       "willmore denoise --input=F --output=G [--noise=auto|S] [--scale=S] "
+       "[--boundary=fixed|free]\n"
+       "       [--free_vertices=FILE | --free_faces=FILE | "
+       "--free_sphere=x,y,z,r | --free_property=NAME]",
+       "Backward-Euler steps of Willmore flow, each vertex moving along its "
+       "normal,\n"
+       "min W(x) + |x - x_t|^2_M / (2 tau) with the step doubling from "
+       "tau = (0.3 h)^2\n"
+       "(h the median edge), until the surface has moved as far (RMS) as the "
+       "noise\n"
+       "estimated in it (--noise to give it in edge lengths; --scale=S for a "
+       "fixed\n"
+       "time (S h)^2 instead).  The result does not depend on the mesh's "
+       "size.  A closed\n"
+       "mesh with nothing held is rescaled to its input's volume; open ones "
+       "hold their\n"
+       "loops and --fixed_rings rings; a selection flag denoises only "
+       "there.  The report\n"
+       "adds the noise, the distance moved, the flow time and the volumes.",
+       join({{"input", "output", "boundary", "free_loops", "fixed_rings",
+              "max_iterations", "max_time", "num_threads", "singular_sin",
+              "report", "trace", "render", "render_colour", "render_before",
+              "repair", "overwrite", "scale", "noise", "discrepancy",
+              "time_steps", "normal_motion", "keep_volume"},
+             selection}),
+       &RunDenoiseCommand},
       {"fill", "fill holes: triangulate, refine, and Willmore-fair with G1",
        "willmore fill --input=F --output=G [--holes=all|LIST] "
        "[--max_hole_edges=N] [minimize's flags]",
@@ -159,7 +175,8 @@ const std::vector<Command>& Commands() {
                             "repair",         "overwrite",
                             "holes",          "max_hole_edges",
                             "refine",         "fair",
-                            "render",         "render_before"}}),
+                            "render",         "render_before",
+                            "render_colour"}}),
        &RunFillCommand},
       {"compare", "run many solvers from the same start, side by side",
        "willmore compare --input=F --out_dir=D [--solvers=LIST] "

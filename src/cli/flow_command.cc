@@ -21,7 +21,7 @@ DEFINE_string(integrator, "semi-implicit",
               "paper's linearised step), forward-euler, or "
               "preconditioned-gradient (gradient flow in the metric "
               "(I + kappa L)^2: the L^2 flow on smooth modes, preconditioned "
-              "on the noise; denoise's default).");
+              "on the noise).");
 DEFINE_double(metric_strength, 3,
               "preconditioned-gradient: kappa, how far (in edges) the metric "
               "reaches.");
@@ -48,23 +48,9 @@ namespace cli {
 
 namespace {
 
-bool IsDefault(const char* flag) {
-  return gflags::GetCommandLineFlagInfoOrDie(flag).is_default;
-}
+}  // namespace
 
-// The pipeline of flow and denoise.
-int RunFlowPipeline(const std::string& command_name, bool denoise) {
-  if (denoise) {
-    // Denoising defaults, where the user left the flags alone, chosen by
-    // measurement (README): the adaptive preconditioned gradient flow from
-    // a small step.  Bunny, 100 steps: W 4744 -> 387 in 2.3 s, size kept;
-    // the semi-implicit flow reached 596 in 33 s.  sphere-noisy.obj: W 7818
-    // -> 0.08 in 1 s, volume +0.013%.
-    if (IsDefault("integrator")) FLAGS_integrator = "preconditioned-gradient";
-    if (IsDefault("adaptive_dt")) FLAGS_adaptive_dt = true;
-    if (IsDefault("dt")) FLAGS_dt = 1e-4;
-    if (IsDefault("steps")) FLAGS_steps = 100;
-  }
+int RunFlowCommand() {
   EnergyOptions energy_options = EnergyOptionsFromFlags();
   energy_options.num_threads = FLAGS_num_threads;
   FlowOptions flow;
@@ -147,7 +133,7 @@ int RunFlowPipeline(const std::string& command_name, bool denoise) {
   InstallInterruptHandlers();
   const SolveSummary summary =
       Flow(energy, fixed, flow, rules, &result.positions);
-  WriteResults(*FindCommand(command_name), input, topology, energy, result,
+  WriteResults(*FindCommand("flow"), input, topology, energy, result,
                summary);
   if (topology.is_closed()) {
     const double before = EnclosedVolume(input.positions, input.triangles);
@@ -158,11 +144,6 @@ int RunFlowPipeline(const std::string& command_name, bool denoise) {
   return PrintOutcome(FLAGS_output, result, topology, energy, summary);
 }
 
-}  // namespace
-
-int RunFlowCommand() { return RunFlowPipeline("flow", false); }
-
-int RunDenoiseCommand() { return RunFlowPipeline("denoise", true); }
 
 }  // namespace cli
 }  // namespace willmore

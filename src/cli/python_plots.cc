@@ -68,8 +68,9 @@ def read(path):
         t = np.loadtxt(f, max_rows=nf, dtype=int, ndmin=2)
     return v[:, :3], v[:, 3], t
 
-meshes = [read(p) for p in sys.argv[3:]]
-title, out = sys.argv[1], sys.argv[2]
+meshes = [read(p) for p in sys.argv[4:]]
+title, out, colouring = sys.argv[1], sys.argv[2], sys.argv[3]
+grey = colouring == "grey"
 values = np.concatenate([m[1] for m in meshes])
 hi = max(np.percentile(values, 99), 1e-12)
 norm = colors.Normalize(vmin=0, vmax=hi)
@@ -90,7 +91,10 @@ for k, (x, w, t) in enumerate(meshes):
     n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
     n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
     shade = 0.35 + 0.65 * np.abs(n @ light)
-    rgb = cmap(norm(w[t].mean(axis=1)))[:, :3] * shade[:, None]
+    if grey:
+        rgb = np.repeat(0.85 * shade[:, None], 3, axis=1)
+    else:
+        rgb = cmap(norm(w[t].mean(axis=1)))[:, :3] * shade[:, None]
     ax.add_collection3d(Poly3DCollection(tri, facecolors=rgb, edgecolors="none"))
     lo, hi3 = x0.min(axis=0), x0.max(axis=0)
     half = (hi3 - lo).max() / 2
@@ -102,7 +106,8 @@ for k, (x, w, t) in enumerate(meshes):
     ax.set_title(names[k])
 mappable = cm.ScalarMappable(norm=norm, cmap=cmap)
 fig.subplots_adjust(left=0, right=0.92, bottom=0, top=0.9, wspace=0)
-fig.colorbar(mappable, ax=fig.axes, shrink=0.6, label="W_v")
+if not grey:
+    fig.colorbar(mappable, ax=fig.axes, shrink=0.6, label="W_v")
 fig.suptitle(title)
 fig.savefig(out, format="png")
 )PY";
@@ -188,11 +193,14 @@ void PlotComparison(const std::string& out_dir) {
 void RenderMesh(const TriangleMesh& mesh, const std::vector<double>& values,
                 const TriangleMesh* before,
                 const std::vector<double>* before_values,
-                const std::string& title, const std::string& png) {
+                const std::string& title, const std::string& png,
+                MeshColouring colouring) {
   std::vector<std::string> files;
   if (before) files.push_back(WriteMeshForPlot(*before, *before_values));
   files.push_back(WriteMeshForPlot(mesh, values));
-  std::string arguments = Quote(title) + " " + Quote(png + ".tmp");
+  std::string arguments =
+      Quote(title) + " " + Quote(png + ".tmp") + " " +
+      (colouring == MeshColouring::kGrey ? "grey" : "energy");
   for (const std::string& file : files) arguments += " " + Quote(file);
   try {
     RunPython(kRenderMesh, arguments, png);

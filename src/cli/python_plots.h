@@ -21,13 +21,18 @@ void CheckMatplotlib(const std::string& flag);
 // one line per run, from compare.json in `out_dir`.
 void PlotComparison(const std::string& out_dir);
 
+// How RenderMesh colours the faces: by W_v, or plain grey, which shows the
+// surface itself (what a denoiser did) rather than its energy.
+enum class MeshColouring { kEnergy, kGrey };
+
 // A shaded picture of `mesh` coloured by `values` (W_v) with a colour bar,
-// from an automatic camera; with `before`, the two side by side (the same
-// colour scale).  Written atomically to `png`.
+// or in grey, from an automatic camera; with `before`, the two side by side
+// (the same colour scale).  Written atomically to `png`.
 void RenderMesh(const TriangleMesh& mesh, const std::vector<double>& values,
                 const TriangleMesh* before,
                 const std::vector<double>* before_values,
-                const std::string& title, const std::string& png);
+                const std::string& title, const std::string& png,
+                MeshColouring colouring = MeshColouring::kEnergy);
 
 }  // namespace cli
 }  // namespace willmore

@@ -52,6 +52,9 @@ DEFINE_string(trace, "", "Write the per-iteration trace as CSV here.");
 DEFINE_string(render, "",
               "Write a shaded picture of the result, coloured by W_v with a "
               "colour bar, to this .png (headless, through matplotlib).");
+DEFINE_string(render_colour, "energy",
+              "With --render: 'energy' colours the faces by W_v, 'grey' "
+              "shades the plain surface (what a denoiser did).");
 DEFINE_bool(render_before, false,
             "With --render: the input beside the result, on one colour "
             "scale.");
@@ -173,6 +176,9 @@ void CheckOutputFlags() {
   } else if (FLAGS_render_before) {
     throw UsageError("--render_before needs --render");
   }
+  if (FLAGS_render_colour != "energy" && FLAGS_render_colour != "grey") {
+    throw UsageError("--render_colour must be energy or grey");
+  }
 }
 
 void WriteTrace(const std::vector<IterationRecord>& trace, JsonWriter* json) {
@@ -248,7 +254,9 @@ void WriteResults(const Command& command, const TriangleMesh& input,
                   energy.Evaluate(result.positions));
     RenderMesh(result, after_values, FLAGS_render_before ? &input : nullptr,
                FLAGS_render_before ? &before_values : nullptr, title,
-               FLAGS_render);
+               FLAGS_render,
+               FLAGS_render_colour == "grey" ? MeshColouring::kGrey
+                                             : MeshColouring::kEnergy);
   }
   if (!FLAGS_report.empty()) {
     JsonWriter json(2);

@@ -1,0 +1,40 @@
+// The smoothers that mesh denoising is measured against
+// (tools/denoise_benchmark): small free functions over a mesh's positions
+// and triangles, each with the parameters its paper sweeps.  Fixed vertices
+// (fixed[v] != 0; `fixed` may be empty) stay where they are.
+#ifndef WILLMORE_CLASSICAL_SMOOTHING_H_
+#define WILLMORE_CLASSICAL_SMOOTHING_H_
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+namespace willmore {
+
+// Taubin, "A signal processing approach to fair surface design" (SIGGRAPH
+// 1995): `iterations` pairs of umbrella steps x += lambda U(x), then
+// x += mu U(x), with U(x)_v = (mean of the neighbours) - x_v and
+// mu < -lambda < 0, a low-pass filter that does not shrink the pass band.
+void TaubinSmooth(const Eigen::Matrix3Xi& triangles, double lambda, double mu,
+                  int iterations, const std::vector<char>& fixed,
+                  Eigen::Matrix3Xd* positions);
+
+// Zheng, Fu, Au and Tai, "Bilateral Normal Filtering for Mesh Denoising"
+// (IEEE TVCG 2011), the local iterative scheme:
+//  1. `normal_iterations` times, each face normal becomes the normalised
+//     sum over the faces sharing a vertex with it of
+//       A_j exp(-|c_i - c_j|^2 / (2 sigma_c^2)) exp(-|n_i - n_j|^2 /
+//       (2 sigma_s^2)) n_j,
+//     with sigma_c the mean distance between the centroids of faces that
+//     share an edge;
+//  2. `vertex_iterations` times, each vertex moves to fit the filtered
+//     normals: x_v += (1 / |F_v|) sum_{f at v} n_f <n_f, c_f - x_v>
+//     (Sun, Rosin, Martin and Langbein, IEEE TVCG 2007).
+void BilateralNormalFilter(const Eigen::Matrix3Xi& triangles, double sigma_s,
+                           int normal_iterations, int vertex_iterations,
+                           const std::vector<char>& fixed,
+                           Eigen::Matrix3Xd* positions);
+
+}  // namespace willmore
+
+#endif  // WILLMORE_CLASSICAL_SMOOTHING_H_

@@ -1,0 +1,108 @@
+// willmore denoise: Willmore flow along the normals for as long as the noise
+// it estimates (willmore/denoise.h), the volume held.
+#include <glog/logging.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "command_registry.h"
+#include "common_flags.h"
+#include "solve_flags.h"
+#include "willmore/denoise.h"
+#include "willmore/mesh_io.h"
+#include "willmore/topology.h"
+
+DEFINE_double(scale, 0,
+              "denoise: 0 flows until the surface has moved as far as the "
+              "noise (--noise, or estimated); S > 0 flows for the fixed time "
+              "(S h)^2, h the median edge length, in --time_steps steps.");
+DEFINE_double(noise, 0,
+              "denoise: the noise's standard deviation along the normals, in "
+              "median edge lengths; 0 estimates it from the mesh.");
+DEFINE_double(discrepancy, 1,
+              "denoise: stop when the RMS distance moved is this many times "
+              "the noise.");
+DEFINE_int32(time_steps, 2,
+             "denoise with --scale > 0: the number of backward-Euler steps.");
+DEFINE_bool(normal_motion, true,
+            "denoise: move each vertex along its normal only (W sees circles, "
+            "not lengths: free vertices slide and triangles degenerate).");
+DEFINE_bool(keep_volume, true,
+            "denoise: rescale a closed mesh with nothing held to its input's "
+            "enclosed volume (W is scale-invariant).");
+
+namespace willmore {
+namespace cli {
+
+int RunDenoiseCommand() {
+  EnergyOptions energy_options = EnergyOptionsFromFlags();
+  energy_options.num_threads = FLAGS_num_threads;
+  DenoiseOptions options;
+  options.scale = FLAGS_scale;
+  options.noise = FLAGS_noise;
+  options.discrepancy = FLAGS_discrepancy;
+  options.steps = FLAGS_time_steps;
+  options.normal_motion = FLAGS_normal_motion;
+  options.keep_volume = FLAGS_keep_volume;
+  if (!gflags::GetCommandLineFlagInfoOrDie("max_iterations").is_default)
+    options.max_iterations = FLAGS_max_iterations;
+  if (!(FLAGS_scale >= 0) || !std::isfinite(FLAGS_scale))
+    throw UsageError("--scale must be a number >= 0 (0: from the noise)");
+  if (!(FLAGS_noise >= 0) || !std::isfinite(FLAGS_noise))
+    throw UsageError("--noise must be a number >= 0 (0: estimated)");
+  if (!(FLAGS_discrepancy > 0) || !std::isfinite(FLAGS_discrepancy))
+    throw UsageError("--discrepancy must be > 0");
+  if (FLAGS_time_steps <= 0) throw UsageError("--time_steps must be > 0");
+  if (FLAGS_max_iterations <= 0)
+    throw UsageError("--max_iterations must be > 0");
+  std::string why;
+  if (!ValidateDenoiseOptions(options, &why)) throw UsageError(why);
+  CheckSelectionFlags();
+  const StoppingRules rules = StoppingRulesFromFlags(options.max_iterations);
+  CheckOutputFlags();
+  MeshRepairReport repair;
+  const TriangleMesh input = LoadInputMesh(&repair);
+  const MeshTopology topology = BuildTopology(input);
+  CheckFreeLoops(energy_options, topology.num_boundary_loops());
+  const WillmoreEnergy energy(topology, energy_options);
+  const std::vector<char> fixed =
+      FixedVerticesFromFlags(input, topology, energy_options);
+  if (std::count(fixed.begin(), fixed.end(), 0) == 0) {
+    throw UsageError(FLAGS_input + ": no vertex is free to move");
+  }
+  InstallInterruptHandlers();
+  TriangleMesh result = input;
+  const DenoiseSummary summary = Denoise(energy, input.triangles, fixed,
+                                         options, rules, &result.positions);
+  LOG(INFO) << "denoise: noise " << summary.noise << " ("
+            << summary.noise / summary.median_edge << " h), moved "
+            << summary.moved << ", flow time " << summary.tau << " ("
+            << summary.tau / (summary.median_edge * summary.median_edge)
+            << " h^2) in " << summary.solves << " steps";
+  if (topology.is_closed()) {
+    LOG(INFO) << "enclosed volume " << summary.volume_before << " -> "
+              << summary.volume_after << " ("
+              << 100 * (summary.volume_after - summary.volume_before) /
+                     summary.volume_before
+              << "%)" << (summary.volume_rescaled ? ", rescaled" : "");
+  }
+  WriteResults(*FindCommand("denoise"), input, topology, energy, result,
+               topology, energy, summary.solve, [&](JsonWriter* json) {
+                 json->Key("denoise").BeginObject();
+                 json->Key("median_edge").Number(summary.median_edge);
+                 json->Key("noise").Number(summary.noise);
+                 json->Key("moved").Number(summary.moved);
+                 json->Key("flow_time").Number(summary.tau);
+                 json->Key("steps").Integer(summary.solves);
+                 if (topology.is_closed()) {
+                   json->Key("volume_before").Number(summary.volume_before);
+                   json->Key("volume_after").Number(summary.volume_after);
+                   json->Key("volume_rescaled").Bool(summary.volume_rescaled);
+                 }
+                 json->EndObject();
+               });
+  return PrintOutcome(FLAGS_output, result, topology, energy, summary.solve);
+}
+
+}  // namespace cli
+}  // namespace willmore

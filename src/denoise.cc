@@ -1,0 +1,458 @@
+#include "willmore/denoise.h"
+
+#include <ceres/gradient_problem.h>
+#include <ceres/gradient_problem_solver.h>
+#include <ceres/iteration_callback.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "willmore/mean_curvature_flow.h"
+#include "willmore/mesh_measures.h"
+
+namespace willmore {
+namespace {
+
+// F of denoise.h over the free vertices: one parameter per vertex (its
+// offset along the normal) or three (its displacement).
+class DenoisingObjective : public ceres::FirstOrderFunction {
+ public:
+  DenoisingObjective(const WillmoreEnergy& energy, std::vector<int> free,
+                     const Eigen::Matrix3Xd& noisy,
+                     const Eigen::Matrix3Xd& base,
+                     const Eigen::Matrix3Xd* normals,
+                     const Eigen::VectorXd& weights, double tau, double unit)
+      : energy_(energy),
+        free_(std::move(free)),
+        noisy_(noisy),
+        base_(base),
+        normals_(normals),
+        weights_(weights),
+        inverse_tau_(1 / tau),
+        unit_(unit),
+        scratch_(base) {}
+
+  int NumParameters() const override {
+    return static_cast<int>(free_.size()) * (normals_ ? 1 : 3);
+  }
+
+  // x = base + N s (or base + s) at the free vertices.
+  void Scatter(const double* s, Eigen::Matrix3Xd* x) const {
+    for (size_t i = 0; i < free_.size(); ++i) {
+      const int v = free_[i];
+      if (normals_) {
+        x->col(v) = base_.col(v) + unit_ * s[i] * normals_->col(v);
+      } else {
+        x->col(v) =
+            base_.col(v) +
+            unit_ * Eigen::Vector3d(s[3 * i], s[3 * i + 1], s[3 * i + 2]);
+      }
+    }
+  }
+
+  bool Evaluate(const double* s, double* cost,
+                double* gradient) const override {
+    Scatter(s, &scratch_);
+    const double W =
+        energy_.Evaluate(scratch_, gradient ? &gradient_ : nullptr);
+    double data = 0, W_gradient_squared = 0;
+    for (size_t i = 0; i < free_.size(); ++i) {
+      const int v = free_[i];
+      const Eigen::Vector3d d = scratch_.col(v) - noisy_.col(v);
+      const double w = weights_[v] * inverse_tau_;
+      data += 0.5 * w * d.squaredNorm();
+      if (!gradient) continue;
+      const Eigen::Vector3d g = gradient_.col(v);
+      W_gradient_squared += g.squaredNorm();
+      if (normals_) {
+        gradient[i] = unit_ * normals_->col(v).dot(g + w * d);
+      } else {
+        for (int c = 0; c < 3; ++c)
+          gradient[3 * i + c] = unit_ * (g[c] + w * d[c]);
+      }
+    }
+    *cost = W + data;
+    if (gradient) {
+      // Kept for the trace: W and |grad W| where the solver last looked,
+      // which is where it stands when it calls back after a line search.
+      last_.assign(s, s + NumParameters());
+      last_W_ = W;
+      last_W_gradient_norm_ = std::sqrt(W_gradient_squared);
+    }
+    return std::isfinite(*cost);
+  }
+
+  // W and |grad W| at s, if s is where the gradient was last evaluated.
+  bool Known(const double* s, double* W, double* gradient_norm) const {
+    if (last_.size() != static_cast<size_t>(NumParameters()) ||
+        std::memcmp(last_.data(), s, last_.size() * sizeof(double)) != 0) {
+      return false;
+    }
+    *W = last_W_;
+    *gradient_norm = last_W_gradient_norm_;
+    return true;
+  }
+
+ private:
+  const WillmoreEnergy& energy_;
+  std::vector<int> free_;
+  const Eigen::Matrix3Xd& noisy_;
+  const Eigen::Matrix3Xd& base_;
+  const Eigen::Matrix3Xd* normals_;
+  const Eigen::VectorXd& weights_;
+  double inverse_tau_;
+  // The parameters are offsets in this unit (the median edge), so that
+  // LBFGS takes the same steps on a scaled copy of the mesh.
+  double unit_;
+  mutable Eigen::Matrix3Xd scratch_;
+  mutable Eigen::Matrix3Xd gradient_;
+  mutable std::vector<double> last_;
+  mutable double last_W_ = 0, last_W_gradient_norm_ = 0;
+};
+
+// Appends W's trace and applies the stopping rules that make sense for a
+// single denoising step (a signal, the time limit).
+class DenoisingCallback : public ceres::IterationCallback {
+ public:
+  DenoisingCallback(const DenoisingObjective& objective,
+                    const WillmoreEnergy& energy, const double* parameters,
+                    const Eigen::Matrix3Xd& base, const StoppingRules& rules,
+                    int first_iteration,
+                    std::chrono::steady_clock::time_point start,
+                    SolveSummary* summary)
+      : objective_(objective),
+        energy_(energy),
+        parameters_(parameters),
+        base_(base),
+        rules_(rules),
+        first_iteration_(first_iteration),
+        start_(start),
+        summary_(summary) {}
+
+  ceres::CallbackReturnType operator()(
+      const ceres::IterationSummary& s) override {
+    IterationRecord record;
+    record.iteration = first_iteration_ + s.iteration;
+    if (!objective_.Known(parameters_, &record.W, &record.gradient_norm)) {
+      Eigen::Matrix3Xd x = base_;
+      objective_.Scatter(parameters_, &x);
+      record.W = energy_.Evaluate(x);
+      record.gradient_norm = 0;
+    }
+    record.step = s.step_size;
+    record.accepted = true;
+    record.wall_time =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_)
+            .count();
+    // Each solve after the first starts where the last one ended.
+    if (s.iteration > 0 || summary_->trace.empty())
+      summary_->trace.push_back(record);
+    if (rules_.interrupt != nullptr && rules_.interrupt->load()) {
+      summary_->termination = "interrupted";
+      summary_->message = "stopped by a signal";
+      return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    }
+    if (record.wall_time > rules_.max_time_seconds) {
+      summary_->termination = "TIME_LIMIT";
+      summary_->message = "the time limit was reached";
+      return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    }
+    return ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const DenoisingObjective& objective_;
+  const WillmoreEnergy& energy_;
+  const double* parameters_;
+  const Eigen::Matrix3Xd& base_;
+  const StoppingRules& rules_;
+  int first_iteration_;
+  std::chrono::steady_clock::time_point start_;
+  SolveSummary* summary_;
+};
+
+double MedianEdgeLength(const Eigen::Matrix3Xd& positions,
+                        const Eigen::Matrix3Xi& triangles) {
+  return SummarizeEdgeLengths(positions, triangles).median;
+}
+
+}  // namespace
+
+bool ValidateDenoiseOptions(const DenoiseOptions& options, std::string* why) {
+  if (!(options.scale >= 0) || !std::isfinite(options.scale)) {
+    *why = "the denoising scale must be a number of edge lengths >= 0";
+  } else if (!(options.noise >= 0) || !std::isfinite(options.noise)) {
+    *why = "the noise level must be a number of edge lengths >= 0";
+  } else if (!(options.discrepancy > 0) ||
+             !std::isfinite(options.discrepancy)) {
+    *why = "the discrepancy factor must be > 0";
+  } else if (!(options.first_step > 0) || !std::isfinite(options.first_step)) {
+    *why = "the first step must be > 0 edge lengths";
+  } else if (options.max_steps <= 0) {
+    *why = "the number of denoising steps must be > 0";
+  } else if (options.steps <= 0) {
+    *why = "the number of denoising steps must be > 0";
+  } else if (options.max_iterations <= 0) {
+    *why = "the iteration limit of a denoising solve must be > 0";
+  } else if (!(options.function_tolerance > 0)) {
+    *why = "the function tolerance must be > 0";
+  } else {
+    return true;
+  }
+  return false;
+}
+
+Eigen::Matrix3Xd VertexNormals(const Eigen::Matrix3Xd& positions,
+                               const Eigen::Matrix3Xi& triangles) {
+  Eigen::Matrix3Xd normals = Eigen::Matrix3Xd::Zero(3, positions.cols());
+  for (int f = 0; f < triangles.cols(); ++f) {
+    const Eigen::Vector3d a = positions.col(triangles(0, f));
+    // Twice the area times the unit normal: area weighting for free.
+    const Eigen::Vector3d n = (positions.col(triangles(1, f)) - a)
+                                  .cross(positions.col(triangles(2, f)) - a);
+    for (int c = 0; c < 3; ++c) normals.col(triangles(c, f)) += n;
+  }
+  for (int v = 0; v < normals.cols(); ++v) {
+    const double length = normals.col(v).norm();
+    if (length > 0) normals.col(v) /= length;
+  }
+  return normals;
+}
+
+namespace {
+
+// One backward-Euler step of time tau from `base` along its normals,
+// anchored to `anchor`; returns false when the solve was stopped or failed
+// (the termination is then set).
+bool BackwardEulerStep(
+    const WillmoreEnergy& energy, const Eigen::Matrix3Xi& triangles,
+    const std::vector<int>& free, const Eigen::VectorXd& weights,
+    const DenoiseOptions& options, const StoppingRules& rules, double tau,
+    const Eigen::Matrix3Xd& anchor, std::chrono::steady_clock::time_point start,
+    Eigen::Matrix3Xd* base, DenoiseSummary* result) {
+  SolveSummary& summary = result->solve;
+  Eigen::Matrix3Xd normals;
+  if (options.normal_motion) normals = VertexNormals(*base, triangles);
+  auto* objective = new DenoisingObjective(
+      energy, free, anchor, *base, options.normal_motion ? &normals : nullptr,
+      weights, tau, result->median_edge);
+  std::vector<double> parameters(objective->NumParameters(), 0.0);
+  ceres::GradientProblem problem(objective);  // takes ownership
+  ceres::GradientProblemSolver::Options o;
+  o.line_search_direction_type = ceres::LBFGS;
+  o.max_num_iterations = options.max_iterations;
+  o.function_tolerance = options.function_tolerance;
+  o.gradient_tolerance = 1e-12;
+  o.parameter_tolerance = 1e-14;
+  o.logging_type = ceres::SILENT;
+  o.update_state_every_iteration = true;
+  DenoisingCallback callback(
+      *objective, energy, parameters.data(), *base, rules,
+      summary.trace.empty() ? 0 : summary.trace.back().iteration, start,
+      &summary);
+  o.callbacks.push_back(&callback);
+  ceres::GradientProblemSolver::Summary s;
+  ceres::Solve(o, problem, parameters.data(), &s);
+  objective->Scatter(parameters.data(), base);
+  summary.residual_evaluations += s.num_cost_evaluations;
+  summary.jacobian_evaluations += s.num_gradient_evaluations;
+  summary.evaluation_time +=
+      s.cost_evaluation_time_in_seconds + s.gradient_evaluation_time_in_seconds;
+  ++result->solves;
+  if (summary.termination == "interrupted" ||
+      summary.termination == "TIME_LIMIT") {
+    return false;
+  }
+  if (s.termination_type == ceres::FAILURE) {
+    summary.termination = "FAILURE";
+    summary.message = s.message;
+    return false;
+  }
+  if (s.termination_type == ceres::NO_CONVERGENCE) ++result->capped_steps;
+  return true;
+}
+
+// The area-weighted root-mean-square distance between two states.
+double RmsDisplacement(const Eigen::Matrix3Xd& a, const Eigen::Matrix3Xd& b,
+                       const Eigen::VectorXd& weights) {
+  double sum = 0;
+  for (int v = 0; v < a.cols(); ++v)
+    sum += weights[v] * (a.col(v) - b.col(v)).squaredNorm();
+  return std::sqrt(sum / std::max<Eigen::Index>(1, a.cols()));
+}
+
+}  // namespace
+
+double EstimateNormalNoise(const Eigen::Matrix3Xd& positions,
+                           const Eigen::Matrix3Xi& triangles) {
+  // d_v = <n_v, x_v - (mean of the ring)>: the noise of v less the mean of
+  // its ring's, plus the smooth surface's curvature term of order |H| h^2.
+  // e = d - (ring mean of d) cancels that term to first order, where the
+  // curvature varies slowly.  For independent normal offsets of standard
+  // deviation sigma, e = B eps with B = (I - A)^2 (A the ring averaging),
+  // so e_v / |B row v| has deviation sigma: its median absolute value over
+  // 0.6745 is a robust estimate.
+  const int n = static_cast<int>(positions.cols());
+  std::vector<std::vector<int>> ring(n);
+  for (int f = 0; f < triangles.cols(); ++f) {
+    for (int c = 0; c < 3; ++c) {
+      ring[triangles(c, f)].push_back(triangles((c + 1) % 3, f));
+      ring[triangles(c, f)].push_back(triangles((c + 2) % 3, f));
+    }
+  }
+  for (auto& r : ring) {
+    std::sort(r.begin(), r.end());
+    r.erase(std::unique(r.begin(), r.end()), r.end());
+  }
+  const Eigen::Matrix3Xd normals = VertexNormals(positions, triangles);
+  Eigen::VectorXd d = Eigen::VectorXd::Zero(n);
+  for (int v = 0; v < n; ++v) {
+    if (ring[v].empty()) continue;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (int w : ring[v]) mean += positions.col(w);
+    mean /= static_cast<double>(ring[v].size());
+    d[v] = normals.col(v).dot(positions.col(v) - mean);
+  }
+  std::vector<double> samples;
+  samples.reserve(n);
+  std::vector<std::pair<int, double>> row;  // B's row v, sparse
+  for (int v = 0; v < n; ++v) {
+    if (ring[v].empty()) continue;
+    double e = d[v];
+    for (int w : ring[v]) e -= d[w] / static_cast<double>(ring[v].size());
+    // Row v of (I - A)^2 = I - 2A + A^2.
+    row.clear();
+    row.emplace_back(v, 1.0);
+    const double kv = static_cast<double>(ring[v].size());
+    for (int w : ring[v]) {
+      row.emplace_back(w, -2 / kv);
+      for (int u : ring[w])
+        row.emplace_back(u, 1 / (kv * static_cast<double>(ring[w].size())));
+    }
+    std::sort(row.begin(), row.end());
+    double squared = 0, entry = 0;
+    for (size_t i = 0; i < row.size(); ++i) {
+      entry += row[i].second;
+      if (i + 1 == row.size() || row[i + 1].first != row[i].first) {
+        squared += entry * entry;
+        entry = 0;
+      }
+    }
+    samples.push_back(std::abs(e) / std::sqrt(squared));
+  }
+  if (samples.empty()) return 0;
+  std::nth_element(samples.begin(), samples.begin() + samples.size() / 2,
+                   samples.end());
+  return samples[samples.size() / 2] / 0.6744897501960817;
+}
+
+DenoiseSummary Denoise(const WillmoreEnergy& energy,
+                       const Eigen::Matrix3Xi& triangles,
+                       const std::vector<char>& fixed,
+                       const DenoiseOptions& options,
+                       const StoppingRules& rules,
+                       Eigen::Matrix3Xd* positions) {
+  const auto start = std::chrono::steady_clock::now();
+  DenoiseSummary result;
+  SolveSummary& summary = result.solve;
+  const Eigen::Matrix3Xd noisy = *positions;
+  std::vector<int> free;
+  for (int v = 0; v < noisy.cols(); ++v) {
+    if (!fixed[v]) free.push_back(v);
+  }
+  const double h = MedianEdgeLength(noisy, triangles);
+  result.median_edge = h;
+  // m_v: the barycentric area over its mean, so that the data term is an
+  // integral over the surface and does not depend on the sampling.
+  Eigen::VectorXd weights = LumpedMass(noisy, triangles);
+  const double mean_area =
+      weights.sum() / std::max<Eigen::Index>(1, weights.size());
+  if (mean_area > 0) weights /= mean_area;
+  summary.initial_W = energy.Evaluate(noisy);
+  summary.termination = "CONVERGENCE";
+
+  Eigen::Matrix3Xd base = noisy;
+  if (options.scale > 0) {
+    // A fixed flow time tau = (scale h)^2 in `steps` equal steps.
+    const double tau = std::pow(options.scale * h, 2);
+    for (int k = 0; k < options.steps; ++k) {
+      if (!BackwardEulerStep(energy, triangles, free, weights, options, rules,
+                             tau / options.steps, options.flow ? base : noisy,
+                             start, &base, &result)) {
+        break;
+      }
+      result.tau += tau / options.steps;
+    }
+  } else {
+    // The discrepancy principle: flow until the surface has moved as far
+    // from the input as the noise that was estimated in it.
+    result.noise = options.noise > 0 ? options.noise * h
+                                     : EstimateNormalNoise(noisy, triangles);
+    const double target = options.discrepancy * result.noise;
+    double tau = std::pow(options.first_step * h, 2);
+    double moved = 0;
+    for (int k = 0; k < options.max_steps; ++k) {
+      Eigen::Matrix3Xd next = base;
+      if (!BackwardEulerStep(energy, triangles, free, weights, options, rules,
+                             tau, base, start, &next, &result)) {
+        base = next;
+        break;
+      }
+      const double next_moved = RmsDisplacement(next, noisy, weights);
+      if (next_moved >= target) {
+        // Stop on the target: the point of the last step's segment whose
+        // distance to the input is the target (linear in between).
+        const double alpha =
+            next_moved > moved ? (target - moved) / (next_moved - moved) : 1;
+        base += std::clamp(alpha, 0.0, 1.0) * (next - base);
+        result.tau += std::clamp(alpha, 0.0, 1.0) * tau;
+        break;
+      }
+      base = next;
+      moved = next_moved;
+      result.tau += tau;
+      tau *= 2;
+      if (k + 1 == options.max_steps) {
+        summary.termination = "NO_CONVERGENCE";
+        summary.message =
+            "the flow did not move the surface as far as the noise estimate "
+            "in the steps allowed";
+      }
+    }
+    result.moved = RmsDisplacement(base, noisy, weights);
+  }
+  *positions = base;
+
+  if (result.capped_steps > 0 && summary.termination == "CONVERGENCE") {
+    summary.message = std::to_string(result.capped_steps) +
+                      " of the steps reached their iteration limit";
+  }
+  const bool closed = energy.boundary() == BoundaryMode::kNone;
+  if (closed) {
+    result.volume_before = EnclosedVolume(noisy, triangles);
+    const bool all_free = free.size() == static_cast<size_t>(noisy.cols());
+    double volume = EnclosedVolume(*positions, triangles);
+    if (options.keep_volume && all_free && volume != 0 &&
+        (volume > 0) == (result.volume_before > 0)) {
+      // W is invariant under similarities: scaling about the centroid to
+      // the input's volume costs nothing in W.
+      const Eigen::Vector3d centroid = positions->rowwise().mean();
+      const double factor = std::cbrt(result.volume_before / volume);
+      *positions =
+          ((positions->colwise() - centroid) * factor).colwise() + centroid;
+      result.volume_rescaled = true;
+      volume = EnclosedVolume(*positions, triangles);
+    }
+    result.volume_after = volume;
+  }
+  summary.final_W = energy.Evaluate(*positions);
+  summary.total_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
+  return result;
+}
+
+}  // namespace willmore

@@ -1,0 +1,166 @@
+// Willmore denoising (willmore/denoise.h) against closed forms: the exact
+// sphere and torus the noise was added to, the input's volume, and the
+// result's invariance under scaling.
+#include "willmore/denoise.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "willmore/mesh_measures.h"
+#include "willmore/shapes.h"
+#include "willmore/topology.h"
+
+namespace willmore {
+namespace {
+
+// Every vertex moved along its normal by a Gaussian of deviation
+// amplitude * (median edge).
+TriangleMesh WithNormalNoise(TriangleMesh mesh, double amplitude,
+                             unsigned seed) {
+  const double h = SummarizeEdgeLengths(mesh.positions, mesh.triangles).median;
+  const Eigen::Matrix3Xd normals =
+      VertexNormals(mesh.positions, mesh.triangles);
+  std::mt19937 random(seed);
+  std::normal_distribution<double> gaussian(0, amplitude * h);
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+    mesh.positions.col(v) += gaussian(random) * normals.col(v);
+  return mesh;
+}
+
+Eigen::Matrix3Xd DenoiseClosed(const TriangleMesh& mesh,
+                               const DenoiseOptions& options,
+                               DenoiseSummary* summary = nullptr) {
+  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
+  Eigen::Matrix3Xd x = mesh.positions;
+  const DenoiseSummary s =
+      Denoise(energy, mesh.triangles, std::vector<char>(x.cols(), 0), options,
+              StoppingRules(), &x);
+  if (summary) *summary = s;
+  return x;
+}
+
+double MeanSphereDistance(const Eigen::Matrix3Xd& x) {
+  return (x.colwise().norm().array() - 1).abs().mean();
+}
+
+TEST(VertexNormalsTest, SphereNormalsAreRadial) {
+  const TriangleMesh sphere = Icosphere(3);
+  const Eigen::Matrix3Xd n = VertexNormals(sphere.positions, sphere.triangles);
+  for (int v = 0; v < n.cols(); ++v) {
+    EXPECT_NEAR(n.col(v).norm(), 1, 1e-12);
+    EXPECT_GT(n.col(v).dot(sphere.positions.col(v).normalized()), 0.999);
+  }
+}
+
+// The estimate is of the deviation that was put in, within 15%, at three
+// amplitudes; on the clean sphere it is a small fraction of that.
+TEST(EstimateNormalNoiseTest, FindsTheDeviationThatWasAdded) {
+  const TriangleMesh sphere = Icosphere(4);
+  const double h =
+      SummarizeEdgeLengths(sphere.positions, sphere.triangles).median;
+  for (double amplitude : {0.1, 0.2, 0.3}) {
+    const TriangleMesh noisy = WithNormalNoise(sphere, amplitude, 5);
+    EXPECT_NEAR(EstimateNormalNoise(noisy.positions, noisy.triangles) / h,
+                amplitude, 0.15 * amplitude);
+  }
+  EXPECT_LT(EstimateNormalNoise(sphere.positions, sphere.triangles) / h, 0.02);
+}
+
+// The noisy icosphere: the distance to the exact sphere falls at least
+// twofold (measured: 0.160 h to 0.029 h at this noise), the volume is the
+// input's to 1e-9 relative, and the flow moved about as far as the noise.
+TEST(DenoiseTest, NoisySphereComesBackAndKeepsItsVolume) {
+  const TriangleMesh noisy = WithNormalNoise(Icosphere(4), 0.2, 3);
+  DenoiseSummary summary;
+  const Eigen::Matrix3Xd x = DenoiseClosed(noisy, DenoiseOptions(), &summary);
+  const double before = MeanSphereDistance(noisy.positions);
+  const double after = MeanSphereDistance(x);
+  EXPECT_LT(after, 0.5 * before) << before << " -> " << after;
+  const double v0 = EnclosedVolume(noisy.positions, noisy.triangles);
+  EXPECT_NEAR(EnclosedVolume(x, noisy.triangles) / v0, 1, 1e-9);
+  EXPECT_TRUE(summary.volume_rescaled);
+  EXPECT_LT(summary.solve.final_W, 0.2 * summary.solve.initial_W);
+  // The last step is cut back linearly in the distance, which is convex in
+  // the cut: close to the target, not on it.
+  EXPECT_NEAR(summary.moved / summary.noise, 1, 0.01);
+  EXPECT_GT(summary.solves, 1);
+}
+
+// A noisy torus of revolution R = 3, r = 1 keeps both radii within 1%:
+// on the uniform grid of angles, the mean distance to the axis is R and
+// the mean distance to the centre circle is r.
+TEST(DenoiseTest, NoisyTorusKeepsItsRadii) {
+  const TriangleMesh noisy =
+      WithNormalNoise(TorusOfRevolution(3, 1, 24, 72), 0.2, 4);
+  const Eigen::Matrix3Xd x = DenoiseClosed(noisy, DenoiseOptions());
+  double R = 0;
+  for (int v = 0; v < x.cols(); ++v)
+    R += std::hypot(x(0, v), x(1, v)) / x.cols();
+  double r = 0;
+  for (int v = 0; v < x.cols(); ++v)
+    r += std::hypot(std::hypot(x(0, v), x(1, v)) - R, x(2, v)) / x.cols();
+  EXPECT_NEAR(R, 3, 0.03);
+  EXPECT_NEAR(r, 1, 0.01);
+}
+
+// W is scale-invariant and the time step is read in edge lengths: the
+// result on a copy scaled by 1e-3 or 1e3 is the result scaled, to roundoff
+// carried through the solver (1e-6 of an edge).
+TEST(DenoiseTest, SameScaleGivesTheSameResultUpToScale) {
+  const TriangleMesh noisy = WithNormalNoise(Icosphere(3), 0.2, 6);
+  const double h =
+      SummarizeEdgeLengths(noisy.positions, noisy.triangles).median;
+  for (bool fixed_time : {false, true}) {
+    DenoiseOptions options;
+    if (fixed_time) options.scale = 0.8;
+    const Eigen::Matrix3Xd reference = DenoiseClosed(noisy, options);
+    for (double factor : {1e-3, 1e3}) {
+      TriangleMesh scaled = noisy;
+      scaled.positions *= factor;
+      const Eigen::Matrix3Xd x = DenoiseClosed(scaled, options) / factor;
+      EXPECT_LT((x - reference).cwiseAbs().maxCoeff(), 1e-6 * h)
+          << "factor " << factor << (fixed_time ? ", fixed time" : "");
+    }
+  }
+}
+
+// Held vertices stay, and with some held the volume is not rescaled.
+TEST(DenoiseTest, HeldVerticesStay) {
+  const TriangleMesh noisy = WithNormalNoise(Icosphere(3), 0.2, 7);
+  const WillmoreEnergy energy(BuildTopology(noisy), EnergyOptions());
+  std::vector<char> fixed(noisy.num_vertices(), 0);
+  for (int v = 0; v < noisy.num_vertices(); v += 3) fixed[v] = 1;
+  Eigen::Matrix3Xd x = noisy.positions;
+  const DenoiseSummary summary = Denoise(energy, noisy.triangles, fixed,
+                                         DenoiseOptions(), StoppingRules(), &x);
+  for (int v = 0; v < noisy.num_vertices(); ++v) {
+    if (fixed[v]) {
+      EXPECT_EQ(x.col(v), noisy.positions.col(v)) << v;
+    }
+  }
+  EXPECT_FALSE(summary.volume_rescaled);
+  EXPECT_LT(MeanSphereDistance(x), MeanSphereDistance(noisy.positions));
+}
+
+TEST(DenoiseTest, InvalidOptionsAreNamed) {
+  std::string why;
+  DenoiseOptions options;
+  EXPECT_TRUE(ValidateDenoiseOptions(options, &why));
+  options.scale = -1;
+  EXPECT_FALSE(ValidateDenoiseOptions(options, &why));
+  EXPECT_NE(why.find("scale"), std::string::npos);
+  options = DenoiseOptions();
+  options.discrepancy = 0;
+  EXPECT_FALSE(ValidateDenoiseOptions(options, &why));
+  options = DenoiseOptions();
+  options.noise = NAN;
+  EXPECT_FALSE(ValidateDenoiseOptions(options, &why));
+  options = DenoiseOptions();
+  options.steps = 0;
+  EXPECT_FALSE(ValidateDenoiseOptions(options, &why));
+}
+
+}  // namespace
+}  // namespace willmore
