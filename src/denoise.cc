@@ -10,46 +10,60 @@
 #include <cstring>
 #include <string>
 
-#include "willmore/mean_curvature_flow.h"
 #include "willmore/mesh_measures.h"
 
 namespace willmore {
 namespace {
 
-// F of denoise.h over the free vertices: one parameter per vertex (its
-// offset along the normal) or three (its displacement).
+// F of denoise.h over the free vertices.  Each vertex moves in the frame
+// (n, t1, t2) of its normal: one parameter (along n) when the tangential
+// stiffness is infinite, else three, the data term's tangential part
+// weighted by the stiffness.
 class DenoisingObjective : public ceres::FirstOrderFunction {
  public:
   DenoisingObjective(const WillmoreEnergy& energy, std::vector<int> free,
                      const Eigen::Matrix3Xd& noisy,
                      const Eigen::Matrix3Xd& base,
-                     const Eigen::Matrix3Xd* normals,
-                     const Eigen::VectorXd& weights, double tau, double unit)
+                     const Eigen::Matrix3Xd& normals,
+                     const Eigen::VectorXd& weights, double tau, double unit,
+                     double tangential_stiffness)
       : energy_(energy),
         free_(std::move(free)),
         noisy_(noisy),
         base_(base),
-        normals_(normals),
         weights_(weights),
         inverse_tau_(1 / tau),
         unit_(unit),
-        scratch_(base) {}
-
-  int NumParameters() const override {
-    return static_cast<int>(free_.size()) * (normals_ ? 1 : 3);
+        tangential_stiffness_(tangential_stiffness),
+        per_vertex_(std::isinf(tangential_stiffness) ? 1 : 3),
+        scratch_(base) {
+    frames_.resize(free_.size());
+    for (size_t i = 0; i < free_.size(); ++i) {
+      const Eigen::Vector3d n = normals.col(free_[i]);
+      Eigen::Vector3d axis = Eigen::Vector3d::Zero();
+      int smallest = 0;
+      n.cwiseAbs().minCoeff(&smallest);
+      axis[smallest] = 1;
+      const Eigen::Vector3d t1 = n.cross(axis).normalized();
+      frames_[i].col(0) = n;
+      frames_[i].col(1) = t1;
+      frames_[i].col(2) = n.cross(t1);
+    }
   }
 
-  // x = base + N s (or base + s) at the free vertices.
+  int NumParameters() const override {
+    return static_cast<int>(free_.size()) * per_vertex_;
+  }
+
+  // x = base + unit (frame) s at the free vertices.
   void Scatter(const double* s, Eigen::Matrix3Xd* x) const {
     for (size_t i = 0; i < free_.size(); ++i) {
-      const int v = free_[i];
-      if (normals_) {
-        x->col(v) = base_.col(v) + unit_ * s[i] * normals_->col(v);
-      } else {
-        x->col(v) =
-            base_.col(v) +
-            unit_ * Eigen::Vector3d(s[3 * i], s[3 * i + 1], s[3 * i + 2]);
+      Eigen::Vector3d step = frames_[i].col(0) * s[per_vertex_ * i];
+      if (per_vertex_ == 3) {
+        step +=
+            frames_[i].col(1) * s[3 * i + 1] + frames_[i].col(2) * s[3 * i + 2];
       }
+      x->col(free_[i]) = base_.col(free_[i]) + unit_ * step;
     }
   }
 
@@ -61,18 +75,24 @@ class DenoisingObjective : public ceres::FirstOrderFunction {
     double data = 0, W_gradient_squared = 0;
     for (size_t i = 0; i < free_.size(); ++i) {
       const int v = free_[i];
-      const Eigen::Vector3d d = scratch_.col(v) - noisy_.col(v);
+      Eigen::Vector3d d = scratch_.col(v) - noisy_.col(v);
       const double w = weights_[v] * inverse_tau_;
-      data += 0.5 * w * d.squaredNorm();
+      // P d, P = n n^T + stiffness (I - n n^T) with tangential motion;
+      // without it d is along n (or, anchored to the input, the identity
+      // keeps the whole distance).
+      Eigen::Vector3d Pd = d;
+      if (per_vertex_ == 3) {
+        const Eigen::Vector3d n = frames_[i].col(0);
+        const double along = n.dot(d);
+        Pd = along * n + tangential_stiffness_ * (d - along * n);
+      }
+      data += 0.5 * w * d.dot(Pd);
       if (!gradient) continue;
       const Eigen::Vector3d g = gradient_.col(v);
       W_gradient_squared += g.squaredNorm();
-      if (normals_) {
-        gradient[i] = unit_ * normals_->col(v).dot(g + w * d);
-      } else {
-        for (int c = 0; c < 3; ++c)
-          gradient[3 * i + c] = unit_ * (g[c] + w * d[c]);
-      }
+      const Eigen::Vector3d total = g + w * Pd;
+      for (int k = 0; k < per_vertex_; ++k)
+        gradient[per_vertex_ * i + k] = unit_ * frames_[i].col(k).dot(total);
     }
     *cost = W + data;
     if (gradient) {
@@ -101,12 +121,14 @@ class DenoisingObjective : public ceres::FirstOrderFunction {
   std::vector<int> free_;
   const Eigen::Matrix3Xd& noisy_;
   const Eigen::Matrix3Xd& base_;
-  const Eigen::Matrix3Xd* normals_;
   const Eigen::VectorXd& weights_;
   double inverse_tau_;
   // The parameters are offsets in this unit (the median edge), so that
   // LBFGS takes the same steps on a scaled copy of the mesh.
   double unit_;
+  double tangential_stiffness_;
+  int per_vertex_;
+  std::vector<Eigen::Matrix3d> frames_;
   mutable Eigen::Matrix3Xd scratch_;
   mutable Eigen::Matrix3Xd gradient_;
   mutable std::vector<double> last_;
@@ -191,6 +213,8 @@ bool ValidateDenoiseOptions(const DenoiseOptions& options, std::string* why) {
     *why = "the discrepancy factor must be > 0";
   } else if (!(options.first_step > 0) || !std::isfinite(options.first_step)) {
     *why = "the first step must be > 0 edge lengths";
+  } else if (!(options.tangential_stiffness > 0)) {
+    *why = "the tangential stiffness must be > 0 (inf: normal motion only)";
   } else if (options.max_steps <= 0) {
     *why = "the number of denoising steps must be > 0";
   } else if (options.steps <= 0) {
@@ -234,11 +258,10 @@ bool BackwardEulerStep(
     const Eigen::Matrix3Xd& anchor, std::chrono::steady_clock::time_point start,
     Eigen::Matrix3Xd* base, DenoiseSummary* result) {
   SolveSummary& summary = result->solve;
-  Eigen::Matrix3Xd normals;
-  if (options.normal_motion) normals = VertexNormals(*base, triangles);
-  auto* objective = new DenoisingObjective(
-      energy, free, anchor, *base, options.normal_motion ? &normals : nullptr,
-      weights, tau, result->median_edge);
+  const Eigen::Matrix3Xd normals = VertexNormals(*base, triangles);
+  auto* objective =
+      new DenoisingObjective(energy, free, anchor, *base, normals, weights, tau,
+                             result->median_edge, options.tangential_stiffness);
   std::vector<double> parameters(objective->NumParameters(), 0.0);
   ceres::GradientProblem problem(objective);  // takes ownership
   ceres::GradientProblemSolver::Options o;
@@ -275,7 +298,7 @@ bool BackwardEulerStep(
   return true;
 }
 
-// The area-weighted root-mean-square distance between two states.
+// The root-mean-square distance between two states, vertices weighted.
 double RmsDisplacement(const Eigen::Matrix3Xd& a, const Eigen::Matrix3Xd& b,
                        const Eigen::VectorXd& weights) {
   double sum = 0;
@@ -365,12 +388,11 @@ DenoiseSummary Denoise(const WillmoreEnergy& energy,
   }
   const double h = MedianEdgeLength(noisy, triangles);
   result.median_edge = h;
-  // m_v: the barycentric area over its mean, so that the data term is an
-  // integral over the surface and does not depend on the sampling.
-  Eigen::VectorXd weights = LumpedMass(noisy, triangles);
-  const double mean_area =
-      weights.sum() / std::max<Eigen::Index>(1, weights.size());
-  if (mean_area > 0) weights /= mean_area;
+  // One weight per vertex, as W counts one W_v per vertex: weighting the
+  // data term by vertex area instead left small triangles to W, which
+  // moved them farther (spot 0.083 h from the truth against 0.077 h,
+  // camel-head 0.140 h against 0.120 h; tools/denoise_benchmark).
+  const Eigen::VectorXd weights = Eigen::VectorXd::Ones(noisy.cols());
   summary.initial_W = energy.Evaluate(noisy);
   summary.termination = "CONVERGENCE";
 

@@ -216,6 +216,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadCall{"DenoiseTakesNoFlowSteps",
                 "denoise --input=$D/ico.obj --output=$D/out.ply --steps=5",
                 "--steps does not apply to 'willmore denoise'"},
+        BadCall{"DenoiseZeroTangentialStiffness",
+                "denoise --input=$D/ico.obj --output=$D/out.ply "
+                "--tangential_stiffness=0",
+                "--tangential_stiffness must be > 0"},
         BadCall{"RenderColourUnknown",
                 "denoise --input=$D/ico.obj --output=$D/out.ply "
                 "--render_colour=pink",
@@ -503,8 +507,34 @@ TEST_F(CliTest, RestoreAndDenoiseRun) {
                   EnclosedVolume(sphere.positions, sphere.triangles),
               1, 1e-9);
   EXPECT_GT((denoised.positions - sphere.positions).norm(), 0);
-  EXPECT_NE(testing::ReadText(folder_ + "/d.json").find("\"volume_rescaled\": true"),
-            std::string::npos);
+  EXPECT_NE(
+      testing::ReadText(folder_ + "/d.json").find("\"volume_rescaled\": true"),
+      std::string::npos);
+  // Inside a selection only: the vertices outside the ball stay, some inside
+  // move, and with vertices held the volume is not rescaled.
+  const Eigen::Vector3d centre = sphere.positions.col(0);
+  const Result local =
+      RunWillmore("denoise --input=" + folder_ + "/s.obj --output=" + folder_ +
+                      "/l.obj --report=" + folder_ +
+                      "/l.json --free_sphere=" + std::to_string(centre.x()) +
+                      "," + std::to_string(centre.y()) + "," +
+                      std::to_string(centre.z()) + ",0.6",
+                  folder_);
+  ASSERT_EQ(local.status, 0) << local.err;
+  const TriangleMesh patch = ReadMesh(folder_ + "/l.obj");
+  int inside_moved = 0;
+  for (int v = 0; v < sphere.num_vertices(); ++v) {
+    const bool inside = (sphere.positions.col(v) - centre).norm() <= 0.6;
+    const bool moved_v = patch.positions.col(v) != sphere.positions.col(v);
+    if (!inside) {
+      EXPECT_FALSE(moved_v) << v;
+    }
+    inside_moved += inside && moved_v;
+  }
+  EXPECT_GT(inside_moved, 0);
+  EXPECT_NE(
+      testing::ReadText(folder_ + "/l.json").find("\"volume_rescaled\": false"),
+      std::string::npos);
 }
 
 // W sees circles, not lengths: fairing the elephant's 106 holes lowers W by

@@ -106,8 +106,10 @@ TEST(DenoiseTest, NoisyTorusKeepsItsRadii) {
 }
 
 // W is scale-invariant and the time step is read in edge lengths: the
-// result on a copy scaled by 1e-3 or 1e3 is the result scaled, to roundoff
-// carried through the solver (1e-6 of an edge).
+// result on a copy scaled by 1e-3 or 1e3 is the result scaled, up to the
+// solver's tolerance (roundoff can move a stop by an LBFGS iteration:
+// measured up to 1e-4 of an edge).  A time step not read in edge lengths
+// would change the result by a good part of the noise (0.2 edges) here.
 TEST(DenoiseTest, SameScaleGivesTheSameResultUpToScale) {
   const TriangleMesh noisy = WithNormalNoise(Icosphere(3), 0.2, 6);
   const double h =
@@ -115,12 +117,14 @@ TEST(DenoiseTest, SameScaleGivesTheSameResultUpToScale) {
   for (bool fixed_time : {false, true}) {
     DenoiseOptions options;
     if (fixed_time) options.scale = 0.8;
+    // Along the normals only in one of the two, to cover both kinds of step.
+    if (fixed_time) options.tangential_stiffness = INFINITY;
     const Eigen::Matrix3Xd reference = DenoiseClosed(noisy, options);
     for (double factor : {1e-3, 1e3}) {
       TriangleMesh scaled = noisy;
       scaled.positions *= factor;
       const Eigen::Matrix3Xd x = DenoiseClosed(scaled, options) / factor;
-      EXPECT_LT((x - reference).cwiseAbs().maxCoeff(), 1e-6 * h)
+      EXPECT_LT((x - reference).cwiseAbs().maxCoeff(), 1e-3 * h)
           << "factor " << factor << (fixed_time ? ", fixed time" : "");
     }
   }
@@ -144,6 +148,28 @@ TEST(DenoiseTest, HeldVerticesStay) {
   EXPECT_LT(MeanSphereDistance(x), MeanSphereDistance(noisy.positions));
 }
 
+// Along the normals only (infinite tangential stiffness) each vertex stays
+// on the line through its noisy position along its noisy normal in the
+// first step: with one fixed step, every displacement is parallel to the
+// input's normal.
+TEST(DenoiseTest, InfiniteTangentialStiffnessMovesAlongTheNormals) {
+  const TriangleMesh noisy = WithNormalNoise(Icosphere(3), 0.2, 8);
+  DenoiseOptions options;
+  options.tangential_stiffness = INFINITY;
+  options.scale = 0.5;
+  options.steps = 1;
+  options.keep_volume = false;
+  const Eigen::Matrix3Xd x = DenoiseClosed(noisy, options);
+  const Eigen::Matrix3Xd n = VertexNormals(noisy.positions, noisy.triangles);
+  double largest = 0;
+  for (int v = 0; v < x.cols(); ++v) {
+    const Eigen::Vector3d d = x.col(v) - noisy.positions.col(v);
+    largest = std::max(largest, d.norm());
+    EXPECT_LT(d.cross(n.col(v)).norm(), 1e-12 * (1 + d.norm())) << v;
+  }
+  EXPECT_GT(largest, 0);
+}
+
 TEST(DenoiseTest, InvalidOptionsAreNamed) {
   std::string why;
   DenoiseOptions options;
@@ -160,6 +186,10 @@ TEST(DenoiseTest, InvalidOptionsAreNamed) {
   options = DenoiseOptions();
   options.steps = 0;
   EXPECT_FALSE(ValidateDenoiseOptions(options, &why));
+  options = DenoiseOptions();
+  options.tangential_stiffness = 0;
+  EXPECT_FALSE(ValidateDenoiseOptions(options, &why));
+  EXPECT_NE(why.find("tangential"), std::string::npos);
 }
 
 }  // namespace

@@ -75,6 +75,9 @@ DEFINE_double(function_tolerance, 1e-5,
               "with --scales: DenoiseOptions::function_tolerance");
 DEFINE_double(first_step, 0.3, "with --scales: DenoiseOptions::first_step");
 DEFINE_bool(flow, true, "with --scales: DenoiseOptions::flow");
+DEFINE_double(tangential_stiffness, 10,
+              "with --scales: DenoiseOptions::tangential_stiffness (inf: "
+              "along the normals only)");
 DEFINE_bool(baselines, true, "run the baselines' sweeps");
 DEFINE_bool(variants, false,
             "extra Willmore rows: fixed time in 1, 4 and 8 steps (flowing "
@@ -373,6 +376,7 @@ void RunCase(const std::string& name, const std::string& noise_spec,
       options.scale = std::stod(scale);
       options.steps = std::stoi(count);
       options.discrepancy = FLAGS_discrepancy;
+      options.tangential_stiffness = FLAGS_tangential_stiffness;
       options.max_iterations = FLAGS_max_iterations;
       options.function_tolerance = FLAGS_function_tolerance;
       options.first_step = FLAGS_first_step;
@@ -393,7 +397,7 @@ void RunCase(const std::string& name, const std::string& noise_spec,
       options.flow = true;
     }
     options = DenoiseOptions();
-    options.normal_motion = false;
+    options.tangential_stiffness = 1;
     options.steps = 1;
     x = WillmoreDenoise(noisy, options, &seconds);
     add("willmore", "free motion", x, seconds);

@@ -1,34 +1,37 @@
-// Willmore denoising: one backward-Euler step of Willmore flow from the
-// noisy surface, taken along the vertex normals, at a time step the user
-// reads in edge lengths, with the enclosed volume held.
+// Willmore denoising: backward-Euler steps of Willmore flow from the noisy
+// surface, each vertex moving in the frame of its normal, for as long as it
+// takes to move the surface as far as the noise, with the enclosed volume
+// held.  Every length is read in median edge lengths h.
 //
-// The step minimises
+// Each step, from x_t, minimises
 //
-//   F(s) = W(x0 + N s) + (1 / (2 tau)) sum_v m_v |x_v - x0_v|^2,
-//   tau = (scale h)^2,
+//   F(x) = W(x) + (1 / (2 tau)) sum_v d_v^T P_v d_v,   d_v = x_v - x_t,v,
+//   P_v = n_v n_v^T + k (I - n_v n_v^T),
 //
-// over one scalar s_v per free vertex: x_v = b_v + s_v n_v moves vertex v
-// along the line through its base point b_v (at first the noisy position
-// x0_v) in the direction of its unit area-weighted normal n_v.  h is the
-// median edge length of the input and m_v the barycentric vertex area over
-// its mean, so F, and with it the result, does not change when the mesh is
-// scaled (W is scale-invariant) or refined (m_v and h follow the sampling).
+// over the free vertices, with n_v the unit area-weighted normal at x_t and
+// k the tangential stiffness (infinite: one unknown per vertex, along n_v).
+// Like W, a sum of one W_v per vertex, the data term counts every vertex
+// once.  The first step has tau = (first_step h)^2; tau doubles each step
+// until the RMS distance to the input reaches the noise (the discrepancy
+// principle: the noise given, or estimated from the mesh), and the last
+// step is cut back to land there.  Or, with `scale`, a fixed time.
 //
 // Why this form, measured by tools/denoise_benchmark against the truth:
-// - A backward-Euler step is stiff: the data term anchors the smooth modes,
+// - Backward-Euler steps are stiff: the data term anchors the smooth modes,
 //   while the noise, whose W-curvature grows as 1 / h^2, is damped first.
-//   Many flow steps instead let the global shape drift toward a rounder
-//   Willmore surface (a spot that grew by 9.6%).
-// - W sees circles, not lengths: left free, vertices slide tangentially
-//   and triangles degenerate.  Moving along the normals alone keeps every
-//   triangle of the input's shape up to the noise removed.
-// - The data term is the proximal term of a backward-Euler step with
-//   dt = tau, so its Hessian is at least I / tau and the step's condition
-//   number is bounded independently of the mesh size: LBFGS converges in a
-//   bounded number of iterations, and the cost is linear in the vertices.
-// - `normal_updates` re-linearises: the normals of the result replace the
-//   noisy ones, and the step is taken again from the result, still anchored
-//   to x0.
+//   Letting the flow run on instead lets the global shape drift toward a
+//   rounder Willmore surface (a spot that grew by 9.6%, bob_small pushed
+//   0.4 h off the truth at scale 3): the discrepancy stop serves both bob
+//   and the sphere, which no fixed time does.
+// - W sees circles, not lengths: weakly held, vertices slide tangentially
+//   and triangles degenerate; a stiff tangential term lets W lower the part
+//   of it that comes from the sampling (the clean spot has W = 570, the
+//   clean camel-head 11519) without moving vertices off the surface.
+// - The data term is the proximal term of a backward-Euler step, so its
+//   Hessian is at least I / tau and the step's condition number is bounded
+//   independently of the mesh size: LBFGS converges in a bounded number of
+//   iterations, and the cost is linear in the vertices.  The unknowns are
+//   in units of h, so a scaled copy of the mesh takes the same steps.
 // - W is scale-invariant, so a closed mesh with nothing held is rescaled
 //   about its centroid to its input's enclosed volume at no cost in W.
 #ifndef WILLMORE_DENOISE_H_
@@ -52,7 +55,7 @@ struct DenoiseOptions {
   // the time tau), else all to the noisy input (one Tikhonov step).
   bool flow = true;
   // The discrepancy principle: backward-Euler steps of sqrt(tau) =
-  // first_step h, doubling, until the area-weighted RMS distance to the
+  // first_step h, doubling, until the RMS distance over the vertices to the
   // input reaches `discrepancy` times the noise: `noise` median edges if
   // > 0, else EstimateNormalNoise's estimate.  At most max_steps steps; the
   // last is cut back to land on the target.
@@ -60,8 +63,16 @@ struct DenoiseOptions {
   double discrepancy = 1;
   double first_step = 0.3;
   int max_steps = 12;
-  // Move each vertex along its normal only (else in all three directions).
-  bool normal_motion = true;
+  // Each vertex moves in the frame of its normal, the data term's
+  // tangential part weighted by this stiffness: infinity moves along the
+  // normals only, 1 is the isotropic backward-Euler step.  W sees circles,
+  // not lengths: with a weak tangential term (0.03-0.1) it slides vertices
+  // until triangles degenerate (spot 0.098 h from the truth, max 1.4 h).
+  // On meshes with thin triangles a little sliding lets W lower its
+  // sampling part without moving off the surface: at 0.2 h noise, spot
+  // comes to 0.066 h with 10 against 0.077 h along the normals alone,
+  // camel-head 0.098 h against 0.120 h (tools/denoise_benchmark).
+  double tangential_stiffness = 10;
   // Rescale a closed mesh with nothing held to its input's volume.
   bool keep_volume = true;
   // LBFGS iterations per step, and its relative tolerance on F: a step

@@ -130,10 +130,11 @@ const std::vector<Command>& Commands() {
        "[--boundary=fixed|free]\n"
        "       [--free_vertices=FILE | --free_faces=FILE | "
        "--free_sphere=x,y,z,r | --free_property=NAME]",
-       "Backward-Euler steps of Willmore flow, each vertex moving along its "
-       "normal,\n"
-       "min W(x) + |x - x_t|^2_M / (2 tau) with the step doubling from "
-       "tau = (0.3 h)^2\n"
+       "Backward-Euler steps of Willmore flow, each vertex moving in its "
+       "normal's frame,\n"
+       "min W(x) + |x - x_t|^2_P / (2 tau) (tangential moves "
+       "--tangential_stiffness times dearer),\n"
+       "with the step doubling from tau = (0.3 h)^2\n"
        "(h the median edge), until the surface has moved as far (RMS) as the "
        "noise\n"
        "estimated in it (--noise to give it in edge lengths; --scale=S for a "
@@ -149,7 +150,7 @@ const std::vector<Command>& Commands() {
               "max_iterations", "max_time", "num_threads", "singular_sin",
               "report", "trace", "render", "render_colour", "render_before",
               "repair", "overwrite", "scale", "noise", "discrepancy",
-              "time_steps", "normal_motion", "keep_volume"},
+              "time_steps", "tangential_stiffness", "keep_volume"},
              selection}),
        &RunDenoiseCommand},
       {"fill", "fill holes: triangulate, refine, and Willmore-fair with G1",

@@ -24,9 +24,11 @@ DEFINE_double(discrepancy, 1,
               "the noise.");
 DEFINE_int32(time_steps, 2,
              "denoise with --scale > 0: the number of backward-Euler steps.");
-DEFINE_bool(normal_motion, true,
-            "denoise: move each vertex along its normal only (W sees circles, "
-            "not lengths: free vertices slide and triangles degenerate).");
+DEFINE_double(tangential_stiffness, 10,
+              "denoise: how much more a tangential move costs than a normal "
+              "one (inf: along the normals only; 1: isotropic).  W sees "
+              "circles, not lengths: weakly held vertices slide and "
+              "triangles degenerate.");
 DEFINE_bool(keep_volume, true,
             "denoise: rescale a closed mesh with nothing held to its input's "
             "enclosed volume (W is scale-invariant).");
@@ -42,7 +44,7 @@ int RunDenoiseCommand() {
   options.noise = FLAGS_noise;
   options.discrepancy = FLAGS_discrepancy;
   options.steps = FLAGS_time_steps;
-  options.normal_motion = FLAGS_normal_motion;
+  options.tangential_stiffness = FLAGS_tangential_stiffness;
   options.keep_volume = FLAGS_keep_volume;
   if (!gflags::GetCommandLineFlagInfoOrDie("max_iterations").is_default)
     options.max_iterations = FLAGS_max_iterations;
@@ -53,6 +55,8 @@ int RunDenoiseCommand() {
   if (!(FLAGS_discrepancy > 0) || !std::isfinite(FLAGS_discrepancy))
     throw UsageError("--discrepancy must be > 0");
   if (FLAGS_time_steps <= 0) throw UsageError("--time_steps must be > 0");
+  if (!(FLAGS_tangential_stiffness > 0))
+    throw UsageError("--tangential_stiffness must be > 0 (inf: normals only)");
   if (FLAGS_max_iterations <= 0)
     throw UsageError("--max_iterations must be > 0");
   std::string why;
