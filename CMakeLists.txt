@@ -85,6 +85,7 @@ add_library(willmore_core
   src/evolver_format.cc
   src/bilaplace_preconditioner.cc
   src/denoise.cc
+  src/solve_region.cc
   src/classical_smoothing.cc
 )
 target_include_directories(willmore_core PUBLIC

@@ -433,9 +433,14 @@ DenoiseSummary Denoise(const WillmoreEnergy& energy,
         result.tau += std::clamp(alpha, 0.0, 1.0) * tau;
         break;
       }
+      // At rest before the target (a surface near a Willmore critical
+      // point, whose residual noise W no longer sees): a step that adds
+      // less than 1% of the target ends the flow.
+      const bool at_rest = next_moved - moved < 0.01 * target;
       base = next;
       moved = next_moved;
       result.tau += tau;
+      if (at_rest) break;
       tau *= 2;
       if (k + 1 == options.max_steps) {
         summary.termination = "NO_CONVERGENCE";

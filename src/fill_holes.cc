@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "willmore/mesh_measures.h"
+#include "willmore/solve_region.h"
 
 namespace willmore {
 
@@ -34,8 +35,11 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
   if (options.fair && any_new) {
     std::vector<char> fixed(result.new_vertex.size());
     for (size_t v = 0; v < fixed.size(); ++v) fixed[v] = !result.new_vertex[v];
-    result.fairing = Minimize(energy, fixed, options.solver, options.rules,
-                              &result.mesh.positions);
+    // Only the patches and the rings around them enter the solve: the
+    // fairing's cost follows the holes, not the mesh (solve_region.h).
+    result.fairing = MinimizeOverFreeRegion(
+        result.mesh, energy, options.energy, fixed, options.solver,
+        options.rules, &result.mesh.positions);
   } else {
     result.fairing.termination = "CONVERGENCE";
     result.fairing.message =

@@ -406,8 +406,9 @@ void RunCase(const std::string& name, const std::string& noise_spec,
 
 void RunSpeed() {
   std::printf(
-      "| vertices | denoise (s) | us a vertex | solves | evaluations | "
-      "d->truth mean: noisy / result (h) |\n|---|---|---|---|---|---|\n");
+      "| vertices | denoise (s) | us a vertex | steps | evaluations | "
+      "noise / moved (h) | d->truth mean: noisy / result (h) | ending "
+      "|\n|---|---|---|---|---|---|---|---|\n");
   for (const std::string& size : Split(FLAGS_speed_sizes)) {
     const int n = std::stoi(size);
     // A torus with R/r = 3 sampled on a grid of (n/100)x(100) vertices,
@@ -439,10 +440,11 @@ void RunSpeed() {
       before += torus_distance(noisy.positions.col(v)) / h / x.cols();
       after += torus_distance(x.col(v)) / h / x.cols();
     }
-    std::printf("| %d | %.3f | %.2f | %d | %d | %.3f / %.3f |\n",
-                noisy.num_vertices(), seconds,
-                1e6 * seconds / noisy.num_vertices(), summary.solves,
-                summary.solve.jacobian_evaluations, before, after);
+    std::printf(
+        "| %d | %.3f | %.2f | %d | %d | %.3f / %.3f | %.3f / %.3f | %s |\n",
+        noisy.num_vertices(), seconds, 1e6 * seconds / noisy.num_vertices(),
+        summary.solves, summary.solve.jacobian_evaluations, summary.noise / h,
+        summary.moved / h, before, after, summary.solve.termination.c_str());
     std::fflush(stdout);
   }
 }

@@ -12,6 +12,7 @@
 #include "solve_flags.h"
 #include "willmore/json_writer.h"
 #include "willmore/minimizer.h"
+#include "willmore/solve_region.h"
 #include "willmore/topology.h"
 #include "willmore/vertex_constraints.h"
 #include "willmore/vertex_selection.h"
@@ -95,8 +96,13 @@ int RunMinimization(const std::string& command_name,
   }
   InstallInterruptHandlers();
   TriangleMesh result = input;
+  // On the region the free vertices touch, when that is exact and smaller
+  // (solve_region.h): a restoration costs what its region costs.
+  bool restricted = false;
   const SolveSummary summary =
-      Minimize(energy, fixed, solver, rules, &result.positions);
+      MinimizeOverFreeRegion(input, energy, energy_options, fixed, solver,
+                             rules, &result.positions, &restricted);
+  if (restricted) LOG(INFO) << "solved over the free vertices' region alone";
   WriteResults(*FindCommand(command_name), input, topology, energy, result,
                summary);
   return PrintOutcome(FLAGS_output, result, topology, energy, summary);
