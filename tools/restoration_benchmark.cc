@@ -15,10 +15,15 @@
 //           both integrators: W, time, and the change of its size, with
 //           both integrators: W, time, and the change of its size
 //
+// scaling   the same three holes filled in noisy tori of 10k and 1M
+//           vertices (--scaling_sizes): the fairing's time should follow
+//           the holes, not the mesh
+//
 // Times are of the library calls (reading the mesh excluded).
 #include <gflags/gflags.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -30,10 +35,14 @@
 #include "willmore/mesh_distance.h"
 #include "willmore/mesh_io.h"
 #include "willmore/mesh_measures.h"
+#include "willmore/shapes.h"
 #include "willmore/vertex_constraints.h"
 
 DEFINE_string(cases, "shark,elephant,sphere,bunny", "comma-separated cases");
 DEFINE_string(meshes, "../shared/meshes", "folder of the shared meshes");
+DEFINE_string(scaling_sizes, "10000,1000000",
+              "scaling: vertex counts of the tori the same three holes are "
+              "cut into");
 
 namespace willmore {
 namespace {
@@ -154,6 +163,63 @@ void DenoiseBunny(const std::string& path) {
 }  // namespace
 }  // namespace willmore
 
+namespace willmore {
+namespace {
+
+// The same three holes (8 x 8 vertices of the grid, 36-edge loops) cut into
+// noisy tori R/r = 3 of each size: the fill's cost should follow the holes.
+void FillScaling() {
+  std::stringstream sizes(FLAGS_scaling_sizes);
+  std::string size;
+  while (std::getline(sizes, size, ',')) {
+    const int n = std::stoi(size);
+    const int minor = static_cast<int>(std::lround(std::sqrt(n / 3.0)));
+    const int major = n / minor;
+    TriangleMesh torus = TorusOfRevolution(3, 1, minor, major);
+    PerturbVertices(1e-3 / std::sqrt(n / 1e4), 7, &torus);
+    // Vertex (a, b) is a * minor + b... whichever the layout, remove the
+    // triangles with all corners in an 8 x 8 block of indices at three
+    // places around the axis.
+    std::vector<char> remove(torus.num_triangles(), 0);
+    for (int hole = 0; hole < 3; ++hole) {
+      const int first_major = hole * major / 3;
+      for (int f = 0; f < torus.num_triangles(); ++f) {
+        bool inside = true;
+        for (int c = 0; c < 3; ++c) {
+          const int v = torus.triangles(c, f);
+          const int around = v / minor, tube = v % minor;
+          inside = inside && around >= first_major &&
+                   around < first_major + 8 && tube >= 2 && tube < 10;
+        }
+        if (inside) remove[f] = 1;
+      }
+    }
+    const TriangleMesh holed = RemoveTriangles(torus, remove);
+    const MeshTopology topology = BuildTopology(holed);
+    std::vector<int> loops;
+    for (int l = 0; l < topology.num_boundary_loops(); ++l) loops.push_back(l);
+    const auto start = std::chrono::steady_clock::now();
+    const FillResult result = FillHoles(holed, topology, loops, FillOptions());
+    const double seconds = Seconds(start);
+    const double fairing =
+        result.fairing.trace.empty() ? 0 : result.fairing.trace.back().wall_time;
+    std::ostringstream notes;
+    notes << loops.size() << " holes of " << topology.boundary_loops[0].size()
+          << " edges, " << result.mesh.num_vertices() - holed.num_vertices()
+          << " new vertices, triangulation " << result.triangulation_seconds
+          << " s, fairing " << fairing << " s (first record at "
+          << result.fairing.trace.front().wall_time << " s, "
+          << result.fairing.trace.size() - 1 << " iterations, "
+          << result.fairing.residual_evaluations << " evaluations, "
+          << result.fairing.termination << ")";
+    Row("scaling fill " + size, result.mesh.num_vertices(), seconds,
+        result.fairing.initial_W, result.fairing.final_W, notes.str());
+  }
+}
+
+}  // namespace
+}  // namespace willmore
+
 int main(int argc, char** argv) {
   gflags::ParseCommandLineFlags(&argc, &argv, true);
   willmore::KeepLargeAllocationsOnTheHeap();
@@ -172,6 +238,8 @@ int main(int argc, char** argv) {
                        m + "elephant.off");
       } else if (name == "sphere") {
         willmore::DenoiseSphere(m + "sphere-noisy.obj");
+      } else if (name == "scaling") {
+        willmore::FillScaling();
       } else if (name == "bunny") {
         willmore::DenoiseBunny(m + "stanford-bunny-zipper.obj");
       } else {
