@@ -53,6 +53,33 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
   return result;
 }
 
+int FindOuterBorder(const TriangleMesh& mesh, const MeshTopology& topology,
+                    double area_fraction, double* spanned_fraction) {
+  if (spanned_fraction) *spanned_fraction = 0;
+  const int num_loops = topology.num_boundary_loops();
+  if (num_loops == 0) return -1;
+  int longest = 0;
+  size_t total = 0;
+  for (int l = 0; l < num_loops; ++l) {
+    total += topology.boundary_loops[l].size();
+    if (topology.boundary_loops[l].size() >
+        topology.boundary_loops[longest].size()) {
+      longest = l;
+    }
+  }
+  const std::vector<int>& loop = topology.boundary_loops[longest];
+  if (2 * loop.size() <= total) return -1;
+  Eigen::Vector3d vector_area = Eigen::Vector3d::Zero();
+  for (size_t s = 0; s < loop.size(); ++s) {
+    vector_area += mesh.positions.col(loop[s]).cross(
+        mesh.positions.col(loop[(s + 1) % loop.size()]));
+  }
+  const double area = SurfaceArea(mesh.positions, mesh.triangles);
+  const double fraction = area > 0 ? 0.5 * vector_area.norm() / area : 0;
+  if (spanned_fraction) *spanned_fraction = fraction;
+  return fraction >= area_fraction ? longest : -1;
+}
+
 double LargestDihedralJump(const MeshTopology& original, int loop,
                            const TriangleMesh& mesh,
                            const MeshTopology& filled) {

@@ -220,6 +220,10 @@ INSTANTIATE_TEST_SUITE_P(
                 "denoise --input=$D/ico.obj --output=$D/out.ply "
                 "--tangential_stiffness=0",
                 "--tangential_stiffness must be > 0"},
+        BadCall{"FillBorderAreaOutOfRange",
+                "fill --input=$D/hexagon.off --output=$D/out.ply "
+                "--border_area=2",
+                "--border_area must be in [0, 1]"},
         BadCall{"RenderColourUnknown",
                 "denoise --input=$D/ico.obj --output=$D/out.ply "
                 "--render_colour=pink",
@@ -639,6 +643,68 @@ TEST_F(CliTest, FillClosesTheChosenHolesOnly) {
         "\"result_energy\"", "\"trace\"", "\"triangulation_time\""}) {
     EXPECT_NE(text.str().find(key), std::string::npos) << key;
   }
+}
+
+// An open grid (a scan's outer border) with two inner holes: by default the
+// holes are filled and the border stays open, said on stderr and in the
+// report; naming the border's loop in --holes fills it too.
+TEST_F(CliTest, FillLeavesTheOuterBorderOfAnOpenGridOpen) {
+  const int n = 20;
+  TriangleMesh grid;
+  grid.positions.resize(3, n * n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      // A gentle bump, so that the fill has something to follow.
+      const double x = i - 9.5, y = j - 9.5;
+      grid.positions.col(i * n + j) =
+          Eigen::Vector3d(x, y, 3 * std::exp(-(x * x + y * y) / 60));
+    }
+  }
+  std::vector<Eigen::Vector3i> faces;
+  auto in_hole = [](int i, int j) {
+    return (i >= 4 && i < 7 && j >= 4 && j < 7) ||
+           (i >= 12 && i < 15 && j >= 11 && j < 14);
+  };
+  for (int i = 0; i + 1 < n; ++i) {
+    for (int j = 0; j + 1 < n; ++j) {
+      if (in_hole(i, j)) continue;
+      const int a = i * n + j, b = a + n, c = a + n + 1, d = a + 1;
+      faces.emplace_back(a, b, c);
+      faces.emplace_back(a, c, d);
+    }
+  }
+  grid.triangles.resize(3, faces.size());
+  for (size_t f = 0; f < faces.size(); ++f) grid.triangles.col(f) = faces[f];
+  WriteMesh(folder_ + "/grid.obj", grid);
+  const MeshTopology input_topology = BuildTopology(ReadMesh(folder_ + "/grid.obj"));
+  ASSERT_EQ(input_topology.num_boundary_loops(), 3);
+  int border = 0;
+  for (int l = 0; l < 3; ++l) {
+    if (input_topology.boundary_loops[l].size() == 4 * (n - 1)) border = l;
+  }
+  const Result r = RunWillmore(
+      "fill --input=" + folder_ + "/grid.obj --output=" + folder_ +
+          "/filled.obj --report=" + folder_ + "/r.json",
+      folder_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("loop " + std::to_string(border) +
+                       " (76 edges, spanning"),
+            std::string::npos)
+      << r.err;
+  const MeshTopology filled =
+      BuildTopology(ReadMesh(folder_ + "/filled.obj"));
+  ASSERT_EQ(filled.num_boundary_loops(), 1);
+  EXPECT_EQ(filled.boundary_loops[0].size(), 4u * (n - 1));
+  EXPECT_NE(testing::ReadText(folder_ + "/r.json")
+                .find("\"border_loop\": " + std::to_string(border)),
+            std::string::npos);
+  // Named, the border is filled like any loop: no boundary is left.
+  const Result all = RunWillmore(
+      "fill --input=" + folder_ + "/grid.obj --output=" + folder_ +
+          "/closed.obj --holes=0,1,2 --max_iterations=20",
+      folder_);
+  ASSERT_EQ(all.status, 0) << all.err;
+  EXPECT_TRUE(BuildTopology(ReadMesh(folder_ + "/closed.obj")).is_closed());
 }
 
 TEST_F(CliTest, FlagfilePathsResolveAgainstTheProjectRoot) {

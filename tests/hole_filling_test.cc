@@ -197,5 +197,34 @@ TEST(MeshDistanceTest, PointTriangleDistanceMatchesClosedForms) {
   }
 }
 
+// The outer border of an open surface against a hole in a closed one.
+TEST(FindOuterBorderTest, BordersSpanTheSurfaceHolesDoNot) {
+  // A spherical patch with a hole: its outer border spans almost all of it.
+  const TriangleMesh patch = SphericalHexagon(12, 5, 1.2);
+  const MeshTopology patch_topology = BuildTopology(patch);
+  double spanned = 0;
+  const int border = FindOuterBorder(patch, patch_topology, 0.4, &spanned);
+  ASSERT_GE(border, 0);
+  EXPECT_EQ(patch_topology.boundary_loops[border].size(), 72u);
+  EXPECT_GT(spanned, 0.9);
+  // A cap z > 0.6 cut from the unit sphere: the hole spans 0.64 pi of the
+  // remaining 4 pi - 0.8 pi, about 0.2.
+  const TriangleMesh sphere = Icosphere(3);
+  std::vector<char> remove(sphere.num_triangles(), 0);
+  for (int f = 0; f < sphere.num_triangles(); ++f) {
+    bool above = true;
+    for (int c = 0; c < 3; ++c)
+      above = above && sphere.positions(2, sphere.triangles(c, f)) > 0.6;
+    remove[f] = above;
+  }
+  const TriangleMesh holed = RemoveTriangles(sphere, remove);
+  const MeshTopology holed_topology = BuildTopology(holed);
+  ASSERT_EQ(holed_topology.num_boundary_loops(), 1);
+  EXPECT_EQ(FindOuterBorder(holed, holed_topology, 0.4, &spanned), -1);
+  EXPECT_NEAR(spanned, 0.64 / 3.2, 0.05);
+  // A closed mesh has none.
+  EXPECT_EQ(FindOuterBorder(sphere, BuildTopology(sphere)), -1);
+}
+
 }  // namespace
 }  // namespace willmore

@@ -35,6 +35,17 @@ struct FillResult {
   double triangulation_seconds = 0;  // triangulation and refinement
 };
 
+// The loop that is plainly the outer border of an open surface (an open
+// scan, a disk) rather than a hole in it, or -1: the longest loop, when it
+// holds more boundary edges than all the other loops together and the area
+// it spans (the norm of its vector area, (1/2) |sum p_i x p_{i+1}|) is at
+// least `area_fraction` of the surface's area.  A hole in a closed surface
+// spans a small part of it (the sphere cap z > 0.6 of data/sphere-hole.off
+// 0.20); a border spans about all of it (a disk 1, a hemisphere 0.5).
+int FindOuterBorder(const TriangleMesh& mesh, const MeshTopology& topology,
+                    double area_fraction = 0.4,
+                    double* spanned_fraction = nullptr);
+
 // Fills the listed loops of `mesh` (whose topology is `topology`).  Throws
 // std::runtime_error for a hole that cannot be triangulated.
 FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,

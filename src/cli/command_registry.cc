@@ -164,7 +164,13 @@ const std::vector<Command>& Commands() {
        "minimisation of W over\n"
        "the new vertices with everything else held (G1 to the surroundings). "
        " The log and\n"
-       "the report list each hole's loop number, length and new vertices.",
+       "the report list each hole's loop number, length and new vertices.  "
+       "With --holes=all the\n"
+       "outer border of an open surface (the longest loop, holding most "
+       "boundary edges and\n"
+       "spanning at least --border_area of its area) stays open; the log "
+       "and the report's\n"
+       "border_loop name it.",
        join({minimization, {"input",          "output",
                             "solver",         "residual",
                             "boundary",       "target_W",
@@ -175,6 +181,7 @@ const std::vector<Command>& Commands() {
                             "report",         "trace",
                             "repair",         "overwrite",
                             "holes",          "max_hole_edges",
+                            "border_area",
                             "refine",         "fair",
                             "render",         "render_before",
                             "render_colour"}}),

@@ -22,6 +22,11 @@ DEFINE_int32(max_hole_edges, 0,
 DEFINE_string(holes, "all",
               "fill: 'all', or a comma-separated list of boundary loop "
               "numbers (0-based, as the log lists them).");
+DEFINE_double(border_area, 0.4,
+              "fill: with --holes=all, leave open the longest loop when it "
+              "holds most boundary edges and spans at least this fraction "
+              "of the surface's area (the outer border of a scan); 0 fills "
+              "every loop.");
 DEFINE_bool(refine, true,
             "fill: refine each patch to the edge density around its hole "
             "(Liepa 2003).");
@@ -33,11 +38,14 @@ namespace willmore {
 namespace cli {
 namespace {
 
-std::vector<int> ChooseHoles(const MeshTopology& topology) {
+// `border` (or -1) is left out of 'all'; named in a list, it is filled.
+std::vector<int> ChooseHoles(const MeshTopology& topology, int border) {
   const int num_loops = topology.num_boundary_loops();
   std::vector<int> candidates;
   if (FLAGS_holes == "all") {
-    for (int loop = 0; loop < num_loops; ++loop) candidates.push_back(loop);
+    for (int loop = 0; loop < num_loops; ++loop) {
+      if (loop != border) candidates.push_back(loop);
+    }
   } else {
     std::stringstream stream(FLAGS_holes);
     std::string item;
@@ -80,6 +88,8 @@ std::vector<int> ChooseHoles(const MeshTopology& topology) {
 int RunFillCommand() {
   if (FLAGS_max_hole_edges < 0)
     throw UsageError("--max_hole_edges must be >= 0");
+  if (!(FLAGS_border_area >= 0 && FLAGS_border_area <= 1))
+    throw UsageError("--border_area must be in [0, 1]");
   const bool automatic = FLAGS_solver.empty() || FLAGS_solver == "auto";
   SolverOptions solver =
       SolverOptionsFromFlags(automatic ? "semi-implicit" : FLAGS_solver);
@@ -94,11 +104,31 @@ int RunFillCommand() {
   energy_options.num_threads = FLAGS_num_threads;
   CheckFreeLoops(energy_options, input_topology.num_boundary_loops());
   const WillmoreEnergy input_energy(input_topology, energy_options);
-  const std::vector<int> holes = ChooseHoles(input_topology);
+  // An open scan's outer border is not a hole: filling it would close the
+  // scan behind itself (a 1285-edge border gave a 13k-vertex patch).
+  double spanned = 0;
+  const int border =
+      FLAGS_holes == "all" && FLAGS_border_area > 0
+          ? FindOuterBorder(input, input_topology, FLAGS_border_area, &spanned)
+          : -1;
+  const std::vector<int> holes = ChooseHoles(input_topology, border);
   if (holes.empty()) {
-    throw UsageError(FLAGS_input + ": no hole to fill (" +
-                     std::to_string(input_topology.num_boundary_loops()) +
-                     " boundary loops; see --holes and --max_hole_edges)");
+    throw UsageError(
+        FLAGS_input + ": no hole to fill (" +
+        std::to_string(input_topology.num_boundary_loops()) +
+        " boundary loops" +
+        (border >= 0 ? ", loop " + std::to_string(border) +
+                           " taken as the outer border"
+                     : std::string()) +
+        "; see --holes and --max_hole_edges)");
+  }
+  if (border >= 0) {
+    LOG(WARNING) << FLAGS_input << ": loop " << border << " ("
+                 << input_topology.boundary_loops[border].size()
+                 << " edges, spanning " << spanned
+                 << " of the surface's area) is taken as the outer border "
+                    "and left open; --holes="
+                 << border << " fills it";
   }
   if (automatic) {
     // Measured on mech-holes-shark.off: preconditioned LBFGS reaches
@@ -146,6 +176,12 @@ int RunFillCommand() {
       *FindCommand("fill"), input, input_topology, input_energy, result,
       topology, energy, summary, [&](JsonWriter* json) {
         json->Key("triangulation_time").Number(triangulation_time);
+        json->Key("border_loop");
+        if (border >= 0) {
+          json->Integer(border);
+        } else {
+          json->Null();
+        }
         json->Key("holes").BeginArray();
         for (const HolePatch& patch : patches) {
           json->BeginObject();
