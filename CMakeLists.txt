@@ -86,6 +86,7 @@ add_library(willmore_core
   src/bilaplace_preconditioner.cc
   src/denoise.cc
   src/solve_region.cc
+  src/restoration.cc
   src/classical_smoothing.cc
 )
 target_include_directories(willmore_core PUBLIC

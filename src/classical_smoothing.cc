@@ -1,5 +1,7 @@
 #include "willmore/classical_smoothing.h"
 
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
 
@@ -143,6 +145,84 @@ void BilateralNormalFilter(const Eigen::Matrix3Xi& t, double sigma_s,
           old.col(v) + move / static_cast<double>(vertex_faces[v].size());
     }
   }
+}
+
+bool BiLaplacianFair(const Eigen::Matrix3Xi& t, const std::vector<char>& fixed,
+                     LaplacianWeights weights, Eigen::Matrix3Xd* positions) {
+  const Eigen::Matrix3Xd& x = *positions;
+  const int n = static_cast<int>(x.cols());
+  // L as a sparse matrix (rows: vertices), with zero row sums.
+  std::vector<Eigen::Triplet<double>> entries;
+  Eigen::VectorXd area = Eigen::VectorXd::Zero(n);
+  if (weights == LaplacianWeights::kCotangent) {
+    for (int f = 0; f < t.cols(); ++f) {
+      const double a = 0.5 * (x.col(t(1, f)) - x.col(t(0, f)))
+                                 .cross(x.col(t(2, f)) - x.col(t(0, f)))
+                                 .norm();
+      for (int c = 0; c < 3; ++c) {
+        area[t(c, f)] += a / 3;
+        // The angle at corner c weighs the opposite edge.
+        const int p = t(c, f), q = t((c + 1) % 3, f), r = t((c + 2) % 3, f);
+        const Eigen::Vector3d u = x.col(q) - x.col(p), w = x.col(r) - x.col(p);
+        const double cot = u.dot(w) / std::max(u.cross(w).norm(), 1e-300);
+        entries.emplace_back(q, r, 0.5 * cot);
+        entries.emplace_back(r, q, 0.5 * cot);
+        entries.emplace_back(q, q, -0.5 * cot);
+        entries.emplace_back(r, r, -0.5 * cot);
+      }
+    }
+  } else {
+    const auto neighbours = VertexNeighbours(t, n);
+    for (int v = 0; v < n; ++v) {
+      area[v] = 1;
+      const double w = 1.0 / std::max<size_t>(1, neighbours[v].size());
+      for (int u : neighbours[v]) {
+        entries.emplace_back(v, u, w);
+        entries.emplace_back(v, v, -w);
+      }
+    }
+  }
+  Eigen::SparseMatrix<double> L(n, n);
+  L.setFromTriplets(entries.begin(), entries.end());
+  if (weights == LaplacianWeights::kCotangent) {
+    Eigen::VectorXd inverse_area(n);
+    for (int v = 0; v < n; ++v)
+      inverse_area[v] = area[v] > 0 ? 1 / area[v] : 0;
+    // The entries hold (1/2)(cot alpha + cot beta); times 1 / A_v this is
+    // (1 / (2 A_v)) (cot alpha + cot beta).
+    L = inverse_area.asDiagonal() * L;
+  }
+  const Eigen::SparseMatrix<double> B = L * L;
+  std::vector<int> index(n, -1);
+  int num_free = 0;
+  for (int v = 0; v < n; ++v) {
+    if (!IsFixed(fixed, v)) index[v] = num_free++;
+  }
+  if (num_free == 0) return true;
+  std::vector<Eigen::Triplet<double>> system;
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(num_free, 3);
+  for (int k = 0; k < B.outerSize(); ++k) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(B, k); it; ++it) {
+      const int row = index[it.row()];
+      if (row < 0) continue;
+      const int column = index[it.col()];
+      if (column >= 0) {
+        system.emplace_back(row, column, it.value());
+      } else {
+        rhs.row(row) -= it.value() * x.col(it.col()).transpose();
+      }
+    }
+  }
+  Eigen::SparseMatrix<double> A(num_free, num_free);
+  A.setFromTriplets(system.begin(), system.end());
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(A);
+  if (lu.info() != Eigen::Success) return false;
+  const Eigen::MatrixXd y = lu.solve(rhs);
+  if (lu.info() != Eigen::Success || !y.allFinite()) return false;
+  for (int v = 0; v < n; ++v) {
+    if (index[v] >= 0) positions->col(v) = y.row(index[v]).transpose();
+  }
+  return true;
 }
 
 }  // namespace willmore

@@ -99,14 +99,14 @@ SolveRegion ExtractSolveRegion(const TriangleMesh& mesh,
   return region;
 }
 
-SolveSummary MinimizeOverFreeRegion(const TriangleMesh& mesh,
-                                    const WillmoreEnergy& energy,
-                                    const EnergyOptions& energy_options,
-                                    const std::vector<char>& fixed,
-                                    const SolverOptions& options,
-                                    const StoppingRules& rules,
-                                    Eigen::Matrix3Xd* positions,
-                                    bool* restricted, double max_fraction) {
+SolveSummary SolveOverFreeRegion(const TriangleMesh& mesh,
+                                 const WillmoreEnergy& energy,
+                                 const EnergyOptions& energy_options,
+                                 const std::vector<char>& fixed,
+                                 const StoppingRules& rules,
+                                 const FreeVertexSolve& solve,
+                                 Eigen::Matrix3Xd* positions, bool* restricted,
+                                 double max_fraction) {
   if (restricted) *restricted = false;
   const bool any_free_loop =
       energy.boundary() == BoundaryMode::kFree ||
@@ -114,13 +114,13 @@ SolveSummary MinimizeOverFreeRegion(const TriangleMesh& mesh,
                  energy_options.free_loops.end(), true) > 0;
   const bool any_fixed = std::count(fixed.begin(), fixed.end(), 1) > 0;
   if (any_free_loop || !any_fixed) {
-    return Minimize(energy, fixed, options, rules, positions);
+    return solve(energy, mesh.triangles, fixed, rules, positions);
   }
   TriangleMesh current = mesh;
   current.positions = *positions;
   SolveRegion region = ExtractSolveRegion(current, fixed);
   if (region.mesh.num_vertices() > max_fraction * mesh.num_vertices()) {
-    return Minimize(energy, fixed, options, rules, positions);
+    return solve(energy, mesh.triangles, fixed, rules, positions);
   }
   if (restricted) *restricted = true;
   const MeshTopology topology = BuildTopology(region.mesh);
@@ -133,8 +133,9 @@ SolveSummary MinimizeOverFreeRegion(const TriangleMesh& mesh,
                       region_energy.Evaluate(region.mesh.positions);
   StoppingRules region_rules = rules;
   region_rules.target_W = rules.target_W - rest;
-  SolveSummary summary = Minimize(region_energy, region.fixed, options,
-                                  region_rules, &region.mesh.positions);
+  SolveSummary summary =
+      solve(region_energy, region.mesh.triangles, region.fixed, region_rules,
+            &region.mesh.positions);
   for (IterationRecord& record : summary.trace) record.W += rest;
   summary.initial_W += rest;
   summary.final_W += rest;
@@ -143,6 +144,22 @@ SolveSummary MinimizeOverFreeRegion(const TriangleMesh& mesh,
       positions->col(region.mesh_vertex[s]) = region.mesh.positions.col(s);
   }
   return summary;
+}
+
+SolveSummary MinimizeOverFreeRegion(const TriangleMesh& mesh,
+                                    const WillmoreEnergy& energy,
+                                    const EnergyOptions& energy_options,
+                                    const std::vector<char>& fixed,
+                                    const SolverOptions& options,
+                                    const StoppingRules& rules,
+                                    Eigen::Matrix3Xd* positions,
+                                    bool* restricted, double max_fraction) {
+  return SolveOverFreeRegion(
+      mesh, energy, energy_options, fixed, rules,
+      [&options](const WillmoreEnergy& e, const Eigen::Matrix3Xi&,
+                 const std::vector<char>& f, const StoppingRules& r,
+                 Eigen::Matrix3Xd* x) { return Minimize(e, f, options, r, x); },
+      positions, restricted, max_fraction);
 }
 
 }  // namespace willmore

@@ -83,5 +83,34 @@ TEST(ClassicalSmoothingTest, BothRemoveHeightNoiseAndKeepTheBorder) {
   }
 }
 
+// The bi-Laplacian of a linear function vanishes (cotan weights at every
+// interior vertex; uniform ones on this regular grid away from the border),
+// so the fair of a noisy patch of a plane, held two rings deep, is the
+// plane itself.
+TEST(BiLaplacianFairTest, APlanePatchComesBackFlat) {
+  Eigen::Matrix3Xd x;
+  Eigen::Matrix3Xi t;
+  std::vector<char> border;
+  FlatGrid(16, &x, &t, &border);
+  std::vector<char> fixed(x.cols(), 1);
+  for (int i = 4; i < 12; ++i) {
+    for (int j = 4; j < 12; ++j) fixed[i * 16 + j] = 0;
+  }
+  Eigen::Matrix3Xd noisy = x;
+  AddHeightNoise(0.3, fixed, &noisy);
+  ASSERT_GT(RmsHeight(noisy), 0.05);
+  for (const auto weights :
+       {LaplacianWeights::kCotangent, LaplacianWeights::kUniform}) {
+    Eigen::Matrix3Xd y = noisy;
+    ASSERT_TRUE(BiLaplacianFair(t, fixed, weights, &y));
+    EXPECT_LT(y.row(2).cwiseAbs().maxCoeff(), 1e-9);
+    for (int v = 0; v < x.cols(); ++v) {
+      if (fixed[v]) {
+        EXPECT_EQ(y.col(v), noisy.col(v));
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace willmore

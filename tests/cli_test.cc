@@ -224,6 +224,14 @@ INSTANTIATE_TEST_SUITE_P(
                 "fill --input=$D/hexagon.off --output=$D/out.ply "
                 "--border_area=2",
                 "--border_area must be in [0, 1]"},
+        BadCall{"RestoreZeroRounds",
+                "restore --input=$D/ico.obj --output=$D/out.ply "
+                "--free_sphere=0,0,1,0.5 --restore_rounds=0",
+                "--restore_rounds must be > 0"},
+        BadCall{"RestoreSolverNeedsFreeMotion",
+                "restore --input=$D/ico.obj --output=$D/out.ply "
+                "--free_sphere=0,0,1,0.5 --solver=lm",
+                "--solver=lm applies to restore with --along_normals=false"},
         BadCall{"RenderColourUnknown",
                 "denoise --input=$D/ico.obj --output=$D/out.ply "
                 "--render_colour=pink",
@@ -730,7 +738,7 @@ TEST_F(CliTest, EveryShippedConfigParses) {
   for (const char* config :
        {"sphere", "cathead-fixed", "cathead-free", "torus", "pipe",
         "shark-fill", "elephant-fill", "hexagon-hole-fill", "sphere-hole-fill",
-        "spot-restore", "bunny-denoise", "angel-denoise", "elephant-denoise",
+        "spot-restore", "bunny-restore", "bunny-denoise", "angel-denoise", "elephant-denoise",
         "compare-ico4"}) {
     const std::string path =
         std::string(WILLMORE_DATA_DIR) + "/../configs/" + config + ".flags";

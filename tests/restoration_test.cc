@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "test_util.h"
 #include "willmore/flow.h"
@@ -13,6 +14,9 @@
 #include "willmore/minimizer.h"
 #include "willmore/shapes.h"
 #include "willmore/topology.h"
+#include "willmore/classical_smoothing.h"
+#include "willmore/mesh_distance.h"
+#include "willmore/restoration.h"
 #include "willmore/vertex_selection.h"
 
 namespace willmore {
@@ -203,6 +207,106 @@ TEST(MeanCurvatureFlowTest, ShrinksASphereAtTheSmoothRate) {
     ASSERT_TRUE(ImplicitMeanCurvatureStep(sphere.triangles, dt, {}, &x));
   const double radius = x.colwise().norm().mean();
   EXPECT_NEAR(radius, std::sqrt(1 - 4 * 50 * dt), 0.01);
+}
+
+// The smallest triangle angle at the free vertices, in degrees.
+double SmallestFreeAngle(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xi& t,
+                         const std::vector<char>& fixed) {
+  double smallest = M_PI;
+  for (int f = 0; f < t.cols(); ++f) {
+    if (fixed[t(0, f)] && fixed[t(1, f)] && fixed[t(2, f)]) continue;
+    for (int c = 0; c < 3; ++c) {
+      const Eigen::Vector3d u = x.col(t((c + 1) % 3, f)) - x.col(t(c, f));
+      const Eigen::Vector3d w = x.col(t((c + 2) % 3, f)) - x.col(t(c, f));
+      smallest = std::min(smallest, std::atan2(u.cross(w).norm(), u.dot(w)));
+    }
+  }
+  return smallest * 180 / M_PI;
+}
+
+// A cap z > 0.6 of the unit icosphere, pushed out by a bump, is restored to
+// the sphere (the round sphere is a Willmore surface): every free vertex
+// ends within 2% of an edge of it, the triangles stay sound, and the
+// solve converges over the cap's region alone.
+TEST(RestoreAlongNormalsTest, SphereCapComesBackToTheSphere) {
+  TriangleMesh sphere = Icosphere(4);
+  const double h =
+      SummarizeEdgeLengths(sphere.positions, sphere.triangles).median;
+  std::vector<char> fixed(sphere.num_vertices(), 1);
+  for (int v = 0; v < sphere.num_vertices(); ++v) {
+    const double z = sphere.positions(2, v);
+    if (z > 0.6) {
+      fixed[v] = 0;
+      sphere.positions.col(v) *= 1 + 0.2 * (z - 0.6);  // the bump
+    }
+  }
+  const MeshTopology topology = BuildTopology(sphere);
+  const WillmoreEnergy energy(topology, EnergyOptions());
+  Eigen::Matrix3Xd x = sphere.positions;
+  const SolveSummary summary =
+      RestoreAlongNormals(sphere, energy, EnergyOptions(), fixed,
+                          RestorationOptions(), StoppingRules(), &x);
+  EXPECT_EQ(summary.termination, "CONVERGENCE") << summary.message;
+  double largest = 0, damaged = 0;
+  for (int v = 0; v < x.cols(); ++v) {
+    if (fixed[v]) continue;
+    largest = std::max(largest, std::abs(x.col(v).norm() - 1));
+    damaged = std::max(damaged, std::abs(sphere.positions.col(v).norm() - 1));
+  }
+  EXPECT_LT(largest, 0.02 * h) << "damage was " << damaged / h << " h";
+  EXPECT_GT(SmallestFreeAngle(x, sphere.triangles, fixed), 30);
+  EXPECT_LT(summary.final_W, summary.initial_W);
+  EXPECT_NEAR(summary.final_W, energy.Evaluate(x), 1e-9 * summary.final_W);
+}
+
+// A noisy patch of Spot (0.1 h along the normals, 7% of the diagonal
+// around vertex 1000): the restoration is closer to the clean surface than
+// both bi-Laplacian fairs of the region (measured: 0.055 h against 0.061 h
+// uniform and 0.093 h cotan), with no edge collapse and the smallest angle
+// at least half the input's.
+TEST(RestoreAlongNormalsTest, NoisyPatchCloserThanTheBiLaplacianFair) {
+  const TriangleMesh truth =
+      ReadMesh(std::string(WILLMORE_DATA_DIR) + "/spot.obj");
+  const MeshTopology topology = BuildTopology(truth);
+  const double h =
+      SummarizeEdgeLengths(truth.positions, truth.triangles).median;
+  const Eigen::Vector3d centre = truth.positions.col(1000);
+  const double radius = 0.07 * BoundingBoxDiagonal(truth.positions);
+  std::vector<char> fixed(truth.num_vertices(), 1);
+  TriangleMesh noisy = truth;
+  std::mt19937 random(3);
+  std::normal_distribution<double> gaussian(0, 0.1 * h);
+  int num_free = 0;
+  for (int v = 0; v < truth.num_vertices(); ++v) {
+    if ((truth.positions.col(v) - centre).norm() > radius) continue;
+    fixed[v] = 0;
+    ++num_free;
+    noisy.positions.col(v) +=
+        gaussian(random) * noisy.positions.col(v).normalized();
+  }
+  ASSERT_GT(num_free, 20);
+  const SurfaceDistance distance(truth);
+  auto mean_distance = [&](const Eigen::Matrix3Xd& x) {
+    double sum = 0;
+    for (int v = 0; v < x.cols(); ++v)
+      if (!fixed[v]) sum += distance(x.col(v));
+    return sum / num_free;
+  };
+  const WillmoreEnergy energy(topology, EnergyOptions());
+  Eigen::Matrix3Xd x = noisy.positions;
+  const SolveSummary summary =
+      RestoreAlongNormals(noisy, energy, EnergyOptions(), fixed,
+                          RestorationOptions(), StoppingRules(), &x);
+  EXPECT_NE(summary.termination, "EDGE_COLLAPSE");
+  const double restored = mean_distance(x);
+  for (const auto weights :
+       {LaplacianWeights::kCotangent, LaplacianWeights::kUniform}) {
+    Eigen::Matrix3Xd y = noisy.positions;
+    ASSERT_TRUE(BiLaplacianFair(truth.triangles, fixed, weights, &y));
+    EXPECT_LT(restored, mean_distance(y));
+  }
+  EXPECT_GE(SmallestFreeAngle(x, truth.triangles, fixed),
+            0.5 * SmallestFreeAngle(noisy.positions, truth.triangles, fixed));
 }
 
 }  // namespace

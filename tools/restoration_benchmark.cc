@@ -15,6 +15,9 @@
 //           both integrators: W, time, and the change of its size, with
 //           both integrators: W, time, and the change of its size
 //
+// patches   restore noisy and scarred patches of camel-head, spot, the
+//           elephant and the bunny, beside the bi-Laplacian fair of the
+//           same region
 // scaling   the same three holes filled in noisy tori of 10k and 1M
 //           vertices (--scaling_sizes): the fairing's time should follow
 //           the holes, not the mesh
@@ -24,6 +27,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <random>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -35,11 +39,16 @@
 #include "willmore/mesh_distance.h"
 #include "willmore/mesh_io.h"
 #include "willmore/mesh_measures.h"
+#include "willmore/classical_smoothing.h"
+#include "willmore/restoration.h"
 #include "willmore/shapes.h"
+#include "willmore/solve_region.h"
 #include "willmore/vertex_constraints.h"
 
 DEFINE_string(cases, "shark,elephant,sphere,bunny", "comma-separated cases");
 DEFINE_string(meshes, "../shared/meshes", "folder of the shared meshes");
+DEFINE_double(patch_radius, 0.07,
+              "patches: the free sphere's radius, a fraction of the diagonal");
 DEFINE_string(scaling_sizes, "10000,1000000",
               "scaling: vertex counts of the tori the same three holes are "
               "cut into");
@@ -166,6 +175,129 @@ void DenoiseBunny(const std::string& path) {
 namespace willmore {
 namespace {
 
+double SmallestAngleAt(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xi& t,
+                       const std::vector<char>& fixed) {
+  double smallest = M_PI;
+  for (int f = 0; f < t.cols(); ++f) {
+    if (fixed[t(0, f)] && fixed[t(1, f)] && fixed[t(2, f)]) continue;
+    for (int c = 0; c < 3; ++c) {
+      const Eigen::Vector3d p = x.col(t(c, f));
+      const Eigen::Vector3d u = x.col(t((c + 1) % 3, f)) - p;
+      const Eigen::Vector3d w = x.col(t((c + 2) % 3, f)) - p;
+      smallest = std::min(smallest, std::atan2(u.cross(w).norm(), u.dot(w)));
+    }
+  }
+  return smallest * 180 / M_PI;
+}
+
+// Restoring a damaged patch with a known truth: a free sphere of
+// FLAGS_patch_radius of the diagonal around a vertex, the patch moved by
+// noise along the normals (0.1 h, 0.3 h; h the median edge, seed 3) or by a
+// smooth bump of 2 h (a scar).  Rows: the cotan and uniform bi-Laplacian
+// fairs of the same region (what CGAL's PMP::fair does) and `restore`'s
+// default (W along the normals from the uniform bi-Laplacian start,
+// willmore/restoration.h) and the former one (dogleg on the chord residual
+// over free positions), with the mean and
+// largest distance of the free vertices to the clean surface in h, the
+// smallest angle of the triangles at free vertices, and the ending.
+void RestorePatches(const std::string& name, const std::string& path,
+                    int centre_vertex) {
+  const TriangleMesh truth = ReadMesh(path);
+  const MeshTopology topology = BuildTopology(truth);
+  const double h =
+      SummarizeEdgeLengths(truth.positions, truth.triangles).median;
+  const double radius =
+      FLAGS_patch_radius * BoundingBoxDiagonal(truth.positions);
+  const Eigen::Vector3d centre = truth.positions.col(centre_vertex);
+  std::vector<char> fixed(truth.num_vertices(), 1);
+  int num_free = 0;
+  for (int v = 0; v < truth.num_vertices(); ++v) {
+    if ((truth.positions.col(v) - centre).norm() <= radius &&
+        !topology.is_boundary_vertex(v)) {
+      fixed[v] = 0;
+      ++num_free;
+    }
+  }
+  const SurfaceDistance distance(truth);
+  const Eigen::Matrix3Xd normals = [&] {
+    Eigen::Matrix3Xd n = Eigen::Matrix3Xd::Zero(3, truth.num_vertices());
+    const Eigen::Matrix3Xi& t = truth.triangles;
+    for (int f = 0; f < t.cols(); ++f) {
+      const Eigen::Vector3d a = truth.positions.col(t(0, f));
+      const Eigen::Vector3d c = (truth.positions.col(t(1, f)) - a)
+                                    .cross(truth.positions.col(t(2, f)) - a);
+      for (int k = 0; k < 3; ++k) n.col(t(k, f)) += c;
+    }
+    for (int v = 0; v < n.cols(); ++v) n.col(v).normalize();
+    return n;
+  }();
+  for (const std::string damage : {"noise 0.1 h", "noise 0.3 h", "scar 2 h"}) {
+    TriangleMesh damaged = truth;
+    std::mt19937 random(3);
+    std::normal_distribution<double> gaussian(0, 1);
+    for (int v = 0; v < truth.num_vertices(); ++v) {
+      if (fixed[v]) continue;
+      double offset;
+      if (damage == "scar 2 h") {
+        const double r = (truth.positions.col(v) - centre).norm() / radius;
+        offset = 2 * h * std::pow(1 - r * r, 2);
+      } else {
+        offset = (damage == "noise 0.1 h" ? 0.1 : 0.3) * h * gaussian(random);
+      }
+      damaged.positions.col(v) += offset * normals.col(v);
+    }
+    auto report = [&](const std::string& method, const Eigen::Matrix3Xd& x,
+                      double seconds, const std::string& ending) {
+      double mean = 0, largest = 0;
+      for (int v = 0; v < x.cols(); ++v) {
+        if (fixed[v]) continue;
+        const double d = distance(x.col(v)) / h;
+        mean += d / num_free;
+        largest = std::max(largest, d);
+      }
+      std::printf("| %s | %s | %d | %s | %.3f / %.3f | %.2f (input %.2f) | "
+                  "%.3f | %s |\n",
+                  name.c_str(), damage.c_str(), num_free, method.c_str(), mean,
+                  largest, SmallestAngleAt(x, truth.triangles, fixed),
+                  SmallestAngleAt(damaged.positions, truth.triangles, fixed),
+                  seconds, ending.c_str());
+      std::fflush(stdout);
+    };
+    report("damaged", damaged.positions, 0, "-");
+    for (const auto weights :
+         {LaplacianWeights::kCotangent, LaplacianWeights::kUniform}) {
+      Eigen::Matrix3Xd x = damaged.positions;
+      const auto start = std::chrono::steady_clock::now();
+      const bool ok = BiLaplacianFair(truth.triangles, fixed, weights, &x);
+      report(weights == LaplacianWeights::kCotangent
+                 ? "bi-Laplacian fair, cotan"
+                 : "bi-Laplacian fair, uniform",
+             x, Seconds(start), ok ? "solved" : "singular");
+    }
+    EnergyOptions energy_options;
+    const WillmoreEnergy energy(topology, energy_options);
+    SolverOptions solver;
+    solver.solver = SolverKind::kDogleg;  // restore's auto choice
+    StoppingRules rules;                  // restore's defaults
+    Eigen::Matrix3Xd x = damaged.positions;
+    const auto start = std::chrono::steady_clock::now();
+    const SolveSummary summary = MinimizeOverFreeRegion(
+        damaged, energy, energy_options, fixed, solver, rules, &x);
+    report("W over free positions (dogleg; the former restore)", x,
+           Seconds(start),
+           summary.termination + " after " +
+               std::to_string(summary.trace.size() - 1) + ", W " +
+               std::to_string(energy.Evaluate(x)));
+    Eigen::Matrix3Xd y = damaged.positions;
+    const auto begin = std::chrono::steady_clock::now();
+    const SolveSummary along =
+        RestoreAlongNormals(damaged, energy, energy_options, fixed,
+                            RestorationOptions(), StoppingRules(), &y);
+    report("willmore restore (along the normals)", y, Seconds(begin),
+           along.termination + ", W " + std::to_string(along.final_W));
+  }
+}
+
 // The same three holes (8 x 8 vertices of the grid, 36-edge loops) cut into
 // noisy tori R/r = 3 of each size: the fill's cost should follow the holes.
 void FillScaling() {
@@ -238,6 +370,16 @@ int main(int argc, char** argv) {
                        m + "elephant.off");
       } else if (name == "sphere") {
         willmore::DenoiseSphere(m + "sphere-noisy.obj");
+      } else if (name == "patches") {
+        std::printf(
+            "\n| mesh | damage | free vertices | method | distance to the "
+            "truth mean / max (h) | smallest angle (deg) | seconds | ending "
+            "|\n|---|---|---|---|---|---|---|---|\n");
+        willmore::RestorePatches("camel-head", m + "camel-head.off", 3000);
+        willmore::RestorePatches("spot", m + "spot.obj", 1000);
+        willmore::RestorePatches("elephant", m + "elephant.off", 1200);
+        willmore::RestorePatches("bunny", m + "stanford-bunny-zipper.obj",
+                                 15000);
       } else if (name == "scaling") {
         willmore::FillScaling();
       } else if (name == "bunny") {

@@ -35,6 +35,19 @@ void BilateralNormalFilter(const Eigen::Matrix3Xi& triangles, double sigma_s,
                            const std::vector<char>& fixed,
                            Eigen::Matrix3Xd* positions);
 
+// Bi-Laplacian fairing of the free vertices (fixed[v] == 0), what CGAL's
+// Polygon_mesh_processing::fair does: the free vertices solve
+// L(L(x)) = 0 with everything else held, where
+//   cotan:   L(x)_v = (1 / (2 A_v)) sum_w (cot alpha + cot beta) (x_w - x_v),
+//            A_v the barycentric vertex area (CGAL's default weighting,
+//            cotangents with vertex areas, computed at the given positions);
+//   uniform: L(x)_v = (1 / deg v) sum_w (x_w - x_v).
+// Returns false (positions unchanged) if the system is singular.
+enum class LaplacianWeights { kCotangent, kUniform };
+bool BiLaplacianFair(const Eigen::Matrix3Xi& triangles,
+                     const std::vector<char>& fixed, LaplacianWeights weights,
+                     Eigen::Matrix3Xd* positions);
+
 }  // namespace willmore
 
 #endif  // WILLMORE_CLASSICAL_SMOOTHING_H_

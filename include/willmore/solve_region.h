@@ -17,6 +17,7 @@
 #define WILLMORE_SOLVE_REGION_H_
 
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 #include "willmore/mesh.h"
@@ -35,6 +36,26 @@ struct SolveRegion {
 
 SolveRegion ExtractSolveRegion(const TriangleMesh& mesh,
                                const std::vector<char>& fixed);
+
+// A solve over the free vertices: given an energy, its mesh's triangles, the
+// held vertices, the stopping rules and the positions to change.
+using FreeVertexSolve = std::function<SolveSummary(
+    const WillmoreEnergy& energy, const Eigen::Matrix3Xi& triangles,
+    const std::vector<char>& fixed, const StoppingRules& rules,
+    Eigen::Matrix3Xd* positions)>;
+
+// Runs `solve` on the region of the free vertices of `mesh` at
+// `positions` when that is exact and smaller than `max_fraction` of the
+// mesh's vertices (see MinimizeOverFreeRegion), else on the whole mesh.
+SolveSummary SolveOverFreeRegion(const TriangleMesh& mesh,
+                                 const WillmoreEnergy& energy,
+                                 const EnergyOptions& energy_options,
+                                 const std::vector<char>& fixed,
+                                 const StoppingRules& rules,
+                                 const FreeVertexSolve& solve,
+                                 Eigen::Matrix3Xd* positions,
+                                 bool* restricted = nullptr,
+                                 double max_fraction = 0.5);
 
 // Minimize (minimizer.h) over the free vertices of `mesh` at `positions`,
 // on the region alone when that is exact and smaller than `max_fraction`

@@ -122,8 +122,19 @@ const std::vector<Command>& Commands() {
        "wherever a ring\n"
        "of fixed vertices encloses the region; islands of fixed vertices "
        "inside it are\n"
-       "allowed.  Index files use the mesh file's 0-based numbers, one a line.",
-       join({solve, minimization, selection}), &RunRestoreCommand},
+       "allowed.  Index files use the mesh file's 0-based numbers, one a "
+       "line.  By default\n"
+       "the region starts from its uniform bi-Laplacian fair and W is "
+       "minimised with each\n"
+       "free vertex moving along its normal (--restore_rounds times, the "
+       "normals recomputed),\n"
+       "so the triangles stay sound; --along_normals=false minimises over "
+       "free positions\n"
+       "with --solver.  Either way only the region the free vertices touch "
+       "is solved.",
+       join({solve, minimization, selection,
+             {"along_normals", "restore_rounds"}}),
+       &RunRestoreCommand},
       {"denoise",
        "remove noise by Willmore flow along the normals, volume held",
        "willmore denoise --input=F --output=G [--noise=auto|S] [--scale=S] "

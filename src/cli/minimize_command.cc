@@ -12,6 +12,7 @@
 #include "solve_flags.h"
 #include "willmore/json_writer.h"
 #include "willmore/minimizer.h"
+#include "willmore/restoration.h"
 #include "willmore/solve_region.h"
 #include "willmore/topology.h"
 #include "willmore/vertex_constraints.h"
@@ -34,6 +35,16 @@ DEFINE_double(
     "minimize, restore: the first time step of the semi-implicit "
     "scheme's adaptive flow to a steady state, in units of the squared "
     "mean edge length (so that results scale with the mesh).");
+
+DEFINE_bool(along_normals, true,
+            "restore: from the uniform bi-Laplacian fair of the region, "
+            "minimise W with each free vertex moving along its normal (the "
+            "triangles stay sound); false minimises W over free positions "
+            "with --solver (W sees circles, not lengths: vertices slide "
+            "until an edge collapses).");
+DEFINE_int32(restore_rounds, 3,
+             "restore --along_normals: how often the normals are recomputed "
+             "and W minimised along them again.");
 
 namespace willmore {
 namespace cli {
@@ -78,7 +89,7 @@ int RunMinimization(const std::string& command_name,
   if (std::count(fixed.begin(), fixed.end(), 0) == 0) {
     throw UsageError(FLAGS_input + ": no vertex is free to move");
   }
-  if (automatic) {
+  if (automatic && !(command_name == "restore" && FLAGS_along_normals)) {
     // Chosen by measurement (README, "Choosing a solver"): LBFGS in the
     // bi-Laplace-preconditioned variables is fastest on closed meshes with no
     // cocircular diamond and nothing held (ico4 to W < 1e-7 in 0.06 s, the
@@ -96,13 +107,23 @@ int RunMinimization(const std::string& command_name,
   }
   InstallInterruptHandlers();
   TriangleMesh result = input;
-  // On the region the free vertices touch, when that is exact and smaller
-  // (solve_region.h): a restoration costs what its region costs.
-  bool restricted = false;
-  const SolveSummary summary =
-      MinimizeOverFreeRegion(input, energy, energy_options, fixed, solver,
-                             rules, &result.positions, &restricted);
-  if (restricted) LOG(INFO) << "solved over the free vertices' region alone";
+  SolveSummary summary;
+  if (command_name == "restore" && FLAGS_along_normals) {
+    RestorationOptions restoration;
+    restoration.rounds = FLAGS_restore_rounds;
+    if (!gflags::GetCommandLineFlagInfoOrDie("max_iterations").is_default)
+      restoration.max_iterations = FLAGS_max_iterations;
+    summary = RestoreAlongNormals(input, energy, energy_options, fixed,
+                                  restoration, rules, &result.positions);
+  } else {
+    // On the region the free vertices touch, when that is exact and
+    // smaller (solve_region.h): a restoration costs what its region costs.
+    bool restricted = false;
+    summary = MinimizeOverFreeRegion(input, energy, energy_options, fixed,
+                                     solver, rules, &result.positions,
+                                     &restricted);
+    if (restricted) LOG(INFO) << "solved over the free vertices' region alone";
+  }
   WriteResults(*FindCommand(command_name), input, topology, energy, result,
                summary);
   return PrintOutcome(FLAGS_output, result, topology, energy, summary);
@@ -181,6 +202,12 @@ int RunRestoreCommand() {
         "--free_sphere and --free_property");
   }
   CheckSelectionFlags();
+  if (FLAGS_restore_rounds <= 0)
+    throw UsageError("--restore_rounds must be > 0");
+  if (FLAGS_along_normals && !FLAGS_solver.empty() && FLAGS_solver != "auto") {
+    throw UsageError("--solver=" + FLAGS_solver +
+                     " applies to restore with --along_normals=false");
+  }
   return RunMinimization("restore", FixedVerticesFromFlags);
 }
 

@@ -1,0 +1,59 @@
+#include "willmore/restoration.h"
+
+#include <limits>
+#include <string>
+
+#include "willmore/classical_smoothing.h"
+#include "willmore/denoise.h"
+#include "willmore/solve_region.h"
+
+namespace willmore {
+
+bool ValidateRestorationOptions(const RestorationOptions& options,
+                                std::string* why) {
+  if (options.rounds <= 0) {
+    *why = "the number of restoration rounds must be > 0";
+  } else if (options.max_iterations <= 0) {
+    *why = "the iteration limit of a restoration round must be > 0";
+  } else if (!(options.function_tolerance > 0)) {
+    *why = "the function tolerance must be > 0";
+  } else {
+    return true;
+  }
+  return false;
+}
+
+SolveSummary RestoreAlongNormals(const TriangleMesh& mesh,
+                                 const WillmoreEnergy& energy,
+                                 const EnergyOptions& energy_options,
+                                 const std::vector<char>& fixed,
+                                 const RestorationOptions& options,
+                                 const StoppingRules& rules,
+                                 Eigen::Matrix3Xd* positions) {
+  const double start_W = energy.Evaluate(*positions);
+  SolveSummary summary = SolveOverFreeRegion(
+      mesh, energy, energy_options, fixed, rules,
+      [&options](const WillmoreEnergy& e, const Eigen::Matrix3Xi& triangles,
+                 const std::vector<char>& f, const StoppingRules& r,
+                 Eigen::Matrix3Xd* x) {
+        if (options.bilaplacian_start)
+          BiLaplacianFair(triangles, f, LaplacianWeights::kUniform, x);
+        // A backward-Euler step of infinite time, along the normals, is
+        // the minimisation of W along them.
+        DenoiseOptions along;
+        along.scale = std::numeric_limits<double>::infinity();
+        along.steps = options.rounds;
+        along.flow = true;
+        along.tangential_stiffness = std::numeric_limits<double>::infinity();
+        along.keep_volume = false;
+        along.max_iterations = options.max_iterations;
+        along.function_tolerance = options.function_tolerance;
+        return Denoise(e, triangles, f, along, r, x).solve;
+      },
+      positions);
+  // The damaged input's W, not the start's: what the restoration changed.
+  summary.initial_W = start_W;
+  return summary;
+}
+
+}  // namespace willmore
