@@ -310,7 +310,8 @@ double RmsDisplacement(const Eigen::Matrix3Xd& a, const Eigen::Matrix3Xd& b,
 }  // namespace
 
 double EstimateNormalNoise(const Eigen::Matrix3Xd& positions,
-                           const Eigen::Matrix3Xi& triangles) {
+                           const Eigen::Matrix3Xi& triangles,
+                           const std::vector<char>& sampled) {
   // d_v = <n_v, x_v - (mean of the ring)>: the noise of v less the mean of
   // its ring's, plus the smooth surface's curvature term of order |H| h^2.
   // e = d - (ring mean of d) cancels that term to first order, where the
@@ -343,7 +344,7 @@ double EstimateNormalNoise(const Eigen::Matrix3Xd& positions,
   samples.reserve(n);
   std::vector<std::pair<int, double>> row;  // B's row v, sparse
   for (int v = 0; v < n; ++v) {
-    if (ring[v].empty()) continue;
+    if (ring[v].empty() || (!sampled.empty() && !sampled[v])) continue;
     double e = d[v];
     for (int w : ring[v]) e -= d[w] / static_cast<double>(ring[v].size());
     // Row v of (I - A)^2 = I - 2A + A^2.
@@ -411,8 +412,16 @@ DenoiseSummary Denoise(const WillmoreEnergy& energy,
   } else {
     // The discrepancy principle: flow until the surface has moved as far
     // from the input as the noise that was estimated in it.
-    result.noise = options.noise > 0 ? options.noise * h
-                                     : EstimateNormalNoise(noisy, triangles);
+    // Estimated where the surface may move: a selection of a noisy patch
+    // on a clean mesh has the patch's noise.
+    std::vector<char> sampled;
+    if (free.size() < static_cast<size_t>(noisy.cols())) {
+      sampled.assign(noisy.cols(), 0);
+      for (int v : free) sampled[v] = 1;
+    }
+    result.noise = options.noise > 0
+                       ? options.noise * h
+                       : EstimateNormalNoise(noisy, triangles, sampled);
     const double target = options.discrepancy * result.noise;
     double tau = std::pow(options.first_step * h, 2);
     double moved = 0;

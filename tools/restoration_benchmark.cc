@@ -40,6 +40,7 @@
 #include "willmore/mesh_io.h"
 #include "willmore/mesh_measures.h"
 #include "willmore/classical_smoothing.h"
+#include "willmore/denoise.h"
 #include "willmore/restoration.h"
 #include "willmore/shapes.h"
 #include "willmore/solve_region.h"
@@ -295,6 +296,16 @@ void RestorePatches(const std::string& name, const std::string& path,
                             RestorationOptions(), StoppingRules(), &y);
     report("willmore restore (along the normals)", y, Seconds(begin),
            along.termination + ", W " + std::to_string(along.final_W));
+    // denoise with the same selection (the noise estimated in it).
+    Eigen::Matrix3Xd z = damaged.positions;
+    const auto denoise_start = std::chrono::steady_clock::now();
+    const DenoiseSummary denoised = Denoise(
+        energy, truth.triangles, fixed, DenoiseOptions(), StoppingRules(), &z);
+    char note[96];
+    std::snprintf(note, sizeof(note), "%s, noise %.3f h",
+                  denoised.solve.termination.c_str(), denoised.noise / h);
+    report("willmore denoise in the selection", z, Seconds(denoise_start),
+           note);
   }
 }
 

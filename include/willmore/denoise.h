@@ -96,9 +96,11 @@ struct DenoiseSummary {
 
 // The standard deviation of independent noise along the normals, estimated
 // robustly from the mesh alone (the median of second differences of the
-// vertices' offsets from their rings, scaled to the deviation).
+// vertices' offsets from their rings, scaled to the deviation), over the
+// vertices marked in `sampled` (all if empty).
 double EstimateNormalNoise(const Eigen::Matrix3Xd& positions,
-                           const Eigen::Matrix3Xi& triangles);
+                           const Eigen::Matrix3Xi& triangles,
+                           const std::vector<char>& sampled = {});
 
 // True when `options` can be used; otherwise false with the reason.
 bool ValidateDenoiseOptions(const DenoiseOptions& options, std::string* why);

@@ -10,6 +10,7 @@
 #include "solve_flags.h"
 #include "willmore/denoise.h"
 #include "willmore/mesh_io.h"
+#include "willmore/solve_region.h"
 #include "willmore/topology.h"
 
 DEFINE_double(scale, 0,
@@ -76,8 +77,23 @@ int RunDenoiseCommand() {
   }
   InstallInterruptHandlers();
   TriangleMesh result = input;
-  const DenoiseSummary summary = Denoise(energy, input.triangles, fixed,
-                                         options, rules, &result.positions);
+  DenoiseSummary summary;
+  if (SelectionFlagGiven()) {
+    // A selection is denoised over the region its vertices touch alone
+    // (solve_region.h), so that its cost follows the selection.
+    summary.solve = SolveOverFreeRegion(
+        input, energy, energy_options, fixed, rules,
+        [&](const WillmoreEnergy& e, const Eigen::Matrix3Xi& triangles,
+            const std::vector<char>& f, const StoppingRules& r,
+            Eigen::Matrix3Xd* x) {
+          summary = Denoise(e, triangles, f, options, r, x);
+          return summary.solve;
+        },
+        &result.positions);
+  } else {
+    summary = Denoise(energy, input.triangles, fixed, options, rules,
+                      &result.positions);
+  }
   LOG(INFO) << "denoise: noise " << summary.noise << " ("
             << summary.noise / summary.median_edge << " h), moved "
             << summary.moved << ", flow time " << summary.tau << " ("
