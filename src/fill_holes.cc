@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "willmore/mesh_measures.h"
+#include "willmore/restoration.h"
 #include "willmore/solve_region.h"
 
 namespace willmore {
@@ -37,9 +38,17 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
     for (size_t v = 0; v < fixed.size(); ++v) fixed[v] = !result.new_vertex[v];
     // Only the patches and the rings around them enter the solve: the
     // fairing's cost follows the holes, not the mesh (solve_region.h).
-    result.fairing = MinimizeOverFreeRegion(
-        result.mesh, energy, options.energy, fixed, options.solver,
-        options.rules, &result.mesh.positions);
+    if (options.along_normals) {
+      RestorationOptions along;
+      along.bilaplacian_start = false;  // InitialFairing gave it
+      result.fairing =
+          RestoreAlongNormals(result.mesh, energy, options.energy, fixed,
+                              along, options.rules, &result.mesh.positions);
+    } else {
+      result.fairing = MinimizeOverFreeRegion(
+          result.mesh, energy, options.energy, fixed, options.solver,
+          options.rules, &result.mesh.positions);
+    }
   } else {
     result.fairing.termination = "CONVERGENCE";
     result.fairing.message =

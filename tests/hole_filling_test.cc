@@ -173,6 +173,45 @@ TEST(FillHolesTest, WillmoreFillIsCloserToTheSphereThanBiLaplace) {
   RecordProperty("fair_max", std::to_string(fair_distance.max));
 }
 
+// Fairing along the normals from the bi-Laplace start: the same cap comes
+// at least twofold closer to the sphere than the start, the solve ends on
+// its tolerance, and no patch triangle degenerates.
+TEST(FillHolesTest, FairingAlongTheNormalsConvergesCloseToTheSphere) {
+  TriangleMesh sphere = Icosphere(4);
+  std::vector<char> remove(sphere.num_triangles(), 0);
+  for (int t = 0; t < sphere.num_triangles(); ++t) {
+    for (int s = 0; s < 3; ++s)
+      remove[t] |= sphere.positions(2, sphere.triangles(s, t)) > 0.6;
+  }
+  const TriangleMesh cut = RemoveTriangles(sphere, remove);
+  const MeshTopology topology = BuildTopology(cut);
+  FillOptions options = QuietOptions();
+  options.fair = false;
+  const FillResult start = FillHoles(cut, topology, {0}, options);
+  options.fair = true;
+  options.along_normals = true;
+  const FillResult fair = FillHoles(cut, topology, {0}, options);
+  EXPECT_EQ(fair.fairing.termination, "CONVERGENCE") << fair.fairing.message;
+  const TriangleMesh truth = Icosphere(6);  // SurfaceDistance keeps a reference
+  const SurfaceDistance distance(truth);
+  const DistanceStatistics start_distance =
+      TriangleDistances(start.mesh, AddedTriangles(start.mesh, cut), distance);
+  const DistanceStatistics fair_distance =
+      TriangleDistances(fair.mesh, AddedTriangles(fair.mesh, cut), distance);
+  EXPECT_LT(fair_distance.mean, 0.5 * start_distance.mean);
+  double smallest = M_PI;
+  for (int f : AddedTriangles(fair.mesh, cut)) {
+    for (int c = 0; c < 3; ++c) {
+      const Eigen::Matrix3Xd& x = fair.mesh.positions;
+      const Eigen::Matrix3Xi& t = fair.mesh.triangles;
+      const Eigen::Vector3d u = x.col(t((c + 1) % 3, f)) - x.col(t(c, f));
+      const Eigen::Vector3d w = x.col(t((c + 2) % 3, f)) - x.col(t(c, f));
+      smallest = std::min(smallest, std::atan2(u.cross(w).norm(), u.dot(w)));
+    }
+  }
+  EXPECT_GT(smallest * 180 / M_PI, 15);
+}
+
 TEST(MeshDistanceTest, PointTriangleDistanceMatchesClosedForms) {
   const Eigen::Vector3d a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
   EXPECT_DOUBLE_EQ(PointTriangleDistance({0.2, 0.2, 3}, a, b, c), 3);

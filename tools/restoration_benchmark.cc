@@ -48,6 +48,8 @@
 
 DEFINE_string(cases, "shark,elephant,sphere,bunny", "comma-separated cases");
 DEFINE_string(meshes, "../shared/meshes", "folder of the shared meshes");
+DEFINE_bool(fill_along_normals, false,
+            "shark, elephant: fair along the normals (FillOptions)");
 DEFINE_double(patch_radius, 0.07,
               "patches: the free sphere's radius, a fraction of the diagonal");
 DEFINE_string(scaling_sizes, "10000,1000000",
@@ -75,6 +77,7 @@ void Fill(const std::string& name, const std::string& path,
   std::vector<int> loops;
   for (int l = 0; l < topology.num_boundary_loops(); ++l) loops.push_back(l);
   FillOptions options;
+  options.along_normals = FLAGS_fill_along_normals;
   const auto start = std::chrono::steady_clock::now();
   const FillResult result = FillHoles(mesh, topology, loops, options);
   const double seconds = Seconds(start);

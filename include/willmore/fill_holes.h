@@ -22,6 +22,9 @@ struct FillOptions {
   // Minimise W over the new vertices; otherwise stop at the bi-Laplace
   // start.
   bool fair = true;
+  // Fair by minimising W along the normals from the bi-Laplace start
+  // (restoration.h) instead of over free positions with `solver`.
+  bool along_normals = false;
   EnergyOptions energy;
   SolverOptions solver;
   StoppingRules rules;

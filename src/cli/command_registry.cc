@@ -192,7 +192,7 @@ const std::vector<Command>& Commands() {
                             "report",         "trace",
                             "repair",         "overwrite",
                             "holes",          "max_hole_edges",
-                            "border_area",
+                            "border_area",    "fair_along_normals",
                             "refine",         "fair",
                             "render",         "render_before",
                             "render_colour"}}),

@@ -30,6 +30,11 @@ DEFINE_double(border_area, 0.4,
 DEFINE_bool(refine, true,
             "fill: refine each patch to the edge density around its hole "
             "(Liepa 2003).");
+DEFINE_bool(fair_along_normals, false,
+            "fill: fair by minimising W along the normals from the "
+            "bi-Laplace start (converges, no degenerate triangle) instead of "
+            "over free positions with --solver (closer where the truth is "
+            "known).");
 DEFINE_bool(fair, true,
             "fill: Willmore-fair the patches (otherwise only the bi-Laplace "
             "start is written).");
@@ -141,6 +146,7 @@ int RunFillCommand() {
   FillOptions options;
   options.refine = FLAGS_refine;
   options.fair = FLAGS_fair;
+  options.along_normals = FLAGS_fair_along_normals;
   options.energy = energy_options;
   options.solver = solver;
   options.rules = rules;
