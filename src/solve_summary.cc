@@ -99,6 +99,25 @@ bool ProgressTracker::Record(int iteration, const Eigen::Matrix3Xd& positions,
               << (accepted ? "" : " (rejected)") << ", " << record.wall_time
               << " s, at most " << left << " s left";
   }
+  const size_t records = summary_->trace.size();
+  if (rules_.progress_window > 0 &&
+      records > static_cast<size_t>(rules_.progress_window)) {
+    // Against the decrease so far, not W itself: W holds a constant from
+    // the held surroundings (the whole mesh's, or a solve region's).
+    const double before =
+        summary_->trace[records - 1 - rules_.progress_window].W;
+    const double so_far = summary_->trace.front().W - W;
+    if (so_far > 0 && before - W < rules_.progress_tolerance * so_far) {
+      summary_->termination = "CONVERGENCE";
+      char message[192];
+      std::snprintf(message, sizeof(message),
+                    "the last %d iterations lowered W by less than %g of "
+                    "its decrease so far",
+                    rules_.progress_window, rules_.progress_tolerance);
+      summary_->message = message;
+      return false;
+    }
+  }
   if (W <= rules_.target_W) {
     summary_->termination = "TARGET_REACHED";
     summary_->message = "W reached the target";

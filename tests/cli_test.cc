@@ -232,6 +232,10 @@ INSTANTIATE_TEST_SUITE_P(
                 "restore --input=$D/ico.obj --output=$D/out.ply "
                 "--free_sphere=0,0,1,0.5 --solver=lm",
                 "--solver=lm applies to restore with --along_normals=false"},
+        BadCall{"FillNegativeProgressWindow",
+                "fill --input=$D/hexagon.off --output=$D/out.ply "
+                "--progress_window=-1",
+                "--progress_window must be >= 0"},
         BadCall{"RenderColourUnknown",
                 "denoise --input=$D/ico.obj --output=$D/out.ply "
                 "--render_colour=pink",

@@ -187,6 +187,36 @@ TEST(NestedDissectionTest, OrderingGoesOnlyToSuiteSparseCholesky) {
 // the collapsed one may have the lower W.  Edges between held vertices do
 // not count, and with the ratio 0 nothing is checked.  The default is 0.01,
 // as on the command line.
+// The progress rule: W given to the tracker (`known`) falls by 100, then by
+// 0.01 a record.  With a window of 5 and a tolerance of 1e-3 the tracker
+// stops at the first record whose last 5 steps lowered W by less than
+// 1e-3 of the decrease so far (0.05 < 0.1 at record 6), with CONVERGENCE.
+TEST(SolverTest, ProgressTrackerStopsWhenProgressCrawls) {
+  const TriangleMesh mesh = Icosphere(1);
+  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
+  const std::vector<char> fixed(mesh.num_vertices(), 0);
+  for (int window : {5, 0}) {
+    StoppingRules rules;
+    rules.min_edge_ratio = 0;
+    rules.progress_window = window;
+    rules.progress_tolerance = 1e-3;
+    SolveSummary summary;
+    ProgressTracker tracker(energy, fixed, rules, &summary);
+    int stopped_at = -1;
+    for (int k = 0; k <= 20 && stopped_at < 0; ++k) {
+      const double known[2] = {k == 0 ? 1100.0 : 1000.0 - 0.01 * (k - 1), 1};
+      if (!tracker.Record(k, mesh.positions, 0, true, known)) stopped_at = k;
+    }
+    if (window == 5) {
+      EXPECT_EQ(stopped_at, 6);
+      EXPECT_EQ(summary.termination, "CONVERGENCE");
+      EXPECT_NE(summary.message.find("last 5 iterations"), std::string::npos);
+    } else {
+      EXPECT_EQ(stopped_at, -1);
+    }
+  }
+}
+
 TEST(SolverTest, ProgressTrackerStopsBeforeAnEdgeCollapses) {
   EXPECT_EQ(StoppingRules().min_edge_ratio, 0.01);
   const TriangleMesh mesh = Icosphere(1);  // 42 vertices

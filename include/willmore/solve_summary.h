@@ -58,6 +58,14 @@ struct StoppingRules {
   // iterations); the iterate before the one that crossed the line is kept,
   // with termination EDGE_COLLAPSE.
   double min_edge_ratio = 0.01;
+  // Stop with CONVERGENCE when the last progress_window records lowered W
+  // by less than progress_tolerance of its decrease since the first record
+  // (0: never): progress that has turned to crawling, as on cocircular
+  // diamonds, where |grad W| stays large at W's kinks (the shark's fill:
+  // W 4350.88 to 4098.43 in 100 iterations, then 0.56 more in the next
+  // 100, |grad W| 600-700 throughout).
+  int progress_window = 0;
+  double progress_tolerance = 1e-3;
   // Set from a signal handler to stop at the next iteration boundary.
   const std::atomic<bool>* interrupt = nullptr;
   // One glog line per iteration.

@@ -193,6 +193,7 @@ const std::vector<Command>& Commands() {
                             "repair",         "overwrite",
                             "holes",          "max_hole_edges",
                             "border_area",    "fair_along_normals",
+                            "progress_window", "progress_tolerance",
                             "refine",         "fair",
                             "render",         "render_before",
                             "render_colour"}}),

@@ -30,6 +30,11 @@ DEFINE_double(border_area, 0.4,
 DEFINE_bool(refine, true,
             "fill: refine each patch to the edge density around its hole "
             "(Liepa 2003).");
+DEFINE_int32(progress_window, 20,
+             "fill: the fairing ends (CONVERGENCE) when this many iterations "
+             "lowered W by less than --progress_tolerance of its decrease so "
+             "far; 0 runs to the iteration limit.");
+DEFINE_double(progress_tolerance, 1e-3, "fill: see --progress_window.");
 DEFINE_bool(fair_along_normals, false,
             "fill: fair by minimising W along the normals from the "
             "bi-Laplace start (converges, no degenerate triangle) instead of "
@@ -93,6 +98,10 @@ std::vector<int> ChooseHoles(const MeshTopology& topology, int border) {
 int RunFillCommand() {
   if (FLAGS_max_hole_edges < 0)
     throw UsageError("--max_hole_edges must be >= 0");
+  if (FLAGS_progress_window < 0)
+    throw UsageError("--progress_window must be >= 0");
+  if (!(FLAGS_progress_tolerance > 0))
+    throw UsageError("--progress_tolerance must be > 0");
   if (!(FLAGS_border_area >= 0 && FLAGS_border_area <= 1))
     throw UsageError("--border_area must be in [0, 1]");
   const bool automatic = FLAGS_solver.empty() || FLAGS_solver == "auto";
@@ -100,7 +109,9 @@ int RunFillCommand() {
       SolverOptionsFromFlags(automatic ? "semi-implicit" : FLAGS_solver);
   if (!(FLAGS_relative_dt > 0)) throw UsageError("--relative_dt must be > 0");
   solver.relative_initial_dt = FLAGS_relative_dt;
-  const StoppingRules rules = StoppingRulesFromFlags(FLAGS_max_iterations);
+  StoppingRules rules = StoppingRulesFromFlags(FLAGS_max_iterations);
+  rules.progress_window = FLAGS_progress_window;
+  rules.progress_tolerance = FLAGS_progress_tolerance;
   CheckOutputFlags();
   MeshRepairReport repair;
   const TriangleMesh input = LoadInputMesh(&repair);
