@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -53,6 +54,169 @@ struct Weight {
     return area < other.area;
   }
 };
+
+// The angle between a triangle's normal and the normal across one of its
+// edges; 0 where that normal is unknown (zero: a chord of a split loop
+// whose other side is not triangulated yet).
+double AngleAcross(const Eigen::Vector3d& n, const Eigen::Vector3d& other) {
+  if (other.isZero()) return 0;
+  return NormalAngle(n, other);
+}
+
+struct PolygonSolution {
+  // Triangles as loop indices (v_j, v_m, v_i), oriented like the mesh.
+  std::vector<std::array<int, 3>> triangles;
+  double largest_dihedral = 0;
+  bool ok = false;
+};
+
+// Liepa's O(n^3) dynamic programme over the polygon `loop` (indices into
+// `points`; consecutive entries are polygon edges, the last closing back to
+// the first).  outside[loop[s]] is the normal of the surface across edge
+// (loop[s], loop[s + 1]) for s < n - 1; `closing` the one across
+// (loop[n - 1], loop[0]); zero where unknown.
+PolygonSolution SolvePolygon(const std::vector<Eigen::Vector3d>& points,
+                             const std::vector<int>& loop,
+                             const std::vector<Eigen::Vector3d>& outside,
+                             const Eigen::Vector3d& closing,
+                             const std::function<bool(int, int)>& forbidden) {
+  const int n = static_cast<int>(loop.size());
+  auto p = [&](int s) -> const Eigen::Vector3d& { return points[loop[s]]; };
+  // The patch triangle over indices i < m < j runs (v_j, v_m, v_i): it
+  // contains v[i+1] -> v[i] when m = i + 1, the reverse of the boundary
+  // edge, so it is oriented like the mesh.
+  auto normal = [&](int i, int m, int j) {
+    return UnitNormal(p(j), p(m), p(i));
+  };
+  std::vector<Weight> weight(static_cast<size_t>(n) * n);
+  std::vector<int> best(static_cast<size_t>(n) * n, -1);
+  auto W = [&](int i, int j) -> Weight& { return weight[i * n + j]; };
+  auto B = [&](int i, int j) -> int& { return best[i * n + j]; };
+  for (int i = 0; i + 1 < n; ++i) W(i, i + 1) = Weight{0, 0};
+  // Normal of the triangle sitting on chord (i, j) in the best partial
+  // triangulation, or of the surface across a polygon edge.
+  auto inner_normal = [&](int i, int j) -> Eigen::Vector3d {
+    if (j == i + 1) return outside[loop[i]];
+    return normal(i, B(i, j), j);
+  };
+  for (int gap = 2; gap < n; ++gap) {
+    for (int i = 0; i + gap < n; ++i) {
+      const int j = i + gap;
+      if (j - i < n - 1 && forbidden(loop[i], loop[j])) continue;
+      Weight best_weight;
+      int best_m = -1;
+      for (int m = i + 1; m < j; ++m) {
+        const Weight& left = W(i, m);
+        const Weight& right = W(m, j);
+        if (!std::isfinite(left.angle) || !std::isfinite(right.angle)) continue;
+        const Eigen::Vector3d nt = normal(i, m, j);
+        double angle = std::max(left.angle, right.angle);
+        angle = std::max(angle, AngleAcross(nt, inner_normal(i, m)));
+        angle = std::max(angle, AngleAcross(nt, inner_normal(m, j)));
+        if (i == 0 && j == n - 1) angle = std::max(angle, AngleAcross(nt, closing));
+        const double area = 0.5 * (p(m) - p(i)).cross(p(j) - p(i)).norm();
+        const Weight candidate{angle, left.area + right.area + area};
+        if (candidate < best_weight) {
+          best_weight = candidate;
+          best_m = m;
+        }
+      }
+      W(i, j) = best_weight;
+      B(i, j) = best_m;
+    }
+  }
+  PolygonSolution solution;
+  if (B(0, n - 1) < 0) return solution;
+  solution.ok = true;
+  solution.largest_dihedral = W(0, n - 1).angle;
+  std::vector<std::pair<int, int>> stack = {{0, n - 1}};
+  while (!stack.empty()) {
+    const auto [i, j] = stack.back();
+    stack.pop_back();
+    if (j - i < 2) continue;
+    const int m = B(i, j);
+    solution.triangles.push_back({loop[j], loop[m], loop[i]});
+    stack.emplace_back(i, m);
+    stack.emplace_back(m, j);
+  }
+  return solution;
+}
+
+// Loops longer than this are split by a chord before the programme runs:
+// its O(n^3) time (39 s for a 1285-edge scan border) becomes O(n k^2).
+constexpr int kLargestDirectLoop = 60;
+
+// SolvePolygon, after splitting a long polygon by its shortest chord that
+// leaves at least a third of it on either side: the first part is solved
+// with the chord's far side unknown, then the second with the first part's
+// triangle across the chord as its surroundings.  Falls back to the whole
+// programme when a split part cannot be triangulated.
+PolygonSolution TriangulatePolygonSplit(
+    const std::vector<Eigen::Vector3d>& points, const std::vector<int>& loop,
+    const std::vector<Eigen::Vector3d>& outside, const Eigen::Vector3d& closing,
+    const std::function<bool(int, int)>& forbidden) {
+  const int n = static_cast<int>(loop.size());
+  if (n <= kLargestDirectLoop) {
+    return SolvePolygon(points, loop, outside, closing, forbidden);
+  }
+  int best_a = -1, best_b = -1;
+  double shortest = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < n; ++a) {
+    for (int gap = (n + 2) / 3; gap <= n - (n + 2) / 3; ++gap) {
+      const int b = a + gap;
+      if (b >= n) break;
+      if (forbidden(loop[a], loop[b])) continue;
+      const double length = (points[loop[a]] - points[loop[b]]).norm();
+      if (length > 0 && length < shortest) {
+        shortest = length;
+        best_a = a;
+        best_b = b;
+      }
+    }
+  }
+  if (best_a < 0) return SolvePolygon(points, loop, outside, closing, forbidden);
+  // First part: loop[a], ..., loop[b], closed by the chord b -> a.
+  std::vector<int> first(loop.begin() + best_a, loop.begin() + best_b + 1);
+  PolygonSolution a = TriangulatePolygonSplit(
+      points, first, outside, Eigen::Vector3d::Zero(), forbidden);
+  if (!a.ok) return SolvePolygon(points, loop, outside, closing, forbidden);
+  // The triangle of the first part on the chord: its normal is the far
+  // side of the second part's closing edge.
+  Eigen::Vector3d across = Eigen::Vector3d::Zero();
+  const int u = loop[best_a], w = loop[best_b];
+  for (const auto& t : a.triangles) {
+    const bool has_u = t[0] == u || t[1] == u || t[2] == u;
+    const bool has_w = t[0] == w || t[1] == w || t[2] == w;
+    if (has_u && has_w) {
+      across = UnitNormal(points[t[0]], points[t[1]], points[t[2]]);
+      break;
+    }
+  }
+  // Second part: loop[b], ..., loop[n - 1], loop[0], ..., loop[a], closed by
+  // the chord a -> b; its last edge before that runs into loop[a] and keeps
+  // the whole loop's closing edge when a = 0.
+  std::vector<int> second(loop.begin() + best_b, loop.end());
+  second.insert(second.end(), loop.begin(), loop.begin() + best_a + 1);
+  // The closing edge (loop[n - 1], loop[0]) is an edge inside `second`.
+  std::vector<Eigen::Vector3d> second_outside = outside;
+  second_outside[loop[n - 1]] = closing;
+  PolygonSolution b = TriangulatePolygonSplit(points, second, second_outside,
+                                              across, forbidden);
+  if (!b.ok) return SolvePolygon(points, loop, outside, closing, forbidden);
+  a.triangles.insert(a.triangles.end(), b.triangles.begin(), b.triangles.end());
+  a.largest_dihedral = std::max(a.largest_dihedral, b.largest_dihedral);
+  return a;
+}
+
+PolygonSolution TriangulatePolygon(
+    const std::vector<Eigen::Vector3d>& points, const std::vector<int>& loop,
+    const std::vector<Eigen::Vector3d>& outside,
+    const std::function<bool(int, int)>& forbidden) {
+  const int n = static_cast<int>(loop.size());
+  // outside[s] is across (s, s + 1); the last one closes the loop.
+  return TriangulatePolygonSplit(points, loop, outside, outside[loop[n - 1]],
+                                 forbidden);
+}
 
 }  // namespace
 
@@ -118,69 +282,27 @@ std::vector<std::array<int, 3>> TriangulateHole(const TriangleMesh& mesh,
       }
     }
   }
-  // The patch triangle over loop indices i < m < j runs (v_j, v_m, v_i):
-  // it contains v[i+1] -> v[i] when m = i + 1, the reverse of the boundary
-  // edge, so it is oriented like the mesh.
-  auto normal = [&](int i, int m, int j) {
-    return UnitNormal(p(j), p(m), p(i));
-  };
-  std::vector<Weight> weight(static_cast<size_t>(n) * n);
-  std::vector<int> best(static_cast<size_t>(n) * n, -1);
-  auto W = [&](int i, int j) -> Weight& { return weight[i * n + j]; };
-  auto B = [&](int i, int j) -> int& { return best[i * n + j]; };
-  for (int i = 0; i + 1 < n; ++i) W(i, i + 1) = Weight{0, 0};
-  // Normal of the triangle sitting on chord (i, j) in the best partial
-  // triangulation, or of the mesh triangle across a loop edge.
-  auto inner_normal = [&](int i, int j) -> Eigen::Vector3d {
-    if (j == i + 1) return outside_normal[i];
-    return normal(i, B(i, j), j);
-  };
-  for (int gap = 2; gap < n; ++gap) {
-    for (int i = 0; i + gap < n; ++i) {
-      const int j = i + gap;
-      if (j - i < n - 1 && forbidden.count(UndirectedKey(i, j))) continue;
-      Weight best_weight;
-      int best_m = -1;
-      for (int m = i + 1; m < j; ++m) {
-        const Weight& left = W(i, m);
-        const Weight& right = W(m, j);
-        if (!std::isfinite(left.angle) || !std::isfinite(right.angle)) continue;
-        const Eigen::Vector3d nt = normal(i, m, j);
-        double angle = std::max(left.angle, right.angle);
-        angle = std::max(angle, NormalAngle(nt, inner_normal(i, m)));
-        angle = std::max(angle, NormalAngle(nt, inner_normal(m, j)));
-        if (i == 0 && j == n - 1) {
-          angle = std::max(angle, NormalAngle(nt, outside_normal[n - 1]));
-        }
-        const double area = 0.5 * (p(m) - p(i)).cross(p(j) - p(i)).norm();
-        const Weight candidate{angle, left.area + right.area + area};
-        if (candidate < best_weight) {
-          best_weight = candidate;
-          best_m = m;
-        }
-      }
-      W(i, j) = best_weight;
-      B(i, j) = best_m;
-    }
-  }
-  if (B(0, n - 1) < 0) {
+  const std::vector<Eigen::Vector3d> points = [&] {
+    std::vector<Eigen::Vector3d> q(n);
+    for (int s = 0; s < n; ++s) q[s] = p(s);
+    return q;
+  }();
+  std::vector<int> all(n);
+  for (int s = 0; s < n; ++s) all[s] = s;
+  PolygonSolution solution = TriangulatePolygon(
+      points, all, outside_normal,
+      [&](int s, int t) { return forbidden.count(UndirectedKey(s, t)) > 0; });
+  if (!solution.ok) {
     throw std::runtime_error("hole " + std::to_string(loop) + " (" +
                              std::to_string(n) +
                              " edges) cannot be triangulated without "
                              "repeating an existing edge");
   }
-  if (largest_dihedral) *largest_dihedral = W(0, n - 1).angle;
+  if (largest_dihedral) *largest_dihedral = solution.largest_dihedral;
   std::vector<std::array<int, 3>> triangles;
-  std::vector<std::pair<int, int>> stack = {{0, n - 1}};
-  while (!stack.empty()) {
-    const auto [i, j] = stack.back();
-    stack.pop_back();
-    if (j - i < 2) continue;
-    const int m = B(i, j);
-    triangles.push_back({v[j], v[m], v[i]});
-    stack.emplace_back(i, m);
-    stack.emplace_back(m, j);
-  }
+  triangles.reserve(solution.triangles.size());
+  for (const auto& t : solution.triangles)
+    triangles.push_back({v[t[0]], v[t[1]], v[t[2]]});
   return triangles;
 }
 

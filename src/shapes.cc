@@ -252,4 +252,30 @@ void PerturbVertices(double amplitude, unsigned seed, TriangleMesh* mesh) {
   }
 }
 
+TriangleMesh OpenCylinder(int n, int rings) {
+  TriangleMesh mesh;
+  mesh.positions.resize(3, n * rings + 1);
+  for (int r = 0; r < rings; ++r) {
+    for (int k = 0; k < n; ++k) {
+      const double angle = 2 * M_PI * k / n;
+      mesh.positions.col(r * n + k) =
+          Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.01 * r);
+    }
+  }
+  const int centre = n * rings;
+  mesh.positions.col(centre) = Eigen::Vector3d(0, 0, -0.01);
+  mesh.triangles.resize(3, 2 * n * (rings - 1) + n);
+  int f = 0;
+  for (int r = 0; r + 1 < rings; ++r) {
+    for (int k = 0; k < n; ++k) {
+      const int a = r * n + k, b = r * n + (k + 1) % n;
+      mesh.triangles.col(f++) = Eigen::Vector3i(a, b, b + n);
+      mesh.triangles.col(f++) = Eigen::Vector3i(a, b + n, a + n);
+    }
+  }
+  for (int k = 0; k < n; ++k)
+    mesh.triangles.col(f++) = Eigen::Vector3i(centre, (k + 1) % n, k);
+  return mesh;
+}
+
 }  // namespace willmore

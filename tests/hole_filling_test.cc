@@ -212,6 +212,36 @@ TEST(FillHolesTest, FairingAlongTheNormalsConvergesCloseToTheSphere) {
   EXPECT_GT(smallest * 180 / M_PI, 15);
 }
 
+// A 1000-edge hole is split by chords into parts of at most 60 edges before
+// Liepa's programme runs (O(n^3) took 39 s for 1285 edges): the patch has
+// the n - 2 triangles of any triangulation of an n-gon, lies in the hole's
+// plane, and closes the mesh into a valid one.
+TEST(TriangulateHoleTest, ThousandEdgeHoleIsSplitAndTriangulated) {
+  const TriangleMesh cylinder = OpenCylinder(1000, 3);
+  const MeshTopology topology = BuildTopology(cylinder);
+  ASSERT_EQ(topology.num_boundary_loops(), 1);
+  ASSERT_EQ(topology.boundary_loops[0].size(), 1000u);
+  double largest_dihedral = -1;
+  const auto triangles =
+      TriangulateHole(cylinder, topology, 0, &largest_dihedral);
+  EXPECT_EQ(triangles.size(), 998u);
+  // Every patch triangle is flat in z = 0.02: its angle to the surface
+  // across a hole edge (the vertical wall) is pi / 2, and no larger.
+  EXPECT_NEAR(largest_dihedral, M_PI / 2, 1e-6);
+  TriangleMesh filled = cylinder;
+  TriangulateHoles(topology, {0}, &filled);
+  EXPECT_NO_THROW(CheckTriangleMesh(filled, "filled cylinder"));
+  EXPECT_TRUE(BuildTopology(filled).is_closed());
+  // Oriented like the mesh: outward, so the top's normals point up.
+  for (int f = cylinder.num_triangles(); f < filled.num_triangles(); ++f) {
+    const Eigen::Vector3d a = filled.positions.col(filled.triangles(0, f));
+    const Eigen::Vector3d n = (filled.positions.col(filled.triangles(1, f)) - a)
+                                  .cross(filled.positions.col(
+                                             filled.triangles(2, f)) - a);
+    EXPECT_GT(n.z(), 0) << f;
+  }
+}
+
 TEST(MeshDistanceTest, PointTriangleDistanceMatchesClosedForms) {
   const Eigen::Vector3d a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
   EXPECT_DOUBLE_EQ(PointTriangleDistance({0.2, 0.2, 3}, a, b, c), 3);

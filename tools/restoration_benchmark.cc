@@ -18,6 +18,7 @@
 // patches   restore noisy and scarred patches of camel-head, spot, the
 //           elephant and the bunny, beside the bi-Laplacian fair of the
 //           same region
+// large_holes  the triangulation of 250-, 1000- and 4000-edge holes
 // scaling   the same three holes filled in noisy tori of 10k and 1M
 //           vertices (--scaling_sizes): the fairing's time should follow
 //           the holes, not the mesh
@@ -36,6 +37,7 @@
 #include "willmore/fill_holes.h"
 #include "willmore/flow.h"
 #include "willmore/mean_curvature_flow.h"
+#include "willmore/hole_filling.h"
 #include "willmore/mesh_distance.h"
 #include "willmore/mesh_io.h"
 #include "willmore/mesh_measures.h"
@@ -312,6 +314,24 @@ void RestorePatches(const std::string& name, const std::string& path,
   }
 }
 
+// Liepa's triangulation of one circular hole of each size (the top of an
+// open cylinder): loops above 60 edges are split by chords first.
+void LargeHoles() {
+  for (int n : {250, 1000, 4000}) {
+    const TriangleMesh cylinder = OpenCylinder(n, 3);
+    const MeshTopology topology = BuildTopology(cylinder);
+    double largest = 0;
+    const auto start = std::chrono::steady_clock::now();
+    const auto triangles = TriangulateHole(cylinder, topology, 0, &largest);
+    const double seconds = Seconds(start);
+    std::printf("| triangulate %d-edge hole | %d | %.3f | - | - | %zu triangles, "
+                "largest dihedral %.4f |\n",
+                n, cylinder.num_vertices(), seconds, triangles.size(),
+                largest);
+    std::fflush(stdout);
+  }
+}
+
 // The same three holes (8 x 8 vertices of the grid, 36-edge loops) cut into
 // noisy tori R/r = 3 of each size: the fill's cost should follow the holes.
 void FillScaling() {
@@ -394,6 +414,8 @@ int main(int argc, char** argv) {
         willmore::RestorePatches("elephant", m + "elephant.off", 1200);
         willmore::RestorePatches("bunny", m + "stanford-bunny-zipper.obj",
                                  15000);
+      } else if (name == "large_holes") {
+        willmore::LargeHoles();
       } else if (name == "scaling") {
         willmore::FillScaling();
       } else if (name == "bunny") {

@@ -53,6 +53,11 @@ TriangleMesh RegularPolygonFan(int n);
 // leaves it whole.
 TriangleMesh SphericalHexagon(int rings, int hole_rings, double sphere_radius);
 
+// An open cylinder of radius 1 around the z axis: `n` vertices around,
+// `rings` rings 0.01 apart from z = 0 up, the bottom closed by a fan to a
+// centre just below it, the top ring an n-edge circular hole.
+TriangleMesh OpenCylinder(int n, int rings);
+
 // The mesh without the triangles marked in `remove`; vertices no triangle
 // uses any more are dropped (file_vertex and file_face follow).
 TriangleMesh RemoveTriangles(const TriangleMesh& mesh,
