@@ -186,8 +186,7 @@ bool BiLaplacianFair(const Eigen::Matrix3Xi& t, const std::vector<char>& fixed,
   L.setFromTriplets(entries.begin(), entries.end());
   if (weights == LaplacianWeights::kCotangent) {
     Eigen::VectorXd inverse_area(n);
-    for (int v = 0; v < n; ++v)
-      inverse_area[v] = area[v] > 0 ? 1 / area[v] : 0;
+    for (int v = 0; v < n; ++v) inverse_area[v] = area[v] > 0 ? 1 / area[v] : 0;
     // The entries hold (1/2)(cot alpha + cot beta); times 1 / A_v this is
     // (1 / (2 A_v)) (cot alpha + cot beta).
     L = inverse_area.asDiagonal() * L;

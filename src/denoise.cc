@@ -223,6 +223,8 @@ bool ValidateDenoiseOptions(const DenoiseOptions& options, std::string* why) {
     *why = "the iteration limit of a denoising solve must be > 0";
   } else if (!(options.function_tolerance > 0)) {
     *why = "the function tolerance must be > 0";
+  } else if (options.lbfgs_rank <= 0) {
+    *why = "the LBFGS rank must be > 0";
   } else {
     return true;
   }
@@ -266,6 +268,7 @@ bool BackwardEulerStep(
   ceres::GradientProblem problem(objective);  // takes ownership
   ceres::GradientProblemSolver::Options o;
   o.line_search_direction_type = ceres::LBFGS;
+  o.max_lbfgs_rank = options.lbfgs_rank;
   o.max_num_iterations = options.max_iterations;
   o.function_tolerance = options.function_tolerance;
   o.gradient_tolerance = 1e-12;

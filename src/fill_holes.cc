@@ -42,8 +42,8 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
       RestorationOptions along;
       along.bilaplacian_start = false;  // InitialFairing gave it
       result.fairing =
-          RestoreAlongNormals(result.mesh, energy, options.energy, fixed,
-                              along, options.rules, &result.mesh.positions);
+          RestoreAlongNormals(result.mesh, energy, options.energy, fixed, along,
+                              options.rules, &result.mesh.positions);
     } else {
       result.fairing = MinimizeOverFreeRegion(
           result.mesh, energy, options.energy, fixed, options.solver,

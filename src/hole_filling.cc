@@ -113,7 +113,8 @@ PolygonSolution SolvePolygon(const std::vector<Eigen::Vector3d>& points,
         double angle = std::max(left.angle, right.angle);
         angle = std::max(angle, AngleAcross(nt, inner_normal(i, m)));
         angle = std::max(angle, AngleAcross(nt, inner_normal(m, j)));
-        if (i == 0 && j == n - 1) angle = std::max(angle, AngleAcross(nt, closing));
+        if (i == 0 && j == n - 1)
+          angle = std::max(angle, AngleAcross(nt, closing));
         const double area = 0.5 * (p(m) - p(i)).cross(p(j) - p(i)).norm();
         const Weight candidate{angle, left.area + right.area + area};
         if (candidate < best_weight) {
@@ -174,7 +175,8 @@ PolygonSolution TriangulatePolygonSplit(
       }
     }
   }
-  if (best_a < 0) return SolvePolygon(points, loop, outside, closing, forbidden);
+  if (best_a < 0)
+    return SolvePolygon(points, loop, outside, closing, forbidden);
   // First part: loop[a], ..., loop[b], closed by the chord b -> a.
   std::vector<int> first(loop.begin() + best_a, loop.begin() + best_b + 1);
   PolygonSolution a = TriangulatePolygonSplit(

@@ -99,14 +99,11 @@ SolveRegion ExtractSolveRegion(const TriangleMesh& mesh,
   return region;
 }
 
-SolveSummary SolveOverFreeRegion(const TriangleMesh& mesh,
-                                 const WillmoreEnergy& energy,
-                                 const EnergyOptions& energy_options,
-                                 const std::vector<char>& fixed,
-                                 const StoppingRules& rules,
-                                 const FreeVertexSolve& solve,
-                                 Eigen::Matrix3Xd* positions, bool* restricted,
-                                 double max_fraction) {
+SolveSummary SolveOverFreeRegion(
+    const TriangleMesh& mesh, const WillmoreEnergy& energy,
+    const EnergyOptions& energy_options, const std::vector<char>& fixed,
+    const StoppingRules& rules, const FreeVertexSolve& solve,
+    Eigen::Matrix3Xd* positions, bool* restricted, double max_fraction) {
   if (restricted) *restricted = false;
   const bool any_free_loop =
       energy.boundary() == BoundaryMode::kFree ||
@@ -146,14 +143,11 @@ SolveSummary SolveOverFreeRegion(const TriangleMesh& mesh,
   return summary;
 }
 
-SolveSummary MinimizeOverFreeRegion(const TriangleMesh& mesh,
-                                    const WillmoreEnergy& energy,
-                                    const EnergyOptions& energy_options,
-                                    const std::vector<char>& fixed,
-                                    const SolverOptions& options,
-                                    const StoppingRules& rules,
-                                    Eigen::Matrix3Xd* positions,
-                                    bool* restricted, double max_fraction) {
+SolveSummary MinimizeOverFreeRegion(
+    const TriangleMesh& mesh, const WillmoreEnergy& energy,
+    const EnergyOptions& energy_options, const std::vector<char>& fixed,
+    const SolverOptions& options, const StoppingRules& rules,
+    Eigen::Matrix3Xd* positions, bool* restricted, double max_fraction) {
   return SolveOverFreeRegion(
       mesh, energy, energy_options, fixed, rules,
       [&options](const WillmoreEnergy& e, const Eigen::Matrix3Xi&,

@@ -688,33 +688,33 @@ TEST_F(CliTest, FillLeavesTheOuterBorderOfAnOpenGridOpen) {
   grid.triangles.resize(3, faces.size());
   for (size_t f = 0; f < faces.size(); ++f) grid.triangles.col(f) = faces[f];
   WriteMesh(folder_ + "/grid.obj", grid);
-  const MeshTopology input_topology = BuildTopology(ReadMesh(folder_ + "/grid.obj"));
+  const MeshTopology input_topology =
+      BuildTopology(ReadMesh(folder_ + "/grid.obj"));
   ASSERT_EQ(input_topology.num_boundary_loops(), 3);
   int border = 0;
   for (int l = 0; l < 3; ++l) {
     if (input_topology.boundary_loops[l].size() == 4 * (n - 1)) border = l;
   }
-  const Result r = RunWillmore(
-      "fill --input=" + folder_ + "/grid.obj --output=" + folder_ +
-          "/filled.obj --report=" + folder_ + "/r.json",
-      folder_);
+  const Result r =
+      RunWillmore("fill --input=" + folder_ + "/grid.obj --output=" + folder_ +
+                      "/filled.obj --report=" + folder_ + "/r.json",
+                  folder_);
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.err.find("loop " + std::to_string(border) +
-                       " (76 edges, spanning"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find("loop " + std::to_string(border) + " (76 edges, spanning"),
+      std::string::npos)
       << r.err;
-  const MeshTopology filled =
-      BuildTopology(ReadMesh(folder_ + "/filled.obj"));
+  const MeshTopology filled = BuildTopology(ReadMesh(folder_ + "/filled.obj"));
   ASSERT_EQ(filled.num_boundary_loops(), 1);
   EXPECT_EQ(filled.boundary_loops[0].size(), 4u * (n - 1));
   EXPECT_NE(testing::ReadText(folder_ + "/r.json")
                 .find("\"border_loop\": " + std::to_string(border)),
             std::string::npos);
   // Named, the border is filled like any loop: no boundary is left.
-  const Result all = RunWillmore(
-      "fill --input=" + folder_ + "/grid.obj --output=" + folder_ +
-          "/closed.obj --holes=0,1,2 --max_iterations=20",
-      folder_);
+  const Result all =
+      RunWillmore("fill --input=" + folder_ + "/grid.obj --output=" + folder_ +
+                      "/closed.obj --holes=0,1,2 --max_iterations=20",
+                  folder_);
   ASSERT_EQ(all.status, 0) << all.err;
   EXPECT_TRUE(BuildTopology(ReadMesh(folder_ + "/closed.obj")).is_closed());
 }
@@ -742,8 +742,8 @@ TEST_F(CliTest, EveryShippedConfigParses) {
   for (const char* config :
        {"sphere", "cathead-fixed", "cathead-free", "torus", "pipe",
         "shark-fill", "elephant-fill", "hexagon-hole-fill", "sphere-hole-fill",
-        "spot-restore", "bunny-restore", "bunny-denoise", "angel-denoise", "elephant-denoise",
-        "compare-ico4"}) {
+        "spot-restore", "bunny-restore", "bunny-denoise", "angel-denoise",
+        "elephant-denoise", "compare-ico4"}) {
     const std::string path =
         std::string(WILLMORE_DATA_DIR) + "/../configs/" + config + ".flags";
     std::ifstream in(path);

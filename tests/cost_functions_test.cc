@@ -325,10 +325,12 @@ TEST(GradientEquationsTest, RestWithANonzeroGradientIsNoConvergence) {
   Eigen::Matrix3Xd x = noisy.positions;
   const SolveSummary summary =
       Minimize(energy, std::vector<char>(x.cols(), 0), options, rules, &x);
-  if (summary.termination == "CONVERGENCE") {
-    EXPECT_LE(summary.trace.back().gradient_norm,
-              1e-6 * summary.trace.front().gradient_norm);
-  }
+  // Measured: it comes to rest at W = 27.9 with |grad W| still 0.62 of
+  // its start, and says so.
+  EXPECT_EQ(summary.termination, "STALLED") << summary.message;
+  EXPECT_GT(summary.trace.back().gradient_norm,
+            1e-6 * summary.trace.front().gradient_norm);
+  EXPECT_GT(summary.final_W, 1);
 
   SolveSummary resting;
   resting.termination = "CONVERGENCE";

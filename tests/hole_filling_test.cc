@@ -112,7 +112,11 @@ TEST(FillHolesTest, SixSidedHoleInASphereIsFilledG1AndOnTheSphere) {
   options.fair = true;
   const FillResult fair = FillHoles(mesh, topology, {hole}, options);
   EXPECT_NO_THROW(Validate(fair.mesh));
-  EXPECT_LE(fair.fairing.final_W, fair.fairing.initial_W);
+  // The patch on the sphere has W = 0 (a round sphere's vertex stars are
+  // inscribed in it): the fairing drives the start's W (0.024) to roundoff,
+  // which keeping the best iterate alone could not do.
+  EXPECT_GT(fair.fairing.initial_W, 1e-3);
+  EXPECT_LT(fair.fairing.final_W, 1e-9);
   // The round sphere is a Willmore surface: the fairing finds it, where the
   // bi-Laplace start sags (the hole's cap rises 0.085 above its border).
   const double start_error = LargestSphereDistance(start);
@@ -235,9 +239,9 @@ TEST(TriangulateHoleTest, ThousandEdgeHoleIsSplitAndTriangulated) {
   // Oriented like the mesh: outward, so the top's normals point up.
   for (int f = cylinder.num_triangles(); f < filled.num_triangles(); ++f) {
     const Eigen::Vector3d a = filled.positions.col(filled.triangles(0, f));
-    const Eigen::Vector3d n = (filled.positions.col(filled.triangles(1, f)) - a)
-                                  .cross(filled.positions.col(
-                                             filled.triangles(2, f)) - a);
+    const Eigen::Vector3d n =
+        (filled.positions.col(filled.triangles(1, f)) - a)
+            .cross(filled.positions.col(filled.triangles(2, f)) - a);
     EXPECT_GT(n.z(), 0) << f;
   }
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 
@@ -264,7 +265,12 @@ TEST_F(MeshIoTest, RepairDropsOffendersAndReports) {
 TEST(SharedMeshesTest, ManifoldMeshesLoadWithTheirStatedCounts) {
   const std::string folder = WILLMORE_SHARED_MESHES;
   struct stat info;
-  if (stat(folder.c_str(), &info) != 0) GTEST_SKIP() << folder << " is absent";
+  // CI always has the shared meshes beside the project: a missing folder
+  // fails there rather than skipping the test unnoticed.
+  if (stat(folder.c_str(), &info) != 0) {
+    if (std::getenv("CI") != nullptr) FAIL() << folder << " is absent under CI";
+    GTEST_SKIP() << folder << " is absent";
+  }
   struct Expected {
     const char* name;
     int vertices, faces, loops;
@@ -295,7 +301,10 @@ TEST(SharedMeshesTest, NonManifoldScanIsRefusedAndRepairable) {
   const std::string path =
       std::string(WILLMORE_SHARED_MESHES) + "/nikolov-Angel-scan.off";
   struct stat info;
-  if (stat(path.c_str(), &info) != 0) GTEST_SKIP() << path << " is absent";
+  if (stat(path.c_str(), &info) != 0) {
+    if (std::getenv("CI") != nullptr) FAIL() << path << " is absent under CI";
+    GTEST_SKIP() << path << " is absent";
+  }
   try {
     ReadMesh(path);
     ADD_FAILURE() << "accepted a non-manifold scan";

@@ -1,5 +1,7 @@
 // Restoration and denoising: selections, G1 restoration of a noisy patch,
 // and Willmore flow that smooths without shrinking.
+#include "willmore/restoration.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,16 +9,15 @@
 #include <random>
 
 #include "test_util.h"
+#include "willmore/classical_smoothing.h"
 #include "willmore/flow.h"
 #include "willmore/mean_curvature_flow.h"
+#include "willmore/mesh_distance.h"
 #include "willmore/mesh_io.h"
 #include "willmore/mesh_measures.h"
 #include "willmore/minimizer.h"
 #include "willmore/shapes.h"
 #include "willmore/topology.h"
-#include "willmore/classical_smoothing.h"
-#include "willmore/mesh_distance.h"
-#include "willmore/restoration.h"
 #include "willmore/vertex_selection.h"
 
 namespace willmore {
@@ -170,8 +171,8 @@ TEST(DenoisingTest, WillmoreFlowDoesNotShrink) {
                           std::to_string(energy.Evaluate(y)));
 }
 
-// The preconditioned gradient flow (denoise's former default): the same check, and
-// W never rises over an accepted step; with nothing held the centroid and
+// The preconditioned gradient flow (denoise's former default): the same check,
+// and W never rises over an accepted step; with nothing held the centroid and
 // size stay.
 TEST(DenoisingTest, PreconditionedGradientFlowDoesNotShrink) {
   const TriangleMesh sphere = NoisyIcosphere(4, 0.01, 3);

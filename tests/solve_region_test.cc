@@ -43,9 +43,8 @@ void ExpectSameGradientAndConstantOffset(const TriangleMesh& mesh,
     moved.positions.col(region.mesh_vertex[s]) += d;
   }
   Eigen::Matrix3Xd g, region_g;
-  const double offset_before =
-      energy.Evaluate(mesh.positions) -
-      region_energy.Evaluate(region.mesh.positions);
+  const double offset_before = energy.Evaluate(mesh.positions) -
+                               region_energy.Evaluate(region.mesh.positions);
   const double offset_after =
       energy.Evaluate(moved.positions, &g) -
       region_energy.Evaluate(region_moved.positions, &region_g);

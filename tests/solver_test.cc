@@ -23,7 +23,9 @@ namespace {
 
 TriangleMesh Ico4() { return SubdividedIcosahedron(4); }
 
-// (R + r) / (R - r) from the extent of the vertices around the z axis.
+// R / r of a torus around the z axis from the extent of its vertices: the
+// largest distance to the axis is R + r, the smallest R - r, so
+// (hi + lo) / (hi - lo) = R / r.
 double AspectRatio(const Eigen::Matrix3Xd& x) {
   double lo = 1e300, hi = 0;
   for (int v = 0; v < x.cols(); ++v) {
@@ -47,7 +49,9 @@ void ExpectNeverRises(const SolveSummary& summary, const std::string& what) {
 TEST(SolverTest, Ico4FlowsToARoundSphereWithTheSemiImplicitScheme) {
   TriangleMesh mesh = Ico4();
   const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
-  EXPECT_NEAR(energy.Evaluate(mesh.positions), 188.5, 0.05);  // the issue's W0
+  // An icosahedron split k times flat has W = 4 pi (2^k - 1) (the closed
+  // form of the issue): ico4's is 60 pi.
+  EXPECT_NEAR(energy.Evaluate(mesh.positions), 60 * M_PI, 1e-12 * 60 * M_PI);
   const std::vector<char> fixed(mesh.num_vertices(), 0);
   SolverOptions options;  // the default: semi-implicit
   StoppingRules rules;
@@ -329,11 +333,16 @@ TEST(SolverTest, CocircularTorusGridStallsHonestlyAndChordDoglegMoves) {
     const SolveSummary summary = Minimize(energy, fixed, options, rules, &x);
     EXPECT_TRUE(x.allFinite()) << name;
     EXPECT_TRUE(std::isfinite(summary.final_W)) << name;
-    if (summary.final_W > 0.99 * summary.initial_W) {
-      EXPECT_NE(summary.termination, "CONVERGENCE") << name;
-    }
-    if (options.solver == SolverKind::kDogleg) {
-      EXPECT_LT(summary.final_W, 0.8 * summary.initial_W);
+    // The trust regions on the chord residual move off the cocircular
+    // start; every gradient-driven solver (line search, GradientProblem,
+    // the semi-implicit flow) sees a zero gradient there and must say
+    // STALLED, not CONVERGENCE.
+    if (options.solver == SolverKind::kDogleg ||
+        options.solver == SolverKind::kLevenbergMarquardt) {
+      EXPECT_LT(summary.final_W, 0.8 * summary.initial_W) << name;
+    } else {
+      EXPECT_EQ(summary.termination, "STALLED") << name;
+      EXPECT_EQ(summary.final_W, summary.initial_W) << name;
     }
   }
 }
@@ -382,8 +391,8 @@ TEST(SolverTest, CocircularSquareGridStaysFinite) {
 
 // The paper's torus: a coarse torus of revolution subdivided linearly
 // twice flows by backward Euler with W falling at every step, and it
-// fattens: (R + r)/(R - r) = R/r-ish falls from 3.76 toward the Clifford
-// torus's 2.41 (R/r = sqrt 2).
+// fattens: R/r falls from 3.76 toward the Clifford torus's sqrt 2 (2.41
+// after these 15 steps), never below it.
 TEST(FlowTest, CoarseTorusFattens) {
   const TriangleMesh torus =
       SubdivideMidpoint(SubdivideMidpoint(TorusOfRevolution(1, 0.25, 6, 12)));
@@ -404,7 +413,8 @@ TEST(FlowTest, CoarseTorusFattens) {
   // The Willmore torus has W = 2 * 2 pi^2.
   EXPECT_GT(summary.final_W, 4 * M_PI * M_PI - 1e-6);
   EXPECT_GT(AspectRatio(torus.positions), 3.7);
-  EXPECT_LT(AspectRatio(x), 2.8);
+  EXPECT_LT(AspectRatio(x), 2.5);
+  EXPECT_GT(AspectRatio(x), std::sqrt(2.0));
 }
 
 // Half of that torus between two fixed circular boundaries (G1).
@@ -512,7 +522,7 @@ TEST(FlowTest, ResumedFlowEndsWhereAnUninterruptedOneDoes) {
 }
 
 TEST(FlowCheckpointTest, RoundTripAndRefusals) {
-  const std::string folder = "/tmp";
+  const std::string folder = testing::MakeTemporaryFolder();
   const TriangleMesh mesh = Icosphere(1);
   const FlowState state{7, 5, 1, 0.125, 0.03125};
   const std::string path = folder + "/willmore_checkpoint_test.bin";

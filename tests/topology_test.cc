@@ -17,8 +17,15 @@ TEST(TopologyTest, ClosedMeshCounts) {
   // Euler: V - E + F = 2.
   EXPECT_EQ(mesh.num_vertices() - topology.num_edges() + mesh.num_triangles(),
             2);
-  const MeshTopology torus = BuildTopology(TorusOfRevolution(1, 0.3, 6, 9));
-  EXPECT_EQ(54 - torus.num_edges() + 108, 0);
+  // A torus grid of 6 x 9 vertices: 2 triangles a quad, every edge in two
+  // triangles, and Euler characteristic 0 (genus 1).
+  const TriangleMesh grid = TorusOfRevolution(1, 0.3, 6, 9);
+  const MeshTopology torus = BuildTopology(grid);
+  EXPECT_EQ(grid.num_vertices(), 6 * 9);
+  EXPECT_EQ(grid.num_triangles(), 2 * 6 * 9);
+  EXPECT_TRUE(torus.is_closed());
+  EXPECT_EQ(2 * torus.num_edges(), 3 * grid.num_triangles());
+  EXPECT_EQ(grid.num_vertices() - torus.num_edges() + grid.num_triangles(), 0);
 }
 
 // The diamond (k, j, l, i) is made of the triangles (i, j, l) and (j, i, k)

@@ -18,13 +18,18 @@ endforeach()
 # gradient methods and the semi-implicit scheme do not reach), and a missing
 # output folder is a one-line error, not an abort.
 if(WILLMORE_BUILD_TESTS)
+  # An iteration bound, not a time bound, so that the outcome does not depend
+  # on the machine's speed (dogleg needs 71 iterations here).
   add_test(NAME solver_benchmark_spot_dogleg_reaches_target
-    COMMAND solver_benchmark --case_name=spot --solvers=dogleg
-      --data_dir=${PROJECT_SOURCE_DIR}/data --num_threads=1 --max_time=60)
-  set_tests_properties(solver_benchmark_spot_dogleg_reaches_target PROPERTIES
-    PASS_REGULAR_EXPRESSION "\\| dogleg \\| chord \\| [^|]+\\| [0-9]+ \\| [^|]+\\| [^|]+\\| [0-9.]+ \\| TARGET_REACHED \\|")
+    COMMAND ${CMAKE_COMMAND}
+      "-DCOMMAND=$<TARGET_FILE:solver_benchmark>;--case_name=spot;--solvers=dogleg;--data_dir=${PROJECT_SOURCE_DIR}/data;--num_threads=1;--max_time=1e9;--max_iterations=500"
+      -DSTATUS=zero
+      "-DREGEX=\\| dogleg \\| chord \\| [^|]+\\| [0-9]+ \\| [^|]+\\| [^|]+\\| [0-9.]+ \\| TARGET_REACHED \\|"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.cmake)
   add_test(NAME make_shapes_names_a_missing_folder
-    COMMAND make_shapes ${CMAKE_CURRENT_BINARY_DIR}/no-such-folder)
-  set_tests_properties(make_shapes_names_a_missing_folder PROPERTIES
-    PASS_REGULAR_EXPRESSION "^make_shapes: .*no-such-folder/ico4.obj: the folder .* does not exist\n$")
+    COMMAND ${CMAKE_COMMAND}
+      "-DCOMMAND=$<TARGET_FILE:make_shapes>;${CMAKE_CURRENT_BINARY_DIR}/no-such-folder"
+      -DSTATUS=nonzero
+      "-DREGEX=^make_shapes: [^\n]*no-such-folder/ico4.obj: the folder [^\n]* does not exist\n$"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.cmake)
 endif()

@@ -28,21 +28,21 @@
 
 #include <chrono>
 #include <cmath>
-#include <random>
 #include <cstdio>
+#include <random>
 #include <sstream>
 #include <string>
 
 #include "../src/cli/allocator_tuning.h"
+#include "willmore/classical_smoothing.h"
+#include "willmore/denoise.h"
 #include "willmore/fill_holes.h"
 #include "willmore/flow.h"
-#include "willmore/mean_curvature_flow.h"
 #include "willmore/hole_filling.h"
+#include "willmore/mean_curvature_flow.h"
 #include "willmore/mesh_distance.h"
 #include "willmore/mesh_io.h"
 #include "willmore/mesh_measures.h"
-#include "willmore/classical_smoothing.h"
-#include "willmore/denoise.h"
 #include "willmore/restoration.h"
 #include "willmore/shapes.h"
 #include "willmore/solve_region.h"
@@ -261,12 +261,13 @@ void RestorePatches(const std::string& name, const std::string& path,
         mean += d / num_free;
         largest = std::max(largest, d);
       }
-      std::printf("| %s | %s | %d | %s | %.3f / %.3f | %.2f (input %.2f) | "
-                  "%.3f | %s |\n",
-                  name.c_str(), damage.c_str(), num_free, method.c_str(), mean,
-                  largest, SmallestAngleAt(x, truth.triangles, fixed),
-                  SmallestAngleAt(damaged.positions, truth.triangles, fixed),
-                  seconds, ending.c_str());
+      std::printf(
+          "| %s | %s | %d | %s | %.3f / %.3f | %.2f (input %.2f) | "
+          "%.3f | %s |\n",
+          name.c_str(), damage.c_str(), num_free, method.c_str(), mean, largest,
+          SmallestAngleAt(x, truth.triangles, fixed),
+          SmallestAngleAt(damaged.positions, truth.triangles, fixed), seconds,
+          ending.c_str());
       std::fflush(stdout);
     };
     report("damaged", damaged.positions, 0, "-");
@@ -324,10 +325,10 @@ void LargeHoles() {
     const auto start = std::chrono::steady_clock::now();
     const auto triangles = TriangulateHole(cylinder, topology, 0, &largest);
     const double seconds = Seconds(start);
-    std::printf("| triangulate %d-edge hole | %d | %.3f | - | - | %zu triangles, "
-                "largest dihedral %.4f |\n",
-                n, cylinder.num_vertices(), seconds, triangles.size(),
-                largest);
+    std::printf(
+        "| triangulate %d-edge hole | %d | %.3f | - | - | %zu triangles, "
+        "largest dihedral %.4f |\n",
+        n, cylinder.num_vertices(), seconds, triangles.size(), largest);
     std::fflush(stdout);
   }
 }
@@ -367,8 +368,9 @@ void FillScaling() {
     const auto start = std::chrono::steady_clock::now();
     const FillResult result = FillHoles(holed, topology, loops, FillOptions());
     const double seconds = Seconds(start);
-    const double fairing =
-        result.fairing.trace.empty() ? 0 : result.fairing.trace.back().wall_time;
+    const double fairing = result.fairing.trace.empty()
+                               ? 0
+                               : result.fairing.trace.back().wall_time;
     std::ostringstream notes;
     notes << loops.size() << " holes of " << topology.boundary_loops[0].size()
           << " edges, " << result.mesh.num_vertices() - holed.num_vertices()

@@ -80,6 +80,10 @@ struct DenoiseOptions {
   // at 40 at 0.054 h, at 100 at 0.050 h (tools/denoise_benchmark).
   int max_iterations = 50;
   double function_tolerance = 1e-5;
+  // LBFGS's memory.  Its inverse-Hessian product took 39% of a 100k-vertex
+  // run at Ceres' default of 20; at 6 the run is 30% faster and the torus
+  // comes to 0.040 h from the truth against 0.038 h.
+  int lbfgs_rank = 6;
 };
 
 struct DenoiseSummary {

@@ -47,15 +47,12 @@ using FreeVertexSolve = std::function<SolveSummary(
 // Runs `solve` on the region of the free vertices of `mesh` at
 // `positions` when that is exact and smaller than `max_fraction` of the
 // mesh's vertices (see MinimizeOverFreeRegion), else on the whole mesh.
-SolveSummary SolveOverFreeRegion(const TriangleMesh& mesh,
-                                 const WillmoreEnergy& energy,
-                                 const EnergyOptions& energy_options,
-                                 const std::vector<char>& fixed,
-                                 const StoppingRules& rules,
-                                 const FreeVertexSolve& solve,
-                                 Eigen::Matrix3Xd* positions,
-                                 bool* restricted = nullptr,
-                                 double max_fraction = 0.5);
+SolveSummary SolveOverFreeRegion(
+    const TriangleMesh& mesh, const WillmoreEnergy& energy,
+    const EnergyOptions& energy_options, const std::vector<char>& fixed,
+    const StoppingRules& rules, const FreeVertexSolve& solve,
+    Eigen::Matrix3Xd* positions, bool* restricted = nullptr,
+    double max_fraction = 0.5);
 
 // Minimize (minimizer.h) over the free vertices of `mesh` at `positions`,
 // on the region alone when that is exact and smaller than `max_fraction`
@@ -64,15 +61,12 @@ SolveSummary SolveOverFreeRegion(const TriangleMesh& mesh,
 // the whole loop).  W in the summary and the trace is the whole mesh's
 // (the region's plus the constant the rest contributes), and rules.target_W
 // refers to it.  *restricted (if given) says whether the region was used.
-SolveSummary MinimizeOverFreeRegion(const TriangleMesh& mesh,
-                                    const WillmoreEnergy& energy,
-                                    const EnergyOptions& energy_options,
-                                    const std::vector<char>& fixed,
-                                    const SolverOptions& options,
-                                    const StoppingRules& rules,
-                                    Eigen::Matrix3Xd* positions,
-                                    bool* restricted = nullptr,
-                                    double max_fraction = 0.5);
+SolveSummary MinimizeOverFreeRegion(
+    const TriangleMesh& mesh, const WillmoreEnergy& energy,
+    const EnergyOptions& energy_options, const std::vector<char>& fixed,
+    const SolverOptions& options, const StoppingRules& rules,
+    Eigen::Matrix3Xd* positions, bool* restricted = nullptr,
+    double max_fraction = 0.5);
 
 }  // namespace willmore
 

@@ -129,14 +129,13 @@ int RunFillCommand() {
           : -1;
   const std::vector<int> holes = ChooseHoles(input_topology, border);
   if (holes.empty()) {
-    throw UsageError(
-        FLAGS_input + ": no hole to fill (" +
-        std::to_string(input_topology.num_boundary_loops()) +
-        " boundary loops" +
-        (border >= 0 ? ", loop " + std::to_string(border) +
-                           " taken as the outer border"
-                     : std::string()) +
-        "; see --holes and --max_hole_edges)");
+    throw UsageError(FLAGS_input + ": no hole to fill (" +
+                     std::to_string(input_topology.num_boundary_loops()) +
+                     " boundary loops" +
+                     (border >= 0 ? ", loop " + std::to_string(border) +
+                                        " taken as the outer border"
+                                  : std::string()) +
+                     "; see --holes and --max_hole_edges)");
   }
   if (border >= 0) {
     LOG(WARNING) << FLAGS_input << ": loop " << border << " ("

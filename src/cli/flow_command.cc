@@ -46,9 +46,7 @@ DEFINE_string(resume, "",
 namespace willmore {
 namespace cli {
 
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 int RunFlowCommand() {
   EnergyOptions energy_options = EnergyOptionsFromFlags();
@@ -133,8 +131,7 @@ int RunFlowCommand() {
   InstallInterruptHandlers();
   const SolveSummary summary =
       Flow(energy, fixed, flow, rules, &result.positions);
-  WriteResults(*FindCommand("flow"), input, topology, energy, result,
-               summary);
+  WriteResults(*FindCommand("flow"), input, topology, energy, result, summary);
   if (topology.is_closed()) {
     const double before = EnclosedVolume(input.positions, input.triangles);
     const double after = EnclosedVolume(result.positions, input.triangles);
@@ -143,7 +140,6 @@ int RunFlowCommand() {
   }
   return PrintOutcome(FLAGS_output, result, topology, energy, summary);
 }
-
 
 }  // namespace cli
 }  // namespace willmore

@@ -119,9 +119,9 @@ int RunMinimization(const std::string& command_name,
     // On the region the free vertices touch, when that is exact and
     // smaller (solve_region.h): a restoration costs what its region costs.
     bool restricted = false;
-    summary = MinimizeOverFreeRegion(input, energy, energy_options, fixed,
-                                     solver, rules, &result.positions,
-                                     &restricted);
+    summary =
+        MinimizeOverFreeRegion(input, energy, energy_options, fixed, solver,
+                               rules, &result.positions, &restricted);
     if (restricted) LOG(INFO) << "solved over the free vertices' region alone";
   }
   WriteResults(*FindCommand(command_name), input, topology, energy, result,
