@@ -80,10 +80,11 @@ struct DenoiseOptions {
   // at 40 at 0.054 h, at 100 at 0.050 h (tools/denoise_benchmark).
   int max_iterations = 50;
   double function_tolerance = 1e-5;
-  // LBFGS's memory.  Its inverse-Hessian product took 39% of a 100k-vertex
-  // run at Ceres' default of 20; at 6 the run is 30% faster and the torus
-  // comes to 0.040 h from the truth against 0.038 h.
-  int lbfgs_rank = 6;
+  // LBFGS's memory.  Its inverse-Hessian product takes 39% of a
+  // 100k-vertex run at Ceres' default of 20; 6 was 30% faster, but left
+  // spot's smallest angle at 0.02 degrees (1.79 at 20) and the 0.1 h
+  // icosphere at 0.011 h (0.005 h) from the truth.
+  int lbfgs_rank = 20;
 };
 
 struct DenoiseSummary {
