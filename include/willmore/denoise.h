@@ -82,8 +82,7 @@ struct DenoiseOptions {
   double function_tolerance = 1e-5;
   // LBFGS's memory.  Its inverse-Hessian product takes 39% of a
   // 100k-vertex run at Ceres' default of 20; 6 was 30% faster, but left
-  // spot's smallest angle at 0.02 degrees (1.79 at 20) and the 0.1 h
-  // icosphere at 0.011 h (0.005 h) from the truth.
+  // spot's smallest angle at 0.02 degrees (1.79 at 20, 0.2 h noise).
   int lbfgs_rank = 20;
 };
 
