@@ -34,7 +34,20 @@ willmore_test(restoration_test)
 willmore_test(denoise_test)
 willmore_test(classical_smoothing_test)
 willmore_test(solve_region_test)
+willmore_test(json_writer_test)
 willmore_test(hole_filling_test)
 willmore_test(bilaplace_preconditioner_test)
 willmore_test(cli_test)
 add_dependencies(cli_test willmore)
+
+# Every fuzz corpus input replayed through its target in this build (the
+# plain one and the sanitizer one; no libFuzzer or clang needed).
+foreach(name mesh_loader energy flags)
+  add_executable(${name}_replay fuzz/${name}_fuzzer.cc fuzz/replay_main.cc)
+  target_link_libraries(${name}_replay PRIVATE willmore_cli)
+  target_compile_options(${name}_replay PRIVATE ${WILLMORE_WARNINGS})
+  add_test(NAME fuzz_corpus_replay_${name}
+    COMMAND ${name}_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${name})
+  set_tests_properties(fuzz_corpus_replay_${name} PROPERTIES
+    PASS_REGULAR_EXPRESSION "replayed [0-9]+ inputs without a crash")
+endforeach()

@@ -4,7 +4,9 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -74,6 +76,33 @@ TEST_F(CliTest, EnergyPrintsTheContractKeys) {
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
 }
 
+// The number after "key": in a one-line JSON object (NaN if absent).
+double JsonNumber(const std::string& json, const std::string& key) {
+  const size_t at = json.find("\"" + key + "\":");
+  if (at == std::string::npos) return NAN;
+  return std::strtod(json.c_str() + at + key.size() + 3, nullptr);
+}
+
+// The values, not only the keys: an icosahedron split twice flat has
+// W = 4 pi (2^2 - 1) = 12 pi (the closed form), W_bobenko is half of it,
+// and min_beta and the counts agree with the library.
+TEST_F(CliTest, EnergyValuesMatchTheClosedFormAndTheLibrary) {
+  const TriangleMesh mesh = SubdividedIcosahedron(2);
+  WriteMesh(folder_ + "/ico2.obj", mesh);
+  const Result r =
+      RunWillmore("energy --input=" + folder_ + "/ico2.obj", folder_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NEAR(JsonNumber(r.out, "W"), 12 * M_PI, 1e-12 * 12 * M_PI) << r.out;
+  EXPECT_NEAR(JsonNumber(r.out, "W_bobenko"), 6 * M_PI, 1e-12 * 6 * M_PI);
+  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
+  const EnergyStatistics statistics = energy.Statistics(mesh.positions);
+  EXPECT_NEAR(JsonNumber(r.out, "min_beta"), statistics.min_beta,
+              1e-15 + 1e-12 * statistics.min_beta);
+  EXPECT_EQ(JsonNumber(r.out, "vertices"), mesh.num_vertices());
+  EXPECT_EQ(JsonNumber(r.out, "faces"), mesh.num_triangles());
+  EXPECT_EQ(JsonNumber(r.out, "interior_edges"), 3 * mesh.num_triangles() / 2);
+}
+
 TEST_F(CliTest, EnergyBoundaryModesAndPerVertexFile) {
   const std::string ply = folder_ + "/w.ply";
   const Result r =
@@ -85,8 +114,23 @@ TEST_F(CliTest, EnergyBoundaryModesAndPerVertexFile) {
   EXPECT_NE(r.out.find("\"boundary_loops\":1"), std::string::npos);
   const TriangleMesh back = ReadMesh(ply);
   EXPECT_EQ(back.num_vertices(), 7);
-  EXPECT_EQ(back.vertex_properties.count("quality"), 1u);
+  ASSERT_EQ(back.vertex_properties.count("quality"), 1u);
   EXPECT_EQ(back.vertex_properties.count("gauss_curvature"), 1u);
+  // The quality is W_v of the free-boundary energy, vertex by vertex, and
+  // its sum with the infinite vertex's is the printed W.
+  EnergyOptions free_options;
+  free_options.boundary = BoundaryMode::kFree;
+  const TriangleMesh hexagon = RegularPolygonFan(6);
+  const WillmoreEnergy free_energy(BuildTopology(hexagon), free_options);
+  const Eigen::VectorXd w = free_energy.VertexEnergies(hexagon.positions);
+  const Eigen::VectorXd& quality = back.vertex_properties.at("quality");
+  ASSERT_EQ(quality.size(), w.size());
+  for (int v = 0; v < w.size(); ++v)
+    EXPECT_NEAR(quality[v], w[v], 1e-6 * (1 + std::abs(w[v]))) << v;
+  EXPECT_NEAR(
+      JsonNumber(r.out, "W"),
+      w.sum() + free_energy.InfiniteVertexEnergies(hexagon.positions).sum(),
+      1e-9);
   const Result fixed =
       RunWillmore("energy --input=" + folder_ + "/hexagon.off", folder_);
   EXPECT_NE(fixed.out.find("\"boundary\":\"fixed\""), std::string::npos);
@@ -476,20 +520,32 @@ TEST_F(CliTest, InterruptedFlowKeepsItsBestStateAndExits130) {
   TriangleMesh noisy = Icosphere(4);
   PerturbVertices(0.01, 1, &noisy);
   WriteMesh(folder_ + "/big.obj", noisy);
+  // SIGINT only once the flow logs its first iterations: before its handler
+  // is installed, a background job of a non-interactive shell ignores it.
+  const std::string log = folder_ + "/flow.log";
   const std::string command =
       std::string(WILLMORE_EXECUTABLE) + " flow --input=" + folder_ +
       "/big.obj --output=" + folder_ + "/out.obj --report=" + folder_ +
-      "/r.json --integrator=forward-euler --dt=1e-7 --steps=100000000 " +
-      "2>/dev/null >/dev/null & pid=$!; sleep 1.5; kill -INT $pid; wait $pid";
+      "/r.json --integrator=forward-euler --dt=1e-7 --steps=100000000 " + "2>" +
+      log + " >/dev/null & pid=$!; " +
+      "for i in $(seq 600); do grep -q \"iteration 2:\" " + log +
+      " && break; sleep 0.1; done; kill -INT $pid; wait $pid";
   const int status = std::system(("bash -c '" + command + "'").c_str());
-  EXPECT_EQ(WEXITSTATUS(status), 130);
-  std::ifstream report(folder_ + "/r.json");
-  std::stringstream text;
-  text << report.rdbuf();
-  EXPECT_NE(text.str().find("\"termination\": \"interrupted\""),
-            std::string::npos);
-  EXPECT_EQ(ReadMesh(folder_ + "/out.obj").num_vertices(),
-            noisy.num_vertices());
+  EXPECT_EQ(WEXITSTATUS(status), 130) << testing::ReadText(log);
+  const std::string report = testing::ReadText(folder_ + "/r.json");
+  EXPECT_NE(report.find("\"termination\": \"interrupted\""), std::string::npos);
+  // The written mesh is the flow's state: its W is the report's result W,
+  // below the input's (the flow had taken steps).
+  const TriangleMesh out = ReadMesh(folder_ + "/out.obj");
+  ASSERT_EQ(out.num_vertices(), noisy.num_vertices());
+  const WillmoreEnergy energy(BuildTopology(noisy), EnergyOptions());
+  const size_t result = report.find("\"result_energy\"");
+  ASSERT_NE(result, std::string::npos);
+  const size_t w_at = report.find("\"W\": ", result);
+  ASSERT_NE(w_at, std::string::npos);
+  const double reported_W = std::strtod(report.c_str() + w_at + 5, nullptr);
+  EXPECT_NEAR(energy.Evaluate(out.positions), reported_W, 1e-9 * reported_W);
+  EXPECT_LT(reported_W, energy.Evaluate(noisy.positions));
 }
 
 TEST_F(CliTest, RestoreAndDenoiseRun) {

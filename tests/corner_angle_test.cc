@@ -27,6 +27,7 @@ TEST(CornerAngleTest, ValueIsPiMinusAngle) {
 TEST(CornerAngleTest, GradientMatchesFiniteDifferences) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1, 1);
+  int checked = 0;
   for (int trial = 0; trial < 100; ++trial) {
     Eigen::VectorXd x(9);
     for (int i = 0; i < 9; ++i) x[i] = u(rng);
@@ -38,6 +39,7 @@ TEST(CornerAngleTest, GradientMatchesFiniteDifferences) {
                    b = x.segment<3>(6);
     CornerAngleTermAndDerivative(o, a, b, kDefaultSingularSinBeta, &d);
     if (d.sin_theta < 0.05) continue;
+    ++checked;
     const Vector3d arm_u = a - o, arm_w = b - o;
     Eigen::VectorXd analytic(9);
     analytic.segment<3>(3) = d.arm_a_u * arm_u + d.arm_a_w * arm_w;
@@ -45,7 +47,12 @@ TEST(CornerAngleTest, GradientMatchesFiniteDifferences) {
     analytic.segment<3>(0) = -(analytic.segment<3>(3) + analytic.segment<3>(6));
     const Eigen::VectorXd numeric = testing::CentralDifferences(f, x, 1e-6);
     EXPECT_LT((analytic - numeric).norm(), 1e-6 * numeric.norm());
+    for (int c = 0; c < 9; ++c) {
+      EXPECT_NEAR(analytic[c], numeric[c], 1e-6 * numeric.norm())
+          << "trial " << trial << ", coordinate " << c;
+    }
   }
+  EXPECT_GE(checked, 80);
 }
 
 TEST(CornerAngleTest, StraightCornerIsSingular) {

@@ -75,14 +75,17 @@ std::vector<std::vector<double>> RandomBlocks(int count, std::mt19937* rng) {
 
 TEST(CostFunctionsTest, DiamondJacobiansMatchFiniteDifferences) {
   std::mt19937 rng(12);
+  int checked = 0;
   for (int trial = 0; trial < 30; ++trial) {
     const auto blocks = RandomBlocks(4, &rng);
     Eigen::Vector3d p[4];
     for (int m = 0; m < 4; ++m) p[m] = Eigen::Vector3d(blocks[m].data());
     if (std::sin(DiamondAngle(p[0], p[1], p[2], p[3])) < 0.05) continue;
+    ++checked;
     ExpectJacobianMatchesNumeric(DiamondChordCost(), blocks);
     ExpectJacobianMatchesNumeric(DiamondScalarCost(), blocks);
   }
+  EXPECT_GE(checked, 24);  // most of the 30
 }
 
 TEST(CostFunctionsTest, CornerJacobiansMatchFiniteDifferences) {

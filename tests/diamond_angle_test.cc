@@ -105,6 +105,7 @@ TEST_F(DiamondAngleTest, AccurateForTinyAngles) {
 }
 
 TEST_F(DiamondAngleTest, GradientMatchesFiniteDifferences) {
+  int checked = 0;
   for (int trial = 0; trial < 100; ++trial) {
     Vector3d p[4];
     RandomDiamond(p);
@@ -112,6 +113,7 @@ TEST_F(DiamondAngleTest, GradientMatchesFiniteDifferences) {
     DiamondAngleDerivative d;
     DiamondAngleAndDerivative(points, kDefaultSingularSinBeta, &d);
     if (d.sin_beta < 0.05) continue;  // the cone point: no derivative
+    ++checked;
     EXPECT_NEAR(d.beta, DiamondAngle(p[0], p[1], p[2], p[3]), 1e-15);
     Eigen::VectorXd x(12);
     for (int m = 0; m < 4; ++m) x.segment<3>(3 * m) = p[m];
@@ -129,7 +131,14 @@ TEST_F(DiamondAngleTest, GradientMatchesFiniteDifferences) {
     }
     EXPECT_LT((analytic - numeric).norm(), 1e-6 * numeric.norm())
         << "trial " << trial;
+    // Coordinate by coordinate too: a wrong small entry hides in a norm.
+    for (int c = 0; c < 12; ++c) {
+      EXPECT_NEAR(analytic[c], numeric[c], 1e-6 * numeric.norm())
+          << "trial " << trial << ", coordinate " << c;
+    }
   }
+  // Most random diamonds are far from the cone point.
+  EXPECT_GE(checked, 80);
 }
 
 // Each row of coefficients is the f1 of the shifted cycle: the gradient at

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/SparseCholesky>
+#include <random>
 
 #include "willmore/semi_implicit.h"
 #include "willmore/shapes.h"
@@ -134,7 +135,11 @@ TEST(ThreeColumnConjugateGradientTest, MatchesAFactorisation) {
   // Level 3 runs on one thread, level 7 (163,842 rows) on two.
   for (int levels : {3, 7}) {
     const Eigen::SparseMatrix<double> A = ShiftedLaplacian(levels);
-    Eigen::MatrixXd b = Eigen::MatrixXd::Random(A.rows(), 3);
+    // A seeded right-hand side: the same test on every machine and run.
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> u(-1, 1);
+    Eigen::MatrixXd b(A.rows(), 3);
+    for (Eigen::Index k = 0; k < b.size(); ++k) b.data()[k] = u(rng);
     b.col(2).setZero();  // a column that is solved from the start
     Eigen::MatrixXd x;
     ASSERT_TRUE(ThreeColumnConjugateGradient(A, b, 1e-12, 500, &x));
