@@ -4,13 +4,19 @@ project(willmore VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+# The build type is the caller's (tools/setup.sh asks for Release); tests
+# and benchmarks are built by default only when willmore is the top-level
+# project, so that add_subdirectory(willmore) needs neither GoogleTest nor
+# Google Benchmark.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(WILLMORE_TOP_LEVEL ON)
+else()
+  set(WILLMORE_TOP_LEVEL OFF)
 endif()
 
 option(WILLMORE_WERROR "Treat compiler warnings as errors" OFF)
-option(WILLMORE_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(WILLMORE_BUILD_BENCHMARKS "Build the benchmark programs in tools/" ON)
+option(WILLMORE_BUILD_TESTS "Build the GoogleTest suite" ${WILLMORE_TOP_LEVEL})
+option(WILLMORE_BUILD_BENCHMARKS "Build the benchmark programs in tools/" ${WILLMORE_TOP_LEVEL})
 option(WILLMORE_NATIVE "Optimise for this machine's processor (-march=native)" OFF)
 option(WILLMORE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(WILLMORE_BUILD_CGAL_TOOLS "Build tools/cgal (the CGAL comparison; needs libcgal-dev, slow to compile)" OFF)
@@ -88,9 +94,14 @@ add_library(willmore_core
   src/solve_region.cc
   src/restoration.cc
   src/classical_smoothing.cc
+  src/willmore.cc
 )
 target_include_directories(willmore_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+# Exported and installed as willmore::willmore.
+set_target_properties(willmore_core PROPERTIES EXPORT_NAME willmore)
+add_library(willmore::willmore ALIAS willmore_core)
 target_link_libraries(willmore_core PUBLIC Eigen3::Eigen Ceres::ceres glog::glog
   PRIVATE OpenMeshCore)
 target_compile_options(willmore_core PRIVATE ${WILLMORE_WARNINGS})
@@ -118,6 +129,30 @@ add_executable(willmore src/cli/main.cc)
 target_link_libraries(willmore PRIVATE willmore_cli)
 target_compile_options(willmore PRIVATE ${WILLMORE_WARNINGS})
 set_target_properties(willmore PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# ---------------------------------------------------------------------------
+# The installed package: headers, the library, the program, and
+# willmoreConfig.cmake, so that a downstream project writes
+#   find_package(willmore CONFIG REQUIRED)
+#   target_link_libraries(app PRIVATE willmore::willmore)
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS willmore_core EXPORT willmoreTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS willmore RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/willmore DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT willmoreTargets NAMESPACE willmore::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/willmore)
+configure_package_config_file(cmake/willmoreConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/willmoreConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/willmore)
+write_basic_package_version_file(
+  ${CMAKE_CURRENT_BINARY_DIR}/willmoreConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/willmoreConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/willmoreConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/willmore)
 
 if(WILLMORE_BUILD_TESTS)
   enable_testing()

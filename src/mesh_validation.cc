@@ -526,6 +526,21 @@ TriangleMesh BuildTriangleMesh(const PolygonSoup& soup, const std::string& path,
 }
 
 void CheckTriangleMesh(const TriangleMesh& mesh, const std::string& name) {
+  // A file's unreferenced vertices are dropped when it is read; a mesh made
+  // in memory must not have any (its rings would be empty).
+  std::vector<char> used(mesh.num_vertices(), 0);
+  for (int t = 0; t < mesh.num_triangles(); ++t) {
+    for (int c = 0; c < 3; ++c) {
+      const int v = mesh.triangles(c, t);
+      if (v >= 0 && v < mesh.num_vertices()) used[v] = 1;
+    }
+  }
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    if (!used[v]) {
+      throw InputError(name + ": vertex " + std::to_string(v) +
+                       " is used by no triangle");
+    }
+  }
   PolygonSoup soup;
   for (int v = 0; v < mesh.num_vertices(); ++v)
     soup.AddPoint(mesh.positions.col(v), 0);

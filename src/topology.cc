@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <stdexcept>
+#include <string>
 
 namespace willmore {
 
@@ -84,6 +85,12 @@ MeshTopology BuildTopology(const TriangleMesh& mesh) {
   for (int v = 0; v < mesh.num_vertices(); ++v) {
     topology.ring_offsets[v] = static_cast<int>(topology.ring_neighbors.size());
     const int first = boundary_out[v] >= 0 ? boundary_out[v] : outgoing[v];
+    // A vertex in no triangle has no ring to walk (validated meshes have
+    // none; one made in memory may).
+    if (first < 0) {
+      throw std::invalid_argument("BuildTopology: vertex " +
+                                  std::to_string(v) + " is in no triangle");
+    }
     int h = first;
     for (;;) {
       topology.ring_neighbors.push_back(to(h));

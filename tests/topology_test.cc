@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <stdexcept>
 
 #include "willmore/shapes.h"
 
@@ -72,6 +73,14 @@ TEST(TopologyTest, BoundaryLoopsRingsAndClassification) {
   ASSERT_EQ(e1 - b1, 3);
   EXPECT_EQ(topology.ring_neighbors[b1], 2);
   EXPECT_EQ(topology.ring_neighbors[e1 - 1], 6);
+}
+
+// A mesh made in memory with a vertex in no triangle is refused, not walked
+// round forever.
+TEST(TopologyTest, VertexInNoTriangleIsRefused) {
+  TriangleMesh mesh = Icosahedron();
+  mesh.triangles.conservativeResize(3, 10);  // vertex 3 loses its faces
+  EXPECT_THROW(BuildTopology(mesh), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite: set-up and Release build (tools/setup.sh), static
-# analysis of src/ (tools/static_analysis.sh), the suite,
+# analysis of src/ (tools/static_analysis.sh), the suite, a downstream
+# project built against the installed package (tests/downstream),
 # then the same suite built with AddressSanitizer and UndefinedBehaviorSanitizer
 # into build-asan/ (about four more minutes on two cores; skip it with
 # WILLMORE_SKIP_SANITIZERS=1), then a 30-second fuzz smoke (10 s a target;
@@ -10,6 +11,14 @@ cd "$(dirname "$0")/.."
 tools/setup.sh
 tools/static_analysis.sh
 ctest --test-dir build --output-on-failure --timeout 600 -j "$(nproc)"
+# The installed package, used by a project outside the tree as a user's
+# would: find_package(willmore), willmore::willmore, willmore::Energy(V, F).
+rm -rf build/install build/downstream
+cmake --install build --prefix build/install >/dev/null
+cmake -S tests/downstream -B build/downstream -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_PREFIX_PATH="$PWD/build/install" -DCMAKE_CXX_FLAGS="-Wall -Wextra -Werror" >/dev/null
+cmake --build build/downstream >/dev/null
+build/downstream/downstream
 if [ "${WILLMORE_SKIP_SANITIZERS:-0}" != 1 ]; then
   # -O1 without debug info: a third of the compile time of RelWithDebInfo,
   # and the sanitizers still name the functions in their reports.
