@@ -1,5 +1,6 @@
 #include "willmore/flow_checkpoint.h"
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -85,8 +86,9 @@ void ReadFlowCheckpoint(const std::string& path, const TriangleMesh& mesh,
     throw InputError(path + ": the checkpoint belongs to another mesh");
   }
   if (in.size() != header + sizeof(double) * 3 * static_cast<size_t>(cols) ||
-      step < 0 || accepted < 0 || rejections < 0 || !(dt > 0) ||
-      !(reference_edge >= 0)) {
+      step < 0 || accepted < 0 || rejections < 0 ||
+      !(dt > 0 && std::isfinite(dt)) ||
+      !(reference_edge >= 0 && std::isfinite(reference_edge))) {
     throw InputError(path + ": the checkpoint is truncated or corrupt");
   }
   state->step = static_cast<int>(step);

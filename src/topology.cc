@@ -88,8 +88,8 @@ MeshTopology BuildTopology(const TriangleMesh& mesh) {
     // A vertex in no triangle has no ring to walk (validated meshes have
     // none; one made in memory may).
     if (first < 0) {
-      throw std::invalid_argument("BuildTopology: vertex " +
-                                  std::to_string(v) + " is in no triangle");
+      throw std::invalid_argument("BuildTopology: vertex " + std::to_string(v) +
+                                  " is in no triangle");
     }
     int h = first;
     for (;;) {

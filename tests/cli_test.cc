@@ -775,6 +775,162 @@ TEST_F(CliTest, FillLeavesTheOuterBorderOfAnOpenGridOpen) {
   EXPECT_TRUE(BuildTopology(ReadMesh(folder_ + "/closed.obj")).is_closed());
 }
 
+// Without matplotlib (an interpreter that cannot import it, named by
+// WILLMORE_PYTHON), --render and compare refuse in one line before any
+// work and write nothing; an interpreter that fails while drawing puts the
+// end of its log into the one-line error.
+TEST_F(CliTest, RenderWithoutMatplotlibIsOneLineAndWritesNothing) {
+  setenv("WILLMORE_PYTHON", "/bin/false", 1);
+  const Result render = RunWillmore(
+      "energy --input=" + folder_ + "/ico.obj --render=" + folder_ + "/e.png",
+      folder_);
+  const Result compare = RunWillmore("compare --input=" + folder_ +
+                                         "/ico.obj --out_dir=" + folder_ +
+                                         " --solvers=lbfgs --max_iterations=2",
+                                     folder_);
+  const std::string fake = folder_ + "/fakepy";
+  testing::WriteText(fake,
+                     "#!/bin/sh\nif [ \"$1\" = \"-c\" ]; then exit 0; fi\n"
+                     "echo 'Traceback (most recent call last):' >&2\n"
+                     "echo 'ValueError: boom' >&2\nexit 1\n");
+  chmod(fake.c_str(), 0755);
+  setenv("WILLMORE_PYTHON", fake.c_str(), 1);
+  const Result failing = RunWillmore(
+      "energy --input=" + folder_ + "/ico.obj --render=" + folder_ + "/f.png",
+      folder_);
+  unsetenv("WILLMORE_PYTHON");
+  for (const Result* r : {&render, &compare}) {
+    EXPECT_NE(r->status, 0);
+    EXPECT_NE(r->err.find("needs python3 with matplotlib"), std::string::npos)
+        << r->err;
+    EXPECT_EQ(std::count(r->err.begin(), r->err.end(), '\n'), 1) << r->err;
+  }
+  EXPECT_FALSE(Exists(folder_ + "/e.png"));
+  EXPECT_FALSE(Exists(folder_ + "/compare.json"));
+  EXPECT_NE(failing.status, 0);
+  EXPECT_NE(failing.err.find("f.png: matplotlib failed: Traceback (most "
+                             "recent call last): | ValueError: boom"),
+            std::string::npos)
+      << failing.err;
+  EXPECT_FALSE(Exists(folder_ + "/f.png"));
+  EXPECT_FALSE(Exists(folder_ + "/f.png.tmp"));
+}
+
+// STL as input, with an upper-case extension: the corners of its facets are
+// welded back into the 12 vertices of the icosahedron it was written from,
+// and W matches the library's on the original mesh.
+TEST_F(CliTest, StlInputWithAnUpperCaseExtension) {
+  const TriangleMesh mesh = SubdividedIcosahedron(1);
+  std::ostringstream stl;
+  stl.precision(17);
+  stl << "solid ico\n";
+  for (int f = 0; f < mesh.num_triangles(); ++f) {
+    stl << "facet normal 0 0 0\nouter loop\n";
+    for (int c = 0; c < 3; ++c) {
+      const Eigen::Vector3d p = mesh.positions.col(mesh.triangles(c, f));
+      stl << "vertex " << p.x() << " " << p.y() << " " << p.z() << "\n";
+    }
+    stl << "endloop\nendfacet\n";
+  }
+  stl << "endsolid ico\n";
+  testing::WriteText(folder_ + "/ico.STL", stl.str());
+  const Result r =
+      RunWillmore("energy --input=" + folder_ + "/ico.STL", folder_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(JsonNumber(r.out, "vertices"), mesh.num_vertices()) << r.out;
+  EXPECT_EQ(JsonNumber(r.out, "faces"), mesh.num_triangles());
+  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
+  const double W = energy.Evaluate(mesh.positions);
+  EXPECT_NEAR(JsonNumber(r.out, "W"), W, 1e-12 * W);
+  EXPECT_NEAR(W, 4 * M_PI, 1e-12 * 4 * M_PI);  // 4 pi (2^1 - 1)
+}
+
+// Flags that no test ran before, each with a checked outcome.
+TEST_F(CliTest, TimeLimitSelectionsSnapshotsAndSolverChoices) {
+  TriangleMesh noisy = Icosphere(3);
+  PerturbVertices(0.01, 2, &noisy);
+  WriteMesh(folder_ + "/n.obj", noisy);
+  // --max_time: a flow of 10^8 tiny steps ends TIME_LIMIT, exit 0.
+  const Result timed = RunWillmore(
+      "flow --input=" + folder_ + "/n.obj --output=" + folder_ +
+          "/t.obj --integrator=forward-euler --dt=1e-9 --steps=100000000 "
+          "--max_time=0.3",
+      folder_);
+  ASSERT_EQ(timed.status, 0) << timed.err;
+  EXPECT_NE(timed.out.find("\"termination\":\"TIME_LIMIT\""), std::string::npos)
+      << timed.out;
+  // --snapshot_dir on success: every second accepted step is written.
+  mkdir((folder_ + "/snaps").c_str(), 0755);
+  const Result snapped =
+      RunWillmore("flow --input=" + folder_ + "/n.obj --output=" + folder_ +
+                      "/s.obj --integrator=semi-implicit --dt=1e-4 --steps=4 "
+                      "--snapshot_every=2 --snapshot_dir=" +
+                      folder_ + "/snaps",
+                  folder_);
+  ASSERT_EQ(snapped.status, 0) << snapped.err;
+  EXPECT_TRUE(Exists(folder_ + "/snaps/step_000002.obj"));
+  EXPECT_TRUE(Exists(folder_ + "/snaps/step_000004.obj"));
+  EXPECT_EQ(ReadMesh(folder_ + "/snaps/step_000004.obj").positions,
+            ReadMesh(folder_ + "/s.obj").positions);
+  // --free_faces: the corners of faces 0 and 1 move, nothing else.
+  testing::WriteText(folder_ + "/faces.txt", "0\n1\n");
+  const Result faces =
+      RunWillmore("restore --input=" + folder_ + "/n.obj --output=" + folder_ +
+                      "/f.obj --free_faces=" + folder_ + "/faces.txt",
+                  folder_);
+  ASSERT_EQ(faces.status, 0) << faces.err;
+  const TriangleMesh restored = ReadMesh(folder_ + "/f.obj");
+  std::vector<char> corner(noisy.num_vertices(), 0);
+  for (int f : {0, 1}) {
+    for (int c = 0; c < 3; ++c) corner[noisy.triangles(c, f)] = 1;
+  }
+  int moved = 0;
+  for (int v = 0; v < noisy.num_vertices(); ++v) {
+    const bool changed = restored.positions.col(v) != noisy.positions.col(v);
+    if (!corner[v]) {
+      EXPECT_FALSE(changed) << v;
+    }
+    moved += changed;
+  }
+  EXPECT_GT(moved, 0);
+  // --free_property: a PLY mask frees exactly the marked vertices.
+  Eigen::VectorXd mask = Eigen::VectorXd::Zero(noisy.num_vertices());
+  mask[5] = mask[6] = 1;
+  WriteMesh(folder_ + "/m.ply", noisy, {{"mask", mask}});
+  const Result marked =
+      RunWillmore("restore --input=" + folder_ + "/m.ply --output=" + folder_ +
+                      "/p.obj --free_property=mask",
+                  folder_);
+  ASSERT_EQ(marked.status, 0) << marked.err;
+  const TriangleMesh masked = ReadMesh(folder_ + "/p.obj");
+  for (int v = 0; v < noisy.num_vertices(); ++v) {
+    if (mask[v] == 0) {
+      EXPECT_LT((masked.positions.col(v) - noisy.positions.col(v)).norm(),
+                1e-6)
+          << v;  // PLY keeps single precision
+    }
+  }
+  // --semi_implicit_solver=lu: the paper's scheme with LU takes the noisy
+  // sphere to W below a thousandth of its start.
+  const Result lu = RunWillmore(
+      "minimize --input=" + folder_ + "/n.obj --output=" + folder_ +
+          "/lu.obj --solver=semi-implicit --semi_implicit_solver=lu "
+          "--max_iterations=60",
+      folder_);
+  ASSERT_EQ(lu.status, 0) << lu.err;
+  const WillmoreEnergy energy(BuildTopology(noisy), EnergyOptions());
+  EXPECT_LT(JsonNumber(lu.out, "W"), 1e-3 * energy.Evaluate(noisy.positions));
+  // --norefine: the hexagon's hole patch gets no new vertex.
+  WriteMesh(folder_ + "/hex.obj", SphericalHexagon(12, 5, 1.2));
+  const Result plain =
+      RunWillmore("fill --input=" + folder_ + "/hex.obj --output=" + folder_ +
+                      "/h.obj --norefine",
+                  folder_);
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  EXPECT_EQ(ReadMesh(folder_ + "/h.obj").num_vertices(),
+            ReadMesh(folder_ + "/hex.obj").num_vertices());
+}
+
 TEST_F(CliTest, FlagfilePathsResolveAgainstTheProjectRoot) {
   // configs/X.flags names data/... and out/...: they resolve against the
   // folder above configs/, from any working directory.

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <limits>
 #include <numeric>
 
 #include "test_util.h"
@@ -519,6 +521,53 @@ TEST(FlowTest, ResumedFlowEndsWhereAnUninterruptedOneDoes) {
     EXPECT_EQ(summary.trace.front().iteration, 4);
     EXPECT_EQ(resumed, straight) << IntegratorName(integrator);
   }
+}
+
+// Every damaged or foreign checkpoint is refused with its reason: cut
+// short, another file, a non-finite position or time step, and another
+// mesh's connectivity with the same vertex count.
+TEST(FlowCheckpointTest, DamagedAndForeignFilesAreRefused) {
+  const std::string folder = testing::MakeTemporaryFolder();
+  const TriangleMesh mesh = Icosphere(1);
+  const FlowState state{3, 3, 0, 0.5, 0.25};
+  const std::string path = folder + "/c.bin";
+  WriteFlowCheckpoint(path, mesh, state, mesh.positions);
+  const std::string good = testing::ReadText(path);
+  const size_t magic = std::string("willmore flow checkpoint 2\n").size();
+  const size_t dt_at = magic + 8 * 4, positions_at = magic + 8 * 7;
+  auto expect_refused = [&](const std::string& bytes, const char* reason,
+                            const TriangleMesh& on) {
+    testing::WriteText(path, bytes);
+    FlowState back;
+    Eigen::Matrix3Xd x;
+    try {
+      ReadFlowCheckpoint(path, on, &back, &x);
+      ADD_FAILURE() << reason << ": accepted";
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find(reason), std::string::npos)
+          << error.what();
+      EXPECT_EQ(std::string(error.what()).rfind(path, 0), 0u);
+    }
+  };
+  expect_refused(good.substr(0, good.size() - 8), "truncated or corrupt", mesh);
+  expect_refused(good.substr(0, magic + 10), "not a willmore flow checkpoint",
+                 mesh);
+  expect_refused("OFF\n3 1 0\n", "not a willmore flow checkpoint", mesh);
+  std::string bytes = good;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::memcpy(&bytes[positions_at + 8 * 5], &nan, 8);
+  expect_refused(bytes, "non-finite positions", mesh);
+  bytes = good;
+  const double inf = std::numeric_limits<double>::infinity();
+  std::memcpy(&bytes[dt_at], &inf, 8);
+  expect_refused(bytes, "truncated or corrupt", mesh);
+  // The same 42 vertices with two triangles' corners relabelled: another
+  // connectivity, the same count.
+  TriangleMesh other = mesh;
+  std::swap(other.triangles(1, 0), other.triangles(2, 0));
+  std::swap(other.triangles(1, 1), other.triangles(2, 1));
+  ASSERT_EQ(other.num_vertices(), mesh.num_vertices());
+  expect_refused(good, "belongs to another mesh", other);
 }
 
 TEST(FlowCheckpointTest, RoundTripAndRefusals) {

@@ -1,13 +1,12 @@
 // The matrix entry point (willmore/willmore.h): the closed form, the
 // gradient against central differences, and refusals.
-#include "willmore/willmore.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "test_util.h"
 #include "willmore/shapes.h"
+#include "willmore/willmore.h"
 
 namespace willmore {
 namespace {
@@ -28,7 +27,8 @@ TEST(WillmoreApiTest, GradientMatchesCentralDifferences) {
   Energy(V, F, &G);
   ASSERT_EQ(G.rows(), V.rows());
   ASSERT_EQ(G.cols(), 3);
-  const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(V.data(), V.size());
+  const Eigen::VectorXd x =
+      Eigen::Map<const Eigen::VectorXd>(V.data(), V.size());
   const Eigen::VectorXd numeric = testing::CentralDifferences(
       [&](const Eigen::VectorXd& y) {
         return Energy(Eigen::Map<const Eigen::MatrixXd>(y.data(), V.rows(), 3),
@@ -51,8 +51,7 @@ TEST(WillmoreApiTest, BadMatricesAreRefusedInOneLine) {
        {std::pair<Eigen::MatrixXd, Eigen::MatrixXi>{V.leftCols(2), F},
         std::pair<Eigen::MatrixXd, Eigen::MatrixXi>{
             V, Eigen::MatrixXi::Constant(1, 3, 99)},
-        std::pair<Eigen::MatrixXd, Eigen::MatrixXi>{
-            V, F.topRows(10)}}) {
+        std::pair<Eigen::MatrixXd, Eigen::MatrixXi>{V, F.topRows(10)}}) {
     try {
       Energy(v, f);
       ADD_FAILURE() << "accepted";

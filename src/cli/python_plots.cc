@@ -1,10 +1,19 @@
 #include "python_plots.h"
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <string>
+#include <vector>
+
+extern char** environ;
 
 #include "common_flags.h"
 #include "willmore/atomic_file.h"
@@ -112,38 +121,85 @@ fig.suptitle(title)
 fig.savefig(out, format="png")
 )PY";
 
-// Debian's interpreter, where python3-matplotlib lives, even when another
-// python3 comes first on PATH.
+// The interpreter: $WILLMORE_PYTHON if set (tests point it at one without
+// matplotlib), else Debian's, where python3-matplotlib lives, even when
+// another python3 comes first on PATH, else python3 on PATH.
 std::string Python() {
+  const char* chosen = std::getenv("WILLMORE_PYTHON");
+  if (chosen != nullptr && *chosen != 0) return chosen;
   return access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
 }
 
-// Runs python3 on `script` with `arguments`; throws on failure.
-void RunPython(const char* script, const std::string& arguments,
-               const std::string& what) {
-  char script_path[] = "/tmp/willmore-plot-XXXXXX";
-  const int fd = mkstemp(script_path);
-  if (fd < 0)
-    throw std::runtime_error(what + ": cannot create a temporary file");
-  const std::string text = script;
-  const bool written =
-      write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
-  close(fd);
-  const std::string command = Python() + " " + std::string(script_path) + " " +
-                              arguments + " 2>/tmp/willmore-plot.log";
-  const int status = written ? std::system(command.c_str()) : -1;
-  unlink(script_path);
-  if (status != 0) {
-    throw std::runtime_error(
-        what + ": matplotlib failed (see /tmp/willmore-plot.log)");
+// Runs `arguments` (the program first, looked up on PATH) with no shell in
+// between, standard output discarded and standard error into `log` (or
+// discarded when empty); returns its exit status, -1 if it could not start
+// or did not exit.
+int Run(const std::vector<std::string>& arguments, const std::string& log) {
+  std::vector<char*> argv;
+  for (const std::string& argument : arguments)
+    argv.push_back(const_cast<char*>(argument.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null",
+                                   O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO,
+                                   log.empty() ? "/dev/null" : log.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  pid_t pid;
+  const int spawned =
+      posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) return -1;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return -1;
   }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::string Quote(const std::string& text) {
-  std::string quoted = "'";
-  for (char c : text)
-    quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
+// The last lines of a log, joined into one line for an error message.
+std::string LogTail(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty()) lines.push_back(line);
+  }
+  std::string tail;
+  for (size_t k = lines.size() > 3 ? lines.size() - 3 : 0; k < lines.size();
+       ++k) {
+    tail += (tail.empty() ? "" : " | ") + lines[k];
+  }
+  return tail.size() > 300 ? tail.substr(tail.size() - 300) : tail;
+}
+
+// Runs the interpreter on `script` with `arguments`, the script and the
+// interpreter's log in a private temporary folder; throws on failure with
+// the end of that log in the message.
+void RunPython(const char* script, const std::vector<std::string>& arguments,
+               const std::string& what) {
+  char folder[] = "/tmp/willmore-plot-XXXXXX";
+  if (mkdtemp(folder) == nullptr)
+    throw std::runtime_error(what + ": cannot create a temporary folder");
+  const std::string script_path = std::string(folder) + "/plot.py";
+  const std::string log_path = std::string(folder) + "/python.log";
+  bool written;
+  {
+    std::ofstream out(script_path);
+    out << script;
+    written = static_cast<bool>(out);
+  }
+  std::vector<std::string> command = {Python(), script_path};
+  command.insert(command.end(), arguments.begin(), arguments.end());
+  const int status = written ? Run(command, log_path) : -1;
+  const std::string tail = LogTail(log_path);
+  unlink(script_path.c_str());
+  unlink(log_path.c_str());
+  rmdir(folder);
+  if (status != 0) {
+    throw std::runtime_error(what + ": matplotlib failed" +
+                             (tail.empty() ? std::string() : ": " + tail));
+  }
 }
 
 // Vertices with their value, then triangles, as plain text for the script.
@@ -170,9 +226,7 @@ std::string WriteMeshForPlot(const TriangleMesh& mesh,
 }  // namespace
 
 void CheckMatplotlib(const std::string& flag) {
-  const std::string probe =
-      Python() + " -c 'import matplotlib, numpy' >/dev/null 2>&1";
-  if (std::system(probe.c_str()) != 0) {
+  if (Run({Python(), "-c", "import matplotlib, numpy"}, "") != 0) {
     throw UsageError(flag +
                      " needs python3 with matplotlib (Debian: apt-get install "
                      "python3-matplotlib; tools/setup.sh installs it)");
@@ -182,10 +236,10 @@ void CheckMatplotlib(const std::string& flag) {
 void PlotComparison(const std::string& out_dir) {
   const std::string time_png = out_dir + "/compare.png";
   const std::string iteration_png = out_dir + "/iterations.png";
-  RunPython(kPlotComparison,
-            Quote(out_dir + "/compare.json") + " " + Quote(time_png + ".tmp") +
-                " " + Quote(iteration_png + ".tmp"),
-            time_png);
+  RunPython(
+      kPlotComparison,
+      {out_dir + "/compare.json", time_png + ".tmp", iteration_png + ".tmp"},
+      time_png);
   std::rename((time_png + ".tmp").c_str(), time_png.c_str());
   std::rename((iteration_png + ".tmp").c_str(), iteration_png.c_str());
 }
@@ -198,10 +252,10 @@ void RenderMesh(const TriangleMesh& mesh, const std::vector<double>& values,
   std::vector<std::string> files;
   if (before) files.push_back(WriteMeshForPlot(*before, *before_values));
   files.push_back(WriteMeshForPlot(mesh, values));
-  std::string arguments =
-      Quote(title) + " " + Quote(png + ".tmp") + " " +
-      (colouring == MeshColouring::kGrey ? "grey" : "energy");
-  for (const std::string& file : files) arguments += " " + Quote(file);
+  std::vector<std::string> arguments = {
+      title, png + ".tmp",
+      colouring == MeshColouring::kGrey ? "grey" : "energy"};
+  arguments.insert(arguments.end(), files.begin(), files.end());
   try {
     RunPython(kRenderMesh, arguments, png);
   } catch (...) {
