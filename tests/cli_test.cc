@@ -16,6 +16,7 @@
 #include "willmore/mesh_measures.h"
 #include "willmore/shapes.h"
 #include "willmore/topology.h"
+#include "willmore/vertex_constraints.h"
 #include "willmore/willmore_energy.h"
 
 namespace willmore {
@@ -931,6 +932,143 @@ TEST_F(CliTest, TimeLimitSelectionsSnapshotsAndSolverChoices) {
             ReadMesh(folder_ + "/hex.obj").num_vertices());
 }
 
+// A mixed boundary on a pipe with two loops: loop 0 free (closed at
+// infinity), loop 1 fixed.  W is checked against an independent form:
+// loop 0 closed by a real vertex 1e7 away, under the fixed convention (the
+// error falls like 1 / distance).  minimize with --free_loops=0 moves loop
+// 0 and holds loop 1 and its ring; restore takes the flag too.
+TEST_F(CliTest, MixedBoundaryWithTwoLoops) {
+  TriangleMesh pipe = TorusPipe(1, 0.3, 12, 24, 3);
+  PerturbVertices(0.002, 8, &pipe);
+  WriteMesh(folder_ + "/pipe.obj", pipe);
+  const MeshTopology topology = BuildTopology(pipe);
+  ASSERT_EQ(topology.num_boundary_loops(), 2);
+  const Result r = RunWillmore(
+      "energy --input=" + folder_ + "/pipe.obj --free_loops=0", folder_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  // Loop 0 closed by an apex far away: triangles (to, from, apex) across
+  // its boundary edges keep the orientation.
+  TriangleMesh closed = pipe;
+  const std::vector<int>& loop = topology.boundary_loops[0];
+  const int apex = pipe.num_vertices();
+  closed.positions.conservativeResize(3, apex + 1);
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (int v : loop) centre += pipe.positions.col(v) / loop.size();
+  closed.positions.col(apex) =
+      centre + 1e7 * Eigen::Vector3d(0.3, 0.4, std::sqrt(0.75));
+  const int old = closed.num_triangles();
+  closed.triangles.conservativeResize(3, old + loop.size());
+  for (size_t s = 0; s < loop.size(); ++s) {
+    closed.triangles.col(old + s) =
+        Eigen::Vector3i(loop[(s + 1) % loop.size()], loop[s], apex);
+  }
+  const WillmoreEnergy fixed_energy(BuildTopology(closed), EnergyOptions());
+  const double independent = fixed_energy.Evaluate(closed.positions);
+  EXPECT_NEAR(JsonNumber(r.out, "W"), independent, 1e-4 * independent) << r.out;
+  const Result all_free = RunWillmore(
+      "energy --input=" + folder_ + "/pipe.obj --boundary=free", folder_);
+  EXPECT_GT(std::abs(JsonNumber(all_free.out, "W") - JsonNumber(r.out, "W")),
+            1e-3);
+  // minimize: loop 1 and the ring next to it stay, loop 0 moves.
+  const Result m = RunWillmore("minimize --input=" + folder_ +
+                                   "/pipe.obj --output=" + folder_ +
+                                   "/m.obj --free_loops=0 --max_iterations=30",
+                               folder_);
+  ASSERT_EQ(m.status, 0) << m.err;
+  const TriangleMesh moved = ReadMesh(folder_ + "/m.obj");
+  const std::vector<char> held =
+      FixedBoundaryVertices(topology, 1, {true, false});
+  int loop0_moved = 0;
+  for (int v = 0; v < pipe.num_vertices(); ++v) {
+    const bool changed = moved.positions.col(v) != pipe.positions.col(v);
+    if (held[v]) {
+      EXPECT_FALSE(changed) << v;
+    }
+    if (topology.loop_of_vertex[v] == 0) loop0_moved += changed;
+  }
+  EXPECT_GT(loop0_moved, 0);
+  EXPECT_LT(JsonNumber(m.out, "W"), JsonNumber(r.out, "W"));
+  // restore: the selection under the same mixed convention.
+  const Eigen::Vector3d near_loop0 = pipe.positions.col(loop[0]);
+  const Result restore = RunWillmore(
+      "restore --input=" + folder_ + "/pipe.obj --output=" + folder_ +
+          "/r.obj --free_loops=0 --free_sphere=" +
+          std::to_string(near_loop0.x()) + "," +
+          std::to_string(near_loop0.y()) + "," +
+          std::to_string(near_loop0.z()) + ",0.5",
+      folder_);
+  ASSERT_EQ(restore.status, 0) << restore.err;
+  EXPECT_LT(JsonNumber(restore.out, "W"), JsonNumber(r.out, "W"));
+}
+
+// --repair through the command line, --sparse_backend, --metric_strength
+// and compare's --run_time, each with its effect checked.
+TEST_F(CliTest, RepairBackendMetricAndRunTimeTakeEffect) {
+  // A hexagon fan with one triangle reversed: refused, and with --repair
+  // re-oriented to the same W as the consistent fan.
+  TriangleMesh fan = RegularPolygonFan(6);
+  fan.positions(2, 6) = 0.3;  // lift the centre: W > 0
+  WriteMesh(folder_ + "/good.off", fan);
+  std::swap(fan.triangles(1, 2), fan.triangles(2, 2));
+  std::ostringstream off;
+  off.precision(17);
+  off << "OFF\n" << fan.num_vertices() << " " << fan.num_triangles() << " 0\n";
+  for (int v = 0; v < fan.num_vertices(); ++v)
+    off << fan.positions(0, v) << " " << fan.positions(1, v) << " "
+        << fan.positions(2, v) << "\n";
+  for (int f = 0; f < fan.num_triangles(); ++f)
+    off << "3 " << fan.triangles(0, f) << " " << fan.triangles(1, f) << " "
+        << fan.triangles(2, f) << "\n";
+  testing::WriteText(folder_ + "/flipped.off", off.str());
+  const Result refused =
+      RunWillmore("energy --input=" + folder_ + "/flipped.off", folder_);
+  EXPECT_NE(refused.status, 0);
+  const Result repaired = RunWillmore(
+      "energy --input=" + folder_ + "/flipped.off --repair", folder_);
+  ASSERT_EQ(repaired.status, 0) << repaired.err;
+  const Result good =
+      RunWillmore("energy --input=" + folder_ + "/good.off", folder_);
+  EXPECT_GT(JsonNumber(good.out, "W"), 0.01);
+  EXPECT_NEAR(JsonNumber(repaired.out, "W"), JsonNumber(good.out, "W"), 1e-12);
+  // --sparse_backend=eigen: dogleg still lowers W tenfold.
+  TriangleMesh noisy = SubdividedIcosahedron(2);
+  PerturbVertices(0.01, 5, &noisy);
+  WriteMesh(folder_ + "/n.obj", noisy);
+  const WillmoreEnergy energy(BuildTopology(noisy), EnergyOptions());
+  const double start = energy.Evaluate(noisy.positions);
+  const Result eigen = RunWillmore(
+      "minimize --input=" + folder_ + "/n.obj --output=" + folder_ +
+          "/e.obj --solver=dogleg --sparse_backend=eigen --max_iterations=30",
+      folder_);
+  ASSERT_EQ(eigen.status, 0) << eigen.err;
+  EXPECT_LT(JsonNumber(eigen.out, "W"), 0.1 * start);
+  // --metric_strength changes the preconditioned flow's steps.
+  double W[2];
+  for (int k = 0; k < 2; ++k) {
+    const Result flow =
+        RunWillmore("flow --input=" + folder_ + "/n.obj --output=" + folder_ +
+                        "/p.obj --integrator=preconditioned-gradient --dt=1e-4 "
+                        "--steps=5 --metric_strength=" +
+                        std::string(k == 0 ? "1" : "10"),
+                    folder_);
+    ASSERT_EQ(flow.status, 0) << flow.err;
+    W[k] = JsonNumber(flow.out, "W");
+    EXPECT_LT(W[k], start);
+  }
+  EXPECT_NE(W[0], W[1]);
+  // --run_time caps each run of compare: steepest descent on ico4 takes
+  // far longer than 0.3 s and ends TIME_LIMIT.
+  WriteMesh(folder_ + "/ico4.obj", SubdividedIcosahedron(4));
+  const Result timed = RunWillmore(
+      "compare --input=" + folder_ + "/ico4.obj --out_dir=" + folder_ +
+          " --solvers=steepest --max_iterations=100000000 --run_time=0.3",
+      folder_);
+  ASSERT_EQ(timed.status, 0) << timed.err;
+  EXPECT_NE(testing::ReadText(folder_ + "/compare.json")
+                .find("\"termination\": \"TIME_LIMIT\""),
+            std::string::npos);
+}
+
 TEST_F(CliTest, FlagfilePathsResolveAgainstTheProjectRoot) {
   // configs/X.flags names data/... and out/...: they resolve against the
   // folder above configs/, from any working directory.
@@ -987,8 +1125,9 @@ bool IsPng(const std::string& path) {
 }
 
 TEST_F(CliTest, CompareRunsEverySolverFromTheSameStart) {
-  // ico4 (2562 vertices): each run from the same positions, under the same
-  // cap; the table has one row per run, the plots exist.
+  // The icosahedron split twice (162 vertices): the table has one row per
+  // run and the plots exist (that every run starts from the same positions
+  // and its time to the target are checked in solver_test.cc).
   TriangleMesh ico = Icosahedron();
   for (int i = 0; i < 2; ++i) ico = SubdivideMidpoint(ico);
   WriteMesh(folder_ + "/ico2.obj", ico);

@@ -17,6 +17,7 @@
 #include "willmore/nested_dissection.h"
 #include "willmore/polygon_soup.h"
 #include "willmore/shapes.h"
+#include "willmore/solver_comparison.h"
 #include "willmore/topology.h"
 #include "willmore/vertex_constraints.h"
 
@@ -526,6 +527,48 @@ TEST(FlowTest, ResumedFlowEndsWhereAnUninterruptedOneDoes) {
 // Every damaged or foreign checkpoint is refused with its reason: cut
 // short, another file, a non-finite position or time step, and another
 // mesh's connectivity with the same vertex count.
+// The comparison engine: every run starts from the very positions given
+// (its first record has the start's W, bit for bit) and its time to the
+// target is the wall time of its first record at or below the target,
+// found here by scanning the trace.
+TEST(SolverComparisonTest, SameStartAndTimeToTarget) {
+  TriangleMesh mesh = SubdividedIcosahedron(2);
+  PerturbVertices(0.01, 3, &mesh);
+  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
+  const std::vector<char> fixed(mesh.num_vertices(), 0);
+  const double start_W = energy.Evaluate(mesh.positions);
+  StoppingRules rules;
+  rules.max_iterations = 40;
+  rules.target_W = 1e-3 * start_W;
+  SolverOptions options;
+  options.num_threads = 1;
+  int reached = 0;
+  for (const char* name :
+       {"semi-implicit", "dogleg", "gradient-ncg", "backward-euler"}) {
+    ComparisonRunSpec spec;
+    spec.name = name;
+    spec.uses_residual =
+        std::string(name) == "dogleg" || std::string(name) == "backward-euler";
+    ComparisonRun run;
+    Eigen::Matrix3Xd result;
+    ASSERT_TRUE(RunComparison(energy, fixed, mesh.positions, options, rules,
+                              spec, &run, &result))
+        << name;
+    ASSERT_FALSE(run.summary.trace.empty()) << name;
+    EXPECT_EQ(run.summary.trace.front().W, start_W) << name;
+    double first_below = -1;
+    for (const IterationRecord& record : run.summary.trace) {
+      if (record.W <= rules.target_W) {
+        first_below = record.wall_time;
+        break;
+      }
+    }
+    EXPECT_EQ(run.time_to_target, first_below) << name;
+    reached += first_below >= 0;
+  }
+  EXPECT_GE(reached, 2);  // the comparison has something to compare
+}
+
 TEST(FlowCheckpointTest, DamagedAndForeignFilesAreRefused) {
   const std::string folder = testing::MakeTemporaryFolder();
   const TriangleMesh mesh = Icosphere(1);
