@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cstdint>
 #include <cstring>
 #include <stdexcept>
 
@@ -69,10 +70,16 @@ std::string FormatOff(const TriangleMesh& mesh) {
   return out;
 }
 
+// Appends `value` in little-endian byte order, the order the header
+// declares, whatever the host's.
 template <typename T>
 void AppendBinary(std::string* out, T value) {
   char bytes[sizeof(T)];
   std::memcpy(bytes, &value, sizeof(T));
+  const std::uint16_t probe = 1;
+  const bool host_is_little =
+      *reinterpret_cast<const unsigned char*>(&probe) == 1;
+  if (!host_is_little) std::reverse(bytes, bytes + sizeof(T));
   out->append(bytes, sizeof(T));
 }
 

@@ -497,6 +497,24 @@ TEST_F(CliTest, MinimizeWritesMeshReportAndTrace) {
   std::string header;
   std::getline(trace, header);
   EXPECT_EQ(header, "iteration,W,gradient_norm,step,accepted,wall_time");
+  // The values: the trace starts at the input's W and ends at the printed
+  // result's, which is the written mesh's (PLY holds doubles), and it has
+  // one row per iteration.
+  std::vector<double> Ws;
+  for (std::string line; std::getline(trace, line);) {
+    const size_t comma = line.find(',');
+    Ws.push_back(std::strtod(line.c_str() + comma + 1, nullptr));
+  }
+  ASSERT_GE(Ws.size(), 2u);
+  const WillmoreEnergy energy(BuildTopology(noisy), EnergyOptions());
+  EXPECT_NEAR(Ws.front(), energy.Evaluate(noisy.positions), 1e-9 * Ws.front());
+  const double printed = JsonNumber(r.out, "W");
+  EXPECT_LT(printed, 0.1 * Ws.front());
+  EXPECT_NEAR(*std::min_element(Ws.begin(), Ws.end()), printed,
+              1e-9 * Ws.front());
+  EXPECT_NEAR(energy.Evaluate(round.positions), printed, 1e-12 * Ws.front());
+  EXPECT_EQ(static_cast<double>(Ws.size()) - 1,
+            JsonNumber(r.out, "iterations"));
   // Progress went to stderr, one line per iteration.
   EXPECT_NE(r.err.find("iteration 1: W"), std::string::npos);
 }
@@ -906,9 +924,7 @@ TEST_F(CliTest, TimeLimitSelectionsSnapshotsAndSolverChoices) {
   const TriangleMesh masked = ReadMesh(folder_ + "/p.obj");
   for (int v = 0; v < noisy.num_vertices(); ++v) {
     if (mask[v] == 0) {
-      EXPECT_LT((masked.positions.col(v) - noisy.positions.col(v)).norm(),
-                1e-6)
-          << v;  // PLY keeps single precision
+      EXPECT_EQ(masked.positions.col(v), noisy.positions.col(v)) << v;
     }
   }
   // --semi_implicit_solver=lu: the paper's scheme with LU takes the noisy

@@ -42,6 +42,16 @@ void ExpectJacobianMatchesNumeric(const ceres::CostFunction& cost,
       minus(num_residuals);
   ASSERT_TRUE(cost.Evaluate(parameters.data(), residuals.data(),
                             jacobian_pointers.data()));
+  // Ceres asks for some blocks only (held vertices): each block alone, the
+  // others null, gives the same residuals and that block's same Jacobian.
+  for (int b = 0; b < num_blocks; ++b) {
+    std::vector<double> alone(jacobians[b].size(), NAN), r(num_residuals);
+    std::vector<double*> only(num_blocks, nullptr);
+    only[b] = alone.data();
+    ASSERT_TRUE(cost.Evaluate(parameters.data(), r.data(), only.data()));
+    EXPECT_EQ(r, residuals) << "block " << b;
+    EXPECT_EQ(alone, jacobians[b]) << "block " << b;
+  }
   const double h = 1e-6;
   double error = 0, norm = 0;
   for (int b = 0; b < num_blocks; ++b) {

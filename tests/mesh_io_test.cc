@@ -321,5 +321,52 @@ TEST(SharedMeshesTest, NonManifoldScanIsRefusedAndRepairable) {
   BuildTopology(mesh);
 }
 
+// PLY output declares binary_little_endian and writes that order on any
+// host: 1.0 as a double is 00 00 00 00 00 00 f0 3f, and 3 as the first
+// face's int index list entry is 03 00 00 00.
+TEST(MeshWriterTest, PlyIsWrittenLittleEndian) {
+  const std::string folder = testing::MakeTemporaryFolder();
+  TriangleMesh mesh;
+  mesh.positions.resize(3, 3);
+  mesh.positions << 1, 0, 0, 0, 1, 0, 0, 0, 1;
+  mesh.triangles.resize(3, 1);
+  mesh.triangles << 0, 1, 2;
+  WriteMesh(folder + "/t.ply", mesh);
+  const std::string bytes = testing::ReadText(folder + "/t.ply");
+  ASSERT_NE(bytes.find("format binary_little_endian 1.0\n"), std::string::npos);
+  const size_t body = bytes.find("end_header\n") + 11;
+  ASSERT_LT(body + 3 * 3 * 8 + 13, bytes.size() + 1);
+  const unsigned char one[8] = {0, 0, 0, 0, 0, 0, 0xf0, 0x3f};
+  EXPECT_EQ(std::memcmp(bytes.data() + body, one, 8), 0);
+  // The face: the count byte 3, then the indices 0, 1, 2 as 4-byte ints.
+  const size_t face = body + 9 * 8;
+  EXPECT_EQ(static_cast<unsigned char>(bytes[face]), 3);
+  const unsigned char two[4] = {2, 0, 0, 0};
+  EXPECT_EQ(std::memcmp(bytes.data() + face + 1 + 8, two, 4), 0);
+  // And it reads back to the same doubles.
+  EXPECT_EQ(ReadMesh(folder + "/t.ply").positions, mesh.positions);
+}
+
+// A vertex scalar of the wrong length is refused and nothing is written.
+TEST(MeshWriterTest, ScalarOfTheWrongSizeIsRefused) {
+  const std::string folder = testing::MakeTemporaryFolder();
+  TriangleMesh mesh;
+  mesh.positions.resize(3, 3);
+  mesh.positions << 1, 0, 0, 0, 1, 0, 0, 0, 1;
+  mesh.triangles.resize(3, 1);
+  mesh.triangles << 0, 1, 2;
+  try {
+    WriteMesh(folder + "/s.ply", mesh, {{"quality", Eigen::VectorXd::Zero(2)}});
+    ADD_FAILURE() << "accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what())
+                  .find("vertex scalar 'quality' has 2 values for 3 vertices"),
+              std::string::npos)
+        << error.what();
+  }
+  struct stat info;
+  EXPECT_NE(stat((folder + "/s.ply").c_str(), &info), 0);
+}
+
 }  // namespace
 }  // namespace willmore

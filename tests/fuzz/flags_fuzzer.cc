@@ -7,6 +7,8 @@
 #include <gflags/gflags.h>
 
 #include <cstdint>
+#include <cstdlib>
+#include <fstream>
 #include <string>
 
 #include "../../src/cli/common_flags.h"
@@ -20,6 +22,29 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     ParseIndexList("fuzz.txt", text);
   } catch (const InputError&) {
+  }
+  // The same text as a flagfile, through the line-by-line check every
+  // command runs on its flagfiles (it judges each line's flag and value and
+  // acts on none, so gflags' own flags may appear here too).
+  {
+    static const std::string path = [] {
+      char folder[] = "/tmp/willmore-flags-fuzz-XXXXXX";
+      if (mkdtemp(folder) == nullptr) std::abort();
+      return std::string(folder) + "/fuzz.flags";
+    }();
+    {
+      std::ofstream out(path, std::ios::binary | std::ios::trunc);
+      out << text;
+    }
+    gflags::FlagSaver saver;
+    std::string argument = "--flagfile=" + path;
+    char program[] = "fuzz";
+    char* argv[] = {program, argument.data(), nullptr};
+    try {
+      cli::CheckFlagfiles(2, argv);
+    } catch (const cli::UsageError&) {
+    } catch (const InputError&) {
+    }
   }
   // gflags acts on its own flags (--help*, --version, --flagfile,
   // --fromenv, ...) by printing, reading other files or exiting the
