@@ -122,8 +122,8 @@ TEST(RestorationTest, NoisyPatchOfASphereIsRestored) {
 
 // 100 adaptive denoising steps from dt = 1e-4 on a noisy icosphere.
 SolveSummary DenoiseNoisySphere(Integrator integrator,
-                                const TriangleMesh& sphere,
-                                Eigen::Matrix3Xd* x) {
+                                const TriangleMesh& sphere, Eigen::Matrix3Xd* x,
+                                int held_vertex = -1) {
   const WillmoreEnergy energy(BuildTopology(sphere), EnergyOptions());
   FlowOptions flow;
   flow.integrator = integrator;
@@ -132,8 +132,9 @@ SolveSummary DenoiseNoisySphere(Integrator integrator,
   StoppingRules rules;
   rules.max_iterations = 100;
   *x = sphere.positions;
-  return Flow(energy, std::vector<char>(sphere.num_vertices(), 0), flow, rules,
-              x);
+  std::vector<char> fixed(sphere.num_vertices(), 0);
+  if (held_vertex >= 0) fixed[held_vertex] = 1;
+  return Flow(energy, fixed, flow, rules, x);
 }
 
 // Denoising a noisy sphere: W falls by far more than 90% and the volume
@@ -171,26 +172,37 @@ TEST(DenoisingTest, WillmoreFlowDoesNotShrink) {
                           std::to_string(energy.Evaluate(y)));
 }
 
-// The preconditioned gradient flow (denoise's former default): the same check,
-// and W never rises over an accepted step; with nothing held the centroid and
-// size stay.
+// The preconditioned gradient flow (denoise's former default).  With
+// nothing held it gives the result back the input's centroid and size
+// (W is similarity-invariant), which would hide a shrinking flow; so the
+// shrinkage is measured with one vertex held, where no such correction
+// runs, while W falls by 90%; W never rises over an accepted step.
 TEST(DenoisingTest, PreconditionedGradientFlowDoesNotShrink) {
   const TriangleMesh sphere = NoisyIcosphere(4, 0.01, 3);
-  Eigen::Matrix3Xd x;
-  const SolveSummary summary =
-      DenoiseNoisySphere(Integrator::kPreconditionedGradient, sphere, &x);
-  EXPECT_LT(summary.final_W, 0.1 * summary.initial_W);
   const double volume = EnclosedVolume(sphere.positions, sphere.triangles);
-  EXPECT_LT(std::abs(EnclosedVolume(x, sphere.triangles) - volume),
-            0.01 * volume);
-  EXPECT_LT((x.rowwise().mean() - sphere.positions.rowwise().mean()).norm(),
-            1e-12);
+  Eigen::Matrix3Xd x;
+  const SolveSummary summary = DenoiseNoisySphere(
+      Integrator::kPreconditionedGradient, sphere, &x, /*held_vertex=*/0);
+  EXPECT_LT(summary.final_W, 0.1 * summary.initial_W);
+  // It does not shrink (implicit mean-curvature flow removing this noise
+  // loses more than 1%, DenoisingTest.WillmoreFlowDoesNotShrink); it grows
+  // by 2.1%: W is scale-invariant, and the flow drifts along that null
+  // direction about the held vertex.
+  const double change = EnclosedVolume(x, sphere.triangles) / volume - 1;
+  EXPECT_GT(change, -0.005);
+  EXPECT_LT(change, 0.05);
+  EXPECT_EQ(x.col(0), sphere.positions.col(0));
   double W = summary.trace.front().W;
   for (const IterationRecord& r : summary.trace) {
     if (!r.accepted) continue;
     EXPECT_LE(r.W, W * (1 + 1e-12)) << r.iteration;
     W = r.W;
   }
+  // With nothing held the correction keeps the centroid.
+  Eigen::Matrix3Xd y;
+  DenoiseNoisySphere(Integrator::kPreconditionedGradient, sphere, &y);
+  EXPECT_LT((y.rowwise().mean() - sphere.positions.rowwise().mean()).norm(),
+            1e-12);
 }
 
 // The cotan Laplacian of a linear function vanishes at interior vertices,
