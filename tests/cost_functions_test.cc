@@ -54,6 +54,9 @@ void ExpectJacobianMatchesNumeric(const ceres::CostFunction& cost,
   }
   const double h = 1e-6;
   double error = 0, norm = 0;
+  // Column by column (one parameter each), kept to compare each against the
+  // whole Jacobian's scale: a wrong small column hides in the total norm.
+  std::vector<std::pair<double, double>> columns;  // error^2, norm^2
   for (int b = 0; b < num_blocks; ++b) {
     const int size = static_cast<int>(blocks[b].size());
     for (int c = 0; c < size; ++c) {
@@ -63,15 +66,24 @@ void ExpectJacobianMatchesNumeric(const ceres::CostFunction& cost,
       blocks[b][c] = saved - h;
       cost.Evaluate(parameters.data(), minus.data(), nullptr);
       blocks[b][c] = saved;
+      double column_error = 0, column_norm = 0;
       for (int r = 0; r < num_residuals; ++r) {
         const double numeric = (plus[r] - minus[r]) / (2 * h);
         const double analytic = jacobians[b][r * size + c];
-        error += (numeric - analytic) * (numeric - analytic);
-        norm += numeric * numeric;
+        column_error += (numeric - analytic) * (numeric - analytic);
+        column_norm += numeric * numeric;
       }
+      columns.emplace_back(column_error, column_norm);
+      error += column_error;
+      norm += column_norm;
     }
   }
   EXPECT_LT(std::sqrt(error), 1e-6 * std::sqrt(norm));
+  for (size_t k = 0; k < columns.size(); ++k) {
+    EXPECT_LT(std::sqrt(columns[k].first),
+              1e-6 * std::sqrt(columns[k].second) + 1e-8 * std::sqrt(norm))
+        << "column " << k;
+  }
 }
 
 std::vector<std::vector<double>> RandomBlocks(int count, std::mt19937* rng) {
