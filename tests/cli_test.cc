@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "bad_meshes.h"
 #include "test_util.h"
@@ -149,6 +150,22 @@ TEST_F(CliTest, HelpDescribesCommandsAndFlags) {
   EXPECT_EQ(energy.status, 0);
   EXPECT_NE(energy.out.find("--per_vertex"), std::string::npos);
   EXPECT_NE(energy.out.find("--boundary"), std::string::npos);
+  // Each command's help lists its own flags and not another's.
+  for (const auto& [command, own, foreign] :
+       {std::tuple<const char*, const char*, const char*>{
+            "energy", "--per_vertex", "--steps"},
+        {"denoise", "--noise", "--integrator"},
+        {"denoise", "--tangential_stiffness", "--solver"},
+        {"flow", "--integrator", "--noise"},
+        {"fill", "--border_area", "--free_sphere"},
+        {"restore", "--along_normals", "--holes"}}) {
+    const Result help = RunWillmore(std::string(command) + " --help", folder_);
+    EXPECT_EQ(help.status, 0) << command;
+    EXPECT_NE(help.out.find(std::string(own) + " ("), std::string::npos)
+        << command << " " << own;
+    EXPECT_EQ(help.out.find(std::string(foreign) + " ("), std::string::npos)
+        << command << " " << foreign;
+  }
 }
 
 struct BadCall {
