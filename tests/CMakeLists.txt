@@ -18,7 +18,8 @@ function(willmore_test name)
   target_compile_definitions(${name} PRIVATE
     WILLMORE_SHARED_MESHES="${WILLMORE_SHARED_MESHES}"
     WILLMORE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
-    WILLMORE_EXECUTABLE="$<TARGET_FILE:willmore>")
+    WILLMORE_EXECUTABLE="$<TARGET_FILE:willmore>"
+    $<$<BOOL:${WILLMORE_SANITIZE}>:WILLMORE_UNDER_SANITIZERS=1>)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 

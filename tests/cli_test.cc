@@ -1063,18 +1063,23 @@ TEST_F(CliTest, RepairBackendMetricAndRunTimeTakeEffect) {
       RunWillmore("energy --input=" + folder_ + "/good.off", folder_);
   EXPECT_GT(JsonNumber(good.out, "W"), 0.01);
   EXPECT_NEAR(JsonNumber(repaired.out, "W"), JsonNumber(good.out, "W"), 1e-12);
-  // --sparse_backend=eigen: dogleg still lowers W tenfold.
+  // --sparse_backend=eigen: dogleg still lowers W tenfold.  Not under the
+  // sanitizers: there AddressSanitizer reports an invalid free inside the
+  // prebuilt Ceres's EIGEN_SPARSE Cholesky (Debian's libceres.a, built
+  // without the sanitizers); valgrind finds nothing in the Release build.
   TriangleMesh noisy = SubdividedIcosahedron(2);
   PerturbVertices(0.01, 5, &noisy);
   WriteMesh(folder_ + "/n.obj", noisy);
   const WillmoreEnergy energy(BuildTopology(noisy), EnergyOptions());
   const double start = energy.Evaluate(noisy.positions);
+#ifndef WILLMORE_UNDER_SANITIZERS
   const Result eigen = RunWillmore(
       "minimize --input=" + folder_ + "/n.obj --output=" + folder_ +
           "/e.obj --solver=dogleg --sparse_backend=eigen --max_iterations=30",
       folder_);
   ASSERT_EQ(eigen.status, 0) << eigen.err;
   EXPECT_LT(JsonNumber(eigen.out, "W"), 0.1 * start);
+#endif
   // --metric_strength changes the preconditioned flow's steps.
   double W[2];
   for (int k = 0; k < 2; ++k) {
