@@ -311,6 +311,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCall{"FlagOfAnotherCommand", "energy --input=$D/ico.obj --steps=3",
                 "--steps does not apply to 'willmore energy'"},
         BadCall{"UnknownCommand", "frobnicate", "unknown command 'frobnicate'"},
+        BadCall{"OnlyFlags", "--input=$D/ico.obj", "no command given"},
         BadCall{"MissingInput", "energy --per_vertex=$D/out.ply",
                 "--input is required"},
         BadCall{"MissingFile",
@@ -1105,6 +1106,23 @@ TEST_F(CliTest, RepairBackendMetricAndRunTimeTakeEffect) {
   EXPECT_NE(testing::ReadText(folder_ + "/compare.json")
                 .find("\"termination\": \"TIME_LIMIT\""),
             std::string::npos);
+}
+
+// Flags may come before the command word, a flagfile too: the same run as
+// with them after it.
+TEST_F(CliTest, FlagsBeforeTheCommandWork) {
+  testing::WriteText(folder_ + "/e.flags",
+                     "--input=" + folder_ + "/hexagon.off\n--boundary=free\n");
+  const Result before =
+      RunWillmore("--flagfile=" + folder_ + "/e.flags energy", folder_);
+  const Result after =
+      RunWillmore("energy --flagfile=" + folder_ + "/e.flags", folder_);
+  ASSERT_EQ(before.status, 0) << before.err;
+  EXPECT_EQ(before.out, after.out);
+  EXPECT_NE(before.out.find("\"boundary\":\"free\""), std::string::npos);
+  const Result mixed = RunWillmore(
+      "--boundary=free energy --input=" + folder_ + "/hexagon.off", folder_);
+  EXPECT_EQ(mixed.out, after.out) << mixed.err;
 }
 
 TEST_F(CliTest, FlagfilePathsResolveAgainstTheProjectRoot) {

@@ -29,14 +29,23 @@ int main(int argc, char** argv) {
     std::cout << "willmore 0.1.0\n";
     return 0;
   }
-  const Command* command = willmore::cli::FindCommand(argv[1]);
+  // The command is the first word that is not a flag, so that flags may
+  // come before it too (willmore --flagfile=F denoise): every flag takes
+  // the form --name=value, so no flag value stands alone.
+  int command_at = 1;
+  while (command_at < argc && argv[command_at][0] == '-') ++command_at;
+  if (command_at == argc) {
+    std::cerr << "willmore: error: no command given (see willmore --help)\n";
+    return 1;
+  }
+  const Command* command = willmore::cli::FindCommand(argv[command_at]);
   if (command == nullptr) {
-    std::cerr << "willmore: error: unknown command '" << argv[1]
+    std::cerr << "willmore: error: unknown command '" << argv[command_at]
               << "' (see willmore --help)\n";
     return 1;
   }
-  for (int i = 2; i < argc; ++i) {
-    if (is_help(argv[i])) {
+  for (int i = 1; i < argc; ++i) {
+    if (i != command_at && is_help(argv[i])) {
       std::cout << willmore::cli::CommandHelp(*command);
       return 0;
     }
@@ -44,7 +53,9 @@ int main(int argc, char** argv) {
   // Hand gflags everything but the command word.
   std::vector<char*> args;
   args.push_back(argv[0]);
-  for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
+  for (int i = 1; i < argc; ++i) {
+    if (i != command_at) args.push_back(argv[i]);
+  }
   int num_args = static_cast<int>(args.size());
   char** arg_pointer = args.data();
   gflags::SetUsageMessage("see willmore --help");
