@@ -498,7 +498,7 @@ TEST_F(CliTest, MinimizeWritesMeshReportAndTrace) {
   const Result r = RunWillmore(
       "minimize --input=" + folder_ + "/noisy.obj --output=" + folder_ +
           "/round.ply --report=" + folder_ + "/r.json --trace=" + folder_ +
-          "/t.csv --max_iterations=40",
+          "/t.csv --max_iterations=40 --v=1",
       folder_);
   ASSERT_EQ(r.status, 0) << r.err;
   const TriangleMesh round = ReadMesh(folder_ + "/round.ply");
@@ -533,8 +533,16 @@ TEST_F(CliTest, MinimizeWritesMeshReportAndTrace) {
   EXPECT_NEAR(energy.Evaluate(round.positions), printed, 1e-12 * Ws.front());
   EXPECT_EQ(static_cast<double>(Ws.size()) - 1,
             JsonNumber(r.out, "iterations"));
-  // Progress went to stderr, one line per iteration.
+  // Progress went to stderr, one line per iteration with -v=1; without it,
+  // a line a second: this run of well under a second logs its start only.
   EXPECT_NE(r.err.find("iteration 1: W"), std::string::npos);
+  const Result quiet = RunWillmore("minimize --input=" + folder_ +
+                                       "/noisy.obj --output=" + folder_ +
+                                       "/quiet.ply --max_iterations=40",
+                                   folder_);
+  ASSERT_EQ(quiet.status, 0) << quiet.err;
+  EXPECT_NE(quiet.err.find("iteration 0: W"), std::string::npos);
+  EXPECT_EQ(quiet.err.find("iteration 1: W"), std::string::npos) << quiet.err;
 }
 
 // Dogleg on the gradient equations from the command line: the icosahedron
@@ -563,8 +571,8 @@ TEST_F(CliTest, InterruptedFlowKeepsItsBestStateAndExits130) {
   const std::string command =
       std::string(WILLMORE_EXECUTABLE) + " flow --input=" + folder_ +
       "/big.obj --output=" + folder_ + "/out.obj --report=" + folder_ +
-      "/r.json --integrator=forward-euler --dt=1e-7 --steps=100000000 " + "2>" +
-      log + " >/dev/null & pid=$!; " +
+      "/r.json --integrator=forward-euler --dt=1e-7 --steps=100000000 --v=1 " +
+      "2>" + log + " >/dev/null & pid=$!; " +
       "for i in $(seq 600); do grep -q \"iteration 2:\" " + log +
       " && break; sleep 0.1; done; kill -INT $pid; wait $pid";
   const int status = std::system(("bash -c '" + command + "'").c_str());

@@ -70,6 +70,10 @@ struct StoppingRules {
   const std::atomic<bool>* interrupt = nullptr;
   // One glog line per iteration.
   bool log_progress = false;
+  // With log_progress: at most one line per this many seconds (the first
+  // record always), so that a log or a pipe is not flooded (a 0.3 s fill
+  // printed 200 lines); 0 logs every iteration.
+  double log_interval_seconds = 0;
 };
 
 class ProgressTracker {
@@ -103,12 +107,15 @@ class ProgressTracker {
   StoppingRules rules_;
   SolveSummary* summary_;
   std::chrono::steady_clock::time_point start_;
+  void LogRecord(const IterationRecord& record, int iteration, double step,
+                 bool accepted);
   // The shortest of `edges_` at `positions`.
   double ShortestEdge(const Eigen::Matrix3Xd& positions) const;
 
   Eigen::Matrix3Xd best_;
   double best_W_;
   double last_W_ = 0;
+  double last_log_time_ = -1;
   // The edges with a free end (only for min_edge_ratio > 0), the shortest
   // of them at the first record, and whether a later one fell below.
   std::vector<std::pair<int, int>> edges_;

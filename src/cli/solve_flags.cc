@@ -154,6 +154,8 @@ StoppingRules StoppingRulesFromFlags(int max_iterations) {
   rules.min_edge_ratio = FLAGS_min_edge_ratio;
   rules.interrupt = InterruptFlag();
   rules.log_progress = true;
+  // A line a second in the log; every iteration with -v=1 (glog's flag).
+  rules.log_interval_seconds = FLAGS_v >= 1 ? 0 : 1;
   return rules;
 }
 
