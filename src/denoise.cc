@@ -11,6 +11,7 @@
 #include <string>
 
 #include "willmore/mesh_measures.h"
+#include "willmore/topology.h"
 
 namespace willmore {
 namespace {
@@ -231,23 +232,6 @@ bool ValidateDenoiseOptions(const DenoiseOptions& options, std::string* why) {
   return false;
 }
 
-Eigen::Matrix3Xd VertexNormals(const Eigen::Matrix3Xd& positions,
-                               const Eigen::Matrix3Xi& triangles) {
-  Eigen::Matrix3Xd normals = Eigen::Matrix3Xd::Zero(3, positions.cols());
-  for (int f = 0; f < triangles.cols(); ++f) {
-    const Eigen::Vector3d a = positions.col(triangles(0, f));
-    // Twice the area times the unit normal: area weighting for free.
-    const Eigen::Vector3d n = (positions.col(triangles(1, f)) - a)
-                                  .cross(positions.col(triangles(2, f)) - a);
-    for (int c = 0; c < 3; ++c) normals.col(triangles(c, f)) += n;
-  }
-  for (int v = 0; v < normals.cols(); ++v) {
-    const double length = normals.col(v).norm();
-    if (length > 0) normals.col(v) /= length;
-  }
-  return normals;
-}
-
 namespace {
 
 // One backward-Euler step of time tau from `base` along its normals,
@@ -323,17 +307,7 @@ double EstimateNormalNoise(const Eigen::Matrix3Xd& positions,
   // so e_v / |B row v| has deviation sigma: its median absolute value over
   // 0.6745 is a robust estimate.
   const int n = static_cast<int>(positions.cols());
-  std::vector<std::vector<int>> ring(n);
-  for (int f = 0; f < triangles.cols(); ++f) {
-    for (int c = 0; c < 3; ++c) {
-      ring[triangles(c, f)].push_back(triangles((c + 1) % 3, f));
-      ring[triangles(c, f)].push_back(triangles((c + 2) % 3, f));
-    }
-  }
-  for (auto& r : ring) {
-    std::sort(r.begin(), r.end());
-    r.erase(std::unique(r.begin(), r.end()), r.end());
-  }
+  const std::vector<std::vector<int>> ring = VertexNeighbours(triangles, n);
   const Eigen::Matrix3Xd normals = VertexNormals(positions, triangles);
   Eigen::VectorXd d = Eigen::VectorXd::Zero(n);
   for (int v = 0; v < n; ++v) {

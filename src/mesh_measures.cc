@@ -69,4 +69,40 @@ double DihedralAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
   return std::atan2(n1.cross(n2).norm(), n1.dot(n2));
 }
 
+Eigen::Matrix3Xd VertexNormals(const Eigen::Matrix3Xd& positions,
+                               const Eigen::Matrix3Xi& triangles) {
+  Eigen::Matrix3Xd normals = Eigen::Matrix3Xd::Zero(3, positions.cols());
+  for (int f = 0; f < triangles.cols(); ++f) {
+    const Eigen::Vector3d a = positions.col(triangles(0, f));
+    // Twice the area times the unit normal: area weighting for free.
+    const Eigen::Vector3d n = (positions.col(triangles(1, f)) - a)
+                                  .cross(positions.col(triangles(2, f)) - a);
+    for (int c = 0; c < 3; ++c) normals.col(triangles(c, f)) += n;
+  }
+  for (int v = 0; v < normals.cols(); ++v) {
+    const double length = normals.col(v).norm();
+    if (length > 0) normals.col(v) /= length;
+  }
+  return normals;
+}
+
+double SmallestTriangleAngle(const Eigen::Matrix3Xd& positions,
+                             const Eigen::Matrix3Xi& triangles,
+                             const std::vector<char>& fixed) {
+  double smallest = M_PI;
+  for (int f = 0; f < triangles.cols(); ++f) {
+    if (!fixed.empty() && fixed[triangles(0, f)] && fixed[triangles(1, f)] &&
+        fixed[triangles(2, f)]) {
+      continue;
+    }
+    for (int c = 0; c < 3; ++c) {
+      const Eigen::Vector3d p = positions.col(triangles(c, f));
+      const Eigen::Vector3d u = positions.col(triangles((c + 1) % 3, f)) - p;
+      const Eigen::Vector3d w = positions.col(triangles((c + 2) % 3, f)) - p;
+      smallest = std::min(smallest, std::atan2(u.cross(w).norm(), u.dot(w)));
+    }
+  }
+  return smallest;
+}
+
 }  // namespace willmore

@@ -19,10 +19,11 @@ int Find(std::vector<int>* parent, int a) {
 
 }  // namespace
 
-SolveRegion ExtractSolveRegion(const TriangleMesh& mesh,
+SolveRegion ExtractSolveRegion(const Eigen::Matrix3Xd& positions,
+                               const Eigen::Matrix3Xi& triangles,
                                const std::vector<char>& fixed) {
-  const int n = mesh.num_vertices();
-  const Eigen::Matrix3Xi& t = mesh.triangles;
+  const int n = static_cast<int>(positions.cols());
+  const Eigen::Matrix3Xi& t = triangles;
   // Vertices within one ring of a free vertex.
   std::vector<char> near(n, 0);
   for (int f = 0; f < t.cols(); ++f) {
@@ -93,7 +94,7 @@ SolveRegion ExtractSolveRegion(const TriangleMesh& mesh,
   for (int v : region.mesh_vertex) ++copies[v];
   for (int s = 0; s < k; ++s) {
     const int v = region.mesh_vertex[s];
-    region.mesh.positions.col(s) = mesh.positions.col(v);
+    region.mesh.positions.col(s) = positions.col(v);
     region.fixed[s] = fixed[v] || copies[v] > 1;
   }
   return region;
@@ -113,9 +114,7 @@ SolveSummary SolveOverFreeRegion(
   if (any_free_loop || !any_fixed) {
     return solve(energy, mesh.triangles, fixed, rules, positions);
   }
-  TriangleMesh current = mesh;
-  current.positions = *positions;
-  SolveRegion region = ExtractSolveRegion(current, fixed);
+  SolveRegion region = ExtractSolveRegion(*positions, mesh.triangles, fixed);
   if (region.mesh.num_vertices() > max_fraction * mesh.num_vertices()) {
     return solve(energy, mesh.triangles, fixed, rules, positions);
   }

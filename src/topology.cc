@@ -109,4 +109,20 @@ MeshTopology BuildTopology(const TriangleMesh& mesh) {
   return topology;
 }
 
+std::vector<std::vector<int>> VertexNeighbours(const Eigen::Matrix3Xi& t,
+                                               int num_vertices) {
+  std::vector<std::vector<int>> neighbours(num_vertices);
+  for (int f = 0; f < t.cols(); ++f) {
+    for (int c = 0; c < 3; ++c) {
+      neighbours[t(c, f)].push_back(t((c + 1) % 3, f));
+      neighbours[t(c, f)].push_back(t((c + 2) % 3, f));
+    }
+  }
+  for (std::vector<int>& list : neighbours) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  return neighbours;
+}
+
 }  // namespace willmore

@@ -144,16 +144,22 @@ TEST(FillHolesTest, SixSidedHoleInASphereIsFilledG1AndOnTheSphere) {
   RecordProperty("iterations", std::to_string(fair.fairing.trace.size()));
 }
 
-TEST(FillHolesTest, WillmoreFillIsCloserToTheSphereThanBiLaplace) {
-  // A cap cut from a projected icosphere: the distances to the true
-  // surface (the unit sphere, measured against a finer icosphere).
-  TriangleMesh sphere = Icosphere(4);
+// The projected icosphere of 4 levels without its cap z > 0.6 (every
+// triangle with a corner above it removed).
+TriangleMesh SphereWithCapCut() {
+  const TriangleMesh sphere = Icosphere(4);
   std::vector<char> remove(sphere.num_triangles(), 0);
   for (int t = 0; t < sphere.num_triangles(); ++t) {
     for (int s = 0; s < 3; ++s)
       remove[t] |= sphere.positions(2, sphere.triangles(s, t)) > 0.6;
   }
-  const TriangleMesh cut = RemoveTriangles(sphere, remove);
+  return RemoveTriangles(sphere, remove);
+}
+
+TEST(FillHolesTest, WillmoreFillIsCloserToTheSphereThanBiLaplace) {
+  // A cap cut from a projected icosphere: the distances to the true
+  // surface (the unit sphere, measured against a finer icosphere).
+  const TriangleMesh cut = SphereWithCapCut();
   const MeshTopology topology = BuildTopology(cut);
   ASSERT_EQ(topology.num_boundary_loops(), 1);
   FillOptions options = QuietOptions();
@@ -181,13 +187,7 @@ TEST(FillHolesTest, WillmoreFillIsCloserToTheSphereThanBiLaplace) {
 // at least twofold closer to the sphere than the start, the solve ends on
 // its tolerance, and no patch triangle degenerates.
 TEST(FillHolesTest, FairingAlongTheNormalsConvergesCloseToTheSphere) {
-  TriangleMesh sphere = Icosphere(4);
-  std::vector<char> remove(sphere.num_triangles(), 0);
-  for (int t = 0; t < sphere.num_triangles(); ++t) {
-    for (int s = 0; s < 3; ++s)
-      remove[t] |= sphere.positions(2, sphere.triangles(s, t)) > 0.6;
-  }
-  const TriangleMesh cut = RemoveTriangles(sphere, remove);
+  const TriangleMesh cut = SphereWithCapCut();
   const MeshTopology topology = BuildTopology(cut);
   FillOptions options = QuietOptions();
   options.fair = false;
@@ -203,16 +203,12 @@ TEST(FillHolesTest, FairingAlongTheNormalsConvergesCloseToTheSphere) {
   const DistanceStatistics fair_distance =
       TriangleDistances(fair.mesh, AddedTriangles(fair.mesh, cut), distance);
   EXPECT_LT(fair_distance.mean, 0.5 * start_distance.mean);
-  double smallest = M_PI;
-  for (int f : AddedTriangles(fair.mesh, cut)) {
-    for (int c = 0; c < 3; ++c) {
-      const Eigen::Matrix3Xd& x = fair.mesh.positions;
-      const Eigen::Matrix3Xi& t = fair.mesh.triangles;
-      const Eigen::Vector3d u = x.col(t((c + 1) % 3, f)) - x.col(t(c, f));
-      const Eigen::Vector3d w = x.col(t((c + 2) % 3, f)) - x.col(t(c, f));
-      smallest = std::min(smallest, std::atan2(u.cross(w).norm(), u.dot(w)));
-    }
-  }
+  // Over the patch's triangles alone.
+  const std::vector<int> added = AddedTriangles(fair.mesh, cut);
+  Eigen::Matrix3Xi patch(3, added.size());
+  for (size_t k = 0; k < added.size(); ++k)
+    patch.col(k) = fair.mesh.triangles.col(added[k]);
+  const double smallest = SmallestTriangleAngle(fair.mesh.positions, patch);
   EXPECT_GT(smallest * 180 / M_PI, 15);
 }
 

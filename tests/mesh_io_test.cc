@@ -321,16 +321,22 @@ TEST(SharedMeshesTest, NonManifoldScanIsRefusedAndRepairable) {
   BuildTopology(mesh);
 }
 
-// PLY output declares binary_little_endian and writes that order on any
-// host: 1.0 as a double is 00 00 00 00 00 00 f0 3f, and 3 as the first
-// face's int index list entry is 03 00 00 00.
-TEST(MeshWriterTest, PlyIsWrittenLittleEndian) {
-  const std::string folder = testing::MakeTemporaryFolder();
+// The triangle of the three unit points (its first coordinate is 1.0).
+TriangleMesh UnitTriangle() {
   TriangleMesh mesh;
   mesh.positions.resize(3, 3);
   mesh.positions << 1, 0, 0, 0, 1, 0, 0, 0, 1;
   mesh.triangles.resize(3, 1);
   mesh.triangles << 0, 1, 2;
+  return mesh;
+}
+
+// PLY output declares binary_little_endian and writes that order on any
+// host: 1.0 as a double is 00 00 00 00 00 00 f0 3f, and 3 as the first
+// face's int index list entry is 03 00 00 00.
+TEST(MeshWriterTest, PlyIsWrittenLittleEndian) {
+  const std::string folder = testing::MakeTemporaryFolder();
+  const TriangleMesh mesh = UnitTriangle();
   WriteMesh(folder + "/t.ply", mesh);
   const std::string bytes = testing::ReadText(folder + "/t.ply");
   ASSERT_NE(bytes.find("format binary_little_endian 1.0\n"), std::string::npos);
@@ -350,11 +356,7 @@ TEST(MeshWriterTest, PlyIsWrittenLittleEndian) {
 // A vertex scalar of the wrong length is refused and nothing is written.
 TEST(MeshWriterTest, ScalarOfTheWrongSizeIsRefused) {
   const std::string folder = testing::MakeTemporaryFolder();
-  TriangleMesh mesh;
-  mesh.positions.resize(3, 3);
-  mesh.positions << 1, 0, 0, 0, 1, 0, 0, 0, 1;
-  mesh.triangles.resize(3, 1);
-  mesh.triangles << 0, 1, 2;
+  const TriangleMesh mesh = UnitTriangle();
   try {
     WriteMesh(folder + "/s.ply", mesh, {{"quality", Eigen::VectorXd::Zero(2)}});
     ADD_FAILURE() << "accepted";

@@ -69,6 +69,28 @@ double MaxDistanceToUnitSphere(const Eigen::Matrix3Xd& x) {
 // The icosahedron has 30 edges of one length, 4 / sqrt(10 + 2 sqrt 5) on the
 // unit sphere; moving one vertex to the centre shortens its five edges to 1
 // and leaves the other 25, so the median stays.
+// The smallest angle against closed forms: the icosahedron's triangles are
+// equilateral (pi / 3); a 2 x 1 rectangle cut by a diagonal has atan(1/2);
+// with every vertex held nothing is measured (pi).
+TEST(MeshMeasuresTest, SmallestTriangleAngle) {
+  const TriangleMesh ico = Icosahedron();
+  EXPECT_NEAR(SmallestTriangleAngle(ico.positions, ico.triangles), M_PI / 3,
+              1e-12);
+  TriangleMesh square;
+  square.positions.resize(3, 4);
+  square.positions << 0, 2, 2, 0,  //
+      0, 0, 1, 1,                  //
+      0, 0, 0, 0;
+  square.triangles.resize(3, 2);
+  square.triangles << 0, 0, 1, 2, 2, 3;
+  // Both triangles are right triangles with legs 2 and 1: atan(1 / 2).
+  EXPECT_NEAR(SmallestTriangleAngle(square.positions, square.triangles),
+              std::atan(0.5), 1e-12);
+  EXPECT_EQ(
+      SmallestTriangleAngle(square.positions, square.triangles, {1, 1, 1, 1}),
+      M_PI);
+}
+
 TEST(MeshMeasuresTest, EdgeLengthSummary) {
   TriangleMesh mesh = Icosahedron();
   const double edge = 4 / std::sqrt(10 + 2 * std::sqrt(5.0));
@@ -225,16 +247,7 @@ TEST(MeanCurvatureFlowTest, ShrinksASphereAtTheSmoothRate) {
 // The smallest triangle angle at the free vertices, in degrees.
 double SmallestFreeAngle(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xi& t,
                          const std::vector<char>& fixed) {
-  double smallest = M_PI;
-  for (int f = 0; f < t.cols(); ++f) {
-    if (fixed[t(0, f)] && fixed[t(1, f)] && fixed[t(2, f)]) continue;
-    for (int c = 0; c < 3; ++c) {
-      const Eigen::Vector3d u = x.col(t((c + 1) % 3, f)) - x.col(t(c, f));
-      const Eigen::Vector3d w = x.col(t((c + 2) % 3, f)) - x.col(t(c, f));
-      smallest = std::min(smallest, std::atan2(u.cross(w).norm(), u.dot(w)));
-    }
-  }
-  return smallest * 180 / M_PI;
+  return SmallestTriangleAngle(x, t, fixed) * 180 / M_PI;
 }
 
 // A cap z > 0.6 of the unit icosphere, pushed out by a bump, is restored to

@@ -27,7 +27,8 @@ std::vector<char> RandomFree(const TriangleMesh& mesh, int count,
 void ExpectSameGradientAndConstantOffset(const TriangleMesh& mesh,
                                          const std::vector<char>& fixed) {
   const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
-  const SolveRegion region = ExtractSolveRegion(mesh, fixed);
+  const SolveRegion region =
+      ExtractSolveRegion(mesh.positions, mesh.triangles, fixed);
   ASSERT_LT(region.mesh.num_vertices(), mesh.num_vertices());
   // The region is a valid manifold mesh (margin vertices split).
   const MeshTopology topology = BuildTopology(region.mesh);
@@ -74,7 +75,8 @@ TEST(SolveRegionTest, PinchedMarginsAreSplit) {
   const TriangleMesh spot =
       ReadMesh(std::string(WILLMORE_DATA_DIR) + "/spot.obj");
   const std::vector<char> fixed = RandomFree(spot, 120, 5);
-  const SolveRegion region = ExtractSolveRegion(spot, fixed);
+  const SolveRegion region =
+      ExtractSolveRegion(spot.positions, spot.triangles, fixed);
   int copies = region.mesh.num_vertices();
   std::vector<char> seen(spot.num_vertices(), 0);
   for (int v : region.mesh_vertex) {

@@ -133,19 +133,6 @@ Eigen::Matrix3Xd FaceNormals(const Eigen::Matrix3Xd& x,
   return n;
 }
 
-double SmallestAngle(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xi& t) {
-  double smallest = M_PI;
-  for (int f = 0; f < t.cols(); ++f) {
-    for (int c = 0; c < 3; ++c) {
-      const Eigen::Vector3d p = x.col(t(c, f));
-      const Eigen::Vector3d u = x.col(t((c + 1) % 3, f)) - p;
-      const Eigen::Vector3d w = x.col(t((c + 2) % 3, f)) - p;
-      smallest = std::min(smallest, std::atan2(u.cross(w).norm(), u.dot(w)));
-    }
-  }
-  return smallest * 180 / M_PI;
-}
-
 struct Row {
   std::string mesh, noise, method, setting;
   double to_truth_mean = 0, to_truth_max = 0;
@@ -196,7 +183,7 @@ class Judge {
       row.volume_change =
           EnclosedVolume(x, truth_.triangles) / input_volume_ - 1;
     }
-    row.min_angle = SmallestAngle(x, truth_.triangles);
+    row.min_angle = SmallestTriangleAngle(x, truth_.triangles) * 180 / M_PI;
     return row;
   }
 

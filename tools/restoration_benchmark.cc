@@ -183,17 +183,7 @@ namespace {
 
 double SmallestAngleAt(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xi& t,
                        const std::vector<char>& fixed) {
-  double smallest = M_PI;
-  for (int f = 0; f < t.cols(); ++f) {
-    if (fixed[t(0, f)] && fixed[t(1, f)] && fixed[t(2, f)]) continue;
-    for (int c = 0; c < 3; ++c) {
-      const Eigen::Vector3d p = x.col(t(c, f));
-      const Eigen::Vector3d u = x.col(t((c + 1) % 3, f)) - p;
-      const Eigen::Vector3d w = x.col(t((c + 2) % 3, f)) - p;
-      smallest = std::min(smallest, std::atan2(u.cross(w).norm(), u.dot(w)));
-    }
-  }
-  return smallest * 180 / M_PI;
+  return SmallestTriangleAngle(x, t, fixed) * 180 / M_PI;
 }
 
 // Restoring a damaged patch with a known truth: a free sphere of
@@ -225,18 +215,8 @@ void RestorePatches(const std::string& name, const std::string& path,
     }
   }
   const SurfaceDistance distance(truth);
-  const Eigen::Matrix3Xd normals = [&] {
-    Eigen::Matrix3Xd n = Eigen::Matrix3Xd::Zero(3, truth.num_vertices());
-    const Eigen::Matrix3Xi& t = truth.triangles;
-    for (int f = 0; f < t.cols(); ++f) {
-      const Eigen::Vector3d a = truth.positions.col(t(0, f));
-      const Eigen::Vector3d c = (truth.positions.col(t(1, f)) - a)
-                                    .cross(truth.positions.col(t(2, f)) - a);
-      for (int k = 0; k < 3; ++k) n.col(t(k, f)) += c;
-    }
-    for (int v = 0; v < n.cols(); ++v) n.col(v).normalize();
-    return n;
-  }();
+  const Eigen::Matrix3Xd normals =
+      VertexNormals(truth.positions, truth.triangles);
   for (const std::string damage : {"noise 0.1 h", "noise 0.3 h", "scar 2 h"}) {
     TriangleMesh damaged = truth;
     std::mt19937 random(3);

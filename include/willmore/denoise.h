@@ -117,10 +117,6 @@ DenoiseSummary Denoise(const WillmoreEnergy& energy,
                        const DenoiseOptions& options,
                        const StoppingRules& rules, Eigen::Matrix3Xd* positions);
 
-// Unit area-weighted vertex normals (zero for a vertex in no triangle).
-Eigen::Matrix3Xd VertexNormals(const Eigen::Matrix3Xd& positions,
-                               const Eigen::Matrix3Xi& triangles);
-
 }  // namespace willmore
 
 #endif  // WILLMORE_DENOISE_H_

@@ -3,6 +3,7 @@
 #define WILLMORE_MESH_MEASURES_H_
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "willmore/mesh.h"
 
@@ -35,6 +36,17 @@ struct EdgeLengthSummary {
 };
 EdgeLengthSummary SummarizeEdgeLengths(const Eigen::Matrix3Xd& positions,
                                        const Eigen::Matrix3Xi& triangles);
+
+// Unit area-weighted vertex normals (zero for a vertex in no triangle).
+Eigen::Matrix3Xd VertexNormals(const Eigen::Matrix3Xd& positions,
+                               const Eigen::Matrix3Xi& triangles);
+
+// The smallest interior angle of the triangles, in radians (pi for none);
+// with `fixed` (one entry a vertex), only over the triangles with a corner
+// that is not fixed: what a solve over the free vertices can spoil.
+double SmallestTriangleAngle(const Eigen::Matrix3Xd& positions,
+                             const Eigen::Matrix3Xi& triangles,
+                             const std::vector<char>& fixed = {});
 
 // The angle between the normals of the triangles (a, b, c) and (b, a, d)
 // across their common edge (a, b): 0 where they are coplanar, positive

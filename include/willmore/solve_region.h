@@ -34,7 +34,9 @@ struct SolveRegion {
   std::vector<char> fixed;
 };
 
-SolveRegion ExtractSolveRegion(const TriangleMesh& mesh,
+// The region of the mesh with these positions and triangles.
+SolveRegion ExtractSolveRegion(const Eigen::Matrix3Xd& positions,
+                               const Eigen::Matrix3Xi& triangles,
                                const std::vector<char>& fixed);
 
 // A solve over the free vertices: given an energy, its mesh's triangles, the

@@ -67,6 +67,12 @@ struct MeshTopology {
 // Requires a mesh that passed mesh_validation.h (manifold, oriented).
 MeshTopology BuildTopology(const TriangleMesh& mesh);
 
+// The distinct neighbours of every vertex through the triangles' sides,
+// ascending; from the triangles alone, so any triangle soup will do (an
+// isolated vertex gets none).
+std::vector<std::vector<int>> VertexNeighbours(
+    const Eigen::Matrix3Xi& triangles, int num_vertices);
+
 }  // namespace willmore
 
 #endif  // WILLMORE_TOPOLOGY_H_
