@@ -36,12 +36,6 @@ Eigen::Vector3d UnitNormal(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
   return length > 0 ? Eigen::Vector3d(n / length) : Eigen::Vector3d::Zero();
 }
 
-// The angle between two unit normals; pi where either is degenerate.
-double NormalAngle(const Eigen::Vector3d& n1, const Eigen::Vector3d& n2) {
-  if (n1.isZero() || n2.isZero()) return kPi;
-  return std::acos(std::clamp(n1.dot(n2), -1.0, 1.0));
-}
-
 // Liepa's weight of a (partial) triangulation: the largest dihedral angle,
 // then the area, compared lexicographically.
 struct Weight {
@@ -54,14 +48,6 @@ struct Weight {
     return area < other.area;
   }
 };
-
-// The angle between a triangle's normal and the normal across one of its
-// edges; 0 where that normal is unknown (zero: a chord of a split loop
-// whose other side is not triangulated yet).
-double AngleAcross(const Eigen::Vector3d& n, const Eigen::Vector3d& other) {
-  if (other.isZero()) return 0;
-  return NormalAngle(n, other);
-}
 
 struct PolygonSolution {
   // Triangles as loop indices (v_j, v_m, v_i), oriented like the mesh.
@@ -90,14 +76,27 @@ PolygonSolution SolvePolygon(const std::vector<Eigen::Vector3d>& points,
   };
   std::vector<Weight> weight(static_cast<size_t>(n) * n);
   std::vector<int> best(static_cast<size_t>(n) * n, -1);
+  // Normal of the triangle sitting on chord (i, j) in the best partial
+  // triangulation, or of the surface across a polygon edge (zero where
+  // unknown), kept as each chord is solved.
+  std::vector<Eigen::Vector3d> chord_normal(static_cast<size_t>(n) * n,
+                                            Eigen::Vector3d::Zero());
   auto W = [&](int i, int j) -> Weight& { return weight[i * n + j]; };
   auto B = [&](int i, int j) -> int& { return best[i * n + j]; };
-  for (int i = 0; i + 1 < n; ++i) W(i, i + 1) = Weight{0, 0};
-  // Normal of the triangle sitting on chord (i, j) in the best partial
-  // triangulation, or of the surface across a polygon edge.
-  auto inner_normal = [&](int i, int j) -> Eigen::Vector3d {
-    if (j == i + 1) return outside[loop[i]];
-    return normal(i, B(i, j), j);
+  auto N = [&](int i, int j) -> Eigen::Vector3d& {
+    return chord_normal[i * n + j];
+  };
+  for (int i = 0; i + 1 < n; ++i) {
+    W(i, i + 1) = Weight{0, 0};
+    N(i, i + 1) = outside[loop[i]];
+  }
+  // The cosine of the angle between unit normals nt and other: 1 where
+  // other is unknown (AngleAcross's 0), -1 where nt is degenerate (pi).
+  auto cos_across = [](const Eigen::Vector3d& nt,
+                       const Eigen::Vector3d& other) {
+    if (other.isZero()) return 1.0;
+    if (nt.isZero()) return -1.0;
+    return std::clamp(nt.dot(other), -1.0, 1.0);
   };
   for (int gap = 2; gap < n; ++gap) {
     for (int i = 0; i + gap < n; ++i) {
@@ -109,12 +108,18 @@ PolygonSolution SolvePolygon(const std::vector<Eigen::Vector3d>& points,
         const Weight& left = W(i, m);
         const Weight& right = W(m, j);
         if (!std::isfinite(left.angle) || !std::isfinite(right.angle)) continue;
+        // The candidate's angle is at least its parts': where that already
+        // loses to the best so far, its own triangle need not be looked at.
+        const double parts = std::max(left.angle, right.angle);
+        if (parts > best_weight.angle + 1e-12) continue;
         const Eigen::Vector3d nt = normal(i, m, j);
-        double angle = std::max(left.angle, right.angle);
-        angle = std::max(angle, AngleAcross(nt, inner_normal(i, m)));
-        angle = std::max(angle, AngleAcross(nt, inner_normal(m, j)));
+        // The largest of the angles across its edges, from the smallest
+        // cosine (one acos per candidate).
+        double cos_min =
+            std::min(cos_across(nt, N(i, m)), cos_across(nt, N(m, j)));
         if (i == 0 && j == n - 1)
-          angle = std::max(angle, AngleAcross(nt, closing));
+          cos_min = std::min(cos_min, cos_across(nt, closing));
+        const double angle = std::max(parts, std::acos(cos_min));
         const double area = 0.5 * (p(m) - p(i)).cross(p(j) - p(i)).norm();
         const Weight candidate{angle, left.area + right.area + area};
         if (candidate < best_weight) {
@@ -124,6 +129,7 @@ PolygonSolution SolvePolygon(const std::vector<Eigen::Vector3d>& points,
       }
       W(i, j) = best_weight;
       B(i, j) = best_m;
+      if (best_m >= 0) N(i, j) = normal(i, best_m, j);
     }
   }
   PolygonSolution solution;
@@ -222,18 +228,27 @@ PolygonSolution TriangulatePolygon(
 
 }  // namespace
 
-std::vector<std::array<int, 3>> TriangulateHole(const TriangleMesh& mesh,
-                                                const MeshTopology& topology,
-                                                int loop,
-                                                double* largest_dihedral) {
-  const std::vector<int>& v = topology.boundary_loops[loop];
-  const int n = static_cast<int>(v.size());
-  auto p = [&](int s) -> Eigen::Vector3d { return mesh.positions.col(v[s]); };
-  // The mesh vertex opposite boundary edge v[s] -> v[s + 1].
+namespace {
+
+// The mesh vertex opposite each boundary edge from -> to, by DirectedKey.
+std::unordered_map<std::uint64_t, int> OppositeOfBoundaryEdges(
+    const MeshTopology& topology) {
   std::unordered_map<std::uint64_t, int> opposite_of_edge;
+  opposite_of_edge.reserve(topology.boundary_edges.size());
   for (const BoundaryEdge& e : topology.boundary_edges) {
     opposite_of_edge[DirectedKey(e.from, e.to)] = e.opposite;
   }
+  return opposite_of_edge;
+}
+
+// TriangulateHole, with the map built once for all holes.
+std::vector<std::array<int, 3>> TriangulateHoleWith(
+    const TriangleMesh& mesh, const MeshTopology& topology, int loop,
+    const std::unordered_map<std::uint64_t, int>& opposite_of_edge,
+    double* largest_dihedral) {
+  const std::vector<int>& v = topology.boundary_loops[loop];
+  const int n = static_cast<int>(v.size());
+  auto p = [&](int s) -> Eigen::Vector3d { return mesh.positions.col(v[s]); };
   std::vector<Eigen::Vector3d> outside_normal(n);
   for (int s = 0; s < n; ++s) {
     const int t = (s + 1) % n;
@@ -308,18 +323,31 @@ std::vector<std::array<int, 3>> TriangulateHole(const TriangleMesh& mesh,
   return triangles;
 }
 
+}  // namespace
+
+std::vector<std::array<int, 3>> TriangulateHole(const TriangleMesh& mesh,
+                                                const MeshTopology& topology,
+                                                int loop,
+                                                double* largest_dihedral) {
+  return TriangulateHoleWith(mesh, topology, loop,
+                             OppositeOfBoundaryEdges(topology),
+                             largest_dihedral);
+}
+
 std::vector<HolePatch> TriangulateHoles(const MeshTopology& topology,
                                         const std::vector<int>& loops,
                                         TriangleMesh* mesh) {
   std::vector<HolePatch> patches;
   std::vector<std::array<int, 3>> added;
+  const std::unordered_map<std::uint64_t, int> opposite_of_edge =
+      OppositeOfBoundaryEdges(topology);
   for (int loop : loops) {
     HolePatch patch;
     patch.loop = loop;
     patch.boundary_edges =
         static_cast<int>(topology.boundary_loops[loop].size());
-    const std::vector<std::array<int, 3>> triangles =
-        TriangulateHole(*mesh, topology, loop, &patch.largest_dihedral);
+    const std::vector<std::array<int, 3>> triangles = TriangulateHoleWith(
+        *mesh, topology, loop, opposite_of_edge, &patch.largest_dihedral);
     patch.first_triangle =
         mesh->num_triangles() + static_cast<int>(added.size());
     patch.num_triangles = static_cast<int>(triangles.size());
@@ -365,9 +393,10 @@ class PatchTriangulation {
   // Swaps the edge a -> b of triangle t if both its triangles are in the
   // patch, the swapped edge is new, and the angles opposite (a, b) sum to
   // more than pi (the edge is not locally Delaunay).  Returns whether it
-  // swapped.
+  // swapped, and then the other triangle's index in *other.
   bool RelaxEdge(int t, int corner, const Eigen::Matrix3Xd& x,
-                 const std::unordered_set<std::uint64_t>& mesh_edges) {
+                 const std::unordered_set<std::uint64_t>& mesh_edges,
+                 int* other) {
     const int a = triangles_[t][corner], b = triangles_[t][(corner + 1) % 3];
     const int c = triangles_[t][(corner + 2) % 3];
     const auto it = halfedge_.find(DirectedKey(b, a));
@@ -395,6 +424,7 @@ class PatchTriangulation {
     triangles_[u] = {b, c, d};
     Link(t);
     Link(u);
+    *other = u;
     return true;
   }
 
@@ -415,19 +445,34 @@ class PatchTriangulation {
   std::unordered_map<std::uint64_t, int> halfedge_;
 };
 
-// Swaps edges until every interior patch edge is locally Delaunay (or a
-// bounded number of sweeps has run).
+// Swaps edges until every interior patch edge of the triangles `seeds`
+// (all if empty), and of every triangle a swap touches, is locally Delaunay
+// (or a bounded number of edges has been looked at).  A work list, not
+// sweeps: a swap or a split can only break the edges of the triangles it
+// made.
 void RelaxAll(const Eigen::Matrix3Xd& x,
               const std::unordered_set<std::uint64_t>& mesh_edges,
-              PatchTriangulation* patch) {
-  for (int sweep = 0; sweep < 100; ++sweep) {
-    bool swapped = false;
-    for (size_t t = 0; t < patch->triangles().size(); ++t) {
-      for (int corner = 0; corner < 3; ++corner) {
-        swapped |= patch->RelaxEdge(static_cast<int>(t), corner, x, mesh_edges);
-      }
+              PatchTriangulation* patch, std::vector<int> seeds = {}) {
+  const int count = static_cast<int>(patch->triangles().size());
+  if (seeds.empty()) {
+    for (int t = 0; t < count; ++t) seeds.push_back(t);
+  }
+  std::vector<std::pair<int, int>> pending;  // (triangle, corner)
+  for (auto t = seeds.rbegin(); t != seeds.rend(); ++t) {
+    for (int corner = 2; corner >= 0; --corner)
+      pending.emplace_back(*t, corner);
+  }
+  // The old bound of 100 sweeps over every edge.
+  long budget = 300L * count;
+  while (!pending.empty() && budget-- > 0) {
+    const auto [t, corner] = pending.back();
+    pending.pop_back();
+    int u = -1;
+    if (!patch->RelaxEdge(t, corner, x, mesh_edges, &u)) continue;
+    for (int c = 2; c >= 0; --c) {
+      pending.emplace_back(u, c);
+      pending.emplace_back(t, c);
     }
-    if (!swapped) return;
   }
 }
 
@@ -436,10 +481,24 @@ void RelaxAll(const Eigen::Matrix3Xd& x,
 void RefineHolePatches(const MeshTopology& topology,
                        const RefinementOptions& options,
                        std::vector<HolePatch>* patches, TriangleMesh* mesh) {
-  // sigma_v: the mean length of the mesh edges at each loop vertex.
+  // sigma_v: the mean length of the mesh edges at each loop vertex; and
+  // the mesh edges at the loop vertices, the only ones a swap inside a
+  // patch could repeat.  Both over the patches' vertices alone, so that the
+  // cost follows the holes.
   std::vector<double> sigma(mesh->num_vertices(), 0.0);
   std::unordered_set<std::uint64_t> mesh_edges;
+  std::vector<char> on_loop(topology.num_vertices, 0);
+  for (const HolePatch& hole : *patches) {
+    for (int t = hole.first_triangle;
+         t < hole.first_triangle + hole.num_triangles; ++t) {
+      for (int s = 0; s < 3; ++s) {
+        const int v = mesh->triangles(s, t);
+        if (v < topology.num_vertices) on_loop[v] = 1;
+      }
+    }
+  }
   for (int v = 0; v < topology.num_vertices; ++v) {
+    if (!on_loop[v]) continue;
     double sum = 0;
     const int begin = topology.ring_offsets[v],
               end = topology.ring_offsets[v + 1];
@@ -455,6 +514,16 @@ void RefineHolePatches(const MeshTopology& topology,
     return v < mesh->num_vertices() ? Eigen::Vector3d(mesh->positions.col(v))
                                     : new_points[v - mesh->num_vertices()];
   };
+  // Positions of the mesh and the points added so far, for the relaxation:
+  // copied once, then appended to.
+  Eigen::Matrix3Xd x = mesh->positions;
+  auto sync_positions = [&]() {
+    const Eigen::Index known = x.cols();
+    x.conservativeResize(
+        3, mesh->num_vertices() + static_cast<Eigen::Index>(new_points.size()));
+    for (Eigen::Index c = known; c < x.cols(); ++c)
+      x.col(c) = new_points[c - mesh->num_vertices()];
+  };
   std::vector<std::vector<std::array<int, 3>>> refined(patches->size());
   for (size_t h = 0; h < patches->size(); ++h) {
     HolePatch& hole = (*patches)[h];
@@ -465,18 +534,10 @@ void RefineHolePatches(const MeshTopology& topology,
                            mesh->triangles(2, t)});
     }
     PatchTriangulation patch(std::move(triangles));
-    // Positions of the mesh and the points added so far, for the relaxation.
-    Eigen::Matrix3Xd x;
-    auto sync_positions = [&]() {
-      x.resize(3, mesh->num_vertices() + static_cast<int>(new_points.size()));
-      x.leftCols(mesh->num_vertices()) = mesh->positions;
-      for (size_t s = 0; s < new_points.size(); ++s)
-        x.col(mesh->num_vertices() + s) = new_points[s];
-    };
     sync_positions();
     RelaxAll(x, mesh_edges, &patch);
     for (int round = 0; round < options.max_rounds; ++round) {
-      bool split = false;
+      std::vector<int> touched;  // the split triangles and their new ones
       const int count = static_cast<int>(patch.triangles().size());
       for (int t = 0; t < count; ++t) {
         const std::array<int, 3> tri = patch.triangles()[t];
@@ -496,11 +557,13 @@ void RefineHolePatches(const MeshTopology& topology,
         sigma.push_back(sigma_c);
         hole.new_vertices.push_back(m);
         patch.Split(t, m);
-        split = true;
+        touched.push_back(t);
       }
-      if (!split) break;
+      if (touched.empty()) break;
+      for (int t = count; t < static_cast<int>(patch.triangles().size()); ++t)
+        touched.push_back(t);
       sync_positions();
-      RelaxAll(x, mesh_edges, &patch);
+      RelaxAll(x, mesh_edges, &patch, std::move(touched));
     }
     refined[h] = patch.triangles();
   }

@@ -665,7 +665,10 @@ TEST_F(CliTest, FillStopsBeforeAnEdgeCollapses) {
   const std::string input =
       std::string(WILLMORE_DATA_DIR) + "/elephant-with-holes.off";
   const int num_input_vertices = ReadMesh(input).num_vertices();
-  const std::string common = "fill --input=" + input + " --num_threads=1 ";
+  // Run to the iteration limit: this is about the guard, not about the
+  // progress rule that usually ends a fill first.
+  const std::string common =
+      "fill --input=" + input + " --num_threads=1 --progress_window=0 ";
   // The shortest edge with an end at a new vertex, independently of the
   // tracker.
   auto shortest_free_edge = [num_input_vertices](const TriangleMesh& mesh) {

@@ -7,7 +7,7 @@
 # Installs libcgal-dev if missing, builds tools/cgal into build-cgal/ (about
 # a minute: CGAL is header-only and heavy), fills every hole of
 # mech-holes-shark.off, elephant-with-holes.off and data/sphere-hole.off
-# with both, and prints the times and the distances of the patches to the
+# with both, and prints the median times of 5 runs and the distances of the patches to the
 # ground truth (elephant.off; the unit sphere) as fractions of the truth's
 # bounding-box diagonal.
 set -euo pipefail
@@ -26,11 +26,19 @@ for name in mech-holes-shark elephant-with-holes sphere-hole; do
   echo "== $name"
   input=$meshes/$name.off
   [ -f "$input" ] || input=data/$name.off
-  build/willmore fill --input=$input --output="$out/$name-willmore.off" \
-    --report="$out/$name-willmore.json" --overwrite 2>/dev/null >/dev/null
-  seconds=$(sed -n 's/.*"total": \([0-9.e-]*\).*/\1/p' "$out/$name-willmore.json")
-  echo "willmore fill: $seconds s (triangulation, refinement and fairing)"
-  echo "CGAL: $(build-cgal/tools/cgal/cgal_fill $input "$out/$name-cgal.off")"
+  # Each timed 5 times (the times of a 30 ms run vary by a third on a
+  # shared machine): the median and the range.
+  ours=() theirs=()
+  for run in 1 2 3 4 5; do
+    build/willmore fill --input=$input --output="$out/$name-willmore.off" \
+      --report="$out/$name-willmore.json" --overwrite 2>/dev/null >/dev/null
+    ours+=("$(sed -n 's/.*"total": \([0-9.e-]*\).*/\1/p' "$out/$name-willmore.json")")
+    cgal=$(build-cgal/tools/cgal/cgal_fill $input "$out/$name-cgal.off")
+    theirs+=("$(echo "$cgal" | sed -n 's/.* time \([0-9.e-]*\).*/\1/p')")
+  done
+  summary() { printf '%s\n' "$@" | sort -g | awk '{t[NR]=$1} END {printf "%.4f s (%.4f-%.4f)", t[3], t[1], t[5]}'; }
+  echo "willmore fill: $(summary "${ours[@]}") (triangulation, refinement and fairing)"
+  echo "CGAL: $(summary "${theirs[@]}"); $cgal"
 done
 echo "== distances to the truth"
 build-cgal/tools/fill_accuracy --original=$meshes/elephant-with-holes.off \
