@@ -18,26 +18,41 @@ MeshTopology BuildTopology(const TriangleMesh& mesh) {
   MeshTopology topology;
   topology.num_vertices = mesh.num_vertices();
 
-  // Pair halfedges by sorting them on their undirected edge.
-  std::vector<std::pair<uint64_t, int>> keys(num_halfedges);
-  for (int h = 0; h < num_halfedges; ++h) {
-    const uint64_t a = static_cast<uint32_t>(std::min(from(h), to(h)));
-    const uint64_t b = static_cast<uint32_t>(std::max(from(h), to(h)));
-    keys[h] = {(a << 32) | b, h};
+  // Pair halfedges: bucket them by their smaller vertex (a counting sort,
+  // linear in the mesh), then match each bucket's entries on the larger
+  // vertex.  A bucket holds about twice the vertex's valence, so sorting
+  // within it is cheap where sorting all 3F halfedges on the edge was the
+  // largest cost of the whole construction.
+  const int n = mesh.num_vertices();
+  std::vector<int> bucket_offsets(n + 1, 0);
+  for (int h = 0; h < num_halfedges; ++h)
+    ++bucket_offsets[std::min(from(h), to(h)) + 1];
+  for (int v = 0; v < n; ++v) bucket_offsets[v + 1] += bucket_offsets[v];
+  // (larger vertex, halfedge) in bucket order.
+  std::vector<std::pair<int, int>> buckets(num_halfedges);
+  {
+    std::vector<int> next(bucket_offsets.begin(), bucket_offsets.end() - 1);
+    for (int h = 0; h < num_halfedges; ++h) {
+      buckets[next[std::min(from(h), to(h))]++] = {std::max(from(h), to(h)), h};
+    }
   }
-  std::sort(keys.begin(), keys.end());
   topology.opposite.assign(num_halfedges, -1);
-  for (size_t s = 0; s < keys.size();) {
-    size_t e = s + 1;
-    while (e < keys.size() && keys[e].first == keys[s].first) ++e;
-    if (e - s > 2) {
-      throw std::invalid_argument("BuildTopology: non-manifold edge");
+  for (int v = 0; v < n; ++v) {
+    const auto begin = buckets.begin() + bucket_offsets[v];
+    const auto end = buckets.begin() + bucket_offsets[v + 1];
+    std::sort(begin, end);
+    for (auto s = begin; s != end;) {
+      auto e = s + 1;
+      while (e != end && e->first == s->first) ++e;
+      if (e - s > 2) {
+        throw std::invalid_argument("BuildTopology: non-manifold edge");
+      }
+      if (e - s == 2) {
+        topology.opposite[s->second] = (s + 1)->second;
+        topology.opposite[(s + 1)->second] = s->second;
+      }
+      s = e;
     }
-    if (e - s == 2) {
-      topology.opposite[keys[s].second] = keys[s + 1].second;
-      topology.opposite[keys[s + 1].second] = keys[s].second;
-    }
-    s = e;
   }
 
   // Diamonds and boundary edges, in halfedge order.

@@ -6,10 +6,12 @@
 #
 # Installs libcgal-dev if missing, builds tools/cgal into build-cgal/ (about
 # a minute: CGAL is header-only and heavy), fills every hole of
-# mech-holes-shark.off, elephant-with-holes.off and data/sphere-hole.off
-# with both, and prints the median times of 5 runs and the distances of the patches to the
-# ground truth (elephant.off; the unit sphere) as fractions of the truth's
-# bounding-box diagonal.
+# mech-holes-shark.off, elephant-with-holes.off, data/sphere-hole.off and of
+# eight holes cut into each of spot, double-torus and torus
+# (tools/cut_holes.py) with both, and prints the median times of 5 runs and
+# the distances of the patches to the ground truth (elephant.off, the unit
+# sphere, the uncut meshes) as fractions of the truth's bounding-box
+# diagonal, with the patches that contribute most.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/compare-fill}
@@ -22,10 +24,19 @@ fi
 cmake -S . -B build-cgal -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DWILLMORE_BUILD_TESTS=OFF -DWILLMORE_BUILD_CGAL_TOOLS=ON >/dev/null
 cmake --build build-cgal --target cgal_fill fill_accuracy
-for name in mech-holes-shark elephant-with-holes sphere-hole; do
+# Eight holes of about a 2-ring each cut into closed shared meshes, whose
+# originals are the truth (tools/cut_holes.py, fixed seed).
+cut=(spot.obj double-torus.obj torus.obj)
+for mesh in "${cut[@]}"; do
+  /usr/bin/env python3 tools/cut_holes.py "$meshes/$mesh" "$out/${mesh%.*}-holes.off" \
+    --holes=8 --rings=3 --seed=1 >/dev/null
+done
+for name in mech-holes-shark elephant-with-holes sphere-hole spot-holes \
+    double-torus-holes torus-holes; do
   echo "== $name"
   input=$meshes/$name.off
   [ -f "$input" ] || input=data/$name.off
+  [ -f "$input" ] || input=$out/$name.off
   # Each timed 5 times (the times of a 30 ms run vary by a third on a
   # shared machine): the median and the range.
   ours=() theirs=()
@@ -41,9 +52,14 @@ for name in mech-holes-shark elephant-with-holes sphere-hole; do
   echo "CGAL: $(summary "${theirs[@]}"); $cgal"
 done
 echo "== distances to the truth"
-build-cgal/tools/fill_accuracy --original=$meshes/elephant-with-holes.off \
+build-cgal/tools/fill_accuracy --worst_patches=2 --original=$meshes/elephant-with-holes.off \
   --truth=$meshes/elephant.off "$out/elephant-with-holes-willmore.off" \
   "$out/elephant-with-holes-cgal.off"
 build-cgal/tools/fill_accuracy --original=data/sphere-hole.off \
   --truth_sphere_radius=1 "$out/sphere-hole-willmore.off" \
   "$out/sphere-hole-cgal.off"
+for mesh in "${cut[@]}"; do
+  name=${mesh%.*}-holes
+  build-cgal/tools/fill_accuracy --original="$out/$name.off" \
+    --truth="$meshes/$mesh" "$out/$name-willmore.off" "$out/$name-cgal.off"
+done
