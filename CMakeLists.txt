@@ -21,6 +21,7 @@ option(WILLMORE_NATIVE "Optimise for this machine's processor (-march=native)" O
 option(WILLMORE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(WILLMORE_BUILD_CGAL_TOOLS "Build tools/cgal (the CGAL comparison; needs libcgal-dev, slow to compile)" OFF)
 option(WILLMORE_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
+option(WILLMORE_BUILD_PYTHON "Build the Python module into python/ (needs pybind11-dev)" ${WILLMORE_TOP_LEVEL})
 
 # Every dependency comes from Debian's packages (see tools/setup.sh).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -105,6 +106,8 @@ add_library(willmore::willmore ALIAS willmore_core)
 target_link_libraries(willmore_core PUBLIC Eigen3::Eigen Ceres::ceres glog::glog
   PRIVATE OpenMeshCore)
 target_compile_options(willmore_core PRIVATE ${WILLMORE_WARNINGS})
+# The Python module links it into a shared object.
+set_target_properties(willmore_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # ---------------------------------------------------------------------------
 # The command-line front end: the commands as a library (the fuzzers use its
@@ -153,6 +156,23 @@ write_basic_package_version_file(
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/willmoreConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/willmoreConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/willmore)
+
+# ---------------------------------------------------------------------------
+# The Python module: `PYTHONPATH=build/python python3 -c "import willmore"`;
+# installed beside Debian's own modules (lib/python3/dist-packages).
+if(WILLMORE_BUILD_PYTHON)
+  find_package(Python3 COMPONENTS Interpreter Development REQUIRED)
+  find_package(pybind11 CONFIG REQUIRED)
+  # NO_EXTRAS: no link-time optimisation (a minute of linking for nothing
+  # measurable: the work is in the library).
+  pybind11_add_module(willmore_python NO_EXTRAS src/python/module.cc)
+  set_target_properties(willmore_python PROPERTIES OUTPUT_NAME willmore
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+  target_link_libraries(willmore_python PRIVATE willmore_core)
+  target_compile_options(willmore_python PRIVATE ${WILLMORE_WARNINGS})
+  install(TARGETS willmore_python
+    LIBRARY DESTINATION lib/python3/dist-packages)
+endif()
 
 if(WILLMORE_BUILD_TESTS)
   enable_testing()

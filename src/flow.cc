@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "willmore/bilaplace_preconditioner.h"
+#include "willmore/errors.h"
 #include "willmore/mesh_measures.h"
 
 namespace willmore {
@@ -62,7 +63,8 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
         static_cast<int>(positions->cols()), DiamondEdges(energy),
         free_vertices, /*identity=*/1, /*weight=*/options.metric_strength,
         /*shift=*/0, options.solver.num_threads);
-    CHECK(preconditioner->ok()) << "the bi-Laplace preconditioner is singular";
+    if (!preconditioner->ok())
+      throw SolverError("the bi-Laplace preconditioner is singular");
   }
 
   // Backward Euler: one Problem for the whole flow; the proximal terms read
@@ -72,9 +74,16 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
   // The fill-reducing order, computed once for the whole flow.
   ceres::Solver::Options ordered;
   if (options.integrator == Integrator::kBackwardEuler) {
-    CHECK(IsCeresProblemSolver(options.solver.solver))
-        << "backward Euler needs a ceres::Solver kind, not "
-        << SolverName(options.solver.solver);
+    if (!IsCeresProblemSolver(options.solver.solver)) {
+      throw OptionsError(
+          "backward Euler needs a trust-region or line-search solver, not " +
+          SolverName(options.solver.solver));
+    }
+    if (options.solver.residual == ResidualForm::kGradient) {
+      throw OptionsError(
+          "backward Euler takes the chord or angle residual, not the "
+          "gradient equations");
+    }
     problem = std::make_unique<WillmoreProblem>(
         energy, fixed, options.solver.residual, positions);
     problem->AddProximalTerms(&target, &dt);

@@ -12,6 +12,7 @@
 
 #include "willmore/bilaplace_preconditioner.h"
 #include "willmore/diamond_angle.h"
+#include "willmore/errors.h"
 #include "willmore/flow.h"
 #include "willmore/gradient_equations.h"
 #include "willmore/mesh_measures.h"
@@ -399,6 +400,15 @@ void SolveWithCeres(ceres::Solver::Options ceres_options,
   }
 }
 
+SolverKind AutomaticSolver(const WillmoreEnergy& energy,
+                           const std::vector<char>& fixed,
+                           const Eigen::Matrix3Xd& positions) {
+  const bool smooth_closed = energy.boundary() == BoundaryMode::kNone &&
+                             std::count(fixed.begin(), fixed.end(), 1) == 0 &&
+                             energy.Statistics(positions).cocircular_edges == 0;
+  return smooth_closed ? SolverKind::kPreconditionedLbfgs : SolverKind::kDogleg;
+}
+
 SolveSummary Minimize(const WillmoreEnergy& energy,
                       const std::vector<char>& fixed,
                       const SolverOptions& options, const StoppingRules& rules,
@@ -425,9 +435,10 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
     SetFillReducingOrdering(energy, fixed, options.residual, positions,
                             &ceres_options);
     if (options.residual == ResidualForm::kGradient) {
-      CHECK(ceres_options.minimizer_type == ceres::TRUST_REGION)
-          << "the gradient residual takes lm or dogleg, not "
-          << SolverName(options.solver);
+      if (ceres_options.minimizer_type != ceres::TRUST_REGION) {
+        throw OptionsError("the gradient residual takes lm or dogleg, not " +
+                           SolverName(options.solver));
+      }
       GradientEquationProblem problem(energy, fixed, positions);
       // Ceres' cost and gradient are those of |grad W|^2 / 2.
       SolveWithCeres(ceres_options, &problem.problem(), positions, &tracker,
@@ -462,8 +473,8 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
           /*weight=*/1 /
               std::sqrt(MeanInteriorEdgeLengthSquared(energy, *positions)),
           options.preconditioner_shift, options.num_threads);
-      CHECK(preconditioner->ok())
-          << "the bi-Laplace preconditioner is singular";
+      if (!preconditioner->ok())
+        throw SolverError("the bi-Laplace preconditioner is singular");
     }
     std::vector<double> parameters(3 * free_vertices.size());
     ceres::FirstOrderFunction* function = nullptr;

@@ -1,9 +1,12 @@
 #include "willmore/willmore.h"
 
+#include <algorithm>
 #include <string>
 
 #include "willmore/mesh_validation.h"
+#include "willmore/solve_region.h"
 #include "willmore/topology.h"
+#include "willmore/vertex_constraints.h"
 
 namespace willmore {
 
@@ -30,6 +33,191 @@ double Energy(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
   const double W = energy.Evaluate(mesh.positions, gradient ? &g : nullptr);
   if (gradient) *gradient = g.transpose();
   return W;
+}
+
+namespace {
+
+// The mesh and its topology, checked against the options' boundary loops.
+struct CheckedMesh {
+  TriangleMesh mesh;
+  MeshTopology topology;
+};
+
+CheckedMesh Check(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                  const EnergyOptions& energy) {
+  CheckedMesh checked{MeshFromMatrices(V, F), {}};
+  checked.topology = BuildTopology(checked.mesh);
+  if (static_cast<int>(energy.free_loops.size()) >
+      checked.topology.num_boundary_loops()) {
+    throw OptionsError("(V, F): free_loops names loop " +
+                       std::to_string(energy.free_loops.size() - 1) +
+                       ", but the mesh has " +
+                       std::to_string(checked.topology.num_boundary_loops()) +
+                       " boundary loops");
+  }
+  return checked;
+}
+
+void CheckRules(const StoppingRules& rules) {
+  if (rules.max_iterations <= 0)
+    throw OptionsError("the iteration limit must be > 0");
+  if (!(rules.min_edge_ratio >= 0 && rules.min_edge_ratio < 1))
+    throw OptionsError("the smallest edge ratio must be in [0, 1)");
+  if (rules.progress_window < 0)
+    throw OptionsError("the progress window must be >= 0");
+}
+
+// fixed[v] = !free[v], or the boundary convention's set where free is
+// empty; refuses a mask of the wrong size and one that frees nothing.
+std::vector<char> FixedFrom(const VertexMask& free, const CheckedMesh& checked,
+                            const EnergyOptions& energy, int fixed_rings) {
+  const int n = checked.mesh.num_vertices();
+  std::vector<char> fixed;
+  if (free.empty()) {
+    if (fixed_rings < 0) throw OptionsError("fixed_rings must be >= 0");
+    fixed = FixedVerticesFor(checked.topology, energy, fixed_rings);
+  } else {
+    if (static_cast<int>(free.size()) != n) {
+      throw OptionsError("(V, F): the selection has " +
+                         std::to_string(free.size()) + " entries for " +
+                         std::to_string(n) + " vertices");
+    }
+    fixed.resize(n);
+    for (int v = 0; v < n; ++v) fixed[v] = !free[v];
+  }
+  if (std::count(fixed.begin(), fixed.end(), 0) == 0)
+    throw OptionsError("(V, F): no vertex is free to move");
+  return fixed;
+}
+
+}  // namespace
+
+Result Minimize(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                const MinimizeOptions& options, const VertexMask& free) {
+  CheckRules(options.rules);
+  const CheckedMesh checked = Check(V, F, options.energy);
+  const WillmoreEnergy energy(checked.topology, options.energy);
+  const std::vector<char> fixed =
+      FixedFrom(free, checked, options.energy, options.fixed_rings);
+  SolverOptions solver = options.solver;
+  if (options.automatic_solver)
+    solver.solver = AutomaticSolver(energy, fixed, checked.mesh.positions);
+  Eigen::Matrix3Xd x = checked.mesh.positions;
+  Result result;
+  result.summary = MinimizeOverFreeRegion(checked.mesh, energy, options.energy,
+                                          fixed, solver, options.rules, &x);
+  result.V = x.transpose();
+  return result;
+}
+
+Result Flow(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+            const FlowCallOptions& options, const VertexMask& free) {
+  CheckRules(options.rules);
+  if (!(options.flow.dt > 0)) throw OptionsError("the time step must be > 0");
+  const CheckedMesh checked = Check(V, F, options.energy);
+  const WillmoreEnergy energy(checked.topology, options.energy);
+  const std::vector<char> fixed =
+      FixedFrom(free, checked, options.energy, options.fixed_rings);
+  Eigen::Matrix3Xd x = checked.mesh.positions;
+  Result result;
+  result.summary = Flow(energy, fixed, options.flow, options.rules, &x);
+  result.V = x.transpose();
+  return result;
+}
+
+DenoiseResult Denoise(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                      const DenoiseOptions& options, const VertexMask& free,
+                      const EnergyOptions& energy_options) {
+  std::string why;
+  if (!ValidateDenoiseOptions(options, &why)) throw OptionsError(why);
+  const CheckedMesh checked = Check(V, F, energy_options);
+  const WillmoreEnergy energy(checked.topology, energy_options);
+  const std::vector<char> fixed = FixedFrom(free, checked, energy_options, 1);
+  StoppingRules rules;
+  rules.max_iterations = options.max_iterations;
+  Eigen::Matrix3Xd x = checked.mesh.positions;
+  DenoiseResult result;
+  if (!free.empty()) {
+    // A selection costs what the region it touches costs (solve_region.h).
+    result.summary.solve = SolveOverFreeRegion(
+        checked.mesh, energy, energy_options, fixed, rules,
+        [&](const WillmoreEnergy& e, const Eigen::Matrix3Xi& triangles,
+            const std::vector<char>& f, const StoppingRules& r,
+            Eigen::Matrix3Xd* y) {
+          result.summary = Denoise(e, triangles, f, options, r, y);
+          return result.summary.solve;
+        },
+        &x);
+  } else {
+    result.summary =
+        Denoise(energy, checked.mesh.triangles, fixed, options, rules, &x);
+  }
+  result.V = x.transpose();
+  return result;
+}
+
+Result Restore(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+               const VertexMask& free, const RestorationOptions& options,
+               const EnergyOptions& energy_options,
+               const StoppingRules& rules) {
+  std::string why;
+  if (!ValidateRestorationOptions(options, &why)) throw OptionsError(why);
+  CheckRules(rules);
+  if (free.empty())
+    throw OptionsError("(V, F): restore needs a selection of free vertices");
+  const CheckedMesh checked = Check(V, F, energy_options);
+  const WillmoreEnergy energy(checked.topology, energy_options);
+  const std::vector<char> fixed = FixedFrom(free, checked, energy_options, 1);
+  Eigen::Matrix3Xd x = checked.mesh.positions;
+  Result result;
+  result.summary = RestoreAlongNormals(checked.mesh, energy, energy_options,
+                                       fixed, options, rules, &x);
+  result.V = x.transpose();
+  return result;
+}
+
+FillMatrixResult Fill(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                      const FillOptions& options, const std::vector<int>& loops,
+                      double border_area) {
+  CheckRules(options.rules);
+  if (!(border_area >= 0 && border_area <= 1))
+    throw OptionsError("the border area fraction must be in [0, 1]");
+  const CheckedMesh checked = Check(V, F, options.energy);
+  const int num_loops = checked.topology.num_boundary_loops();
+  if (num_loops == 0) throw InputError("(V, F): the mesh has no hole to fill");
+  FillMatrixResult result;
+  std::vector<int> chosen = loops;
+  if (chosen.empty()) {
+    if (border_area > 0) {
+      result.border_loop =
+          FindOuterBorder(checked.mesh, checked.topology, border_area);
+    }
+    for (int loop = 0; loop < num_loops; ++loop) {
+      if (loop != result.border_loop) chosen.push_back(loop);
+    }
+    if (chosen.empty())
+      throw InputError("(V, F): the only boundary loop is the outer border");
+  }
+  for (int loop : chosen) {
+    if (loop < 0 || loop >= num_loops) {
+      throw OptionsError("(V, F): there is no boundary loop " +
+                         std::to_string(loop) + " (the mesh has " +
+                         std::to_string(num_loops) + ")");
+    }
+  }
+  FillResult filled;
+  try {
+    filled = FillHoles(checked.mesh, checked.topology, chosen, options);
+  } catch (const Error&) {
+    throw;
+  } catch (const std::runtime_error& error) {
+    throw InputError(std::string("(V, F): ") + error.what());
+  }
+  result.V = filled.mesh.positions.transpose();
+  result.F = filled.mesh.triangles.transpose();
+  result.patches = std::move(filled.patches);
+  result.fairing = std::move(filled.fairing);
+  return result;
 }
 
 }  // namespace willmore

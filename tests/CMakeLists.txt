@@ -43,6 +43,16 @@ willmore_test(bilaplace_preconditioner_test)
 willmore_test(cli_test)
 add_dependencies(cli_test willmore)
 
+# The Python module's pytest suite (tests/python), with the interpreter the
+# module was built for.
+if(WILLMORE_BUILD_PYTHON)
+  add_test(NAME python_module
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+            ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_module PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;WILLMORE_EXECUTABLE=$<TARGET_FILE:willmore>")
+endif()
+
 # Every fuzz corpus input replayed through its target in this build (the
 # plain one and the sanitizer one; no libFuzzer or clang needed).
 foreach(name mesh_loader energy flags)

@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-600}"
 CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1" \
-  -DWILLMORE_FUZZ=ON -DWILLMORE_BUILD_TESTS=OFF -DWILLMORE_BUILD_BENCHMARKS=OFF >/dev/null
+  -DWILLMORE_FUZZ=ON -DWILLMORE_BUILD_TESTS=OFF -DWILLMORE_BUILD_BENCHMARKS=OFF -DWILLMORE_BUILD_PYTHON=OFF >/dev/null
 cmake --build build-fuzz --parallel "$(nproc)"
 mkdir -p build-fuzz/artifacts
 run() {

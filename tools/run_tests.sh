@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite: set-up and Release build (tools/setup.sh), static
-# analysis of src/ (tools/static_analysis.sh), the suite, a downstream
-# project built against the installed package (tests/downstream),
+# analysis of src/ (tools/static_analysis.sh), the suite (the Python
+# module's pytest suite included), a downstream project built against the
+# installed package (tests/downstream) and the installed Python module,
 # then the same suite built with AddressSanitizer and UndefinedBehaviorSanitizer
 # into build-asan/ (about four more minutes on two cores; skip it with
 # WILLMORE_SKIP_SANITIZERS=1), then a 30-second fuzz smoke (10 s a target;
@@ -19,11 +20,15 @@ cmake -S tests/downstream -B build/downstream -G Ninja -DCMAKE_BUILD_TYPE=Releas
   -DCMAKE_PREFIX_PATH="$PWD/build/install" -DCMAKE_CXX_FLAGS="-Wall -Wextra -Werror" >/dev/null
 cmake --build build/downstream >/dev/null
 build/downstream/downstream
+# The installed Python module, imported from the install tree alone.
+PYTHONPATH="$PWD/build/install/lib/python3/dist-packages" /usr/bin/python3 -c \
+  "import willmore, numpy; V, F = willmore.read_mesh('data/ico4.obj'); assert willmore.energy(V, F)['W'] > 0"
 if [ "${WILLMORE_SKIP_SANITIZERS:-0}" != 1 ]; then
   # -O1 without debug info: a third of the compile time of RelWithDebInfo,
   # and the sanitizers still name the functions in their reports.
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O1 \
-    -DWILLMORE_SANITIZE=ON -DWILLMORE_WERROR=ON -DWILLMORE_BUILD_BENCHMARKS=OFF >/dev/null
+    -DWILLMORE_SANITIZE=ON -DWILLMORE_WERROR=ON -DWILLMORE_BUILD_BENCHMARKS=OFF \
+    -DWILLMORE_BUILD_PYTHON=OFF >/dev/null
   cmake --build build-asan --parallel "$(nproc)"
   ctest --test-dir build-asan --output-on-failure --timeout 600 -j "$(nproc)"
 fi

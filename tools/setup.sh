@@ -8,7 +8,8 @@ cd "$(dirname "$0")/.."
 packages=(cmake g++ ninja-build pkg-config libeigen3-dev libceres-dev
           libgoogle-glog-dev libgflags-dev libopenmesh-dev libgtest-dev
           libgmock-dev libbenchmark-dev clang libclang-rt-14-dev cppcheck
-          python3 python3-matplotlib)
+          python3 python3-matplotlib python3-numpy python3-dev python3-pytest
+          pybind11-dev python3-pybind11)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" ||
@@ -22,5 +23,8 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DWILLMORE_WERROR=ON >/dev/null
+# Debian's interpreter, which has numpy and pytest from the packages above
+# (another python3 first on the PATH, as pyenv puts one, may lack them).
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DWILLMORE_WERROR=ON \
+  -DPython3_EXECUTABLE=/usr/bin/python3 >/dev/null
 cmake --build build --parallel "$(nproc)"

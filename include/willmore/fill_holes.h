@@ -15,7 +15,14 @@ namespace willmore {
 struct FillOptions {
   // LBFGS in the bi-Laplace-preconditioned variables: the fastest and
   // lowest on the shark and the elephant (README, "willmore fill").
-  FillOptions() { solver.solver = SolverKind::kPreconditionedLbfgs; }
+  // The fairing ends when its last 10 iterations lowered W by less than
+  // 1e-2 of its decrease so far (docs/restoration.md: the shark's 84
+  // iterations become 20, the distances to the truth stay to two digits).
+  FillOptions() {
+    solver.solver = SolverKind::kPreconditionedLbfgs;
+    rules.progress_window = 10;
+    rules.progress_tolerance = 1e-2;
+  }
 
   bool refine = true;
   RefinementOptions refinement;

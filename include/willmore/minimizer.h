@@ -78,6 +78,17 @@ struct SolverOptions {
   ceres::NonlinearConjugateGradientType ncg_type = ceres::FLETCHER_REEVES;
 };
 
+// The solver that `auto` stands for (the command line's --solver=auto),
+// chosen by measurement (docs/solvers.md): LBFGS in the
+// bi-Laplace-preconditioned variables on a closed mesh with nothing held
+// and no cocircular diamond (ico4 to W < 1e-7 in 0.06 s), dogleg on the
+// chord residual anywhere else, since gradient methods stall at cone
+// points (cocircular diamonds, free boundaries flattening out) where the
+// trust region keeps going.
+SolverKind AutomaticSolver(const WillmoreEnergy& energy,
+                           const std::vector<char>& fixed,
+                           const Eigen::Matrix3Xd& positions);
+
 SolveSummary Minimize(const WillmoreEnergy& energy,
                       const std::vector<char>& fixed,
                       const SolverOptions& options, const StoppingRules& rules,

@@ -12,14 +12,13 @@
 #include <string>
 #include <vector>
 
+#include "willmore/errors.h"
+
 namespace willmore {
 
-// Thrown for every input the library refuses.  The message is one line that
-// starts with the file name, e.g. "bunny.obj: face 12 (line 57): ...".
-class InputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+// InputError (errors.h) is thrown for every input the library refuses.
+// The message is one line that starts with the file name, e.g.
+// "bunny.obj: face 12 (line 57): ...".
 
 struct PolygonSoup {
   std::vector<Eigen::Vector3d> points;

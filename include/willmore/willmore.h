@@ -6,15 +6,31 @@
 //   Eigen::MatrixXd G;
 //   const double W = willmore::Energy(V, F, &G);
 //
-// Invalid input throws willmore::InputError (polygon_soup.h) with a
-// one-line message, as the command line prints it.
+// Each command of the command line has its call here, with the command's
+// defaults in its options struct:
+//
+//   willmore::Result r = willmore::Minimize(V, F);     // r.V, r.summary
+//   willmore::FillMatrixResult f = willmore::Fill(V, F);  // f.V, f.F
+//
+// Errors are willmore::Error (errors.h): InputError for a mesh that cannot
+// be used, OptionsError for options that cannot, each with a one-line
+// message as the command line prints it.  A solve that stops early (limit,
+// interrupt through StoppingRules::interrupt) returns normally and says so
+// in its summary's termination.
 #ifndef WILLMORE_WILLMORE_H_
 #define WILLMORE_WILLMORE_H_
 
 #include <Eigen/Core>
+#include <vector>
 
+#include "willmore/denoise.h"
+#include "willmore/errors.h"
+#include "willmore/fill_holes.h"
+#include "willmore/flow.h"
 #include "willmore/mesh.h"
-#include "willmore/polygon_soup.h"
+#include "willmore/minimizer.h"
+#include "willmore/restoration.h"
+#include "willmore/solve_summary.h"
 #include "willmore/willmore_energy.h"
 
 namespace willmore {
@@ -30,6 +46,81 @@ TriangleMesh MeshFromMatrices(const Eigen::MatrixXd& V,
 double Energy(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
               Eigen::MatrixXd* gradient = nullptr,
               const EnergyOptions& options = {});
+
+// A selection of vertices, one entry per row of V: free[v] != 0 lets v
+// move.  Empty: the boundary convention decides (a G1 boundary holds its
+// loops and `fixed_rings` rings next to them; a closed mesh or a free
+// boundary holds nothing).
+using VertexMask = std::vector<char>;
+
+// New positions, n x 3 in V's row order, and how the solve went.
+struct Result {
+  Eigen::MatrixXd V;
+  SolveSummary summary;
+};
+
+struct MinimizeOptions {
+  EnergyOptions energy;
+  // The solver AutomaticSolver picks for the mesh (the command line's
+  // --solver=auto); false: solver.solver.
+  bool automatic_solver = true;
+  SolverOptions solver;
+  StoppingRules rules;
+  int fixed_rings = 1;
+};
+
+// A Willmore surface: W minimised over the free vertices (over the region
+// they touch alone where that is exact, solve_region.h).
+Result Minimize(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                const MinimizeOptions& options = {},
+                const VertexMask& free = {});
+
+struct FlowCallOptions {
+  EnergyOptions energy;
+  FlowOptions flow;
+  // rules.max_iterations is the number of steps.
+  StoppingRules rules;
+  int fixed_rings = 1;
+};
+
+// Willmore flow from (V, F) (flow.h).
+Result Flow(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+            const FlowCallOptions& options = {}, const VertexMask& free = {});
+
+struct DenoiseResult {
+  Eigen::MatrixXd V;
+  DenoiseSummary summary;
+};
+
+// Willmore denoising (denoise.h); with a selection, of the selected
+// vertices over the region they touch.
+DenoiseResult Denoise(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                      const DenoiseOptions& options = {},
+                      const VertexMask& free = {},
+                      const EnergyOptions& energy = {});
+
+// Restoration of the selected vertices (restoration.h: W along the normals
+// from the bi-Laplace start); `free` must select at least one vertex.
+Result Restore(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+               const VertexMask& free, const RestorationOptions& options = {},
+               const EnergyOptions& energy = {},
+               const StoppingRules& rules = {});
+
+struct FillMatrixResult {
+  Eigen::MatrixXd V;  // the input's rows, then the new vertices
+  Eigen::MatrixXi F;  // the input's rows, then the patches
+  std::vector<HolePatch> patches;
+  SolveSummary fairing;
+  int border_loop = -1;  // the outer border left open, or -1
+};
+
+// Fills `loops` (boundary loop indices as BuildTopology numbers them), or
+// with `loops` empty every loop but an outer border (FindOuterBorder with
+// border_area; 0 fills every loop).
+FillMatrixResult Fill(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                      const FillOptions& options = {},
+                      const std::vector<int>& loops = {},
+                      double border_area = 0.4);
 
 }  // namespace willmore
 

@@ -90,19 +90,7 @@ int RunMinimization(const std::string& command_name,
     throw UsageError(FLAGS_input + ": no vertex is free to move");
   }
   if (automatic && !(command_name == "restore" && FLAGS_along_normals)) {
-    // Chosen by measurement (README, "Choosing a solver"): LBFGS in the
-    // bi-Laplace-preconditioned variables is fastest on closed meshes with no
-    // cocircular diamond and nothing held (ico4 to W < 1e-7 in 0.06 s, the
-    // noisy 41k sphere to W/2 = 0.0127 in 1.9 s), but gradient methods stall
-    // at cone points (beta = 0: cocircular diamonds, free boundaries
-    // flattening out), where dogleg on the smooth chord residual keeps going
-    // (the free cathead to W = 2e-9).
-    const bool smooth_closed =
-        topology.is_closed() &&
-        std::count(fixed.begin(), fixed.end(), 1) == 0 &&
-        energy.Statistics(input.positions).cocircular_edges == 0;
-    solver.solver =
-        smooth_closed ? SolverKind::kPreconditionedLbfgs : SolverKind::kDogleg;
+    solver.solver = AutomaticSolver(energy, fixed, input.positions);
     LOG(INFO) << "--solver=auto chose " << SolverName(solver.solver);
   }
   InstallInterruptHandlers();

@@ -1,0 +1,328 @@
+// The Python module `willmore`: the calls of willmore.h on numpy arrays.
+//
+//   import willmore
+//   V, F = willmore.read_mesh("bunny.obj")
+//   V2, F2, report = willmore.fill(V, F)
+//   willmore.write_mesh("bunny-filled.obj", V2, F2)
+//
+// V is an n x 3 float array, F an m x 3 integer array (0-based).  Each
+// solve returns new arrays and a report dict with the keys of the command
+// line's JSON report; invalid input raises ValueError with the command
+// line's one-line message.  Solves run without the GIL and stop on Ctrl-C
+// (KeyboardInterrupt).
+#include <pybind11/eigen.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <atomic>
+#include <csignal>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "willmore/mesh_io.h"
+#include "willmore/mesh_measures.h"
+#include "willmore/topology.h"
+#include "willmore/willmore.h"
+
+namespace py = pybind11;
+
+namespace willmore {
+namespace {
+
+using RowMatrixXd =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using RowMatrixXi =
+    Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+std::atomic<bool> interrupted{false};
+
+extern "C" void OnInterrupt(int) { interrupted.store(true); }
+
+// Runs `solve` without the GIL, with SIGINT setting the rules' interrupt
+// flag instead of Python's; raises KeyboardInterrupt afterwards if it came.
+template <typename Solve>
+auto Interruptible(StoppingRules* rules, const Solve& solve) {
+  interrupted.store(false);
+  rules->interrupt = &interrupted;
+  struct sigaction action = {}, previous = {};
+  action.sa_handler = OnInterrupt;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, &previous);
+  struct Restore {
+    struct sigaction* previous;
+    ~Restore() { sigaction(SIGINT, previous, nullptr); }
+  } restore{&previous};
+  decltype(solve()) result = [&] {
+    py::gil_scoped_release release;
+    return solve();
+  }();
+  if (interrupted.load()) {
+    PyErr_SetNone(PyExc_KeyboardInterrupt);
+    throw py::error_already_set();
+  }
+  return result;
+}
+
+EnergyOptions EnergyOptionsFor(const std::string& boundary,
+                               const std::vector<bool>& free_loops,
+                               int num_threads) {
+  EnergyOptions options;
+  if (!ParseBoundaryMode(boundary, &options.boundary)) {
+    throw OptionsError("boundary must be fixed or free, not '" + boundary +
+                       "'");
+  }
+  options.free_loops = free_loops;
+  options.num_threads = num_threads;
+  return options;
+}
+
+// The free-vertex mask from a boolean (or 0/1) array of n entries.
+VertexMask MaskFrom(const std::optional<Eigen::VectorXi>& free) {
+  VertexMask mask;
+  if (!free) return mask;
+  mask.resize(free->size());
+  for (Eigen::Index v = 0; v < free->size(); ++v) mask[v] = (*free)[v] != 0;
+  return mask;
+}
+
+py::dict SummaryDict(const SolveSummary& summary) {
+  py::dict report;
+  report["termination"] = summary.termination;
+  report["message"] = summary.message;
+  report["initial_W"] = summary.initial_W;
+  report["final_W"] = summary.final_W;
+  report["iterations"] = static_cast<int>(summary.trace.size()) - 1;
+  report["total_time"] = summary.total_time;
+  py::list W, gradient;
+  for (const IterationRecord& record : summary.trace) {
+    W.append(record.W);
+    gradient.append(record.gradient_norm);
+  }
+  report["trace_W"] = W;
+  report["trace_gradient_norm"] = gradient;
+  return report;
+}
+
+py::dict EnergyDict(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                    const EnergyOptions& options) {
+  const TriangleMesh mesh = MeshFromMatrices(V, F);
+  const MeshTopology topology = BuildTopology(mesh);
+  const WillmoreEnergy energy(topology, options);
+  const EnergyStatistics statistics = energy.Statistics(mesh.positions);
+  const EdgeLengthSummary edges =
+      SummarizeEdgeLengths(mesh.positions, mesh.triangles);
+  py::dict report;
+  report["vertices"] = mesh.num_vertices();
+  report["faces"] = mesh.num_triangles();
+  report["interior_edges"] = topology.num_interior_edges();
+  report["boundary_edges"] = topology.num_boundary_edges();
+  report["boundary_loops"] = topology.num_boundary_loops();
+  report["boundary"] = BoundaryModeName(energy.boundary());
+  report["W"] = statistics.W;
+  report["W_bobenko"] = statistics.W / 2;
+  report["min_beta"] = statistics.min_beta;
+  report["cocircular_edges"] = statistics.cocircular_edges;
+  report["shortest_edge"] = edges.shortest;
+  report["median_edge"] = edges.median;
+  return report;
+}
+
+StoppingRules RulesFor(int max_iterations, double max_time) {
+  StoppingRules rules;
+  rules.max_iterations = max_iterations;
+  if (max_time > 0) rules.max_time_seconds = max_time;
+  return rules;
+}
+
+}  // namespace
+}  // namespace willmore
+
+PYBIND11_MODULE(willmore, m) {
+  using namespace willmore;
+  m.doc() =
+      "The discrete Willmore energy of Bobenko and Schroeder, Willmore flow, "
+      "denoising, restoration and hole filling on numpy arrays.";
+  py::register_exception_translator([](std::exception_ptr error) {
+    try {
+      if (error) std::rethrow_exception(error);
+    } catch (const InputError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const OptionsError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const std::invalid_argument& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    }
+  });
+
+  m.def(
+      "read_mesh",
+      [](const std::string& path) {
+        const TriangleMesh mesh = ReadMesh(path);
+        return py::make_tuple(RowMatrixXd(mesh.positions.transpose()),
+                              RowMatrixXi(mesh.triangles.transpose()));
+      },
+      py::arg("path"),
+      "(V, F) of an OBJ, OFF, PLY or STL file, checked as the command line "
+      "checks it.");
+  m.def(
+      "write_mesh",
+      [](const std::string& path, const Eigen::MatrixXd& V,
+         const Eigen::MatrixXi& F) { WriteMesh(path, MeshFromMatrices(V, F)); },
+      py::arg("path"), py::arg("V"), py::arg("F"),
+      "Writes OBJ, OFF or PLY by extension, atomically.");
+  m.def(
+      "energy",
+      [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+         const std::string& boundary, const std::vector<bool>& free_loops) {
+        return EnergyDict(V, F, EnergyOptionsFor(boundary, free_loops, 1));
+      },
+      py::arg("V"), py::arg("F"), py::arg("boundary") = "fixed",
+      py::arg("free_loops") = std::vector<bool>(),
+      "The energy keys of `willmore energy`'s report as a dict: W, "
+      "W_bobenko (= W / 2), min_beta, cocircular_edges, the counts and the "
+      "edge lengths.");
+  m.def(
+      "gradient",
+      [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+         const std::string& boundary) {
+        Eigen::MatrixXd G;
+        Energy(V, F, &G, EnergyOptionsFor(boundary, {}, 1));
+        return RowMatrixXd(G);
+      },
+      py::arg("V"), py::arg("F"), py::arg("boundary") = "fixed",
+      "dW/dV, n x 3.");
+  m.def(
+      "minimize",
+      [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+         const std::string& solver, int max_iterations, double max_time,
+         const std::optional<Eigen::VectorXi>& free,
+         const std::string& boundary, int num_threads) {
+        MinimizeOptions options;
+        options.energy = EnergyOptionsFor(boundary, {}, num_threads);
+        options.solver.num_threads = num_threads;
+        options.automatic_solver = solver == "auto";
+        if (!options.automatic_solver &&
+            !ParseSolver(solver, &options.solver.solver)) {
+          throw OptionsError("unknown solver '" + solver + "'");
+        }
+        options.rules = RulesFor(max_iterations, max_time);
+        const VertexMask mask = MaskFrom(free);
+        const Result result = Interruptible(
+            &options.rules, [&] { return Minimize(V, F, options, mask); });
+        return py::make_tuple(RowMatrixXd(result.V),
+                              SummaryDict(result.summary));
+      },
+      py::arg("V"), py::arg("F"), py::arg("solver") = "auto",
+      py::arg("max_iterations") = 200, py::arg("max_time") = 0.0,
+      py::arg("free") = py::none(), py::arg("boundary") = "fixed",
+      py::arg("num_threads") = 0,
+      "A Willmore surface: W minimised over the free vertices (a boolean "
+      "array; default: the boundary convention).  Returns (V, report).");
+  m.def(
+      "flow",
+      [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+         const std::string& integrator, double dt, int steps, bool adaptive_dt,
+         const std::optional<Eigen::VectorXi>& free,
+         const std::string& boundary) {
+        FlowCallOptions options;
+        options.energy = EnergyOptionsFor(boundary, {}, 0);
+        if (!ParseIntegrator(integrator, &options.flow.integrator))
+          throw OptionsError("unknown integrator '" + integrator + "'");
+        options.flow.dt = dt;
+        options.flow.adaptive_dt = adaptive_dt;
+        if (options.flow.integrator == Integrator::kBackwardEuler)
+          options.flow.solver.solver = SolverKind::kLevenbergMarquardt;
+        options.rules = RulesFor(steps, 0);
+        const VertexMask mask = MaskFrom(free);
+        const Result result = Interruptible(
+            &options.rules, [&] { return Flow(V, F, options, mask); });
+        return py::make_tuple(RowMatrixXd(result.V),
+                              SummaryDict(result.summary));
+      },
+      py::arg("V"), py::arg("F"), py::arg("integrator") = "semi-implicit",
+      py::arg("dt") = 1e-2, py::arg("steps") = 100,
+      py::arg("adaptive_dt") = false, py::arg("free") = py::none(),
+      py::arg("boundary") = "fixed",
+      "Willmore flow for `steps` steps of dt.  Returns (V, report).");
+  m.def(
+      "denoise",
+      [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, double scale,
+         double noise, double tangential_stiffness, bool keep_volume,
+         const std::optional<Eigen::VectorXi>& free) {
+        DenoiseOptions options;
+        options.scale = scale;
+        options.noise = noise;
+        options.tangential_stiffness = tangential_stiffness;
+        options.keep_volume = keep_volume;
+        const VertexMask mask = MaskFrom(free);
+        StoppingRules unused;
+        const DenoiseResult result = Interruptible(
+            &unused, [&] { return Denoise(V, F, options, mask); });
+        py::dict report = SummaryDict(result.summary.solve);
+        report["noise"] = result.summary.noise;
+        report["moved"] = result.summary.moved;
+        report["flow_time"] = result.summary.tau;
+        report["median_edge"] = result.summary.median_edge;
+        report["volume_before"] = result.summary.volume_before;
+        report["volume_after"] = result.summary.volume_after;
+        return py::make_tuple(RowMatrixXd(result.V), report);
+      },
+      py::arg("V"), py::arg("F"), py::arg("scale") = 0.0,
+      py::arg("noise") = 0.0, py::arg("tangential_stiffness") = 10.0,
+      py::arg("keep_volume") = true, py::arg("free") = py::none(),
+      "Willmore denoising (scale 0: until the surface has moved as far as "
+      "the noise, estimated unless given, both in median edge lengths).  "
+      "Returns (V, report).");
+  m.def(
+      "restore",
+      [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+         const Eigen::VectorXi& free, int rounds, int max_iterations) {
+        RestorationOptions options;
+        options.rounds = rounds;
+        options.max_iterations = max_iterations;
+        StoppingRules rules;
+        const VertexMask mask = MaskFrom(free);
+        const Result result = Interruptible(&rules, [&] {
+          return Restore(V, F, mask, options, EnergyOptions(), rules);
+        });
+        return py::make_tuple(RowMatrixXd(result.V),
+                              SummaryDict(result.summary));
+      },
+      py::arg("V"), py::arg("F"), py::arg("free"), py::arg("rounds") = 3,
+      py::arg("max_iterations") = 100,
+      "Restores the free vertices (a boolean array) with everything else "
+      "held.  Returns (V, report).");
+  m.def(
+      "fill",
+      [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+         const std::vector<int>& loops, bool refine, bool fair,
+         double border_area) {
+        FillOptions options;
+        options.refine = refine;
+        options.fair = fair;
+        const FillMatrixResult result = Interruptible(&options.rules, [&] {
+          return Fill(V, F, options, loops, border_area);
+        });
+        py::dict report = SummaryDict(result.fairing);
+        report["border_loop"] = result.border_loop;
+        py::list holes;
+        for (const HolePatch& patch : result.patches) {
+          py::dict hole;
+          hole["loop"] = patch.loop;
+          hole["boundary_edges"] = patch.boundary_edges;
+          hole["triangles"] = patch.num_triangles;
+          hole["new_vertices"] = static_cast<int>(patch.new_vertices.size());
+          holes.append(hole);
+        }
+        report["holes"] = holes;
+        return py::make_tuple(RowMatrixXd(result.V), RowMatrixXi(result.F),
+                              report);
+      },
+      py::arg("V"), py::arg("F"), py::arg("loops") = std::vector<int>(),
+      py::arg("refine") = true, py::arg("fair") = true,
+      py::arg("border_area") = 0.4,
+      "Fills the holes (boundary loops; default every loop but an outer "
+      "border) with G1 Willmore patches.  Returns (V, F, report).");
+}

@@ -1,0 +1,191 @@
+"""The Python module against independent values: the command line's report,
+finite differences, the round sphere, and the command line's refusals.
+
+Run by ctest (tests/CMakeLists.txt) with PYTHONPATH at build/python and
+WILLMORE_EXECUTABLE naming the command-line program.
+"""
+
+import json
+import math
+import os
+import signal
+import subprocess
+import threading
+
+import numpy as np
+import pytest
+
+import willmore
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+DATA = os.path.join(HERE, "..", "..", "data")
+SHARED = os.path.join(HERE, "..", "..", "..", "shared", "meshes")
+EXECUTABLE = os.environ.get("WILLMORE_EXECUTABLE", "build/willmore")
+
+
+def shared(name):
+    path = os.path.join(SHARED, name)
+    if not os.path.exists(path):
+        pytest.skip(f"{path} is absent")
+    return path
+
+
+def cli_energy(path):
+    out = subprocess.run([EXECUTABLE, "energy", f"--input={path}"],
+                         check=True, capture_output=True, text=True).stdout
+    return json.loads(out)
+
+
+@pytest.mark.parametrize("name", ["spot.obj", "bob_small.off", "torus.obj",
+                                  "elephant-with-holes.off", "hemisphere.off"])
+def test_energy_matches_the_command_line(name):
+    path = shared(name)
+    V, F = willmore.read_mesh(path)
+    ours = willmore.energy(V, F)
+    theirs = cli_energy(path)
+    for key in ("vertices", "faces", "interior_edges", "boundary_edges",
+                "boundary_loops", "boundary", "cocircular_edges"):
+        assert ours[key] == theirs[key], key
+    for key in ("W", "W_bobenko", "min_beta", "shortest_edge", "median_edge"):
+        assert ours[key] == pytest.approx(theirs[key], rel=1e-12, abs=1e-12)
+
+
+def test_energy_vanishes_on_inscribed_delaunay_meshes_only():
+    # W = 0 exactly when every diamond is cocircular up to the Delaunay
+    # condition: a convex mesh inscribed in a sphere.  The icosphere pushed
+    # onto the sphere and the octahedron are; the octahedron stretched along
+    # z is not.
+    V, F = willmore.read_mesh(os.path.join(DATA, "ico4.obj"))
+    V = V / np.linalg.norm(V, axis=1, keepdims=True)
+    assert willmore.energy(V, F)["W"] < 1e-9
+    octahedron_V = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0],
+                             [0, 0, 1], [0, 0, -1]], float)
+    octahedron_F = np.array([[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4],
+                             [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5]])
+    assert abs(willmore.energy(octahedron_V, octahedron_F)["W"]) < 1e-12
+    stretched = octahedron_V * [1, 1, 2]
+    assert willmore.energy(stretched, octahedron_F)["W"] > 0.1
+
+
+def test_gradient_matches_central_differences():
+    V, F = willmore.read_mesh(shared("bob_small.off"))
+    G = willmore.gradient(V, F)
+    assert G.shape == V.shape
+    rng = np.random.default_rng(7)
+    h = 1e-6
+    for v, c in zip(rng.integers(0, V.shape[0], 12), rng.integers(0, 3, 12)):
+        plus, minus = V.copy(), V.copy()
+        plus[v, c] += h
+        minus[v, c] -= h
+        difference = (willmore.energy(plus, F)["W"] -
+                      willmore.energy(minus, F)["W"]) / (2 * h)
+        assert G[v, c] == pytest.approx(difference, rel=1e-5, abs=1e-5)
+
+
+def test_ico4_is_minimised_to_the_round_sphere():
+    V, F = willmore.read_mesh(os.path.join(DATA, "ico4.obj"))
+    before = willmore.energy(V, F)["W"]
+    V2, report = willmore.minimize(V, F)
+    assert V2.shape == V.shape
+    assert report["termination"] in ("CONVERGENCE", "TARGET_REACHED")
+    W = willmore.energy(V2, F)["W"]
+    assert W < 1e-7 < before
+    assert report["final_W"] == pytest.approx(W, abs=1e-12)
+    # The result is a round sphere: every vertex at one distance from the
+    # centre.
+    radii = np.linalg.norm(V2 - V2.mean(axis=0), axis=1)
+    assert radii.std() / radii.mean() < 1e-4
+
+
+def test_fill_read_and_write_round_trip(tmp_path):
+    V, F = willmore.read_mesh(os.path.join(DATA, "sphere-hole.off"))
+    assert willmore.energy(V, F)["boundary_loops"] == 1
+    V2, F2, report = willmore.fill(V, F)
+    assert report["termination"] == "CONVERGENCE"
+    assert len(report["holes"]) == 1
+    assert (V2[:V.shape[0]] == V).all() and (F2[:F.shape[0]] == F).all()
+    # The cap of the unit sphere comes back onto it.
+    new = V2[V.shape[0]:]
+    assert np.abs(np.linalg.norm(new, axis=1) - 1).max() < 1e-2
+    path = str(tmp_path / "filled.obj")
+    willmore.write_mesh(path, V2, F2)
+    V3, F3 = willmore.read_mesh(path)
+    assert (V3 == V2).all() and (F3 == F2).all()
+    assert willmore.energy(V3, F3)["boundary_loops"] == 0
+
+
+def test_denoise_halves_the_noise_of_a_sphere_and_keeps_its_volume():
+    V, F = willmore.read_mesh(os.path.join(DATA, "ico4.obj"))
+    V = V / np.linalg.norm(V, axis=1, keepdims=True)
+    rng = np.random.default_rng(3)
+    noisy = V * (1 + 0.005 * rng.standard_normal((V.shape[0], 1)))
+    V2, report = willmore.denoise(noisy, F)
+    error = lambda X: np.abs(np.linalg.norm(X, axis=1) - 1).mean()
+    assert error(V2) < 0.5 * error(noisy)
+    assert report["volume_after"] == pytest.approx(report["volume_before"],
+                                                   rel=1e-9)
+
+
+def test_restore_moves_only_the_selection():
+    V, F = willmore.read_mesh(os.path.join(DATA, "ico4.obj"))
+    V = V / np.linalg.norm(V, axis=1, keepdims=True)
+    free = np.linalg.norm(V - [0, 0, 1], axis=1) < 0.4
+    damaged = V.copy()
+    damaged[free] *= 1.1
+    V2, report = willmore.restore(damaged, F, free)
+    assert (V2[~free] == damaged[~free]).all()
+    before = np.abs(np.linalg.norm(damaged[free], axis=1) - 1).mean()
+    after = np.abs(np.linalg.norm(V2[free], axis=1) - 1).mean()
+    assert after < 0.2 * before
+
+
+def test_flow_lowers_W():
+    V, F = willmore.read_mesh(shared("bob_small.off"))
+    V2, report = willmore.flow(V, F, steps=5, dt=1e-3)
+    assert report["final_W"] < report["initial_W"]
+    assert willmore.energy(V2, F)["W"] == pytest.approx(report["final_W"])
+
+
+@pytest.mark.parametrize("V, F, message", [
+    (np.zeros((3, 2)), np.array([[0, 1, 2]]), "V must be n x 3"),
+    (np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], float), np.array([[0, 1, 5]]),
+     r"^\(V, F\): "),
+    (np.array([[0, 0, 0], [1, 0, 0], [math.nan, 1, 0]], float),
+     np.array([[0, 1, 2]]), "non-finite coordinate"),
+    (np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 1]], float),
+     np.array([[0, 1, 2], [0, 1, 3], [0, 1, 4]]), r"^\(V, F\): "),
+])
+def test_bad_meshes_raise_value_error(V, F, message):
+    with pytest.raises(ValueError, match=message):
+        willmore.energy(V, F)
+
+
+def test_bad_options_raise_value_error():
+    V, F = willmore.read_mesh(os.path.join(DATA, "ico4.obj"))
+    with pytest.raises(ValueError, match="unknown solver"):
+        willmore.minimize(V, F, solver="newton-raphson")
+    with pytest.raises(ValueError, match="boundary must be"):
+        willmore.energy(V, F, boundary="sticky")
+    with pytest.raises(ValueError, match="no hole"):
+        willmore.fill(V, F)
+    with pytest.raises(ValueError, match="entries for"):
+        willmore.restore(V, F, np.ones(3, bool))
+    with pytest.raises(ValueError, match="no vertex is free"):
+        willmore.restore(V, F, np.zeros(V.shape[0], bool))
+    with pytest.raises(ValueError):
+        willmore.read_mesh(os.path.join(HERE, "no-such-mesh.off"))
+
+
+def test_a_long_solve_stops_on_ctrl_c():
+    V, F = willmore.read_mesh(os.path.join(DATA, "ico4.obj"))
+    rng = np.random.default_rng(1)
+    V = V + 0.05 * rng.standard_normal(V.shape)
+    timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        # Far more steps than 0.3 s allows.
+        willmore.flow(V, F, integrator="forward-euler", dt=1e-9,
+                      steps=10**8)
+    timer.join()
+    # Python's own handler is back.
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
