@@ -174,12 +174,12 @@ class DenoisingCallback : public ceres::IterationCallback {
     if (s.iteration > 0 || summary_->trace.empty())
       summary_->trace.push_back(record);
     if (rules_.interrupt != nullptr && rules_.interrupt->load()) {
-      summary_->termination = "interrupted";
+      summary_->termination = Termination::kInterrupted;
       summary_->message = "stopped by a signal";
       return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
     }
     if (record.wall_time > rules_.max_time_seconds) {
-      summary_->termination = "TIME_LIMIT";
+      summary_->termination = Termination::kTimeLimit;
       summary_->message = "the time limit was reached";
       return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
     }
@@ -272,12 +272,12 @@ bool BackwardEulerStep(
   summary.evaluation_time +=
       s.cost_evaluation_time_in_seconds + s.gradient_evaluation_time_in_seconds;
   ++result->solves;
-  if (summary.termination == "interrupted" ||
-      summary.termination == "TIME_LIMIT") {
+  if (summary.termination == Termination::kInterrupted ||
+      summary.termination == Termination::kTimeLimit) {
     return false;
   }
   if (s.termination_type == ceres::FAILURE) {
-    summary.termination = "FAILURE";
+    summary.termination = Termination::kFailure;
     summary.message = s.message;
     return false;
   }
@@ -372,7 +372,7 @@ DenoiseSummary Denoise(const WillmoreEnergy& energy,
   // camel-head 0.140 h against 0.120 h; tools/denoise_benchmark).
   const Eigen::VectorXd weights = Eigen::VectorXd::Ones(noisy.cols());
   summary.initial_W = energy.Evaluate(noisy);
-  summary.termination = "CONVERGENCE";
+  summary.termination = Termination::kConvergence;
 
   Eigen::Matrix3Xd base = noisy;
   if (options.scale > 0) {
@@ -429,7 +429,7 @@ DenoiseSummary Denoise(const WillmoreEnergy& energy,
       if (at_rest) break;
       tau *= 2;
       if (k + 1 == options.max_steps) {
-        summary.termination = "NO_CONVERGENCE";
+        summary.termination = Termination::kNoConvergence;
         summary.message =
             "the flow did not move the surface as far as the noise estimate "
             "in the steps allowed";
@@ -439,7 +439,8 @@ DenoiseSummary Denoise(const WillmoreEnergy& energy,
   }
   *positions = base;
 
-  if (result.capped_steps > 0 && summary.termination == "CONVERGENCE") {
+  if (result.capped_steps > 0 &&
+      summary.termination == Termination::kConvergence) {
     summary.message = std::to_string(result.capped_steps) +
                       " of the steps reached their iteration limit";
   }

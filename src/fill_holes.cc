@@ -50,7 +50,7 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
           options.rules, &result.mesh.positions);
     }
   } else {
-    result.fairing.termination = "CONVERGENCE";
+    result.fairing.termination = Termination::kConvergence;
     result.fairing.message =
         options.fair ? "no new vertex to fair" : "fairing switched off";
     result.fairing.initial_W = result.fairing.final_W =

@@ -188,7 +188,7 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
     }
     if (!tracker.Record(step, *positions, step_dt, accepted)) break;
     if (!ok && !options.adaptive_dt) {
-      summary.termination = "FAILURE";
+      summary.termination = Termination::kFailure;
       summary.message =
           "the step failed (non-finite result or failed linear solve)";
       break;
@@ -198,12 +198,12 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
     if (!accepted && ok &&
         candidate_W - W <= 1e-13 * std::max(summary.initial_W, 1.0) &&
         consecutive_rejections >= 3) {
-      summary.termination = "CONVERGENCE";
+      summary.termination = Termination::kConvergence;
       summary.message = "W is at roundoff level (steady state)";
       break;
     }
     if (consecutive_rejections >= 30) {
-      summary.termination = "FAILURE";
+      summary.termination = Termination::kFailure;
       summary.message =
           "30 rejected steps in a row; dt fell to " + std::to_string(dt);
       break;
@@ -214,17 +214,17 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
     }
     if (accepted && options.steady_state_tolerance > 0 &&
         decrease <= options.steady_state_tolerance * std::max(W, 1e-300)) {
-      summary.termination = "CONVERGENCE";
+      summary.termination = Termination::kConvergence;
       summary.message = "W stopped decreasing (steady state)";
       break;
     }
   }
   // A flow stopped by a signal leaves a checkpoint of where it stood.
-  if (summary.termination == "interrupted" && options.checkpoint) {
+  if (summary.termination == Termination::kInterrupted && options.checkpoint) {
     options.checkpoint(state, *positions);
   }
-  if (summary.termination.empty()) {
-    summary.termination = "NO_CONVERGENCE";
+  if ((summary.termination == Termination::kNone)) {
+    summary.termination = Termination::kNoConvergence;
     summary.message =
         "completed " + std::to_string(rules.max_iterations) + " steps";
   }

@@ -138,8 +138,21 @@ void CopyCounts(const ceres::Solver::Summary& s, SolveSummary* summary) {
 void SetTermination(ceres::TerminationType type, const std::string& message,
                     SolveSummary* summary) {
   // A stop of ours (target, time, signal) already named itself.
-  if (type == ceres::USER_SUCCESS && !summary->termination.empty()) return;
-  summary->termination = ceres::TerminationTypeToString(type);
+  if (type == ceres::USER_SUCCESS && summary->termination != Termination::kNone)
+    return;
+  switch (type) {
+    case ceres::CONVERGENCE:
+    case ceres::USER_SUCCESS:
+      summary->termination = Termination::kConvergence;
+      break;
+    case ceres::NO_CONVERGENCE:
+      summary->termination = Termination::kNoConvergence;
+      break;
+    case ceres::FAILURE:
+    case ceres::USER_FAILURE:
+      summary->termination = Termination::kFailure;
+      break;
+  }
   summary->message = message;
 }
 
@@ -547,19 +560,21 @@ void MarkFalseConvergenceOfTheGradientEquations(SolveSummary* summary) {
   // K grad W vanishes with grad W itself not zero (grad W in K's null
   // space): a minimum of |grad W|, not a critical point of W.  Measured on
   // a noisy 642-vertex icosphere: dogleg "converged" at W = 27.9.
-  if (summary->termination != "CONVERGENCE" || summary->trace.empty()) return;
+  if (summary->termination != Termination::kConvergence ||
+      summary->trace.empty())
+    return;
   const double start = summary->trace.front().gradient_norm;
   double end = summary->trace.back().gradient_norm;
   for (const IterationRecord& r : summary->trace) {
     if (r.W == summary->final_W) end = r.gradient_norm;
   }
   if (end <= 1e-6 * start) return;
-  summary->termination = "STALLED";
+  summary->termination = Termination::kStalled;
   summary->message =
       "the gradient equations came to rest where |grad W| = " +
       std::to_string(end) + " (" + std::to_string(end / start) +
       " of the start) is not zero: a minimum of |grad W|, not of W; "
-      "--residual=chord can move on from here";
+      "the chord residual can move on from here";
 }
 
 void MarkStallsAtSingularDiamonds(const WillmoreEnergy& energy,
@@ -572,7 +587,7 @@ void MarkStallsAtSingularDiamonds(const WillmoreEnergy& energy,
   // chord loss's quadratic guard).  Steps driven by the gradient then find
   // no descent and the solver "converges" although W > 0.  A zero energy
   // with cocircular diamonds (the cube) is a true minimum.
-  if (summary->termination != "CONVERGENCE") return;
+  if (summary->termination != Termination::kConvergence) return;
   if (summary->final_W <= 1e-9 * std::max(1.0, summary->initial_W)) return;
   // Only diamonds with a free vertex can hold a solver back.
   int singular = 0;
@@ -587,13 +602,13 @@ void MarkStallsAtSingularDiamonds(const WillmoreEnergy& energy,
     if (d.singular) ++singular;
   }
   if (singular == 0) return;
-  summary->termination = "STALLED";
+  summary->termination = Termination::kStalled;
   summary->message =
       SolverName(options.solver) + " came to rest with " +
       std::to_string(singular) +
       " diamonds at |sin beta| below the singular threshold, where W "
       "has a kink that gradient steps cannot pass; lm or dogleg with "
-      "--residual=chord can move past them";
+      "the chord residual can move past them";
 }
 
 }  // namespace willmore

@@ -9,6 +9,34 @@
 
 namespace willmore {
 
+std::string ToString(Termination termination) {
+  switch (termination) {
+    case Termination::kNone:
+      return "NONE";
+    case Termination::kConvergence:
+      return "CONVERGENCE";
+    case Termination::kNoConvergence:
+      return "NO_CONVERGENCE";
+    case Termination::kFailure:
+      return "FAILURE";
+    case Termination::kTargetReached:
+      return "TARGET_REACHED";
+    case Termination::kTimeLimit:
+      return "TIME_LIMIT";
+    case Termination::kEdgeCollapse:
+      return "EDGE_COLLAPSE";
+    case Termination::kStalled:
+      return "STALLED";
+    case Termination::kInterrupted:
+      return "INTERRUPTED";
+  }
+  return "?";
+}
+
+std::ostream& operator<<(std::ostream& out, Termination termination) {
+  return out << ToString(termination);
+}
+
 ProgressTracker::ProgressTracker(const WillmoreEnergy& energy,
                                  const std::vector<char>& fixed,
                                  const StoppingRules& rules,
@@ -89,10 +117,10 @@ bool ProgressTracker::Record(int iteration, const Eigen::Matrix3Xd& positions,
       std::snprintf(message, sizeof(message),
                     "stopped before an edge at a free vertex collapsed: it "
                     "fell to %.3g, below %g of the shortest at the start "
-                    "(%.3g); W does not see lengths (--min_edge_ratio=0 goes "
-                    "on)",
+                    "(%.3g); W does not see lengths (a smallest edge ratio "
+                    "of 0 goes on)",
                     shortest, rules_.min_edge_ratio, initial_shortest_edge_);
-      summary_->termination = "EDGE_COLLAPSE";
+      summary_->termination = Termination::kEdgeCollapse;
       summary_->message = message;
       return false;
     }
@@ -115,7 +143,7 @@ bool ProgressTracker::Record(int iteration, const Eigen::Matrix3Xd& positions,
         summary_->trace[records - 1 - rules_.progress_window].W;
     const double so_far = summary_->trace.front().W - W;
     if (so_far > 0 && before - W < rules_.progress_tolerance * so_far) {
-      summary_->termination = "CONVERGENCE";
+      summary_->termination = Termination::kConvergence;
       char message[192];
       std::snprintf(message, sizeof(message),
                     "the last %d iterations lowered W by less than %g of "
@@ -126,17 +154,17 @@ bool ProgressTracker::Record(int iteration, const Eigen::Matrix3Xd& positions,
     }
   }
   if (W <= rules_.target_W) {
-    summary_->termination = "TARGET_REACHED";
+    summary_->termination = Termination::kTargetReached;
     summary_->message = "W reached the target";
     return false;
   }
   if (rules_.interrupt != nullptr && rules_.interrupt->load()) {
-    summary_->termination = "interrupted";
+    summary_->termination = Termination::kInterrupted;
     summary_->message = "stopped by a signal";
     return false;
   }
   if (record.wall_time > rules_.max_time_seconds) {
-    summary_->termination = "TIME_LIMIT";
+    summary_->termination = Termination::kTimeLimit;
     summary_->message = "the time limit was reached";
     return false;
   }

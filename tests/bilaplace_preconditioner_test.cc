@@ -94,7 +94,8 @@ TEST(BiLaplacePreconditionerTest, PreconditionedLbfgsReachesTheSphereFast) {
     rules.target_W = 1e-7;
     Eigen::Matrix3Xd x = mesh.positions;
     const SolveSummary summary = Minimize(energy, fixed, options, rules, &x);
-    EXPECT_EQ(summary.termination, "TARGET_REACHED") << SolverName(kind);
+    EXPECT_EQ(summary.termination, Termination::kTargetReached)
+        << SolverName(kind);
     EXPECT_LT(energy.Evaluate(x), 1e-7) << SolverName(kind);
     EXPECT_LT(summary.trace.size(), 100u) << SolverName(kind);
     // The trace's W and |grad W| are those of the positions, in x.

@@ -578,7 +578,7 @@ TEST_F(CliTest, InterruptedFlowKeepsItsBestStateAndExits130) {
   const int status = std::system(("bash -c '" + command + "'").c_str());
   EXPECT_EQ(WEXITSTATUS(status), 130) << testing::ReadText(log);
   const std::string report = testing::ReadText(folder_ + "/r.json");
-  EXPECT_NE(report.find("\"termination\": \"interrupted\""), std::string::npos);
+  EXPECT_NE(report.find("\"termination\": \"INTERRUPTED\""), std::string::npos);
   // The written mesh is the flow's state: its W is the report's result W,
   // below the input's (the flow had taken steps).
   const TriangleMesh out = ReadMesh(folder_ + "/out.obj");

@@ -302,7 +302,8 @@ TEST(GradientEquationsTest, DoglegConvergesLikeNewton) {
     Eigen::Matrix3Xd x = ico.positions;
     const SolveSummary summary =
         Minimize(energy, std::vector<char>(x.cols(), 0), options, rules, &x);
-    EXPECT_EQ(summary.termination, "TARGET_REACHED") << SolverName(kind);
+    EXPECT_EQ(summary.termination, Termination::kTargetReached)
+        << SolverName(kind);
     EXPECT_LE(summary.trace.size(), 25u) << SolverName(kind);
     double previous = summary.initial_W;
     for (const IterationRecord& r : summary.trace) {
@@ -352,13 +353,13 @@ TEST(GradientEquationsTest, RestWithANonzeroGradientIsNoConvergence) {
       Minimize(energy, std::vector<char>(x.cols(), 0), options, rules, &x);
   // Measured: it comes to rest at W = 27.9 with |grad W| still 0.62 of
   // its start, and says so.
-  EXPECT_EQ(summary.termination, "STALLED") << summary.message;
+  EXPECT_EQ(summary.termination, Termination::kStalled) << summary.message;
   EXPECT_GT(summary.trace.back().gradient_norm,
             1e-6 * summary.trace.front().gradient_norm);
   EXPECT_GT(summary.final_W, 1);
 
   SolveSummary resting;
-  resting.termination = "CONVERGENCE";
+  resting.termination = Termination::kConvergence;
   resting.final_W = 27.9;
   resting.trace.resize(2);
   resting.trace[0].W = 100;
@@ -366,11 +367,11 @@ TEST(GradientEquationsTest, RestWithANonzeroGradientIsNoConvergence) {
   resting.trace[1].W = 27.9;
   resting.trace[1].gradient_norm = 20;
   MarkFalseConvergenceOfTheGradientEquations(&resting);
-  EXPECT_EQ(resting.termination, "STALLED");
-  resting.termination = "CONVERGENCE";
+  EXPECT_EQ(resting.termination, Termination::kStalled);
+  resting.termination = Termination::kConvergence;
   resting.trace[1].gradient_norm = 1e-9;
   MarkFalseConvergenceOfTheGradientEquations(&resting);
-  EXPECT_EQ(resting.termination, "CONVERGENCE");
+  EXPECT_EQ(resting.termination, Termination::kConvergence);
 }
 
 TEST(VertexConstraintsTest, RingsAroundFixedLoops) {

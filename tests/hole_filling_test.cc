@@ -195,7 +195,8 @@ TEST(FillHolesTest, FairingAlongTheNormalsConvergesCloseToTheSphere) {
   options.fair = true;
   options.along_normals = true;
   const FillResult fair = FillHoles(cut, topology, {0}, options);
-  EXPECT_EQ(fair.fairing.termination, "CONVERGENCE") << fair.fairing.message;
+  EXPECT_EQ(fair.fairing.termination, Termination::kConvergence)
+      << fair.fairing.message;
   const TriangleMesh truth = Icosphere(6);  // SurfaceDistance keeps a reference
   const SurfaceDistance distance(truth);
   const DistanceStatistics start_distance =

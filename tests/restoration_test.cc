@@ -272,7 +272,7 @@ TEST(RestoreAlongNormalsTest, SphereCapComesBackToTheSphere) {
   const SolveSummary summary =
       RestoreAlongNormals(sphere, energy, EnergyOptions(), fixed,
                           RestorationOptions(), StoppingRules(), &x);
-  EXPECT_EQ(summary.termination, "CONVERGENCE") << summary.message;
+  EXPECT_EQ(summary.termination, Termination::kConvergence) << summary.message;
   double largest = 0, damaged = 0;
   for (int v = 0; v < x.cols(); ++v) {
     if (fixed[v]) continue;
@@ -323,7 +323,7 @@ TEST(RestoreAlongNormalsTest, NoisyPatchCloserThanTheBiLaplacianFair) {
   const SolveSummary summary =
       RestoreAlongNormals(noisy, energy, EnergyOptions(), fixed,
                           RestorationOptions(), StoppingRules(), &x);
-  EXPECT_NE(summary.termination, "EDGE_COLLAPSE");
+  EXPECT_NE(summary.termination, Termination::kEdgeCollapse);
   const double restored = mean_distance(x);
   for (const auto weights :
        {LaplacianWeights::kCotangent, LaplacianWeights::kUniform}) {

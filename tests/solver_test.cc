@@ -82,7 +82,7 @@ TEST(SolverTest, Ico4ReachesTheTargetWithACeresSolver) {
   rules.target_W = 1e-7;
   const SolveSummary summary =
       Minimize(energy, fixed, options, rules, &mesh.positions);
-  EXPECT_EQ(summary.termination, "TARGET_REACHED");
+  EXPECT_EQ(summary.termination, Termination::kTargetReached);
   EXPECT_LT(energy.Evaluate(mesh.positions), 1e-7);
 }
 
@@ -216,7 +216,7 @@ TEST(SolverTest, ProgressTrackerStopsWhenProgressCrawls) {
     }
     if (window == 5) {
       EXPECT_EQ(stopped_at, 6);
-      EXPECT_EQ(summary.termination, "CONVERGENCE");
+      EXPECT_EQ(summary.termination, Termination::kConvergence);
       EXPECT_NE(summary.message.find("last 5 iterations"), std::string::npos);
     } else {
       EXPECT_EQ(stopped_at, -1);
@@ -249,13 +249,14 @@ TEST(SolverTest, ProgressTrackerStopsBeforeAnEdgeCollapses) {
     tracker.Finish(&result);
     if (ratio == 0.5) {
       EXPECT_FALSE(go_on);
-      EXPECT_EQ(summary.termination, "EDGE_COLLAPSE");
-      EXPECT_NE(summary.message.find("--min_edge_ratio=0"), std::string::npos);
+      EXPECT_EQ(summary.termination, Termination::kEdgeCollapse);
+      EXPECT_NE(summary.message.find("a smallest edge ratio of 0 goes on"), std::string::npos);
       EXPECT_TRUE(summary.restored_best_iterate);
       EXPECT_EQ(result, mesh.positions);
     } else {
       EXPECT_TRUE(go_on) << ratio;
-      EXPECT_TRUE(summary.termination.empty()) << summary.termination;
+      EXPECT_TRUE((summary.termination == Termination::kNone))
+          << summary.termination;
     }
   }
   // A yardstick set before the first record (a resumed flow's) is used from
@@ -268,7 +269,7 @@ TEST(SolverTest, ProgressTrackerStopsBeforeAnEdgeCollapses) {
     ProgressTracker tracker(energy, fixed, rules, &summary);
     tracker.set_reference_edge(shortest);
     EXPECT_FALSE(tracker.Record(0, squeezed, 0, true));
-    EXPECT_EQ(summary.termination, "EDGE_COLLAPSE");
+    EXPECT_EQ(summary.termination, Termination::kEdgeCollapse);
     ProgressTracker fresh(energy, fixed, rules, &summary);
     ASSERT_TRUE(fresh.Record(0, squeezed, 0, true));
     EXPECT_NEAR(fresh.reference_edge(), 0.4 * shortest, 1e-12);
@@ -344,7 +345,7 @@ TEST(SolverTest, CocircularTorusGridStallsHonestlyAndChordDoglegMoves) {
         options.solver == SolverKind::kLevenbergMarquardt) {
       EXPECT_LT(summary.final_W, 0.8 * summary.initial_W) << name;
     } else {
-      EXPECT_EQ(summary.termination, "STALLED") << name;
+      EXPECT_EQ(summary.termination, Termination::kStalled) << name;
       EXPECT_EQ(summary.final_W, summary.initial_W) << name;
     }
   }

@@ -126,7 +126,7 @@ TEST(WillmoreApiTest, FillOfMatricesPutsTheCapBackOnTheSphere) {
   EXPECT_EQ(filled.F.topRows(F.rows()), F);
   for (Eigen::Index v = V.rows(); v < filled.V.rows(); ++v)
     EXPECT_NEAR(filled.V.row(v).norm(), 1, 1e-2) << v;
-  EXPECT_EQ(filled.fairing.termination, "CONVERGENCE");
+  EXPECT_EQ(filled.fairing.termination, Termination::kConvergence);
 }
 
 TEST(WillmoreApiTest, OptionsThatCannotBeUsedThrowOptionsErrorNotAbort) {

@@ -431,7 +431,8 @@ void RunSpeed() {
         "| %d | %.3f | %.2f | %d | %d | %.3f / %.3f | %.3f / %.3f | %s |\n",
         noisy.num_vertices(), seconds, 1e6 * seconds / noisy.num_vertices(),
         summary.solves, summary.solve.jacobian_evaluations, summary.noise / h,
-        summary.moved / h, before, after, summary.solve.termination.c_str());
+        summary.moved / h, before, after,
+        ToString(summary.solve.termination).c_str());
     std::fflush(stdout);
   }
 }

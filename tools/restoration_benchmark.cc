@@ -272,7 +272,7 @@ void RestorePatches(const std::string& name, const std::string& path,
         damaged, energy, energy_options, fixed, solver, rules, &x);
     report("W over free positions (dogleg; the former restore)", x,
            Seconds(start),
-           summary.termination + " after " +
+           ToString(summary.termination) + " after " +
                std::to_string(summary.trace.size() - 1) + ", W " +
                std::to_string(energy.Evaluate(x)));
     Eigen::Matrix3Xd y = damaged.positions;
@@ -280,8 +280,9 @@ void RestorePatches(const std::string& name, const std::string& path,
     const SolveSummary along =
         RestoreAlongNormals(damaged, energy, energy_options, fixed,
                             RestorationOptions(), StoppingRules(), &y);
-    report("willmore restore (along the normals)", y, Seconds(begin),
-           along.termination + ", W " + std::to_string(along.final_W));
+    report(
+        "willmore restore (along the normals)", y, Seconds(begin),
+        ToString(along.termination) + ", W " + std::to_string(along.final_W));
     // denoise with the same selection (the noise estimated in it).
     Eigen::Matrix3Xd z = damaged.positions;
     const auto denoise_start = std::chrono::steady_clock::now();
@@ -289,7 +290,8 @@ void RestorePatches(const std::string& name, const std::string& path,
         energy, truth.triangles, fixed, DenoiseOptions(), StoppingRules(), &z);
     char note[96];
     std::snprintf(note, sizeof(note), "%s, noise %.3f h",
-                  denoised.solve.termination.c_str(), denoised.noise / h);
+                  ToString(denoised.solve.termination).c_str(),
+                  denoised.noise / h);
     report("willmore denoise in the selection", z, Seconds(denoise_start),
            note);
   }

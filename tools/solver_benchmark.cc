@@ -123,7 +123,7 @@ void RunCase(const std::string& name, const TriangleMesh& mesh, double target_W,
                   solver_name.c_str(), residual.c_str(), s.final_W,
                   static_cast<int>(s.trace.size()) - 1, s.residual_evaluations,
                   s.jacobian_evaluations, s.total_time, reached_text,
-                  s.termination.c_str());
+                  ToString(s.termination).c_str());
       std::fflush(stdout);
     }
   }

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <atomic>
 #include <chrono>
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,12 +29,25 @@ struct IterationRecord {
   double wall_time = 0;  // seconds since the start
 };
 
+// How a solve ended.  ToString gives the word of the JSON reports.
+enum class Termination {
+  kNone,           // not set yet
+  kConvergence,    // CONVERGENCE: a tolerance or the progress rule
+  kNoConvergence,  // NO_CONVERGENCE: the iteration limit
+  kFailure,        // FAILURE: the solver could not go on
+  kTargetReached,  // TARGET_REACHED: W reached StoppingRules::target_W
+  kTimeLimit,      // TIME_LIMIT
+  kEdgeCollapse,   // EDGE_COLLAPSE: the collapse guard (the best iterate)
+  kStalled,        // STALLED: at rest on singular diamonds (minimizer.h)
+  kInterrupted,    // INTERRUPTED: a signal or the caller's flag
+};
+
+std::string ToString(Termination termination);
+std::ostream& operator<<(std::ostream& out, Termination termination);
+
 struct SolveSummary {
   std::vector<IterationRecord> trace;
-  // CONVERGENCE, STALLED (came to rest on singular diamonds, see
-  // minimizer.h), NO_CONVERGENCE, FAILURE, TARGET_REACHED, TIME_LIMIT or
-  // interrupted.
-  std::string termination;
+  Termination termination = Termination::kNone;
   std::string message;
   double initial_W = 0;
   double final_W = 0;

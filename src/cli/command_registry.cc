@@ -74,7 +74,7 @@ const std::vector<Command>& Commands() {
        " Prints the\n"
        "result's energy keys; progress goes to stderr.  SIGINT or SIGTERM "
        "stops at the\n"
-       "next iteration, writes the best state with termination 'interrupted', "
+       "next iteration, writes the best state with termination INTERRUPTED, "
        "exit 130.",
        join({solve, minimization, {"fixed_rings"}}), &RunMinimizeCommand},
       {"flow", "run discrete Willmore flow in time",

@@ -122,7 +122,7 @@ void WriteJson(const std::string& path, const TriangleMesh& mesh,
     json.Key("linear_solver_time").Number(s.linear_solver_time);
     json.Key("total_time").Number(s.total_time);
     json.Key("time_to_target").Number(run.time_to_target);
-    json.Key("termination").String(s.termination);
+    json.Key("termination").String(ToString(s.termination));
     json.Key("message").String(s.message);
     json.Key("restored_best_iterate").Bool(s.restored_best_iterate);
     json.Key("trace");
@@ -157,7 +157,7 @@ void WriteMarkdown(const std::string& path, const TriangleMesh& mesh,
                   run.spec.name.c_str(), Residual(run.spec).c_str(), s.final_W,
                   static_cast<int>(s.trace.size()) - 1, s.residual_evaluations,
                   s.jacobian_evaluations, s.linear_solver_time, s.total_time,
-                  reached, s.termination.c_str());
+                  reached, ToString(s.termination).c_str());
     md << line;
   }
   md << "\nMessages:\n\n";

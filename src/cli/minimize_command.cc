@@ -56,13 +56,13 @@ int PrintOutcome(const std::string& output, const TriangleMesh& result,
   JsonWriter json;
   json.BeginObject();
   WriteEnergyKeys(output, result, topology, energy, &json);
-  json.Key("termination").String(summary.termination);
+  json.Key("termination").String(ToString(summary.termination));
   json.Key("iterations")
       .Integer(static_cast<long long>(summary.trace.size()) - 1);
   json.Key("total_time").Number(summary.total_time);
   json.EndObject();
   std::cout << json.text() << std::endl;
-  return summary.termination == "interrupted" ? 130 : 0;
+  return summary.termination == Termination::kInterrupted ? 130 : 0;
 }
 
 // The pipeline of minimize and restore; `choose_fixed` says which vertices

@@ -274,7 +274,7 @@ void WriteResults(const Command& command, const TriangleMesh& input,
     WriteEnergyKeys(FLAGS_output, result, topology, energy, &json);
     json.EndObject();
     if (extra_keys) extra_keys(&json);
-    json.Key("termination").String(summary.termination);
+    json.Key("termination").String(ToString(summary.termination));
     json.Key("message").String(summary.message);
     json.Key("restored_best_iterate").Bool(summary.restored_best_iterate);
     json.Key("residual_evaluations").Integer(summary.residual_evaluations);

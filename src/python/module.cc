@@ -89,7 +89,7 @@ VertexMask MaskFrom(const std::optional<Eigen::VectorXi>& free) {
 
 py::dict SummaryDict(const SolveSummary& summary) {
   py::dict report;
-  report["termination"] = summary.termination;
+  report["termination"] = ToString(summary.termination);
   report["message"] = summary.message;
   report["initial_W"] = summary.initial_W;
   report["final_W"] = summary.final_W;
