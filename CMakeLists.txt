@@ -54,9 +54,15 @@ if(WILLMORE_WERROR)
 endif()
 
 # ---------------------------------------------------------------------------
-# The library: mesh input/output, topology, energy and derivatives (plain
-# Eigen), and later the Ceres problems and integrators.
-add_library(willmore_core
+# The library, in two layers, each one CMake target:
+#   willmore::energy    mesh input/output, topology (diamonds, rings, loops),
+#                       the energy and its derivatives: plain Eigen, no Ceres
+#                       or glog in its interface or its code;
+#   willmore::willmore  the Ceres problems, the solvers and time integrators,
+#                       denoising, restoration, filling, the calls on matrices.
+# Public headers are include/willmore; internal ones stay beside their
+# sources in src/ and are not installed.
+add_library(willmore_energy
   src/polygon_soup.cc
   src/obj_format.cc
   src/off_format.cc
@@ -73,12 +79,27 @@ add_library(willmore_core
   src/vertex_constraints.cc
   src/vertex_selection.cc
   src/mesh_measures.cc
+  src/mesh_distance.cc
+)
+target_include_directories(willmore_energy
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+set_target_properties(willmore_energy PROPERTIES EXPORT_NAME energy
+  POSITION_INDEPENDENT_CODE ON)
+add_library(willmore::energy ALIAS willmore_energy)
+target_link_libraries(willmore_energy PUBLIC Eigen3::Eigen PRIVATE OpenMeshCore)
+target_compile_options(willmore_energy PRIVATE ${WILLMORE_WARNINGS})
+
+add_library(willmore_core
   src/chord_loss.cc
   src/diamond_costs.cc
   src/corner_costs.cc
   src/willmore_problem.cc
   src/solve_summary.cc
   src/semi_implicit.cc
+  src/solver_options.cc
+  src/ceres_driver.cc
   src/minimizer.cc
   src/nested_dissection.cc
   src/flow.cc
@@ -86,7 +107,6 @@ add_library(willmore_core
   src/hole_filling.cc
   src/fill_holes.cc
   src/gradient_equations.cc
-  src/mesh_distance.cc
   src/mean_curvature_flow.cc
   src/solver_comparison.cc
   src/evolver_format.cc
@@ -97,17 +117,17 @@ add_library(willmore_core
   src/classical_smoothing.cc
   src/willmore.cc
 )
-target_include_directories(willmore_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
-# Exported and installed as willmore::willmore.
-set_target_properties(willmore_core PROPERTIES EXPORT_NAME willmore)
+target_include_directories(willmore_core
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# Exported and installed as willmore::willmore.  Position-independent: the
+# Python module links it into a shared object.
+set_target_properties(willmore_core PROPERTIES EXPORT_NAME willmore
+  POSITION_INDEPENDENT_CODE ON)
 add_library(willmore::willmore ALIAS willmore_core)
-target_link_libraries(willmore_core PUBLIC Eigen3::Eigen Ceres::ceres glog::glog
-  PRIVATE OpenMeshCore)
+target_link_libraries(willmore_core PUBLIC willmore_energy Ceres::ceres glog::glog)
 target_compile_options(willmore_core PRIVATE ${WILLMORE_WARNINGS})
-# The Python module links it into a shared object.
-set_target_properties(willmore_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # ---------------------------------------------------------------------------
 # The command-line front end: the commands as a library (the fuzzers use its
@@ -126,6 +146,8 @@ add_library(willmore_cli STATIC
   src/cli/python_plots.cc
 )
 target_link_libraries(willmore_cli PUBLIC willmore_core gflags glog::glog)
+# Its headers (internal, like it) include internal ones of the library.
+target_include_directories(willmore_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(willmore_cli PRIVATE ${WILLMORE_WARNINGS})
 
 add_executable(willmore src/cli/main.cc)
@@ -140,7 +162,7 @@ set_target_properties(willmore PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINAR
 #   target_link_libraries(app PRIVATE willmore::willmore)
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS willmore_core EXPORT willmoreTargets
+install(TARGETS willmore_energy willmore_core EXPORT willmoreTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS willmore RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,4 +1,4 @@
-#include "willmore/bilaplace_preconditioner.h"
+#include "bilaplace_preconditioner.h"
 
 #include <cmath>
 #include <thread>

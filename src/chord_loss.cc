@@ -1,4 +1,4 @@
-#include "willmore/chord_loss.h"
+#include "chord_loss.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "willmore/corner_costs.h"
+#include "corner_costs.h"
 
 #include <Eigen/Core>
 #include <algorithm>

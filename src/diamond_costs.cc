@@ -1,4 +1,4 @@
-#include "willmore/diamond_costs.h"
+#include "diamond_costs.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -1,4 +1,4 @@
-#include "willmore/evolver_format.h"
+#include "evolver_format.h"
 
 #include <algorithm>
 #include <cstdint>

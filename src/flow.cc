@@ -8,7 +8,8 @@
 #include <limits>
 #include <memory>
 
-#include "willmore/bilaplace_preconditioner.h"
+#include "bilaplace_preconditioner.h"
+#include "ceres_driver.h"
 #include "willmore/errors.h"
 #include "willmore/mesh_measures.h"
 

@@ -1,4 +1,4 @@
-#include "willmore/gradient_equations.h"
+#include "gradient_equations.h"
 
 #include <ceres/cost_function.h>
 

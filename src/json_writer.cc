@@ -1,4 +1,4 @@
-#include "willmore/json_writer.h"
+#include "json_writer.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "willmore/nested_dissection.h"
+#include "nested_dissection.h"
 
 #include <algorithm>
 #include <utility>

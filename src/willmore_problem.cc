@@ -2,10 +2,11 @@
 
 #include <glog/logging.h>
 
+#include "chord_loss.h"
+#include "corner_costs.h"
+#include "diamond_costs.h"
+#include "proximal_cost.h"
 #include "willmore/corner_angle.h"
-#include "willmore/corner_costs.h"
-#include "willmore/diamond_costs.h"
-#include "willmore/proximal_cost.h"
 
 namespace willmore {
 
@@ -106,6 +107,9 @@ WillmoreProblem::WillmoreProblem(const WillmoreEnergy& energy,
     }
   }
 }
+
+// Out of line: ChordLoss is complete only here.
+WillmoreProblem::~WillmoreProblem() = default;
 
 void WillmoreProblem::AddProximalTerms(const Eigen::Matrix3Xd* target,
                                        const double* dt) {

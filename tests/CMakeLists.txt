@@ -9,6 +9,8 @@ get_filename_component(WILLMORE_SHARED_MESHES
 # The helpers every test shares, compiled once.
 add_library(willmore_test_util STATIC test_util.cc bad_meshes.cc)
 target_link_libraries(willmore_test_util PUBLIC willmore_core GTest::gtest)
+# Tests sit beside the units they test, internal ones included.
+target_include_directories(willmore_test_util PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(willmore_test_util PRIVATE ${WILLMORE_WARNINGS})
 
 function(willmore_test name)

@@ -1,6 +1,6 @@
 // The bi-Laplace change of variables, and the preconditioned solvers on the
 // paper's sphere.
-#include "willmore/bilaplace_preconditioner.h"
+#include "bilaplace_preconditioner.h"
 
 #include <gtest/gtest.h>
 

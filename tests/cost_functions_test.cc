@@ -1,6 +1,7 @@
 // The Ceres building blocks: analytic Jacobians against central
 // differences, the loss against its closed form, and the Problem's cost
 // against the energy.
+#include <ceres/crs_matrix.h>
 #include <ceres/cost_function.h>
 #include <gtest/gtest.h>
 
@@ -8,13 +9,13 @@
 #include <cmath>
 #include <random>
 
+#include "chord_loss.h"
+#include "corner_costs.h"
+#include "diamond_costs.h"
+#include "gradient_equations.h"
+#include "proximal_cost.h"
 #include "test_util.h"
-#include "willmore/chord_loss.h"
-#include "willmore/corner_costs.h"
-#include "willmore/diamond_costs.h"
-#include "willmore/gradient_equations.h"
 #include "willmore/minimizer.h"
-#include "willmore/proximal_cost.h"
 #include "willmore/shapes.h"
 #include "willmore/topology.h"
 #include "willmore/vertex_constraints.h"

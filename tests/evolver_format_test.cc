@@ -1,7 +1,7 @@
 // The Surface Evolver datafile writer, read back by a small parser of its
 // own: the vertices to the last bit, every edge once, every face's signed
 // edge loop tracing the triangle's corners in order, and the fixed marks.
-#include "willmore/evolver_format.h"
+#include "evolver_format.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The reports' JSON writer: escaping, non-finite numbers, exact round trips
 // and layout.
-#include "willmore/json_writer.h"
+#include "json_writer.h"
 
 #include <gtest/gtest.h>
 

@@ -9,12 +9,13 @@
 #include <limits>
 #include <numeric>
 
+#include "ceres_driver.h"
+#include "nested_dissection.h"
 #include "test_util.h"
 #include "willmore/flow.h"
 #include "willmore/linearized_operator.h"
 #include "willmore/mesh_measures.h"
 #include "willmore/minimizer.h"
-#include "willmore/nested_dissection.h"
 #include "willmore/polygon_soup.h"
 #include "willmore/shapes.h"
 #include "willmore/solver_comparison.h"
@@ -250,7 +251,8 @@ TEST(SolverTest, ProgressTrackerStopsBeforeAnEdgeCollapses) {
     if (ratio == 0.5) {
       EXPECT_FALSE(go_on);
       EXPECT_EQ(summary.termination, Termination::kEdgeCollapse);
-      EXPECT_NE(summary.message.find("a smallest edge ratio of 0 goes on"), std::string::npos);
+      EXPECT_NE(summary.message.find("a smallest edge ratio of 0 goes on"),
+                std::string::npos);
       EXPECT_TRUE(summary.restored_best_iterate);
       EXPECT_EQ(result, mesh.positions);
     } else {

@@ -1,4 +1,6 @@
 find_package(benchmark REQUIRED)
+# The benchmarks measure internal units too (src/).
+include_directories(${PROJECT_SOURCE_DIR}/src)
 
 # Google Benchmark programs.
 add_executable(energy_benchmark energy_benchmark.cc)

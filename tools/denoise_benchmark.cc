@@ -43,10 +43,10 @@
 #include <vector>
 
 #include "../src/cli/allocator_tuning.h"
+#include "json_writer.h"
 #include "willmore/atomic_file.h"
 #include "willmore/classical_smoothing.h"
 #include "willmore/denoise.h"
-#include "willmore/json_writer.h"
 #include "willmore/mean_curvature_flow.h"
 #include "willmore/mesh_distance.h"
 #include "willmore/mesh_io.h"

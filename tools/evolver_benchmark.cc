@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "../src/cli/allocator_tuning.h"
-#include "willmore/evolver_format.h"
+#include "evolver_format.h"
 #include "willmore/minimizer.h"
 #include "willmore/shapes.h"
 #include "willmore/topology.h"

@@ -20,6 +20,7 @@ cmake -S tests/downstream -B build/downstream -G Ninja -DCMAKE_BUILD_TYPE=Releas
   -DCMAKE_PREFIX_PATH="$PWD/build/install" -DCMAKE_CXX_FLAGS="-Wall -Wextra -Werror" >/dev/null
 cmake --build build/downstream >/dev/null
 build/downstream/downstream
+build/downstream/energy_only
 # The installed Python module, imported from the install tree alone.
 PYTHONPATH="$PWD/build/install/lib/python3/dist-packages" /usr/bin/python3 -c \
   "import willmore, numpy; V, F = willmore.read_mesh('data/ico4.obj'); assert willmore.energy(V, F)['W'] > 0"

@@ -27,6 +27,7 @@
 #include <string>
 
 #include "../src/cli/allocator_tuning.h"
+#include "ceres_driver.h"
 #include "willmore/minimizer.h"
 #include "willmore/semi_implicit.h"
 #include "willmore/shapes.h"

@@ -19,7 +19,8 @@
 #include <vector>
 
 #include "willmore/flow_checkpoint.h"
-#include "willmore/minimizer.h"
+#include "willmore/solve_summary.h"
+#include "willmore/solver_options.h"
 
 namespace willmore {
 

@@ -24,10 +24,11 @@
 #include <string>
 #include <vector>
 
-#include "willmore/chord_loss.h"
 #include "willmore/willmore_energy.h"
 
 namespace willmore {
+
+class ChordLoss;  // chord_loss.h (internal)
 
 enum class ResidualForm {
   kScalar,  // r = sqrt(2 beta): the paper's scalar form
@@ -46,6 +47,7 @@ class WillmoreProblem {
   // blocks.  `fixed` has one entry per vertex.
   WillmoreProblem(const WillmoreEnergy& energy, const std::vector<char>& fixed,
                   ResidualForm form, Eigen::Matrix3Xd* positions);
+  ~WillmoreProblem();
 
   ceres::Problem& problem() { return *problem_; }
   // W = problem cost + constant().

@@ -10,10 +10,10 @@
 
 #include "command_registry.h"
 #include "common_flags.h"
+#include "json_writer.h"
 #include "python_plots.h"
 #include "solve_flags.h"
 #include "willmore/atomic_file.h"
-#include "willmore/json_writer.h"
 #include "willmore/solver_comparison.h"
 #include "willmore/topology.h"
 

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "willmore/json_writer.h"
+#include "json_writer.h"
 #include "willmore/mesh.h"
 #include "willmore/topology.h"
 #include "willmore/willmore_energy.h"

@@ -8,9 +8,9 @@
 #include "command_registry.h"
 #include "common_flags.h"
 #include "energy_report.h"
+#include "json_writer.h"
 #include "python_plots.h"
 #include "willmore/atomic_file.h"
-#include "willmore/json_writer.h"
 #include "willmore/mesh_io.h"
 #include "willmore/mesh_measures.h"
 

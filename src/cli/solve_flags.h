@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "willmore/json_writer.h"
+#include "json_writer.h"
 #include "willmore/mesh.h"
 #include "willmore/minimizer.h"
 #include "willmore/topology.h"

@@ -6,3 +6,6 @@ set(CMAKE_CXX_STANDARD 17)
 find_package(willmore CONFIG REQUIRED)
 add_executable(downstream main.cc)
 target_link_libraries(downstream PRIVATE willmore::willmore)
+# The energy layer without the solvers.
+add_executable(energy_only energy_only.cc)
+target_link_libraries(energy_only PRIVATE willmore::energy)

@@ -1,0 +1,75 @@
+// The solvers' names and options, shared by the static minimisation
+// (minimizer.h) and the time integrators (flow.h).
+#ifndef WILLMORE_SOLVER_OPTIONS_H_
+#define WILLMORE_SOLVER_OPTIONS_H_
+
+#include <ceres/types.h>
+
+#include <string>
+#include <vector>
+
+#include "willmore/semi_implicit.h"
+#include "willmore/willmore_energy.h"
+#include "willmore/willmore_problem.h"
+
+namespace willmore {
+
+enum class SolverKind {
+  kLevenbergMarquardt,
+  kDogleg,
+  kLbfgs,
+  kBfgs,
+  kNonlinearConjugateGradient,
+  kSteepestDescent,
+  kGradientLbfgs,  // GradientProblemSolver
+  kGradientNcg,    // GradientProblemSolver
+  // GradientProblemSolver in the variables of bilaplace_preconditioner.h.
+  kPreconditionedLbfgs,
+  kPreconditionedNcg,
+  kSemiImplicit,
+};
+
+// lm, dogleg, lbfgs, bfgs, ncg, steepest, gradient-lbfgs, gradient-ncg,
+// preconditioned-lbfgs, preconditioned-ncg, semi-implicit.
+std::string SolverName(SolverKind kind);
+bool ParseSolver(const std::string& text, SolverKind* kind);
+std::vector<std::string> SolverNames();
+bool IsCeresProblemSolver(SolverKind kind);  // trust region or line search
+bool IsTrustRegionSolver(SolverKind kind);   // lm or dogleg
+
+enum class TrustRegionLinearSolver { kSparseNormalCholesky, kCgnr };
+enum class SparseBackend { kSuiteSparse, kEigen };
+
+struct SolverOptions {
+  SolverKind solver = SolverKind::kSemiImplicit;
+  ResidualForm residual = ResidualForm::kChord;
+  TrustRegionLinearSolver linear_solver =
+      TrustRegionLinearSolver::kSparseNormalCholesky;
+  SparseBackend sparse_backend = SparseBackend::kSuiteSparse;
+  SemiImplicitLinearSolver semi_implicit_solver =
+      SemiImplicitLinearSolver::kLdlt;
+  // 0: the hardware's thread count.
+  int num_threads = 0;
+  // First dt of the semi-implicit scheme's flow to a steady state, in units
+  // of the squared mean length of the interior edges.  The step scales like
+  // length^2 (K ~ 1/length^2, grad W ~ 1/length), so a relative dt makes the
+  // minimisation scale-equivariant: the mesh scaled by s gives the result
+  // scaled by s.  2 is dt = 0.0086 on ico4.
+  double relative_initial_dt = 2.0;
+  // Relative decrease of W below which a solver has converged.
+  double function_tolerance = 1e-14;
+  double gradient_tolerance = 1e-12;
+  // mu of the bi-Laplace preconditioner, in units of 1 / h^2.
+  double preconditioner_shift = 1e-4;
+  // Nonlinear CG update (ncg, gradient-ncg).
+  ceres::NonlinearConjugateGradientType ncg_type = ceres::FLETCHER_REEVES;
+};
+
+// The squared mean length of the interior edges (the unit of
+// SolverOptions::relative_initial_dt).
+double MeanInteriorEdgeLengthSquared(const WillmoreEnergy& energy,
+                                     const Eigen::Matrix3Xd& positions);
+
+}  // namespace willmore
+
+#endif  // WILLMORE_SOLVER_OPTIONS_H_
