@@ -4,6 +4,7 @@
 
 #include <set>
 #include <stdexcept>
+#include <string>
 
 #include "willmore/shapes.h"
 
@@ -81,6 +82,53 @@ TEST(TopologyTest, VertexInNoTriangleIsRefused) {
   TriangleMesh mesh = Icosahedron();
   mesh.triangles.conservativeResize(3, 10);  // vertex 3 loses its faces
   EXPECT_THROW(BuildTopology(mesh), std::invalid_argument);
+}
+
+// Each halfedge's opposite against a brute-force search over all pairs: the
+// reversed edge, found in exactly one other triangle of a closed mesh.
+TEST(TopologyTest, OppositeHalfedgesMatchABruteForcePairing) {
+  TriangleMesh mesh = Icosphere(2);
+  // Renumber the vertices backwards so that the smaller end of an edge is
+  // not always the first-numbered.
+  const int n = mesh.num_vertices();
+  for (int t = 0; t < mesh.num_triangles(); ++t) {
+    for (int c = 0; c < 3; ++c)
+      mesh.triangles(c, t) = n - 1 - mesh.triangles(c, t);
+  }
+  const MeshTopology topology = BuildTopology(mesh);
+  const int halfedges = 3 * mesh.num_triangles();
+  ASSERT_EQ(static_cast<int>(topology.opposite.size()), halfedges);
+  auto from = [&](int h) { return mesh.triangles(h % 3, h / 3); };
+  auto to = [&](int h) { return mesh.triangles((h % 3 + 1) % 3, h / 3); };
+  for (int h = 0; h < halfedges; ++h) {
+    int found = -1, count = 0;
+    for (int o = 0; o < halfedges; ++o) {
+      if (from(o) == to(h) && to(o) == from(h)) {
+        found = o;
+        ++count;
+      }
+    }
+    ASSERT_EQ(count, 1) << h;
+    EXPECT_EQ(topology.opposite[h], found) << h;
+  }
+}
+
+TEST(TopologyTest, AnEdgeInThreeTrianglesIsRefused) {
+  // Three triangles on the edge (0, 1), made in memory without the
+  // validator.
+  TriangleMesh mesh;
+  mesh.positions.resize(3, 5);
+  mesh.positions << 0, 1, 0, 0, 1, 0, 0, 1, -1, 1, 0, 0, 0, 1, 1;
+  mesh.triangles.resize(3, 3);
+  mesh.triangles << 0, 1, 0, 1, 0, 1, 2, 3, 4;
+  try {
+    BuildTopology(mesh);
+    ADD_FAILURE() << "accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("non-manifold edge"),
+              std::string::npos)
+        << error.what();
+  }
 }
 
 }  // namespace
