@@ -16,8 +16,8 @@ namespace {
 // dissection (nested_dissection.h), the groups in elimination order; Ceres
 // orders within each group by constrained minimum degree (CAMD).  One group
 // per block would fix the order completely, but CAMD's time grows with the
-// number of groups: 14 s for the 122,886 one-coordinate blocks of the
-// gradient equations on the 41k sphere.  graph_power 1: the per-term
+// number of groups (prohibitively for the 122,886 one-coordinate blocks of
+// the gradient equations on the 41k sphere).  graph_power 1: the per-term
 // residuals' 3-blocks; 2: the gradient equations' one-coordinate blocks,
 // x, then y, then z.
 std::shared_ptr<ceres::ParameterBlockOrdering> NestedDissectionBlockOrdering(

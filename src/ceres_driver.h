@@ -87,7 +87,8 @@ ceres::Solver::Options CeresSolverOptions(const SolverOptions& options,
 // problem's parameter blocks (those of WillmoreProblem, or of
 // GradientEquationProblem for `residual` kGradient) by a nested dissection of
 // the mesh (nested_dissection.h), which halves the factorisation time against
-// Ceres' own AMD order (41k sphere: 9.7 s against 19.1 s for two LM steps).
+// Ceres' own AMD order (docs/usage.md, "The trust region's sparse
+// Cholesky").
 // Leaves any other kind of options alone, EIGEN_SPARSE included: Ceres 2.1
 // orders that backend by Eigen's AMD whatever the groups say.
 void SetFillReducingOrdering(const WillmoreEnergy& energy,

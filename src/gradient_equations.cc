@@ -17,8 +17,7 @@ namespace {
 // K_vu I_3, the three coordinates never mix, and one-coordinate parameter
 // blocks let the normal equations fall apart into three n x n systems
 // instead of one 3n x 3n system with 3 x 3 blocks (in theory 9 times fewer
-// flops; measured on ico4, 0.93 s of linear solves for 9 dogleg steps
-// against 2.79 s).
+// flops; measured on ico4 a third of the linear-solve time, docs/solvers.md).
 class VertexGradientCost : public ceres::CostFunction {
  public:
   VertexGradientCost(const GradientEquationState* state, int vertex,

@@ -150,7 +150,8 @@ PolygonSolution SolvePolygon(const std::vector<Eigen::Vector3d>& points,
 }
 
 // Loops longer than this are split by a chord before the programme runs:
-// its O(n^3) time (39 s for a 1285-edge scan border) becomes O(n k^2).
+// its O(n^3) time becomes O(n k^2) (a 1285-edge scan border took most of a
+// minute; docs/restoration.md has the times now).
 constexpr int kLargestDirectLoop = 60;
 
 // SolvePolygon, after splitting a long polygon by its shortest chord that

@@ -2,9 +2,9 @@
 //
 // Ceres 2.1 orders SPARSE_NORMAL_CHOLESKY by approximate minimum degree
 // (AMD) on the Jacobian's block structure, and hands CHOLMOD that order.  On
-// a surface mesh AMD leaves a large fill: the noisy 40,962-vertex sphere's
-// chord Jacobian gives 6.5e7 nonzeros in L and 1.2e11 flops a factorisation,
-// 11 s an LM iteration on this machine.  Nested dissection (George 1973) is
+// a surface mesh AMD leaves a large fill (the noisy 40,962-vertex sphere's
+// chord Jacobian: 6.5e7 nonzeros in L, 1.2e11 flops a factorisation; the
+// timings are in docs/solvers.md).  Nested dissection (George 1973) is
 // the order of choice for graphs that come from a two-dimensional domain: cut
 // the vertices in two by a small separator, order each half recursively, and
 // the separator last, so that eliminating one half never fills into the

@@ -27,7 +27,7 @@ namespace willmore {
 // The solver that `auto` stands for (the command line's --solver=auto),
 // chosen by measurement (docs/solvers.md): LBFGS in the
 // bi-Laplace-preconditioned variables on a closed mesh with nothing held
-// and no cocircular diamond (ico4 to W < 1e-7 in 0.06 s), dogleg on the
+// and no cocircular diamond (the fastest on ico4), dogleg on the
 // chord residual anywhere else, since gradient methods stall at cone
 // points (cocircular diamonds, free boundaries flattening out) where the
 // trust region keeps going.

@@ -85,8 +85,8 @@ struct StoppingRules {
   // One glog line per iteration.
   bool log_progress = false;
   // With log_progress: at most one line per this many seconds (the first
-  // record always), so that a log or a pipe is not flooded (a 0.3 s fill
-  // printed 200 lines); 0 logs every iteration.
+  // record always), so that a log or a pipe is not flooded by a short
+  // solve; 0 logs every iteration.
   double log_interval_seconds = 0;
 };
 

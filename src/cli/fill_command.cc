@@ -146,9 +146,8 @@ int RunFillCommand() {
                  << border << " fills it";
   }
   if (automatic) {
-    // Measured on mech-holes-shark.off: preconditioned LBFGS reaches
-    // W = 4097.7 in 0.25 s, the semi-implicit flow 4099.9 in 0.4 s, dogleg
-    // 4096.4 in 2 s; on the elephant 1839.9 against 1853.0 (semi-implicit).
+    // Measured on the shark and the elephant (docs/solvers.md): preconditioned
+    // LBFGS is the fastest and, against the semi-implicit flow, the lowest.
     solver.solver = SolverKind::kPreconditionedLbfgs;
     LOG(INFO) << "--solver=auto chose " << SolverName(solver.solver);
   }
