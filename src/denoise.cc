@@ -11,6 +11,7 @@
 #include <string>
 
 #include "willmore/mesh_measures.h"
+#include "willmore/solve_region.h"
 #include "willmore/topology.h"
 
 namespace willmore {
@@ -467,6 +468,28 @@ DenoiseSummary Denoise(const WillmoreEnergy& energy,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
           .count();
   return result;
+}
+
+DenoiseSummary DenoiseOverFreeRegion(const TriangleMesh& mesh,
+                                     const WillmoreEnergy& energy,
+                                     const EnergyOptions& energy_options,
+                                     const std::vector<char>& fixed,
+                                     const DenoiseOptions& options,
+                                     const StoppingRules& rules,
+                                     Eigen::Matrix3Xd* positions) {
+  DenoiseSummary summary;
+  const SolveSummary solve = SolveOverFreeRegion(
+      mesh, energy, energy_options, fixed, rules,
+      [&](const WillmoreEnergy& e, const Eigen::Matrix3Xi& triangles,
+          const std::vector<char>& f, const StoppingRules& r,
+          Eigen::Matrix3Xd* x) {
+        summary = Denoise(e, triangles, f, options, r, x);
+        return summary.solve;
+      },
+      positions);
+  // W in the trace is the whole mesh's (SolveOverFreeRegion adds the rest).
+  summary.solve = solve;
+  return summary;
 }
 
 }  // namespace willmore

@@ -127,31 +127,24 @@ Result Flow(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
 
 DenoiseResult Denoise(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                       const DenoiseOptions& options, const VertexMask& free,
-                      const EnergyOptions& energy_options) {
+                      const EnergyOptions& energy_options,
+                      const StoppingRules& caller_rules) {
   std::string why;
   if (!ValidateDenoiseOptions(options, &why)) throw OptionsError(why);
   const CheckedMesh checked = Check(V, F, energy_options);
   const WillmoreEnergy energy(checked.topology, energy_options);
   const std::vector<char> fixed = FixedFrom(free, checked, energy_options, 1);
-  StoppingRules rules;
+  // The iteration limit is the options' (per step); the rest is the
+  // caller's (a time limit, an interrupt).
+  StoppingRules rules = caller_rules;
   rules.max_iterations = options.max_iterations;
   Eigen::Matrix3Xd x = checked.mesh.positions;
   DenoiseResult result;
-  if (!free.empty()) {
-    // A selection costs what the region it touches costs (solve_region.h).
-    result.summary.solve = SolveOverFreeRegion(
-        checked.mesh, energy, energy_options, fixed, rules,
-        [&](const WillmoreEnergy& e, const Eigen::Matrix3Xi& triangles,
-            const std::vector<char>& f, const StoppingRules& r,
-            Eigen::Matrix3Xd* y) {
-          result.summary = Denoise(e, triangles, f, options, r, y);
-          return result.summary.solve;
-        },
-        &x);
-  } else {
-    result.summary =
-        Denoise(energy, checked.mesh.triangles, fixed, options, rules, &x);
-  }
+  result.summary =
+      free.empty()
+          ? Denoise(energy, checked.mesh.triangles, fixed, options, rules, &x)
+          : DenoiseOverFreeRegion(checked.mesh, energy, energy_options, fixed,
+                                  options, rules, &x);
   result.V = x.transpose();
   return result;
 }

@@ -41,6 +41,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "willmore/mesh.h"
 #include "willmore/solve_summary.h"
 #include "willmore/willmore_energy.h"
 
@@ -116,6 +117,17 @@ DenoiseSummary Denoise(const WillmoreEnergy& energy,
                        const std::vector<char>& fixed,
                        const DenoiseOptions& options,
                        const StoppingRules& rules, Eigen::Matrix3Xd* positions);
+
+// Denoise over the region the free vertices of `mesh` touch alone, when that
+// is exact (solve_region.h), so that a selection costs what its region
+// costs; `energy` is the whole mesh's.
+DenoiseSummary DenoiseOverFreeRegion(const TriangleMesh& mesh,
+                                     const WillmoreEnergy& energy,
+                                     const EnergyOptions& energy_options,
+                                     const std::vector<char>& fixed,
+                                     const DenoiseOptions& options,
+                                     const StoppingRules& rules,
+                                     Eigen::Matrix3Xd* positions);
 
 }  // namespace willmore
 

@@ -93,11 +93,13 @@ struct DenoiseResult {
 };
 
 // Willmore denoising (denoise.h); with a selection, of the selected
-// vertices over the region they touch.
+// vertices over the region they touch.  rules.max_iterations is replaced by
+// options.max_iterations (a limit per step).
 DenoiseResult Denoise(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                       const DenoiseOptions& options = {},
                       const VertexMask& free = {},
-                      const EnergyOptions& energy = {});
+                      const EnergyOptions& energy = {},
+                      const StoppingRules& rules = {});
 
 // Restoration of the selected vertices (restoration.h: W along the normals
 // from the bi-Laplace start); `free` must select at least one vertex.

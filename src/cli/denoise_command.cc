@@ -79,17 +79,8 @@ int RunDenoiseCommand() {
   TriangleMesh result = input;
   DenoiseSummary summary;
   if (SelectionFlagGiven()) {
-    // A selection is denoised over the region its vertices touch alone
-    // (solve_region.h), so that its cost follows the selection.
-    summary.solve = SolveOverFreeRegion(
-        input, energy, energy_options, fixed, rules,
-        [&](const WillmoreEnergy& e, const Eigen::Matrix3Xi& triangles,
-            const std::vector<char>& f, const StoppingRules& r,
-            Eigen::Matrix3Xd* x) {
-          summary = Denoise(e, triangles, f, options, r, x);
-          return summary.solve;
-        },
-        &result.positions);
+    summary = DenoiseOverFreeRegion(input, energy, energy_options, fixed,
+                                    options, rules, &result.positions);
   } else {
     summary = Denoise(energy, input.triangles, fixed, options, rules,
                       &result.positions);

@@ -30,11 +30,13 @@ DEFINE_double(border_area, 0.4,
 DEFINE_bool(refine, true,
             "fill: refine each patch to the edge density around its hole "
             "(Liepa 2003).");
-DEFINE_int32(progress_window, 10,
+DEFINE_int32(progress_window, willmore::FillOptions().rules.progress_window,
              "fill: the fairing ends (CONVERGENCE) when this many iterations "
              "lowered W by less than --progress_tolerance of its decrease so "
              "far; 0 runs to the iteration limit.");
-DEFINE_double(progress_tolerance, 1e-2, "fill: see --progress_window.");
+DEFINE_double(progress_tolerance,
+              willmore::FillOptions().rules.progress_tolerance,
+              "fill: see --progress_window.");
 DEFINE_bool(fair_along_normals, false,
             "fill: fair by minimising W along the normals from the "
             "bi-Laplace start (converges, no degenerate triangle) instead of "

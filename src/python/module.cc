@@ -257,9 +257,10 @@ PYBIND11_MODULE(willmore, m) {
         options.tangential_stiffness = tangential_stiffness;
         options.keep_volume = keep_volume;
         const VertexMask mask = MaskFrom(free);
-        StoppingRules unused;
-        const DenoiseResult result = Interruptible(
-            &unused, [&] { return Denoise(V, F, options, mask); });
+        StoppingRules rules;
+        const DenoiseResult result = Interruptible(&rules, [&] {
+          return Denoise(V, F, options, mask, EnergyOptions(), rules);
+        });
         py::dict report = SummaryDict(result.summary.solve);
         report["noise"] = result.summary.noise;
         report["moved"] = result.summary.moved;
