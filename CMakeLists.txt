@@ -133,11 +133,14 @@ target_compile_options(willmore_core PRIVATE ${WILLMORE_WARNINGS})
 # The command-line front end: the commands as a library (the fuzzers use its
 # flag checks too) and a thin main().
 add_library(willmore_cli STATIC
+  src/cli/command_flags.cc
   src/cli/command_registry.cc
   src/cli/energy_command.cc
   src/cli/energy_report.cc
   src/cli/common_flags.cc
   src/cli/solve_flags.cc
+  src/cli/selection_flags.cc
+  src/cli/progress_display.cc
   src/cli/minimize_command.cc
   src/cli/flow_command.cc
   src/cli/denoise_command.cc

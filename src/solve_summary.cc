@@ -1,7 +1,5 @@
 #include "willmore/solve_summary.h"
 
-#include <glog/logging.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -67,18 +65,6 @@ double ProgressTracker::Elapsed() const {
       .count();
 }
 
-void ProgressTracker::LogRecord(const IterationRecord& record, int iteration,
-                                double step, bool accepted) {
-  last_log_time_ = record.wall_time;
-  const int done = iteration;
-  const double per_iteration = done > 0 ? record.wall_time / done : 0;
-  const double left = per_iteration * std::max(0, rules_.max_iterations - done);
-  LOG(INFO) << "iteration " << iteration << ": W " << record.W << ", |grad W| "
-            << record.gradient_norm << ", step " << step
-            << (accepted ? "" : " (rejected)") << ", " << record.wall_time
-            << " s, at most " << left << " s left";
-}
-
 bool ProgressTracker::Record(int iteration, const Eigen::Matrix3Xd& positions,
                              double step, bool accepted, const double* known,
                              const double* known_gradient_norm) {
@@ -129,10 +115,15 @@ bool ProgressTracker::Record(int iteration, const Eigen::Matrix3Xd& positions,
     best_W_ = W;
     best_ = positions;
   }
-  if (rules_.log_progress &&
-      (last_log_time_ < 0 || rules_.log_interval_seconds <= 0 ||
-       record.wall_time - last_log_time_ >= rules_.log_interval_seconds)) {
-    LogRecord(record, iteration, step, accepted);
+  if (rules_.on_progress) {
+    ProgressUpdate update;
+    update.record = record;
+    update.max_iterations = rules_.max_iterations;
+    const double per_iteration =
+        iteration > 0 ? record.wall_time / iteration : 0;
+    update.seconds_left =
+        per_iteration * std::max(0, rules_.max_iterations - iteration);
+    rules_.on_progress(update);
   }
   const size_t records = summary_->trace.size();
   if (rules_.progress_window > 0 &&

@@ -43,6 +43,8 @@ willmore_test(evolver_format_test)
 willmore_test(hole_filling_test)
 willmore_test(bilaplace_preconditioner_test)
 willmore_test(cli_test)
+willmore_test(cli_front_end_test)
+target_link_libraries(cli_front_end_test PRIVATE willmore_cli)
 add_dependencies(cli_test willmore)
 
 # The Python module's pytest suite (tests/python), with the interpreter the

@@ -744,7 +744,9 @@ TEST_F(CliTest, FillClosesTheChosenHolesOnly) {
       folder_);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("\"boundary_loops\":1,"), std::string::npos) << r.out;
-  EXPECT_NE(r.err.find("hole 1: 30 edges"), std::string::npos) << r.err;
+  // One line for all the holes on stderr; each hole in the report.
+  EXPECT_NE(r.err.find("filled 1 hole with "), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("hole 1: 30 edges"), std::string::npos) << r.err;
   const TriangleMesh filled = ReadMesh(folder_ + "/filled.ply");
   const TriangleMesh input = ReadMesh(folder_ + "/hex.obj");
   EXPECT_GT(filled.num_vertices(), input.num_vertices());
@@ -754,6 +756,8 @@ TEST_F(CliTest, FillClosesTheChosenHolesOnly) {
   std::ifstream report(folder_ + "/r.json");
   std::stringstream text;
   text << report.rdbuf();
+  EXPECT_NE(text.str().find("\"loop\": 1,"), std::string::npos);
+  EXPECT_NE(text.str().find("\"boundary_edges\": 30,"), std::string::npos);
   for (const char* key :
        {"\"holes\": [", "\"largest_dihedral_jump\": ", "\"input_energy\"",
         "\"result_energy\"", "\"trace\"", "\"triangulation_time\""}) {
@@ -1117,6 +1121,32 @@ TEST_F(CliTest, RepairBackendMetricAndRunTimeTakeEffect) {
   EXPECT_NE(testing::ReadText(folder_ + "/compare.json")
                 .find("\"termination\": \"TIME_LIMIT\""),
             std::string::npos);
+}
+
+// In a log or a pipe (stderr here is a file), a solve writes its first
+// iteration, a line a second and its last, not a line an iteration; -v=1
+// asks for every one.
+TEST_F(CliTest, ProgressInALogIsALineASecondAndEveryIterationWithV) {
+  auto count = [](const std::string& text, const std::string& word) {
+    int n = 0;
+    for (size_t at = text.find(word); at != std::string::npos;
+         at = text.find(word, at + 1))
+      ++n;
+    return n;
+  };
+  const std::string run = "minimize --input=" WILLMORE_DATA_DIR
+                          "/ico4.obj --solver=lbfgs --max_iterations=30 "
+                          "--output=" +
+                          folder_ + "/out.off";
+  const Result quiet = RunWillmore(run, folder_);
+  ASSERT_EQ(quiet.status, 0) << quiet.err;
+  EXPECT_NE(quiet.out.find("\"iterations\":30,"), std::string::npos);
+  EXPECT_NE(quiet.err.find("] iteration 0: W "), std::string::npos);
+  EXPECT_NE(quiet.err.find("] iteration 30: W "), std::string::npos);
+  EXPECT_LT(count(quiet.err, "] iteration "), 31) << quiet.err;
+  const Result verbose = RunWillmore(run + " -v=1", folder_);
+  ASSERT_EQ(verbose.status, 0) << verbose.err;
+  EXPECT_EQ(count(verbose.err, "] iteration "), 31) << verbose.err;
 }
 
 // Flags may come before the command word, a flagfile too: the same run as

@@ -1,6 +1,6 @@
 // What a minimisation or a flow reports, and the bookkeeping every solver
 // shares: the trace, the best iterate, the stopping rules and the progress
-// log.
+// callback.
 //
 // W in the trace is always recomputed from the positions, never taken from
 // a solver's cost.  The best iterate is kept because Ceres 2.1 writes back
@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <ostream>
 #include <string>
 #include <utility>
@@ -59,6 +60,15 @@ struct SolveSummary {
   double total_time = 0;
 };
 
+// What StoppingRules::on_progress hears after each record.
+struct ProgressUpdate {
+  IterationRecord record;  // the iteration, W, |grad W|, step and time
+  int max_iterations = 0;
+  // The time the remaining iterations would take at the pace so far: an
+  // upper bound, since most solves stop early.
+  double seconds_left = 0;
+};
+
 // Stopping rules shared by all solvers.
 struct StoppingRules {
   int max_iterations = 200;
@@ -82,12 +92,11 @@ struct StoppingRules {
   double progress_tolerance = 1e-3;
   // Set from a signal handler to stop at the next iteration boundary.
   const std::atomic<bool>* interrupt = nullptr;
-  // One glog line per iteration.
-  bool log_progress = false;
-  // With log_progress: at most one line per this many seconds (the first
-  // record always), so that a log or a pipe is not flooded by a short
-  // solve; 0 logs every iteration.
-  double log_interval_seconds = 0;
+  // Called after every record, the first one included (empty: nothing is
+  // reported).  The library prints nothing itself: the front end decides
+  // how often and where (the command line shows a line in place on a
+  // terminal and a line a second in a log).
+  std::function<void(const ProgressUpdate&)> on_progress;
 };
 
 class ProgressTracker {
@@ -121,15 +130,12 @@ class ProgressTracker {
   StoppingRules rules_;
   SolveSummary* summary_;
   std::chrono::steady_clock::time_point start_;
-  void LogRecord(const IterationRecord& record, int iteration, double step,
-                 bool accepted);
   // The shortest of `edges_` at `positions`.
   double ShortestEdge(const Eigen::Matrix3Xd& positions) const;
 
   Eigen::Matrix3Xd best_;
   double best_W_;
   double last_W_ = 0;
-  double last_log_time_ = -1;
   // The edges with a free end (only for min_edge_ratio > 0), the shortest
   // of them at the first record, and whether a later one fell below.
   std::vector<std::pair<int, int>> edges_;

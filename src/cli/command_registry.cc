@@ -5,36 +5,15 @@
 #include <algorithm>
 #include <sstream>
 
+#include "command_flags.h"
 #include "common_flags.h"
 
 namespace willmore {
 namespace cli {
 
 const std::vector<Command>& Commands() {
-  using Flags = std::vector<std::string>;
-  auto join = [](std::initializer_list<Flags> parts) {
-    Flags all;
-    for (const Flags& part : parts)
-      all.insert(all.end(), part.begin(), part.end());
-    return all;
-  };
-  // Flags of every command that moves vertices, then of each family.
-  const Flags solve = {
-      "input",       "output",        "solver",         "residual",
-      "boundary",    "free_loops",    "target_W",       "min_edge_ratio",
-      "max_time",    "linear_solver", "sparse_backend", "semi_implicit_solver",
-      "num_threads", "singular_sin",  "report",         "trace",
-      "render",      "render_colour", "render_before",  "repair",
-      "overwrite"};
-  const Flags minimization = {"max_iterations", "relative_dt"};
-  const Flags flow = {"integrator",  "metric_strength",  "dt",
-                      "steps",       "adaptive_dt",      "inner_iterations",
-                      "fixed_rings", "snapshot_every",   "snapshot_dir",
-                      "checkpoint",  "checkpoint_every", "resume"};
-  const Flags selection = {"free_vertices", "free_faces", "free_sphere",
-                           "free_property"};
   static const std::vector<Command> commands = {
-      {"energy",
+      {"energy", kEnergyCommand,
        "print the discrete Willmore energy of a mesh as JSON",
        "willmore energy --input=FILE [--boundary=fixed|free] "
        "[--per_vertex=OUT.ply]",
@@ -49,10 +28,9 @@ const std::vector<Command>& Commands() {
        "per-vertex energy W_v as the 'quality' property and the discrete "
        "Gauss\n"
        "curvature as 'gauss_curvature'.",
-       {"input", "boundary", "free_loops", "per_vertex", "render",
-        "singular_sin", "repair", "overwrite"},
        &RunEnergyCommand},
-      {"minimize", "compute a Willmore surface: minimise W with any solver",
+      {"minimize", kMinimizeCommand,
+       "compute a Willmore surface: minimise W with any solver",
        "willmore minimize --input=F --output=G [--solver=NAME] "
        "[--residual=chord|scalar]\n"
        "       [--boundary=fixed|free] [--max_iterations=N] [--report=R.json] "
@@ -76,8 +54,8 @@ const std::vector<Command>& Commands() {
        "stops at the\n"
        "next iteration, writes the best state with termination INTERRUPTED, "
        "exit 130.",
-       join({solve, minimization, {"fixed_rings"}}), &RunMinimizeCommand},
-      {"flow", "run discrete Willmore flow in time",
+       &RunMinimizeCommand},
+      {"flow", kFlowCommand, "run discrete Willmore flow in time",
        "willmore flow --input=F --output=G "
        "--integrator=backward-euler|semi-implicit|forward-euler\n"
        "       --dt=DT --steps=N [--adaptive_dt] [--solver=NAME] "
@@ -88,8 +66,9 @@ const std::vector<Command>& Commands() {
        "(I/dt + K) dx = -grad W; forward Euler steps along -grad W.  "
        "--adaptive_dt doubles\n"
        "dt after a step that lowers W and rejects and quarters it otherwise.",
-       join({solve, flow}), &RunFlowCommand},
-      {"restore", "restore a marked region: minimise W there, G1 to the rest",
+       &RunFlowCommand},
+      {"restore", kRestoreCommand,
+       "restore a marked region: minimise W there, G1 to the rest",
        "willmore restore --input=F --output=G (--free_vertices=FILE | "
        "--free_faces=FILE |\n"
        "       --free_sphere=x,y,z,r | --free_property=NAME) [minimize's "
@@ -110,12 +89,8 @@ const std::vector<Command>& Commands() {
        "free positions\n"
        "with --solver.  Either way only the region the free vertices touch "
        "is solved.",
-       join({solve,
-             minimization,
-             selection,
-             {"along_normals", "restore_rounds"}}),
        &RunRestoreCommand},
-      {"denoise",
+      {"denoise", kDenoiseCommand,
        "remove noise by Willmore flow along the normals, volume held",
        "willmore denoise --input=F --output=G [--noise=auto|S] [--scale=S] "
        "[--boundary=fixed|free]\n"
@@ -137,17 +112,9 @@ const std::vector<Command>& Commands() {
        "loops and --fixed_rings rings; a selection flag denoises only "
        "there.  The report\n"
        "adds the noise, the distance moved, the flow time and the volumes.",
-       join({{"input",         "output",        "boundary",
-              "free_loops",    "fixed_rings",   "max_iterations",
-              "max_time",      "num_threads",   "singular_sin",
-              "report",        "trace",         "render",
-              "render_colour", "render_before", "repair",
-              "overwrite",     "scale",         "noise",
-              "discrepancy",   "time_steps",    "tangential_stiffness",
-              "keep_volume"},
-             selection}),
        &RunDenoiseCommand},
-      {"fill", "fill holes: triangulate, refine, and Willmore-fair with G1",
+      {"fill", kFillCommand,
+       "fill holes: triangulate, refine, and Willmore-fair with G1",
        "willmore fill --input=F --output=G [--holes=all|LIST] "
        "[--max_hole_edges=N] [minimize's flags]",
        "For each chosen boundary loop: a minimum-weight triangulation "
@@ -165,37 +132,9 @@ const std::vector<Command>& Commands() {
        "spanning at least --border_area of its area) stays open; the log "
        "and the report's\n"
        "border_loop name it.",
-       join({minimization,
-             {"input",
-              "output",
-              "solver",
-              "residual",
-              "boundary",
-              "target_W",
-              "min_edge_ratio",
-              "max_time",
-              "linear_solver",
-              "sparse_backend",
-              "semi_implicit_solver",
-              "num_threads",
-              "singular_sin",
-              "report",
-              "trace",
-              "repair",
-              "overwrite",
-              "holes",
-              "max_hole_edges",
-              "border_area",
-              "fair_along_normals",
-              "progress_window",
-              "progress_tolerance",
-              "refine",
-              "fair",
-              "render",
-              "render_before",
-              "render_colour"}}),
        &RunFillCommand},
-      {"compare", "run many solvers from the same start, side by side",
+      {"compare", kCompareCommand,
+       "run many solvers from the same start, side by side",
        "willmore compare --input=F --out_dir=D [--solvers=LIST] "
        "[--residuals=chord,scalar,gradient]\n"
        "       [--max_time=S] [--max_iterations=N] [--target_W=X] [boundary "
@@ -214,12 +153,6 @@ const std::vector<Command>& Commands() {
        "held as in\n"
        "minimize (--boundary, --fixed_rings); with one, everything outside it "
        "is.",
-       join({{"input", "boundary", "free_loops", "fixed_rings", "target_W",
-              "min_edge_ratio", "max_time", "max_iterations", "relative_dt",
-              "linear_solver", "sparse_backend", "semi_implicit_solver",
-              "num_threads", "singular_sin", "repair", "solvers", "residuals",
-              "out_dir", "run_time"},
-             selection}),
        &RunCompareCommand},
   };
   return commands;
@@ -248,15 +181,67 @@ std::string ProgramHelp() {
   return out.str();
 }
 
+std::vector<std::string> FlagsOf(const Command& command) {
+  // The command's own flags first, then those it shares, each in
+  // alphabetical order.
+  std::vector<std::pair<bool, std::string>> keyed;
+  for (const FlagUse& use : FlagUses()) {
+    if (use.commands & command.bit)
+      keyed.emplace_back(use.commands != command.bit, use.name);
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::string> names;
+  for (const auto& [shared, name] : keyed) names.push_back(name);
+  return names;
+}
+
+namespace {
+
+// `text` wrapped to lines of at most `width` characters after `indent`.
+std::string Wrapped(const std::string& text, const std::string& indent,
+                    size_t width) {
+  std::istringstream words(text);
+  std::string line, out, word;
+  while (words >> word) {
+    if (!line.empty() && line.size() + 1 + word.size() > width) {
+      out += indent + line + "\n";
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+  }
+  if (!line.empty()) out += indent + line + "\n";
+  return out;
+}
+
+// gflags prints a double's default at full precision (0.4 as
+// 0.40000000000000002); 15 digits give what a user would type, where they
+// read back the same.
+std::string ShownDefault(const gflags::CommandLineFlagInfo& info) {
+  if (info.type != "double") return info.default_value;
+  const double value = std::stod(info.default_value);
+  std::ostringstream shown;
+  shown.precision(15);
+  shown << value;
+  return std::stod(shown.str()) == value ? shown.str() : info.default_value;
+}
+
+}  // namespace
+
 std::string CommandHelp(const Command& command) {
   std::ostringstream out;
   out << "usage: " << command.usage << "\n\n"
       << command.description << "\n\nflags:\n";
-  for (const std::string& name : command.flags) {
+  bool shared_heading = false;
+  for (const std::string& name : FlagsOf(command)) {
     gflags::CommandLineFlagInfo info;
     if (!gflags::GetCommandLineFlagInfo(name.c_str(), &info)) continue;
+    if (!shared_heading && FindFlagUse(name)->commands != command.bit) {
+      out << "\nshared with other commands:\n";
+      shared_heading = true;
+    }
     out << "  --" << name << " (" << info.type << ", default '"
-        << info.default_value << "')\n      " << info.description << "\n";
+        << ShownDefault(info) << "')\n"
+        << Wrapped(info.description, "      ", 72);
   }
   out << "  --flagfile=FILE\n      Read flags from FILE, one --flag=value a "
          "line.\n";
@@ -268,13 +253,11 @@ void CheckFlagsApply(const Command& command) {
   gflags::GetAllFlags(&all);
   for (const gflags::CommandLineFlagInfo& info : all) {
     if (info.is_default) continue;
-    if (info.filename.find("src/cli/") == std::string::npos) continue;
-    if (std::find(command.flags.begin(), command.flags.end(), info.name) ==
-        command.flags.end()) {
-      throw UsageError("--" + info.name + " does not apply to 'willmore " +
-                       command.name + "' (see willmore " + command.name +
-                       " --help)");
-    }
+    const FlagUse* use = FindFlagUse(info.name);
+    if (use == nullptr || (use->commands & command.bit)) continue;
+    throw UsageError("--" + info.name + " does not apply to 'willmore " +
+                     command.name + "' (see willmore " + command.name +
+                     " --help)");
   }
 }
 

@@ -10,40 +10,39 @@
 #include <sstream>
 #include <vector>
 
+#include "command_flags.h"
 #include "willmore/mesh_io.h"
 
-DEFINE_string(input, "", "Input mesh (.obj, .off, .ply or .stl).");
-DEFINE_string(boundary, "",
+WILLMORE_PATH_FLAG(input, "", kEveryCommand,
+                   "Input mesh (.obj, .off, .ply or .stl).");
+WILLMORE_FLAG(string, boundary, "", kEveryCommand,
               "Boundary convention for meshes with a boundary: 'fixed' (the "
               "default; only interior vertices count) or 'free' (each loop "
               "closed by a vertex at infinity).");
-DEFINE_string(
-    free_loops, "",
+WILLMORE_FLAG(
+    string, free_loops, "", kEveryCommand & ~kFillCommand,
     "Mixed boundary: comma-separated 0-based indices of the boundary "
     "loops that are free (closed at infinity); the others are fixed.  "
     "Loops are numbered by their lowest vertex, as `energy` counts them.");
-DEFINE_bool(repair, false,
-            "Instead of refusing a broken mesh, drop degenerate, duplicate and "
-            "non-manifold faces, orient consistently, and keep the largest "
-            "component; the removals are reported on stderr.");
-DEFINE_double(singular_sin, willmore::kDefaultSingularSinBeta,
+WILLMORE_FLAG(
+    bool, repair, false, kEveryCommand,
+    "Instead of refusing a broken mesh, drop degenerate, duplicate and "
+    "non-manifold faces, orient consistently, and keep the largest "
+    "component; the removals are reported on stderr.");
+WILLMORE_FLAG(double, singular_sin, willmore::kDefaultSingularSinBeta,
+              kEveryCommand,
               "Diamonds with |sin beta| below this have zero gradient; must "
               "lie in (0, 1).");
-DEFINE_bool(overwrite, false, "Allow an output file to replace the input.");
+WILLMORE_FLAG(bool, overwrite, false, kWritingCommands | kEnergyCommand,
+              "Allow an output file to replace the input.");
 
 namespace willmore {
 namespace cli {
 
 void CheckFlagfiles(int argc, char** argv) {
-  static const char* const kPathFlags[] = {
-      "input",         "output",     "report",       "trace",
-      "free_vertices", "free_faces", "snapshot_dir", "checkpoint",
-      "resume",        "per_vertex", "render",       "out_dir"};
   auto is_path_flag = [](const std::string& name) {
-    for (const char* flag : kPathFlags) {
-      if (name == flag) return true;
-    }
-    return false;
+    const FlagUse* use = FindFlagUse(name);
+    return use != nullptr && use->kind == FlagKind::kPath;
   };
   // "--name=value" or "-name=value" -> name, value.
   auto split = [](const std::string& arg, std::string* name,

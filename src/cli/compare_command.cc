@@ -12,28 +12,30 @@
 #include "common_flags.h"
 #include "json_writer.h"
 #include "python_plots.h"
+#include "selection_flags.h"
 #include "solve_flags.h"
 #include "willmore/atomic_file.h"
 #include "willmore/solver_comparison.h"
 #include "willmore/topology.h"
 
 DECLARE_double(relative_dt);
-DEFINE_string(
-    solvers,
+WILLMORE_FLAG(
+    string, solvers,
     "preconditioned-lbfgs,preconditioned-ncg,semi-implicit,backward-euler,lm,"
     "dogleg,lbfgs,ncg,steepest,"
     "gradient-lbfgs,gradient-ncg",
-    "compare: comma-separated solvers (any --solver name, and "
+    kCompareCommand,
+    "Comma-separated solvers (any --solver name, and "
     "backward-euler); bfgs is dense, so not in the default.");
-DEFINE_string(residuals, "chord",
-              "compare: comma-separated residual forms (chord, scalar, "
+WILLMORE_FLAG(string, residuals, "chord", kCompareCommand,
+              "Comma-separated residual forms (chord, scalar, "
               "gradient) for the Ceres solvers and backward Euler; gradient "
               "runs lm and dogleg only.");
-DEFINE_string(out_dir, "",
-              "compare: folder for compare.json, compare.md, compare.png and "
-              "iterations.png (created if its parent exists).");
-DEFINE_double(run_time, 30,
-              "compare: time cap per run in seconds when --max_time is not "
+WILLMORE_PATH_FLAG(out_dir, "", kCompareCommand,
+                   "Folder for compare.json, compare.md, compare.png and "
+                   "iterations.png (created if its parent exists).");
+WILLMORE_FLAG(double, run_time, 30, kCompareCommand,
+              "Time cap per run in seconds when --max_time is not "
               "given.");
 
 namespace willmore {

@@ -7,32 +7,33 @@
 
 #include "command_registry.h"
 #include "common_flags.h"
+#include "selection_flags.h"
 #include "solve_flags.h"
 #include "willmore/denoise.h"
 #include "willmore/mesh_io.h"
 #include "willmore/solve_region.h"
 #include "willmore/topology.h"
 
-DEFINE_double(scale, 0,
-              "denoise: 0 flows until the surface has moved as far as the "
+WILLMORE_FLAG(double, scale, 0, kDenoiseCommand,
+              "0 flows until the surface has moved as far as the "
               "noise (--noise, or estimated); S > 0 flows for the fixed time "
               "(S h)^2, h the median edge length, in --time_steps steps.");
-DEFINE_double(noise, 0,
-              "denoise: the noise's standard deviation along the normals, in "
+WILLMORE_FLAG(double, noise, 0, kDenoiseCommand,
+              "The noise's standard deviation along the normals, in "
               "median edge lengths; 0 estimates it from the mesh.");
-DEFINE_double(discrepancy, 1,
-              "denoise: stop when the RMS distance moved is this many times "
+WILLMORE_FLAG(double, discrepancy, 1, kDenoiseCommand,
+              "Stop when the RMS distance moved is this many times "
               "the noise.");
-DEFINE_int32(time_steps, 2,
-             "denoise with --scale > 0: the number of backward-Euler steps.");
-DEFINE_double(tangential_stiffness, 10,
-              "denoise: how much more a tangential move costs than a normal "
+WILLMORE_FLAG(int32, time_steps, 2, kDenoiseCommand,
+              "With --scale > 0: the number of backward-Euler steps.");
+WILLMORE_FLAG(double, tangential_stiffness, 10, kDenoiseCommand,
+              "How much more a tangential move costs than a normal "
               "one (inf: along the normals only; 1: isotropic).  W sees "
               "circles, not lengths: weakly held vertices slide and "
               "triangles degenerate.");
-DEFINE_bool(keep_volume, true,
-            "denoise: rescale a closed mesh with nothing held to its input's "
-            "enclosed volume (W is scale-invariant).");
+WILLMORE_FLAG(bool, keep_volume, true, kDenoiseCommand,
+              "Rescale a closed mesh with nothing held to its input's "
+              "enclosed volume (W is scale-invariant).");
 
 namespace willmore {
 namespace cli {
@@ -47,7 +48,7 @@ int RunDenoiseCommand() {
   options.steps = FLAGS_time_steps;
   options.tangential_stiffness = FLAGS_tangential_stiffness;
   options.keep_volume = FLAGS_keep_volume;
-  if (!gflags::GetCommandLineFlagInfoOrDie("max_iterations").is_default)
+  if (WILLMORE_FLAG_GIVEN(max_iterations))
     options.max_iterations = FLAGS_max_iterations;
   if (!(FLAGS_scale >= 0) || !std::isfinite(FLAGS_scale))
     throw UsageError("--scale must be a number >= 0 (0: from the noise)");

@@ -14,8 +14,8 @@
 #include "willmore/topology.h"
 #include "willmore/willmore_energy.h"
 
-DEFINE_string(
-    per_vertex, "",
+WILLMORE_PATH_FLAG(
+    per_vertex, "", kEnergyCommand,
     "Also write the mesh as PLY with W_v as the 'quality' vertex "
     "property and the discrete Gauss curvature as 'gauss_curvature'.");
 

@@ -16,35 +16,36 @@
 #include "willmore/vertex_selection.h"
 
 DECLARE_double(relative_dt);
-DEFINE_int32(max_hole_edges, 0,
-             "fill: only holes with at most this many boundary edges "
-             "(0: no limit).");
-DEFINE_string(holes, "all",
-              "fill: 'all', or a comma-separated list of boundary loop "
+WILLMORE_FLAG(int32, max_hole_edges, 0, kFillCommand,
+              "Only holes with at most this many boundary edges "
+              "(0: no limit).");
+WILLMORE_FLAG(string, holes, "all", kFillCommand,
+              "'all', or a comma-separated list of boundary loop "
               "numbers (0-based, as the log lists them).");
-DEFINE_double(border_area, 0.4,
-              "fill: with --holes=all, leave open the longest loop when it "
+WILLMORE_FLAG(double, border_area, 0.4, kFillCommand,
+              "With --holes=all, leave open the longest loop when it "
               "holds most boundary edges and spans at least this fraction "
               "of the surface's area (the outer border of a scan); 0 fills "
               "every loop.");
-DEFINE_bool(refine, true,
-            "fill: refine each patch to the edge density around its hole "
-            "(Liepa 2003).");
-DEFINE_int32(progress_window, willmore::FillOptions().rules.progress_window,
-             "fill: the fairing ends (CONVERGENCE) when this many iterations "
-             "lowered W by less than --progress_tolerance of its decrease so "
-             "far; 0 runs to the iteration limit.");
-DEFINE_double(progress_tolerance,
-              willmore::FillOptions().rules.progress_tolerance,
-              "fill: see --progress_window.");
-DEFINE_bool(fair_along_normals, false,
-            "fill: fair by minimising W along the normals from the "
-            "bi-Laplace start (converges, no degenerate triangle) instead of "
-            "over free positions with --solver (closer where the truth is "
-            "known).");
-DEFINE_bool(fair, true,
-            "fill: Willmore-fair the patches (otherwise only the bi-Laplace "
-            "start is written).");
+WILLMORE_FLAG(bool, refine, true, kFillCommand,
+              "Refine each patch to the edge density around its hole "
+              "(Liepa 2003).");
+WILLMORE_FLAG(int32, progress_window,
+              willmore::FillOptions().rules.progress_window, kFillCommand,
+              "The fairing ends (CONVERGENCE) when this many iterations "
+              "lowered W by less than --progress_tolerance of its decrease so "
+              "far; 0 runs to the iteration limit.");
+WILLMORE_FLAG(double, progress_tolerance,
+              willmore::FillOptions().rules.progress_tolerance, kFillCommand,
+              "See --progress_window.");
+WILLMORE_FLAG(bool, fair_along_normals, false, kFillCommand,
+              "Fair by minimising W along the normals from the "
+              "bi-Laplace start (converges, no degenerate triangle) instead of "
+              "over free positions with --solver (closer where the truth is "
+              "known).");
+WILLMORE_FLAG(bool, fair, true, kFillCommand,
+              "Willmore-fair the patches (otherwise only the bi-Laplace "
+              "start is written).");
 
 namespace willmore {
 namespace cli {
@@ -176,13 +177,23 @@ int RunFillCommand() {
                      error.what() + ")");
   }
   const std::vector<HolePatch>& patches = filled.patches;
+  // One line in all; each hole's with -v=1 (and always in the report).
+  size_t num_triangles = 0, num_new_vertices = 0;
+  for (const HolePatch& patch : patches) {
+    num_triangles += patch.num_triangles;
+    num_new_vertices += patch.new_vertices.size();
+  }
+  LOG(INFO) << "filled " << patches.size() << " hole"
+            << (patches.size() == 1 ? "" : "s") << " with " << num_triangles
+            << " triangles and " << num_new_vertices
+            << " new vertices (each hole's in the report, and with -v=1)";
   for (const HolePatch& patch : patches) {
     const int first = input_topology.boundary_loops[patch.loop][0];
-    LOG(INFO) << "hole " << patch.loop << ": " << patch.boundary_edges
-              << " edges (from vertex "
-              << (input.file_vertex.empty() ? first : input.file_vertex[first])
-              << "), " << patch.num_triangles << " triangles, "
-              << patch.new_vertices.size() << " new vertices";
+    VLOG(1) << "hole " << patch.loop << ": " << patch.boundary_edges
+            << " edges (from vertex "
+            << (input.file_vertex.empty() ? first : input.file_vertex[first])
+            << "), " << patch.num_triangles << " triangles, "
+            << patch.new_vertices.size() << " new vertices";
   }
   const TriangleMesh& result = filled.mesh;
   const MeshTopology topology = BuildTopology(result);

@@ -15,33 +15,38 @@
 #include "willmore/topology.h"
 #include "willmore/vertex_constraints.h"
 
-DECLARE_double(dt);
-DEFINE_string(integrator, "semi-implicit",
+WILLMORE_FLAG(double, dt, 1e-2, kFlowCommand,
+              "The time step (in the mesh's units of length squared).");
+WILLMORE_FLAG(string, integrator, "semi-implicit", kFlowCommand,
               "backward-euler (a Ceres solve per step), semi-implicit (the "
               "paper's linearised step), forward-euler, or "
               "preconditioned-gradient (gradient flow in the metric "
               "(I + kappa L)^2: the L^2 flow on smooth modes, preconditioned "
               "on the noise).");
-DEFINE_double(metric_strength, 3,
+WILLMORE_FLAG(double, metric_strength, 3, kFlowCommand,
               "preconditioned-gradient: kappa, how far (in edges) the metric "
               "reaches.");
-DEFINE_int32(steps, 10, "Number of time steps (accepted or rejected).");
-DEFINE_bool(adaptive_dt, false,
-            "Double dt after a step that lowers W; otherwise reject the step "
-            "and quarter dt.");
-DEFINE_int32(inner_iterations, 50,
-             "backward-euler: Ceres iterations per step.");
-DEFINE_int32(snapshot_every, 0,
-             "Write the mesh every this many accepted steps.");
-DEFINE_string(snapshot_dir, "", "Folder for the snapshots (must exist).");
-DEFINE_string(
-    checkpoint, "",
+WILLMORE_FLAG(int32, steps, 10, kFlowCommand,
+              "Number of time steps (accepted or rejected).");
+WILLMORE_FLAG(bool, adaptive_dt, false, kFlowCommand,
+              "Double dt after a step that lowers W; otherwise reject the step "
+              "and quarter dt.");
+WILLMORE_FLAG(int32, inner_iterations, 50, kFlowCommand,
+              "backward-euler: Ceres iterations per step.");
+WILLMORE_FLAG(int32, snapshot_every, 0, kFlowCommand,
+              "Write the mesh every this many accepted steps.");
+WILLMORE_PATH_FLAG(snapshot_dir, "", kFlowCommand,
+                   "Folder for the snapshots (must exist).");
+WILLMORE_PATH_FLAG(
+    checkpoint, "", kFlowCommand,
     "Write the flow's whole state here every --checkpoint_every steps "
     "and when stopped by a signal.");
-DEFINE_int32(checkpoint_every, 10, "Steps between checkpoints.");
-DEFINE_string(resume, "",
-              "Continue the flow from this checkpoint (of the same --input); "
-              "--steps still counts from the start.");
+WILLMORE_FLAG(int32, checkpoint_every, 10, kFlowCommand,
+              "Steps between checkpoints.");
+WILLMORE_PATH_FLAG(
+    resume, "", kFlowCommand,
+    "Continue the flow from this checkpoint (of the same --input); "
+    "--steps still counts from the start.");
 
 namespace willmore {
 namespace cli {

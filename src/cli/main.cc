@@ -13,6 +13,7 @@
 #include "allocator_tuning.h"
 #include "command_registry.h"
 #include "common_flags.h"
+#include "progress_display.h"
 
 int main(int argc, char** argv) {
   using willmore::cli::Command;
@@ -60,8 +61,7 @@ int main(int argc, char** argv) {
   char** arg_pointer = args.data();
   gflags::SetUsageMessage("see willmore --help");
   gflags::ParseCommandLineFlags(&num_args, &arg_pointer, /*remove_flags=*/true);
-  FLAGS_logtostderr = true;
-  google::InitGoogleLogging(argv[0]);
+  willmore::cli::InstallLogging(argv[0]);
   try {
     if (num_args > 1) {
       throw willmore::cli::UsageError(std::string("unexpected argument '") +
@@ -70,8 +70,11 @@ int main(int argc, char** argv) {
     }
     willmore::cli::CheckFlagfiles(argc, argv);
     willmore::cli::CheckFlagsApply(*command);
-    return command->run();
+    const int status = command->run();
+    willmore::cli::StderrDisplay().EndLine();
+    return status;
   } catch (const std::exception& error) {
+    willmore::cli::StderrDisplay().EndLine();
     std::cerr << "willmore: error: " << error.what() << "\n";
     return 1;
   }

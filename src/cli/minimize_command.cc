@@ -10,6 +10,7 @@
 #include "common_flags.h"
 #include "energy_report.h"
 #include "json_writer.h"
+#include "selection_flags.h"
 #include "solve_flags.h"
 #include "willmore/minimizer.h"
 #include "willmore/restoration.h"
@@ -18,33 +19,22 @@
 #include "willmore/vertex_constraints.h"
 #include "willmore/vertex_selection.h"
 
-DEFINE_string(free_vertices, "",
-              "restore: file of the free vertices' 0-based indices (as in the "
-              "mesh file), one a line.");
-DEFINE_string(free_faces, "",
-              "restore: file of 0-based face indices; all their vertices are "
-              "free.");
-DEFINE_string(free_sphere, "",
-              "restore: x,y,z,r: the vertices inside are free.");
-DEFINE_string(free_property, "",
-              "restore: a PLY vertex property; non-zero means free.");
-DEFINE_double(dt, 1e-2,
-              "flow: the time step (in the mesh's units of length squared).");
-DEFINE_double(
-    relative_dt, 2.0,
-    "minimize, restore: the first time step of the semi-implicit "
+WILLMORE_FLAG(
+    double, relative_dt, 2.0,
+    kMinimizeCommand | kRestoreCommand | kFillCommand | kCompareCommand,
+    "The first time step of the semi-implicit "
     "scheme's adaptive flow to a steady state, in units of the squared "
     "mean edge length (so that results scale with the mesh).");
 
-DEFINE_bool(along_normals, true,
-            "restore: from the uniform bi-Laplacian fair of the region, "
-            "minimise W with each free vertex moving along its normal (the "
-            "triangles stay sound); false minimises W over free positions "
-            "with --solver (W sees circles, not lengths: vertices slide "
-            "until an edge collapses).");
-DEFINE_int32(restore_rounds, 3,
-             "restore --along_normals: how often the normals are recomputed "
-             "and W minimised along them again.");
+WILLMORE_FLAG(bool, along_normals, true, kRestoreCommand,
+              "From the uniform bi-Laplacian fair of the region, "
+              "minimise W with each free vertex moving along its normal (the "
+              "triangles stay sound); false minimises W over free positions "
+              "with --solver (W sees circles, not lengths: vertices slide "
+              "until an edge collapses).");
+WILLMORE_FLAG(int32, restore_rounds, 3, kRestoreCommand,
+              "With --along_normals: how often the normals are recomputed "
+              "and W minimised along them again.");
 
 namespace willmore {
 namespace cli {
@@ -99,7 +89,7 @@ int RunMinimization(const std::string& command_name,
   if (command_name == "restore" && FLAGS_along_normals) {
     RestorationOptions restoration;
     restoration.rounds = FLAGS_restore_rounds;
-    if (!gflags::GetCommandLineFlagInfoOrDie("max_iterations").is_default)
+    if (WILLMORE_FLAG_GIVEN(max_iterations))
       restoration.max_iterations = FLAGS_max_iterations;
     summary = RestoreAlongNormals(input, energy, energy_options, fixed,
                                   restoration, rules, &result.positions);
@@ -125,66 +115,8 @@ int RunMinimizeCommand() {
       });
 }
 
-bool SelectionFlagGiven() {
-  return !FLAGS_free_vertices.empty() || !FLAGS_free_faces.empty() ||
-         !FLAGS_free_sphere.empty() || !FLAGS_free_property.empty();
-}
-
-void CheckSelectionFlags() {
-  const int chosen = !FLAGS_free_vertices.empty() + !FLAGS_free_faces.empty() +
-                     !FLAGS_free_sphere.empty() + !FLAGS_free_property.empty();
-  if (chosen > 1) {
-    throw UsageError(
-        "give at most one of --free_vertices, --free_faces, --free_sphere "
-        "and --free_property");
-  }
-  if (!FLAGS_free_sphere.empty()) {
-    std::stringstream stream(FLAGS_free_sphere);
-    char comma[3];
-    Eigen::Vector4d sphere;
-    if (!(stream >> sphere[0] >> comma[0] >> sphere[1] >> comma[1] >>
-          sphere[2] >> comma[2] >> sphere[3]) ||
-        comma[0] != ',' || comma[1] != ',' || comma[2] != ',' ||
-        !(sphere[3] > 0) || !stream.eof()) {
-      throw UsageError("--free_sphere must be x,y,z,r with r > 0, not '" +
-                       FLAGS_free_sphere + "'");
-    }
-  }
-}
-
-std::vector<char> FixedVerticesFromFlags(const TriangleMesh& mesh,
-                                         const MeshTopology& topology,
-                                         const EnergyOptions& options) {
-  if (!SelectionFlagGiven())
-    return FixedVerticesFor(topology, options, FLAGS_fixed_rings);
-  std::vector<char> free;
-  if (!FLAGS_free_vertices.empty()) {
-    free = FreeVerticesFromFile(FLAGS_free_vertices, mesh);
-  } else if (!FLAGS_free_faces.empty()) {
-    free = FreeFaceVerticesFromFile(FLAGS_free_faces, mesh);
-  } else if (!FLAGS_free_sphere.empty()) {
-    std::stringstream stream(FLAGS_free_sphere);
-    char comma;
-    Eigen::Vector4d sphere;
-    stream >> sphere[0] >> comma >> sphere[1] >> comma >> sphere[2] >> comma >>
-        sphere[3];
-    free = FreeVerticesInSphere(mesh, sphere.head<3>(), sphere[3]);
-  } else {
-    try {
-      free = FreeVerticesFromProperty(mesh, FLAGS_free_property);
-    } catch (const InputError& error) {
-      throw InputError(FLAGS_input + ": " + error.what());
-    }
-  }
-  std::vector<char> fixed(free.size());
-  for (size_t v = 0; v < free.size(); ++v) fixed[v] = !free[v];
-  return fixed;
-}
-
 int RunRestoreCommand() {
-  const int chosen = !FLAGS_free_vertices.empty() + !FLAGS_free_faces.empty() +
-                     !FLAGS_free_sphere.empty() + !FLAGS_free_property.empty();
-  if (chosen != 1) {
+  if (NumSelectionFlagsGiven() != 1) {
     throw UsageError(
         "restore needs exactly one of --free_vertices, --free_faces, "
         "--free_sphere and --free_property");

@@ -9,55 +9,69 @@
 #include "common_flags.h"
 #include "energy_report.h"
 #include "json_writer.h"
+#include "progress_display.h"
 #include "python_plots.h"
 #include "willmore/atomic_file.h"
 #include "willmore/mesh_io.h"
 #include "willmore/mesh_measures.h"
 
-DEFINE_string(output, "", "Output mesh (.obj, .off or .ply).");
-DEFINE_string(solver, "",
+WILLMORE_PATH_FLAG(output, "", kWritingCommands,
+                   "Output mesh (.obj, .off or .ply).");
+WILLMORE_FLAG(string, solver, "", kSolvingCommands,
               "lm, dogleg, lbfgs, bfgs, ncg, steepest, gradient-lbfgs, "
               "gradient-ncg, preconditioned-lbfgs, preconditioned-ncg or "
               "semi-implicit; minimize, restore and fill also take 'auto' (the "
               "default): preconditioned-lbfgs for closed meshes without "
               "cocircular diamonds and for fill, dogleg otherwise.  flow "
               "--integrator=backward-euler defaults to lm.");
-DEFINE_string(residual, "chord",
+WILLMORE_FLAG(string, residual, "chord", kSolvingCommands,
               "Residual form of the Ceres problem: 'chord' (Q + 1 with the "
               "angle loss, smooth at beta = 0), 'scalar' (sqrt(2 beta)), or "
               "'gradient' (grad W with Jacobian K: Gauss-Newton on the "
               "gradient equations, for lm and dogleg in minimize).");
-DEFINE_string(linear_solver, "cholesky",
+WILLMORE_FLAG(string, linear_solver, "cholesky",
+              kSolvingCommands | kCompareCommand,
               "Trust-region linear solver: 'cholesky' (SPARSE_NORMAL_CHOLESKY) "
               "or 'cgnr'.");
-DEFINE_string(sparse_backend, "suitesparse",
+WILLMORE_FLAG(string, sparse_backend, "suitesparse",
+              kSolvingCommands | kCompareCommand,
               "Sparse library for 'cholesky': 'suitesparse' or 'eigen'.");
-DEFINE_string(semi_implicit_solver, "ldlt",
+WILLMORE_FLAG(string, semi_implicit_solver, "ldlt",
+              kSolvingCommands | kCompareCommand,
               "Linear solver of the semi-implicit step: 'ldlt' (K is "
               "symmetric), 'lu' or 'bicgstab'.");
-DEFINE_int32(max_iterations, 200, "Iteration limit.");
-DEFINE_int32(num_threads, 0, "Threads for Ceres (0: the hardware's).");
-DEFINE_int32(fixed_rings, 1,
-             "With a fixed boundary, also hold this many rings of vertices "
-             "next to it (G1: position and tangent); 0 holds the loop only.");
-DEFINE_double(target_W, -1, "Stop as soon as W falls to this (negative: off).");
-DEFINE_double(max_time, 0, "Stop after this many seconds (0: no limit).");
-DEFINE_double(min_edge_ratio, 0.01,
+WILLMORE_FLAG(int32, max_iterations, 200,
+              kSelectingCommands | kMinimizeCommand | kFillCommand,
+              "Iteration limit.");
+WILLMORE_FLAG(int32, num_threads, 0, kEveryCommand & ~kEnergyCommand,
+              "Threads for Ceres (0: the hardware's).");
+WILLMORE_FLAG(int32, fixed_rings, 1,
+              kMinimizeCommand | kFlowCommand | kDenoiseCommand |
+                  kCompareCommand,
+              "With a fixed boundary, also hold this many rings of vertices "
+              "next to it (G1: position and tangent); 0 holds the loop only.");
+WILLMORE_FLAG(double, target_W, -1, kSolvingCommands | kCompareCommand,
+              "Stop as soon as W falls to this (negative: off).");
+WILLMORE_FLAG(double, max_time, 0, kEveryCommand & ~kEnergyCommand,
+              "Stop after this many seconds (0: no limit).");
+WILLMORE_FLAG(double, min_edge_ratio, 0.01, kSolvingCommands | kCompareCommand,
               "Stop before an edge at a free vertex becomes shorter than this "
               "fraction of the shortest such edge at the start, and keep the "
               "iterate before (termination EDGE_COLLAPSE): W does not see "
               "lengths, and can fall by collapsing an edge.  0: never.");
-DEFINE_string(report, "", "Write a JSON report here.");
-DEFINE_string(trace, "", "Write the per-iteration trace as CSV here.");
-DEFINE_string(render, "",
-              "Write a shaded picture of the result, coloured by W_v with a "
-              "colour bar, to this .png (headless, through matplotlib).");
-DEFINE_string(render_colour, "energy",
+WILLMORE_PATH_FLAG(report, "", kWritingCommands, "Write a JSON report here.");
+WILLMORE_PATH_FLAG(trace, "", kWritingCommands,
+                   "Write the per-iteration trace as CSV here.");
+WILLMORE_PATH_FLAG(
+    render, "", kWritingCommands | kEnergyCommand,
+    "Write a shaded picture of the result, coloured by W_v with a "
+    "colour bar, to this .png (headless, through matplotlib).");
+WILLMORE_FLAG(string, render_colour, "energy", kWritingCommands,
               "With --render: 'energy' colours the faces by W_v, 'grey' "
               "shades the plain surface (what a denoiser did).");
-DEFINE_bool(render_before, false,
-            "With --render: the input beside the result, on one colour "
-            "scale.");
+WILLMORE_FLAG(bool, render_before, false, kWritingCommands,
+              "With --render: the input beside the result, on one colour "
+              "scale.");
 
 namespace willmore {
 namespace cli {
@@ -69,7 +83,7 @@ extern "C" void OnInterrupt(int) { interrupted.store(true); }
 
 void WriteFlags(const Command& command, JsonWriter* json) {
   json->Key("options").BeginObject();
-  for (const std::string& name : command.flags) {
+  for (const std::string& name : FlagsOf(command)) {
     gflags::CommandLineFlagInfo info;
     if (!gflags::GetCommandLineFlagInfo(name.c_str(), &info)) continue;
     json->Key(name).String(info.current_value);
@@ -153,9 +167,7 @@ StoppingRules StoppingRulesFromFlags(int max_iterations) {
     throw UsageError("--min_edge_ratio must be in [0, 1)");
   rules.min_edge_ratio = FLAGS_min_edge_ratio;
   rules.interrupt = InterruptFlag();
-  rules.log_progress = true;
-  // A line a second in the log; every iteration with -v=1 (glog's flag).
-  rules.log_interval_seconds = FLAGS_v >= 1 ? 0 : 1;
+  rules.on_progress = ShowProgressOnStderr();
   return rules;
 }
 
@@ -234,6 +246,8 @@ void WriteResults(const Command& command, const TriangleMesh& input,
                   const TriangleMesh& result, const MeshTopology& topology,
                   const WillmoreEnergy& energy, const SolveSummary& summary,
                   const std::function<void(JsonWriter*)>& extra_keys) {
+  // The solve is over: its last progress line stays, above what follows.
+  StderrDisplay().EndLine();
   WarnOfCollapsedEdges(input, result);
   std::map<std::string, Eigen::VectorXd> scalars;
   if (FileExtension(FLAGS_output) == "ply") {

@@ -64,16 +64,6 @@ void WriteResults(const Command& command, const TriangleMesh& input,
                   const WillmoreEnergy& energy, const SolveSummary& summary,
                   const std::function<void(JsonWriter*)>& extra_keys);
 
-// The selection flags (--free_vertices, --free_faces, --free_sphere,
-// --free_property): at most one, well formed.
-bool SelectionFlagGiven();
-void CheckSelectionFlags();
-// Everything outside the selection, or, without one, the G1 boundary set
-// of the energy's convention (--fixed_rings).
-std::vector<char> FixedVerticesFromFlags(const TriangleMesh& mesh,
-                                         const MeshTopology& topology,
-                                         const EnergyOptions& options);
-
 // Prints the result's energy keys and the termination as one JSON line on
 // stdout; returns the exit status (130 when interrupted, else 0).
 int PrintOutcome(const std::string& output, const TriangleMesh& result,
