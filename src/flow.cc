@@ -224,7 +224,7 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
   if (summary.termination == Termination::kInterrupted && options.checkpoint) {
     options.checkpoint(state, *positions);
   }
-  if ((summary.termination == Termination::kNone)) {
+  if (summary.termination == Termination::kNone) {
     summary.termination = Termination::kNoConvergence;
     summary.message =
         "completed " + std::to_string(rules.max_iterations) + " steps";

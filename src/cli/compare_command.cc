@@ -18,7 +18,6 @@
 #include "willmore/solver_comparison.h"
 #include "willmore/topology.h"
 
-DECLARE_double(relative_dt);
 WILLMORE_FLAG(
     string, solvers,
     "preconditioned-lbfgs,preconditioned-ncg,semi-implicit,backward-euler,lm,"

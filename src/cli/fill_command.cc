@@ -15,7 +15,6 @@
 #include "willmore/topology.h"
 #include "willmore/vertex_selection.h"
 
-DECLARE_double(relative_dt);
 WILLMORE_FLAG(int32, max_hole_edges, 0, kFillCommand,
               "Only holes with at most this many boundary edges "
               "(0: no limit).");

@@ -19,13 +19,6 @@
 #include "willmore/vertex_constraints.h"
 #include "willmore/vertex_selection.h"
 
-WILLMORE_FLAG(
-    double, relative_dt, 2.0,
-    kMinimizeCommand | kRestoreCommand | kFillCommand | kCompareCommand,
-    "The first time step of the semi-implicit "
-    "scheme's adaptive flow to a steady state, in units of the squared "
-    "mean edge length (so that results scale with the mesh).");
-
 WILLMORE_FLAG(bool, along_normals, true, kRestoreCommand,
               "From the uniform bi-Laplacian fair of the region, "
               "minimise W with each free vertex moving along its normal (the "

@@ -43,6 +43,12 @@ WILLMORE_FLAG(string, semi_implicit_solver, "ldlt",
 WILLMORE_FLAG(int32, max_iterations, 200,
               kSelectingCommands | kMinimizeCommand | kFillCommand,
               "Iteration limit.");
+WILLMORE_FLAG(
+    double, relative_dt, 2.0,
+    kMinimizeCommand | kRestoreCommand | kFillCommand | kCompareCommand,
+    "The first time step of the semi-implicit "
+    "scheme's adaptive flow to a steady state, in units of the squared "
+    "mean edge length (so that results scale with the mesh).");
 WILLMORE_FLAG(int32, num_threads, 0, kEveryCommand & ~kEnergyCommand,
               "Threads for Ceres (0: the hardware's).");
 WILLMORE_FLAG(int32, fixed_rings, 1,
