@@ -80,6 +80,7 @@ add_library(willmore_energy
   src/vertex_selection.cc
   src/mesh_measures.cc
   src/mesh_distance.cc
+  src/hole_filling.cc
 )
 target_include_directories(willmore_energy
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -104,7 +105,6 @@ add_library(willmore_core
   src/nested_dissection.cc
   src/flow.cc
   src/flow_checkpoint.cc
-  src/hole_filling.cc
   src/fill_holes.cc
   src/gradient_equations.cc
   src/mean_curvature_flow.cc

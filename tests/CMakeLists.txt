@@ -45,7 +45,8 @@ willmore_tests(willmore_energy_tests LABEL energy SOURCES
   willmore_energy_test.cc
   topology_test.cc
   mesh_io_test.cc
-  json_writer_test.cc)
+  json_writer_test.cc
+  hole_filling_test.cc)
 willmore_tests(willmore_tests LIBRARIES willmore_core willmore_cli SOURCES
   linearized_operator_test.cc
   cost_functions_test.cc
@@ -56,7 +57,7 @@ willmore_tests(willmore_tests LIBRARIES willmore_core willmore_cli SOURCES
   solve_region_test.cc
   willmore_api_test.cc
   evolver_format_test.cc
-  hole_filling_test.cc
+  fill_holes_test.cc
   bilaplace_preconditioner_test.cc
   cli_test.cc
   cli_front_end_test.cc)

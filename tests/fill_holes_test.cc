@@ -1,0 +1,195 @@
+// Hole filling as a whole (FillHoles): the triangulation, the refinement
+// and the Willmore fairing with G1 continuity, on holes whose true surface
+// is known (a sphere), and the outer border that stays open.
+#include "willmore/fill_holes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_util.h"
+#include "willmore/mesh_distance.h"
+#include "willmore/mesh_measures.h"
+#include "willmore/mesh_validation.h"
+#include "willmore/shapes.h"
+#include "willmore/topology.h"
+
+namespace willmore {
+namespace {
+
+constexpr double kSphereRadius = 1.2;
+
+// The loop with `edges` edges.
+int LoopWithEdges(const MeshTopology& topology, int edges) {
+  for (int l = 0; l < topology.num_boundary_loops(); ++l) {
+    if (static_cast<int>(topology.boundary_loops[l].size()) == edges) return l;
+  }
+  return -1;
+}
+
+// Throws unless the mesh passes the same validation as every input.
+void Validate(const TriangleMesh& mesh) { CheckTriangleMesh(mesh, "filled"); }
+
+// Largest distance of the new vertices from the sphere the surface lies on.
+double LargestSphereDistance(const FillResult& result) {
+  const Eigen::Vector3d centre(0, 0,
+                               -std::sqrt(kSphereRadius * kSphereRadius - 1));
+  double largest = 0;
+  for (int v = 0; v < result.mesh.num_vertices(); ++v) {
+    if (!result.new_vertex[v]) continue;
+    largest = std::max(largest,
+                       std::abs((result.mesh.positions.col(v) - centre).norm() -
+                                kSphereRadius));
+  }
+  return largest;
+}
+
+FillOptions QuietOptions() {
+  FillOptions options;
+  options.rules.max_iterations = 500;
+  return options;
+}
+
+TEST(FillHolesTest, SixSidedHoleInASphereIsFilledG1AndOnTheSphere) {
+  const TriangleMesh mesh = SphericalHexagon(12, 5, kSphereRadius);
+  const MeshTopology topology = BuildTopology(mesh);
+  const int hole = LoopWithEdges(topology, 30);
+  ASSERT_GE(hole, 0);
+  FillOptions options = QuietOptions();
+  options.fair = false;
+  const FillResult start = FillHoles(mesh, topology, {hole}, options);
+  options.fair = true;
+  const FillResult fair = FillHoles(mesh, topology, {hole}, options);
+  EXPECT_NO_THROW(Validate(fair.mesh));
+  // The patch on the sphere has W = 0 (a round sphere's vertex stars are
+  // inscribed in it): the fairing drives the start's W (0.024) to roundoff,
+  // which keeping the best iterate alone could not do.
+  EXPECT_GT(fair.fairing.initial_W, 1e-3);
+  EXPECT_LT(fair.fairing.final_W, 1e-9);
+  // The round sphere is a Willmore surface: the fairing finds it, where the
+  // bi-Laplace start sags (the hole's cap rises 0.085 above its border).
+  const double start_error = LargestSphereDistance(start);
+  const double fair_error = LargestSphereDistance(fair);
+  EXPECT_GT(start_error, 5e-3);
+  EXPECT_LT(fair_error, 0.25 * start_error);
+  EXPECT_LT(fair_error, 2e-3);
+  // G1: the dihedral angles across the border match those around it
+  // (0.07 rad on this lattice); the bare flat triangulation kinks by the
+  // cap's slope.
+  TriangleMesh flat = mesh;
+  TriangulateHoles(topology, {hole}, &flat);
+  const double flat_jump =
+      LargestDihedralJump(topology, hole, flat, BuildTopology(flat));
+  const double fair_jump =
+      LargestDihedralJump(topology, hole, fair.mesh, BuildTopology(fair.mesh));
+  EXPECT_GT(flat_jump, 0.2);
+  EXPECT_LT(fair_jump, 0.1 * flat_jump);
+  RecordProperty("start_error", std::to_string(start_error));
+  RecordProperty("fair_error", std::to_string(fair_error));
+  RecordProperty("flat_jump", std::to_string(flat_jump));
+  RecordProperty("largest_dihedral_jump", std::to_string(fair_jump));
+  RecordProperty("new_vertices",
+                 std::to_string(fair.patches[0].new_vertices.size()));
+  RecordProperty("iterations", std::to_string(fair.fairing.trace.size()));
+}
+
+// The projected icosphere of 4 levels without its cap z > 0.6 (every
+// triangle with a corner above it removed).
+TriangleMesh SphereWithCapCut() {
+  const TriangleMesh sphere = Icosphere(4);
+  std::vector<char> remove(sphere.num_triangles(), 0);
+  for (int t = 0; t < sphere.num_triangles(); ++t) {
+    for (int s = 0; s < 3; ++s)
+      remove[t] |= sphere.positions(2, sphere.triangles(s, t)) > 0.6;
+  }
+  return RemoveTriangles(sphere, remove);
+}
+
+TEST(FillHolesTest, WillmoreFillIsCloserToTheSphereThanBiLaplace) {
+  // A cap cut from a projected icosphere: the distances to the true
+  // surface (the unit sphere, measured against a finer icosphere).
+  const TriangleMesh cut = SphereWithCapCut();
+  const MeshTopology topology = BuildTopology(cut);
+  ASSERT_EQ(topology.num_boundary_loops(), 1);
+  FillOptions options = QuietOptions();
+  options.fair = false;
+  const FillResult start = FillHoles(cut, topology, {0}, options);
+  options.fair = true;
+  const FillResult fair = FillHoles(cut, topology, {0}, options);
+  const TriangleMesh truth = Icosphere(6);
+  const SurfaceDistance distance(truth);
+  const DistanceStatistics start_distance =
+      TriangleDistances(start.mesh, AddedTriangles(start.mesh, cut), distance);
+  const DistanceStatistics fair_distance =
+      TriangleDistances(fair.mesh, AddedTriangles(fair.mesh, cut), distance);
+  EXPECT_EQ(AddedTriangles(fair.mesh, cut).size(),
+            static_cast<size_t>(fair.patches[0].num_triangles));
+  EXPECT_LT(fair_distance.mean, 0.5 * start_distance.mean);
+  EXPECT_LT(fair_distance.max, 0.5 * start_distance.max);
+  RecordProperty("start_mean", std::to_string(start_distance.mean));
+  RecordProperty("start_max", std::to_string(start_distance.max));
+  RecordProperty("fair_mean", std::to_string(fair_distance.mean));
+  RecordProperty("fair_max", std::to_string(fair_distance.max));
+}
+
+// Fairing along the normals from the bi-Laplace start: the same cap comes
+// at least twofold closer to the sphere than the start, the solve ends on
+// its tolerance, and no patch triangle degenerates.
+TEST(FillHolesTest, FairingAlongTheNormalsConvergesCloseToTheSphere) {
+  const TriangleMesh cut = SphereWithCapCut();
+  const MeshTopology topology = BuildTopology(cut);
+  FillOptions options = QuietOptions();
+  options.fair = false;
+  const FillResult start = FillHoles(cut, topology, {0}, options);
+  options.fair = true;
+  options.along_normals = true;
+  const FillResult fair = FillHoles(cut, topology, {0}, options);
+  EXPECT_EQ(fair.fairing.termination, Termination::kConvergence)
+      << fair.fairing.message;
+  const TriangleMesh truth = Icosphere(6);  // SurfaceDistance keeps a reference
+  const SurfaceDistance distance(truth);
+  const DistanceStatistics start_distance =
+      TriangleDistances(start.mesh, AddedTriangles(start.mesh, cut), distance);
+  const DistanceStatistics fair_distance =
+      TriangleDistances(fair.mesh, AddedTriangles(fair.mesh, cut), distance);
+  EXPECT_LT(fair_distance.mean, 0.5 * start_distance.mean);
+  // Over the patch's triangles alone.
+  const std::vector<int> added = AddedTriangles(fair.mesh, cut);
+  Eigen::Matrix3Xi patch(3, added.size());
+  for (size_t k = 0; k < added.size(); ++k)
+    patch.col(k) = fair.mesh.triangles.col(added[k]);
+  const double smallest = SmallestTriangleAngle(fair.mesh.positions, patch);
+  EXPECT_GT(smallest * 180 / M_PI, 15);
+}
+
+// The outer border of an open surface against a hole in a closed one.
+TEST(FindOuterBorderTest, BordersSpanTheSurfaceHolesDoNot) {
+  // A spherical patch with a hole: its outer border spans almost all of it.
+  const TriangleMesh patch = SphericalHexagon(12, 5, 1.2);
+  const MeshTopology patch_topology = BuildTopology(patch);
+  double spanned = 0;
+  const int border = FindOuterBorder(patch, patch_topology, 0.4, &spanned);
+  ASSERT_GE(border, 0);
+  EXPECT_EQ(patch_topology.boundary_loops[border].size(), 72u);
+  EXPECT_GT(spanned, 0.9);
+  // A cap z > 0.6 cut from the unit sphere: the hole spans 0.64 pi of the
+  // remaining 4 pi - 0.8 pi, about 0.2.
+  const TriangleMesh sphere = Icosphere(3);
+  std::vector<char> remove(sphere.num_triangles(), 0);
+  for (int f = 0; f < sphere.num_triangles(); ++f) {
+    bool above = true;
+    for (int c = 0; c < 3; ++c)
+      above = above && sphere.positions(2, sphere.triangles(c, f)) > 0.6;
+    remove[f] = above;
+  }
+  const TriangleMesh holed = RemoveTriangles(sphere, remove);
+  const MeshTopology holed_topology = BuildTopology(holed);
+  ASSERT_EQ(holed_topology.num_boundary_loops(), 1);
+  EXPECT_EQ(FindOuterBorder(holed, holed_topology, 0.4, &spanned), -1);
+  EXPECT_NEAR(spanned, 0.64 / 3.2, 0.05);
+  // A closed mesh has none.
+  EXPECT_EQ(FindOuterBorder(sphere, BuildTopology(sphere)), -1);
+}
+
+}  // namespace
+}  // namespace willmore
