@@ -19,13 +19,7 @@ namespace {
 
 constexpr double kSphereRadius = 1.2;
 
-// The loop with `edges` edges.
-int LoopWithEdges(const MeshTopology& topology, int edges) {
-  for (int l = 0; l < topology.num_boundary_loops(); ++l) {
-    if (static_cast<int>(topology.boundary_loops[l].size()) == edges) return l;
-  }
-  return -1;
-}
+using testing::LoopWithEdges;
 
 // Throws unless the mesh passes the same validation as every input.
 void Validate(const TriangleMesh& mesh) { CheckTriangleMesh(mesh, "filled"); }

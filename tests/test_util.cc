@@ -48,6 +48,13 @@ TriangleMesh CloseLoopsWithVertex(const TriangleMesh& mesh,
   return closed;
 }
 
+int LoopWithEdges(const MeshTopology& topology, int edges) {
+  for (int l = 0; l < topology.num_boundary_loops(); ++l) {
+    if (static_cast<int>(topology.boundary_loops[l].size()) == edges) return l;
+  }
+  return -1;
+}
+
 std::string MakeTemporaryFolder() {
   const char* base = std::getenv("TMPDIR");
   std::string pattern =

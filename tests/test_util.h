@@ -7,6 +7,7 @@
 #include <string>
 
 #include "willmore/mesh.h"
+#include "willmore/topology.h"
 
 namespace willmore {
 namespace testing {
@@ -19,6 +20,9 @@ Eigen::VectorXd CentralDifferences(
 // Closes every boundary loop with one cone vertex at `apex`.
 TriangleMesh CloseLoopsWithVertex(const TriangleMesh& mesh,
                                   const Eigen::Vector3d& apex);
+
+// The first boundary loop with `edges` edges, or -1.
+int LoopWithEdges(const MeshTopology& topology, int edges);
 
 // A fresh empty folder under the test temporary directory.
 std::string MakeTemporaryFolder();
