@@ -32,24 +32,32 @@ int NumSelectionFlagsGiven() {
 
 bool SelectionFlagGiven() { return NumSelectionFlagsGiven() > 0; }
 
+namespace {
+
+// --free_sphere as (x, y, z, r); refuses anything else.
+Eigen::Vector4d FreeSphereFromFlag() {
+  std::stringstream stream(FLAGS_free_sphere);
+  char comma[3];
+  Eigen::Vector4d sphere;
+  if (!(stream >> sphere[0] >> comma[0] >> sphere[1] >> comma[1] >> sphere[2] >>
+        comma[2] >> sphere[3]) ||
+      comma[0] != ',' || comma[1] != ',' || comma[2] != ',' ||
+      !(sphere[3] > 0) || !stream.eof()) {
+    throw UsageError("--free_sphere must be x,y,z,r with r > 0, not '" +
+                     FLAGS_free_sphere + "'");
+  }
+  return sphere;
+}
+
+}  // namespace
+
 void CheckSelectionFlags() {
   if (NumSelectionFlagsGiven() > 1) {
     throw UsageError(
         "give at most one of --free_vertices, --free_faces, --free_sphere "
         "and --free_property");
   }
-  if (!FLAGS_free_sphere.empty()) {
-    std::stringstream stream(FLAGS_free_sphere);
-    char comma[3];
-    Eigen::Vector4d sphere;
-    if (!(stream >> sphere[0] >> comma[0] >> sphere[1] >> comma[1] >>
-          sphere[2] >> comma[2] >> sphere[3]) ||
-        comma[0] != ',' || comma[1] != ',' || comma[2] != ',' ||
-        !(sphere[3] > 0) || !stream.eof()) {
-      throw UsageError("--free_sphere must be x,y,z,r with r > 0, not '" +
-                       FLAGS_free_sphere + "'");
-    }
-  }
+  if (!FLAGS_free_sphere.empty()) FreeSphereFromFlag();
 }
 
 std::vector<char> FixedVerticesFromFlags(const TriangleMesh& mesh,
@@ -63,11 +71,7 @@ std::vector<char> FixedVerticesFromFlags(const TriangleMesh& mesh,
   } else if (!FLAGS_free_faces.empty()) {
     free = FreeFaceVerticesFromFile(FLAGS_free_faces, mesh);
   } else if (!FLAGS_free_sphere.empty()) {
-    std::stringstream stream(FLAGS_free_sphere);
-    char comma;
-    Eigen::Vector4d sphere;
-    stream >> sphere[0] >> comma >> sphere[1] >> comma >> sphere[2] >> comma >>
-        sphere[3];
+    const Eigen::Vector4d sphere = FreeSphereFromFlag();
     free = FreeVerticesInSphere(mesh, sphere.head<3>(), sphere[3]);
   } else {
     try {
