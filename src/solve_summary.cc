@@ -118,7 +118,6 @@ bool ProgressTracker::Record(int iteration, const Eigen::Matrix3Xd& positions,
   if (rules_.on_progress) {
     ProgressUpdate update;
     update.record = record;
-    update.max_iterations = rules_.max_iterations;
     const double per_iteration =
         iteration > 0 ? record.wall_time / iteration : 0;
     update.seconds_left =

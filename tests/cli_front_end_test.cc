@@ -113,7 +113,6 @@ ProgressUpdate Update(int iteration, double W) {
   update.record.W = W;
   update.record.gradient_norm = 0.5;
   update.record.step = 1;
-  update.max_iterations = 100;
   return update;
 }
 

@@ -63,7 +63,6 @@ struct SolveSummary {
 // What StoppingRules::on_progress hears after each record.
 struct ProgressUpdate {
   IterationRecord record;  // the iteration, W, |grad W|, step and time
-  int max_iterations = 0;
   // The time the remaining iterations would take at the pace so far: an
   // upper bound, since most solves stop early.
   double seconds_left = 0;
