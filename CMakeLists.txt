@@ -79,6 +79,7 @@ add_library(willmore_energy
   src/vertex_constraints.cc
   src/vertex_selection.cc
   src/mesh_measures.cc
+  src/surface_constraints.cc
   src/mesh_distance.cc
   src/hole_filling.cc
 )
@@ -140,6 +141,7 @@ add_library(willmore_cli STATIC
   src/cli/common_flags.cc
   src/cli/solve_flags.cc
   src/cli/selection_flags.cc
+  src/cli/constraint_flags.cc
   src/cli/progress_display.cc
   src/cli/minimize_command.cc
   src/cli/flow_command.cc

@@ -39,20 +39,32 @@ class TrackingCallback : public ceres::IterationCallback {
         gradient_is_W_(gradient_is_W),
         known_(std::move(known)) {}
 
+  // A solve run in rounds (the constrained gradient solvers restart from
+  // the projected state) numbers its records on from `offset`, and skips
+  // each later round's iteration 0, the state the round before ended in.
+  void StartRound(int offset) {
+    offset_ = offset;
+    skip_start_ = true;
+  }
+  int last_iteration() const { return last_iteration_; }
+
   ceres::CallbackReturnType operator()(
       const ceres::IterationSummary& s) override {
+    if (skip_start_ && s.iteration == 0) return ceres::SOLVER_CONTINUE;
+    last_iteration_ = offset_ + s.iteration;
     if (sync_) sync_();
     const double step = s.step_size > 0 ? s.step_size : s.trust_region_radius;
     const bool accepted = s.iteration == 0 || s.step_is_successful;
     double known[2] = {s.cost, s.gradient_norm};
     if (known_ && known_(known)) {
-      return tracker_->Record(s.iteration, *positions_, step, accepted, known)
+      return tracker_->Record(last_iteration_, *positions_, step, accepted,
+                              known)
                  ? ceres::SOLVER_CONTINUE
                  : ceres::SOLVER_TERMINATE_SUCCESSFULLY;
     }
     // Ceres' cost is W up to a constant, so its gradient is W's (over the
     // free vertices); W itself is recomputed from the positions.
-    return tracker_->Record(s.iteration, *positions_, step, accepted,
+    return tracker_->Record(last_iteration_, *positions_, step, accepted,
                             cost_is_W_ ? known : nullptr,
                             gradient_is_W_ ? &s.gradient_norm : nullptr)
                ? ceres::SOLVER_CONTINUE
@@ -66,6 +78,9 @@ class TrackingCallback : public ceres::IterationCallback {
   bool cost_is_W_;
   bool gradient_is_W_;
   std::function<bool(double* known)> known_;
+  int offset_ = 0;
+  bool skip_start_ = false;
+  int last_iteration_ = 0;
 };
 
 // The thread count for `requested` (0: the hardware's).

@@ -52,6 +52,18 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
       options.integrator == Integrator::kForwardEuler) {
     stepper = std::make_unique<SemiImplicitStepper>(
         energy, fixed, options.solver.semi_implicit_solver);
+    if (options.constraints) {
+      const ConstraintProjector* constraints = options.constraints;
+      stepper->set_gradient_filter(
+          [constraints](const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd* g) {
+            constraints->ProjectGradient(x, g);
+          });
+    }
+  }
+  if (options.constraints && !options.constraints->Project(positions)) {
+    throw SolverError(
+        "the prescribed area and volume could not be reached from the input "
+        "by projection (50 Gauss-Newton steps)");
   }
   // The preconditioned gradient flow: A factorised once.
   std::vector<int> free_vertices;
@@ -125,6 +137,8 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
       case Integrator::kPreconditionedGradient: {
         Eigen::Matrix3Xd gradient;
         energy.Evaluate(*positions, &gradient);
+        if (options.constraints)
+          options.constraints->ProjectGradient(*positions, &gradient);
         const int n = static_cast<int>(free_vertices.size());
         Eigen::MatrixXd g(n, 3);
         for (int i = 0; i < n; ++i)
@@ -143,7 +157,7 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
         // With nothing held, each step keeps the centroid and size: W is
         // invariant under similarities, so this only stops a drift along
         // them.
-        if (n == positions->cols())
+        if (n == positions->cols() && !options.constraints)
           MatchCentroidAndSize(*positions, &candidate);
         break;
       }
@@ -165,6 +179,9 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
         break;
       }
     }
+    // Back onto the constraints; a step that cannot be projected fails.
+    if (ok && options.constraints)
+      ok = candidate.allFinite() && options.constraints->Project(&candidate);
     const double candidate_W = ok ? energy.Evaluate(candidate)
                                   : std::numeric_limits<double>::infinity();
     ok = ok && std::isfinite(candidate_W) && candidate.allFinite();
@@ -230,6 +247,11 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
         "completed " + std::to_string(rules.max_iterations) + " steps";
   }
   tracker.Finish(positions);
+  if (options.constraints) {
+    Eigen::Matrix3Xd gradient;
+    energy.Evaluate(*positions, &gradient);
+    summary.constraints = options.constraints->Report(*positions, gradient);
+  }
   return summary;
 }
 

@@ -21,17 +21,72 @@
 namespace willmore {
 namespace {
 
+// Projects `positions` onto `constraints` (if any) and sets *drift to the
+// root-mean-square distance the free vertices moved; false if the
+// projection failed.
+bool ProjectAndMeasureDrift(const ConstraintProjector* constraints,
+                            const std::vector<int>& free_vertices,
+                            Eigen::Matrix3Xd* positions, double* drift) {
+  *drift = 0;
+  if (!constraints) return true;
+  Eigen::Matrix3Xd before(3, free_vertices.size());
+  for (size_t i = 0; i < free_vertices.size(); ++i)
+    before.col(i) = positions->col(free_vertices[i]);
+  // A trial point that 8 steps cannot bring back is refused, and the line
+  // search shortens its step.
+  if (!constraints->Project(positions, 1e-14, 20)) return false;
+  double squared = 0;
+  for (size_t i = 0; i < free_vertices.size(); ++i)
+    squared += (positions->col(free_vertices[i]) - before.col(i)).squaredNorm();
+  *drift = free_vertices.empty()
+               ? 0
+               : std::sqrt(squared / static_cast<double>(free_vertices.size()));
+  return true;
+}
+
+// Ends a round of a constrained gradient-problem solve once its parameters
+// x have drifted from their projection P(x) by more than `limit` (root mean
+// square a vertex).  The solver minimises W(P(x)) with the gradient's
+// tangential part, which is W(P(x))'s gradient only on the constraint set:
+// left alone, x drifts along the normals (by 0.04 edge lengths a vertex on
+// the oblate 642-vertex spheroid) until the line search finds no descent.
+// The next round starts from P(x).
+class DriftCallback : public ceres::IterationCallback {
+ public:
+  DriftCallback(std::function<double()> drift, double limit)
+      : drift_(std::move(drift)), limit_(limit) {}
+  ceres::CallbackReturnType operator()(
+      const ceres::IterationSummary&) override {
+    if (drift_() <= limit_) return ceres::SOLVER_CONTINUE;
+    drifted_ = true;
+    return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+  }
+  bool drifted() const { return drifted_; }
+  void Reset() { drifted_ = false; }
+
+ private:
+  std::function<double()> drift_;
+  double limit_;
+  bool drifted_ = false;
+};
+
 // W and its gradient over the free vertices' coordinates.
 class FreeVertexEnergy : public ceres::FirstOrderFunction {
  public:
   FreeVertexEnergy(const WillmoreEnergy& energy, std::vector<int> free_vertices,
-                   const Eigen::Matrix3Xd& positions)
-      : energy_(energy), free_(std::move(free_vertices)), scratch_(positions) {}
+                   const Eigen::Matrix3Xd& positions,
+                   const ConstraintProjector* constraints)
+      : energy_(energy),
+        free_(std::move(free_vertices)),
+        constraints_(constraints),
+        scratch_(positions) {}
 
   bool Evaluate(const double* parameters, double* cost,
                 double* gradient) const override {
-    Scatter(parameters, &scratch_);
+    if (!Scatter(parameters, &scratch_)) return false;
     *cost = energy_.Evaluate(scratch_, gradient ? &gradient_ : nullptr);
+    if (gradient && constraints_)
+      constraints_->ProjectGradient(scratch_, &gradient_);
     if (gradient) {
       for (size_t i = 0; i < free_.size(); ++i) {
         for (int c = 0; c < 3; ++c)
@@ -44,16 +99,23 @@ class FreeVertexEnergy : public ceres::FirstOrderFunction {
     return 3 * static_cast<int>(free_.size());
   }
 
-  void Scatter(const double* parameters, Eigen::Matrix3Xd* positions) const {
+  // Under constraints, the positions are those of the parameters projected
+  // onto the constraint set: the function minimised is W(P(x)); false if
+  // the projection failed.
+  bool Scatter(const double* parameters, Eigen::Matrix3Xd* positions) const {
     for (size_t i = 0; i < free_.size(); ++i) {
       for (int c = 0; c < 3; ++c)
         (*positions)(c, free_[i]) = parameters[3 * i + c];
     }
+    return ProjectAndMeasureDrift(constraints_, free_, positions, &drift_);
   }
+  double drift() const { return drift_; }
 
  private:
   const WillmoreEnergy& energy_;
   std::vector<int> free_;
+  const ConstraintProjector* constraints_;
+  mutable double drift_ = 0;
   mutable Eigen::Matrix3Xd scratch_;
   mutable Eigen::Matrix3Xd gradient_;  // kept to avoid reallocation
 };
@@ -65,16 +127,20 @@ class PreconditionedEnergy : public ceres::FirstOrderFunction {
   PreconditionedEnergy(const WillmoreEnergy& energy,
                        std::vector<int> free_vertices,
                        const Eigen::Matrix3Xd& positions,
-                       const BiLaplacePreconditioner* preconditioner)
+                       const BiLaplacePreconditioner* preconditioner,
+                       const ConstraintProjector* constraints)
       : energy_(energy),
         free_(std::move(free_vertices)),
         preconditioner_(preconditioner),
+        constraints_(constraints),
         scratch_(positions) {}
 
   bool Evaluate(const double* parameters, double* cost,
                 double* gradient) const override {
-    Scatter(parameters, &scratch_);
+    if (!Scatter(parameters, &scratch_)) return false;
     *cost = energy_.Evaluate(scratch_, gradient ? &gradient_ : nullptr);
+    if (gradient && constraints_)
+      constraints_->ProjectGradient(scratch_, &gradient_);
     if (gradient) {
       const int n = static_cast<int>(free_.size());
       Eigen::MatrixXd g(n, 3);
@@ -115,8 +181,9 @@ class PreconditionedEnergy : public ceres::FirstOrderFunction {
         preconditioner_->ToPreconditioned(x);
   }
   // x from y: a solve with the preconditioner, skipped when `parameters`
-  // are those of the last scatter (the callback after an evaluation).
-  void Scatter(const double* parameters, Eigen::Matrix3Xd* positions) const {
+  // are those of the last scatter (the callback after an evaluation); under
+  // constraints, projected onto them (false if that failed).
+  bool Scatter(const double* parameters, Eigen::Matrix3Xd* positions) const {
     const int n = static_cast<int>(free_.size());
     if (scattered_parameters_.size() != static_cast<size_t>(3 * n) ||
         !std::equal(scattered_parameters_.begin(), scattered_parameters_.end(),
@@ -127,12 +194,16 @@ class PreconditionedEnergy : public ceres::FirstOrderFunction {
     }
     for (int i = 0; i < n; ++i)
       positions->col(free_[i]) = scattered_x_.row(i).transpose();
+    return ProjectAndMeasureDrift(constraints_, free_, positions, &drift_);
   }
+  double drift() const { return drift_; }
 
  private:
   const WillmoreEnergy& energy_;
   std::vector<int> free_;
   const BiLaplacePreconditioner* preconditioner_;
+  const ConstraintProjector* constraints_;
+  mutable double drift_ = 0;
   mutable Eigen::Matrix3Xd scratch_;
   mutable Eigen::Matrix3Xd gradient_;
   mutable std::vector<double> scattered_parameters_, known_parameters_;
@@ -151,11 +222,51 @@ SolverKind AutomaticSolver(const WillmoreEnergy& energy,
   return smooth_closed ? SolverKind::kPreconditionedLbfgs : SolverKind::kDogleg;
 }
 
+bool SolverTakesConstraints(SolverKind kind) {
+  return kind == SolverKind::kSemiImplicit ||
+         kind == SolverKind::kGradientLbfgs ||
+         kind == SolverKind::kGradientNcg ||
+         kind == SolverKind::kPreconditionedLbfgs ||
+         kind == SolverKind::kPreconditionedNcg;
+}
+
+namespace {
+
+// The constraint report of the result at `positions`.
+void ReportConstraints(const WillmoreEnergy& energy,
+                       const ConstraintProjector& constraints,
+                       const Eigen::Matrix3Xd& positions,
+                       SolveSummary* summary) {
+  Eigen::Matrix3Xd gradient;
+  energy.Evaluate(positions, &gradient);
+  summary->constraints = constraints.Report(positions, gradient);
+}
+
+}  // namespace
+
 SolveSummary Minimize(const WillmoreEnergy& energy,
                       const std::vector<char>& fixed,
                       const SolverOptions& options, const StoppingRules& rules,
-                      Eigen::Matrix3Xd* positions) {
+                      Eigen::Matrix3Xd* positions,
+                      const ConstraintProjector* constraints) {
   SolveSummary summary;
+  if (constraints && constraints->targets().empty()) constraints = nullptr;
+  if (constraints) {
+    if (!SolverTakesConstraints(options.solver)) {
+      throw OptionsError(
+          "area and volume constraints are held by semi-implicit, "
+          "gradient-lbfgs, gradient-ncg, preconditioned-lbfgs and "
+          "preconditioned-ncg, not by " +
+          SolverName(options.solver) +
+          " (a constraint couples every vertex: its normal equations would be "
+          "dense)");
+    }
+    if (!constraints->Project(positions)) {
+      throw SolverError(
+          "the prescribed area and volume could not be reached from the "
+          "input by projection (50 Gauss-Newton steps)");
+    }
+  }
   if (options.solver == SolverKind::kSemiImplicit) {
     FlowOptions flow;
     flow.integrator = Integrator::kSemiImplicit;
@@ -164,6 +275,7 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
     flow.adaptive_dt = true;
     flow.solver = options;
     flow.steady_state_tolerance = options.function_tolerance;
+    flow.constraints = constraints;
     summary = Flow(energy, fixed, flow, rules, positions);
     MarkStallsAtSingularDiamonds(energy, fixed, options, *positions, &summary);
     return summary;
@@ -221,29 +333,39 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
     std::vector<double> parameters(3 * free_vertices.size());
     ceres::FirstOrderFunction* function = nullptr;
     std::function<void()> scatter;
+    std::function<void()> gather;
     std::function<bool(double*)> known;
+    std::function<double()> drift;
     if (preconditioned) {
       auto* f = new PreconditionedEnergy(energy, free_vertices, *positions,
-                                         preconditioner.get());
-      f->Gather(*positions, parameters.data());
+                                         preconditioner.get(), constraints);
+      gather = [f, &parameters, positions] {
+        f->Gather(*positions, parameters.data());
+      };
       scatter = [f, &parameters, positions] {
         f->Scatter(parameters.data(), positions);
       };
       known = [f, &parameters](double* values) {
         return f->Known(parameters.data(), values);
       };
+      drift = [f] { return f->drift(); };
       function = f;
     } else {
-      auto* f = new FreeVertexEnergy(energy, free_vertices, *positions);
-      for (size_t i = 0; i < free_vertices.size(); ++i) {
-        for (int c = 0; c < 3; ++c)
-          parameters[3 * i + c] = (*positions)(c, free_vertices[i]);
-      }
+      auto* f =
+          new FreeVertexEnergy(energy, free_vertices, *positions, constraints);
+      gather = [&free_vertices, &parameters, positions] {
+        for (size_t i = 0; i < free_vertices.size(); ++i) {
+          for (int c = 0; c < 3; ++c)
+            parameters[3 * i + c] = (*positions)(c, free_vertices[i]);
+        }
+      };
       scatter = [f, &parameters, positions] {
         f->Scatter(parameters.data(), positions);
       };
+      drift = [f] { return f->drift(); };
       function = f;
     }
+    gather();
     ceres::GradientProblem problem(function);
     ceres::GradientProblemSolver::Options o;
     o.line_search_direction_type =
@@ -257,17 +379,41 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
     o.parameter_tolerance = 1e-14;
     o.logging_type = ceres::SILENT;
     o.update_state_every_iteration = true;
+    // Under constraints Ceres' gradient is grad W's tangential part, which
+    // the trace reports as |grad W| (it vanishes at a constrained critical
+    // point).
     TrackingCallback callback(&tracker, positions, scatter,
                               /*cost_is_W=*/false,
                               /*gradient_is_W=*/!preconditioned, known);
     o.callbacks.push_back(&callback);
+    // Under constraints, rounds that restart from the projected state when
+    // the parameters drift (DriftCallback); 1e-3 edge lengths a vertex.
+    DriftCallback drift_callback(
+        drift,
+        1e-3 * std::sqrt(MeanInteriorEdgeLengthSquared(energy, *positions)));
+    if (constraints) o.callbacks.push_back(&drift_callback);
     ceres::GradientProblemSolver::Summary s;
-    ceres::Solve(o, problem, parameters.data(), &s);
-    scatter();
-    summary.residual_evaluations = s.num_cost_evaluations;
-    summary.jacobian_evaluations = s.num_gradient_evaluations;
-    summary.evaluation_time = s.cost_evaluation_time_in_seconds +
-                              s.gradient_evaluation_time_in_seconds;
+    for (;;) {
+      drift_callback.Reset();
+      ceres::Solve(o, problem, parameters.data(), &s);
+      scatter();
+      summary.residual_evaluations += s.num_cost_evaluations;
+      summary.jacobian_evaluations += s.num_gradient_evaluations;
+      summary.evaluation_time += s.cost_evaluation_time_in_seconds +
+                                 s.gradient_evaluation_time_in_seconds;
+      const int done = callback.last_iteration();
+      if (!drift_callback.drifted() || done >= rules.max_iterations ||
+          summary.termination != Termination::kNone)
+        break;
+      gather();
+      callback.StartRound(done);
+      o.max_num_iterations = rules.max_iterations - done;
+    }
+    if (drift_callback.drifted() && summary.termination == Termination::kNone) {
+      summary.termination = Termination::kNoConvergence;
+      summary.message =
+          "completed " + std::to_string(rules.max_iterations) + " iterations";
+    }
     SetTermination(s.termination_type, s.message, &summary);
   }
   tracker.Finish(positions);
@@ -276,11 +422,19 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
   // The preconditioned steps drift along W's similarity null space (the
   // noisy 10k sphere grew twelvefold): with nothing held, the result gets
   // back the input's centroid and size.
+  // Under constraints the size is theirs, and only the centroid goes back.
   if (start_positions.cols() > 0) {
-    MatchCentroidAndSize(start_positions, positions);
+    if (constraints) {
+      positions->colwise() += Eigen::Vector3d(start_positions.rowwise().mean() -
+                                              positions->rowwise().mean());
+    } else {
+      MatchCentroidAndSize(start_positions, positions);
+    }
     summary.final_W = energy.Evaluate(*positions);
   }
   MarkStallsAtSingularDiamonds(energy, fixed, options, *positions, &summary);
+  if (constraints)
+    ReportConstraints(energy, *constraints, *positions, &summary);
   return summary;
 }
 

@@ -144,6 +144,7 @@ void SemiImplicitStepper::ExplicitStep(const Eigen::Matrix3Xd& x, double dt,
                                        Eigen::Matrix3Xd* out) {
   Eigen::Matrix3Xd gradient;
   energy_.Evaluate(x, &gradient);
+  if (gradient_filter_) gradient_filter_(x, &gradient);
   *out = x;
   for (int v = 0; v < x.cols(); ++v) {
     if (free_index_[v] >= 0) out->col(v) -= dt * gradient.col(v);
@@ -267,6 +268,7 @@ bool SemiImplicitStepper::Step(const Eigen::Matrix3Xd& x, double dt,
                                Eigen::Matrix3Xd* out, double* linear_time) {
   Eigen::Matrix3Xd gradient;
   energy_.Evaluate(x, &gradient);
+  if (gradient_filter_) gradient_filter_(x, &gradient);
   Assemble(x, dt);
   const Eigen::SparseMatrix<double>& A = system_;
   Eigen::MatrixXd rhs(num_free_, 3);

@@ -6,6 +6,8 @@
 #include <random>
 #include <utility>
 
+#include "willmore/surface_constraints.h"
+
 namespace willmore {
 namespace {
 
@@ -94,6 +96,31 @@ TriangleMesh Icosphere(int levels) {
   TriangleMesh mesh = Icosahedron();
   for (int i = 0; i < levels; ++i) mesh = SubdivideMidpoint(mesh, true);
   return mesh;
+}
+
+TriangleMesh Spheroid(int levels, double reduced_volume, bool oblate) {
+  const TriangleMesh sphere = Icosphere(levels);
+  const auto scaled = [&sphere](double factor) {
+    TriangleMesh mesh = sphere;
+    mesh.positions.row(2) *= factor;
+    return mesh;
+  };
+  const auto reduced = [](const TriangleMesh& mesh) {
+    return ReducedVolume(
+        AreaAndGradient(mesh.positions, mesh.triangles, nullptr),
+        VolumeAndGradient(mesh.positions, mesh.triangles, nullptr));
+  };
+  // v falls monotonically as the factor leaves 1, either way.
+  double near = 1, far = oblate ? 1e-3 : 1e3;
+  for (int i = 0; i < 200 && std::abs(far - near) > 1e-15; ++i) {
+    const double middle = oblate ? (near + far) / 2 : std::sqrt(near * far);
+    if (reduced(scaled(middle)) > reduced_volume) {
+      near = middle;
+    } else {
+      far = middle;
+    }
+  }
+  return scaled((near + far) / 2);
 }
 
 namespace {

@@ -373,7 +373,46 @@ INSTANTIATE_TEST_SUITE_P(
                 "--render_before needs --render"},
         BadCall{"ConfigWithUnknownFlag",
                 "fill --flagfile=$D/bad.flags --output=$D/out.ply",
-                "frobnicate"}),
+                "frobnicate"},
+        // Area and volume constraints (surface_constraints.h).
+        BadCall{"VolumeOnAnOpenMesh",
+                "minimize --input=$D/hexagon.off --output=$D/out.ply "
+                "--fixed_rings=0 --keep_volume",
+                "needs a closed mesh"},
+        BadCall{"NegativeArea",
+                "minimize --input=$D/ico.obj --output=$D/out.ply --area=-1",
+                "--area must be > 0"},
+        BadCall{"ZeroVolume",
+                "flow --input=$D/ico.obj --output=$D/out.ply --volume=0",
+                "--volume must be > 0"},
+        BadCall{"ReducedVolumeAboveOne",
+                "minimize --input=$D/ico.obj --output=$D/out.ply "
+                "--reduced_volume=1.5",
+                "--reduced_volume must lie in (0, 1]"},
+        BadCall{"ReducedVolumeZero",
+                "minimize --input=$D/ico.obj --output=$D/out.ply "
+                "--reduced_volume=0",
+                "--reduced_volume must lie in (0, 1]"},
+        BadCall{"ConstraintsWithAFreeBoundary",
+                "minimize --input=$D/hexagon.off --output=$D/out.ply "
+                "--boundary=free --keep_area",
+                "do not go with --boundary=free"},
+        BadCall{"TwoWaysOfSettingTheVolume",
+                "minimize --input=$D/ico.obj --output=$D/out.ply "
+                "--keep_volume --reduced_volume=0.7",
+                "give at most one"},
+        BadCall{"AreaAndVolumeNoSurfaceHas",
+                "minimize --input=$D/ico.obj --output=$D/out.ply --area=1 "
+                "--volume=10",
+                "exceeds the round sphere's 1"},
+        BadCall{"ConstraintsWithATrustRegion",
+                "minimize --input=$D/ico.obj --output=$D/out.ply "
+                "--keep_volume --solver=lm",
+                "does not hold area or volume constraints"},
+        BadCall{"ConstraintsOnRestore",
+                "restore --input=$D/ico.obj --output=$D/out.ply "
+                "--free_vertices=$D/sel.txt --keep_area",
+                "--keep_area does not apply to 'willmore restore"}),
     [](const ::testing::TestParamInfo<BadCall>& info) {
       return info.param.name;
     });

@@ -21,6 +21,7 @@
 #include "willmore/flow_checkpoint.h"
 #include "willmore/solve_summary.h"
 #include "willmore/solver_options.h"
+#include "willmore/surface_constraints.h"
 
 namespace willmore {
 
@@ -66,6 +67,11 @@ struct FlowOptions {
   // Start from this state (and the positions given to Flow) instead of
   // step 0; rules.max_iterations still counts from step 0.
   const FlowState* resume = nullptr;
+  // Holds the area or volume (surface_constraints.h): each step moves along
+  // the gradient's part tangent to the constraints (the semi-implicit,
+  // forward Euler and preconditioned steps) and its result is projected
+  // back onto them (every integrator), so every iterate meets them.
+  const ConstraintProjector* constraints = nullptr;
 };
 
 // rules.max_iterations is the number of steps (accepted or rejected).

@@ -35,10 +35,23 @@ SolverKind AutomaticSolver(const WillmoreEnergy& energy,
                            const std::vector<char>& fixed,
                            const Eigen::Matrix3Xd& positions);
 
+// With `constraints`, a constrained Willmore surface (surface_constraints.h):
+// the positions are first projected onto the constraint set, and every
+// iterate stays on it.  The semi-implicit flow takes steps along the
+// tangential part of the gradient (flow.h); the gradient-problem solvers
+// (gradient-*, preconditioned-*) minimise W(P(x)), P the projection, with
+// the gradient's tangential part.  The trust regions and Ceres' line
+// searches are refused (OptionsError): a constraint couples every vertex,
+// and their normal equations would be dense.  summary.constraints reports
+// the result's values and multipliers.
 SolveSummary Minimize(const WillmoreEnergy& energy,
                       const std::vector<char>& fixed,
                       const SolverOptions& options, const StoppingRules& rules,
-                      Eigen::Matrix3Xd* positions);
+                      Eigen::Matrix3Xd* positions,
+                      const ConstraintProjector* constraints = nullptr);
+
+// Whether Minimize holds area and volume constraints with `kind`.
+bool SolverTakesConstraints(SolverKind kind);
 
 // A gradient-driven solver can come to rest on cocircular diamonds, where
 // W has a kink, and call it convergence.  Such an ending (W > 0 with

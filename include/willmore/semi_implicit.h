@@ -14,8 +14,10 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
+#include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "willmore/willmore_energy.h"
@@ -60,12 +62,22 @@ class SemiImplicitStepper {
   void ExplicitStep(const Eigen::Matrix3Xd& x, double dt,
                     Eigen::Matrix3Xd* out);
 
+  // Applied to grad W at x before each step (empty: none): the constrained
+  // flow passes the projection onto the constraints' tangent space.
+  void set_gradient_filter(
+      std::function<void(const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd* g)>
+          filter) {
+    gradient_filter_ = std::move(filter);
+  }
+
  private:
   // Writes I/dt + K(x), restricted to the free vertices, into system_'s
   // fixed pattern.
   void Assemble(const Eigen::Matrix3Xd& x, double dt);
 
   const WillmoreEnergy& energy_;
+  std::function<void(const Eigen::Matrix3Xd&, Eigen::Matrix3Xd*)>
+      gradient_filter_;
   std::vector<int> free_index_;  // -1 for fixed vertices
   int num_free_ = 0;
   SemiImplicitLinearSolver solver_;

@@ -28,6 +28,13 @@ TriangleMesh SubdivideMidpoint(const TriangleMesh& mesh,
 // sphere (10 * 4^levels + 2 vertices).
 TriangleMesh Icosphere(int levels);
 
+// Icosphere(levels) scaled along z until its reduced volume
+// 6 sqrt(pi) V / A^(3/2) (surface_constraints.h) is `reduced_volume`, in
+// (0, 1): squashed (oblate, the start of the red blood cell) or stretched
+// (prolate).  The scale is found by bisection on the mesh's own measures,
+// to 1e-12.
+TriangleMesh Spheroid(int levels, double reduced_volume, bool oblate);
+
 // A torus of revolution around the z axis, with centre-line radius R and
 // tube radius r, sampled on the grid of its curvature lines: `num_minor`
 // samples around the tube, `num_major` around the axis.  Each quad (a

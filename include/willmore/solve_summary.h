@@ -12,11 +12,13 @@
 #include <atomic>
 #include <chrono>
 #include <functional>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "willmore/surface_constraints.h"
 #include "willmore/willmore_energy.h"
 
 namespace willmore {
@@ -58,6 +60,9 @@ struct SolveSummary {
   double evaluation_time = 0;
   double linear_solver_time = 0;
   double total_time = 0;
+  // Under area or volume constraints: their values at the result and the
+  // multipliers (pressure and tension).
+  std::optional<ConstraintReport> constraints;
 };
 
 // What StoppingRules::on_progress hears after each record.

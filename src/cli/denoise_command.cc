@@ -7,6 +7,7 @@
 
 #include "command_registry.h"
 #include "common_flags.h"
+#include "constraint_flags.h"
 #include "selection_flags.h"
 #include "solve_flags.h"
 #include "willmore/denoise.h"
@@ -31,9 +32,6 @@ WILLMORE_FLAG(double, tangential_stiffness, 10, kDenoiseCommand,
               "one (inf: along the normals only; 1: isotropic).  W sees "
               "circles, not lengths: weakly held vertices slide and "
               "triangles degenerate.");
-WILLMORE_FLAG(bool, keep_volume, true, kDenoiseCommand,
-              "Rescale a closed mesh with nothing held to its input's "
-              "enclosed volume (W is scale-invariant).");
 
 namespace willmore {
 namespace cli {
@@ -47,7 +45,9 @@ int RunDenoiseCommand() {
   options.discrepancy = FLAGS_discrepancy;
   options.steps = FLAGS_time_steps;
   options.tangential_stiffness = FLAGS_tangential_stiffness;
-  options.keep_volume = FLAGS_keep_volume;
+  // On unless turned off (the flag's default, false, is minimize's and
+  // flow's).
+  options.keep_volume = !WILLMORE_FLAG_GIVEN(keep_volume) || FLAGS_keep_volume;
   if (WILLMORE_FLAG_GIVEN(max_iterations))
     options.max_iterations = FLAGS_max_iterations;
   if (!(FLAGS_scale >= 0) || !std::isfinite(FLAGS_scale))

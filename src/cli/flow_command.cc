@@ -7,6 +7,7 @@
 
 #include "command_registry.h"
 #include "common_flags.h"
+#include "constraint_flags.h"
 #include "solve_flags.h"
 #include "willmore/flow.h"
 #include "willmore/flow_checkpoint.h"
@@ -111,6 +112,12 @@ int RunFlowCommand() {
   if (std::count(fixed.begin(), fixed.end(), 0) == 0) {
     throw UsageError(FLAGS_input + ": no vertex is free to move");
   }
+  // Area and volume constraints, resolved on the input (a resumed flow
+  // holds the input's measures, not the checkpoint's).
+  const SurfaceConstraints targets =
+      ConstraintsFromFlags(input, energy_options);
+  const ConstraintProjector projector(input.triangles, fixed, targets);
+  if (!targets.empty()) flow.constraints = &projector;
   TriangleMesh result = input;
   FlowState resumed;
   if (!FLAGS_resume.empty()) {

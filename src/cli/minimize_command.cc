@@ -8,6 +8,7 @@
 
 #include "command_registry.h"
 #include "common_flags.h"
+#include "constraint_flags.h"
 #include "energy_report.h"
 #include "json_writer.h"
 #include "selection_flags.h"
@@ -72,14 +73,36 @@ int RunMinimization(const std::string& command_name,
   if (std::count(fixed.begin(), fixed.end(), 0) == 0) {
     throw UsageError(FLAGS_input + ": no vertex is free to move");
   }
+  // Area and volume constraints (minimize only): the gradient-problem
+  // solvers and the semi-implicit flow hold them; auto picks
+  // preconditioned-lbfgs.
+  const SurfaceConstraints targets =
+      command_name == "minimize" ? ConstraintsFromFlags(input, energy_options)
+                                 : SurfaceConstraints{};
+  const ConstraintProjector projector(input.triangles, fixed, targets);
+  if (!targets.empty() && !automatic &&
+      !SolverTakesConstraints(solver.solver)) {
+    throw UsageError(
+        "--solver=" + FLAGS_solver +
+        " does not hold area or volume constraints (a constraint "
+        "couples every vertex, and the normal equations would be "
+        "dense); use auto, semi-implicit, gradient-lbfgs, "
+        "gradient-ncg, preconditioned-lbfgs or preconditioned-ncg");
+  }
   if (automatic && !(command_name == "restore" && FLAGS_along_normals)) {
-    solver.solver = AutomaticSolver(energy, fixed, input.positions);
+    solver.solver = targets.empty()
+                        ? AutomaticSolver(energy, fixed, input.positions)
+                        : SolverKind::kPreconditionedLbfgs;
     LOG(INFO) << "--solver=auto chose " << SolverName(solver.solver);
   }
   InstallInterruptHandlers();
   TriangleMesh result = input;
   SolveSummary summary;
-  if (command_name == "restore" && FLAGS_along_normals) {
+  if (!targets.empty()) {
+    // The volume and area are global: the whole mesh is solved.
+    summary =
+        Minimize(energy, fixed, solver, rules, &result.positions, &projector);
+  } else if (command_name == "restore" && FLAGS_along_normals) {
     RestorationOptions restoration;
     restoration.rounds = FLAGS_restore_rounds;
     if (WILLMORE_FLAG_GIVEN(max_iterations))

@@ -7,6 +7,7 @@
 
 #include "command_registry.h"
 #include "common_flags.h"
+#include "constraint_flags.h"
 #include "energy_report.h"
 #include "json_writer.h"
 #include "progress_display.h"
@@ -299,6 +300,7 @@ void WriteResults(const Command& command, const TriangleMesh& input,
     json.Key("restored_best_iterate").Bool(summary.restored_best_iterate);
     json.Key("residual_evaluations").Integer(summary.residual_evaluations);
     json.Key("jacobian_evaluations").Integer(summary.jacobian_evaluations);
+    if (summary.constraints) WriteConstraintReport(*summary.constraints, &json);
     json.Key("timings").BeginObject();
     json.Key("evaluation").Number(summary.evaluation_time);
     json.Key("linear_solve").Number(summary.linear_solver_time);
