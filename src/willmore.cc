@@ -90,6 +90,26 @@ std::vector<char> FixedFrom(const VertexMask& free, const CheckedMesh& checked,
   return fixed;
 }
 
+// The targets of `request` on the checked mesh, refused as the command line
+// refuses them.
+SurfaceConstraints TargetsFor(const ConstraintRequest& request,
+                              const TriangleMesh& mesh,
+                              const EnergyOptions& energy) {
+  if (request.empty()) return {};
+  if (energy.boundary == BoundaryMode::kFree) {
+    throw OptionsError(
+        "area and volume constraints do not go with the free boundary (its "
+        "vertices at infinity have no area or volume)");
+  }
+  const SurfaceConstraints targets = ResolveConstraints(
+      request, AreaAndGradient(mesh.positions, mesh.triangles, nullptr),
+      VolumeAndGradient(mesh.positions, mesh.triangles, nullptr));
+  const std::string refusal =
+      ConstraintRefusal(targets, mesh.positions, mesh.triangles);
+  if (!refusal.empty()) throw InputError("(V, F): " + refusal);
+  return targets;
+}
+
 }  // namespace
 
 Result Minimize(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
@@ -99,13 +119,25 @@ Result Minimize(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
   const WillmoreEnergy energy(checked.topology, options.energy);
   const std::vector<char> fixed =
       FixedFrom(free, checked, options.energy, options.fixed_rings);
+  const SurfaceConstraints targets =
+      TargetsFor(options.constraints, checked.mesh, options.energy);
   SolverOptions solver = options.solver;
-  if (options.automatic_solver)
-    solver.solver = AutomaticSolver(energy, fixed, checked.mesh.positions);
+  if (options.automatic_solver) {
+    solver.solver = targets.empty()
+                        ? AutomaticSolver(energy, fixed, checked.mesh.positions)
+                        : SolverKind::kPreconditionedLbfgs;
+  }
   Eigen::Matrix3Xd x = checked.mesh.positions;
   Result result;
-  result.summary = MinimizeOverFreeRegion(checked.mesh, energy, options.energy,
-                                          fixed, solver, options.rules, &x);
+  if (targets.empty()) {
+    result.summary = MinimizeOverFreeRegion(
+        checked.mesh, energy, options.energy, fixed, solver, options.rules, &x);
+  } else {
+    // The area and volume are global: the whole mesh is solved.
+    const ConstraintProjector projector(checked.mesh.triangles, fixed, targets);
+    result.summary =
+        Minimize(energy, fixed, solver, options.rules, &x, &projector);
+  }
   result.V = x.transpose();
   return result;
 }
@@ -118,9 +150,14 @@ Result Flow(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
   const WillmoreEnergy energy(checked.topology, options.energy);
   const std::vector<char> fixed =
       FixedFrom(free, checked, options.energy, options.fixed_rings);
+  const SurfaceConstraints targets =
+      TargetsFor(options.constraints, checked.mesh, options.energy);
+  const ConstraintProjector projector(checked.mesh.triangles, fixed, targets);
+  FlowOptions flow = options.flow;
+  if (!targets.empty()) flow.constraints = &projector;
   Eigen::Matrix3Xd x = checked.mesh.positions;
   Result result;
-  result.summary = Flow(energy, fixed, options.flow, options.rules, &x);
+  result.summary = Flow(energy, fixed, flow, options.rules, &x);
   result.V = x.transpose();
   return result;
 }

@@ -14,7 +14,7 @@
 // sphere-hole.off    the projected icosphere of 4 levels with the cap
 //                    z > 0.6 cut out (a curved hole with a known truth: the
 //                    unit sphere)
-// oblate-062.off     Icosphere(3) squashed along z to the reduced volume
+// oblate-062.off     Icosphere(4) squashed along z to the reduced volume
 //                    0.62 (the red blood cell's start; configs/rbc.flags)
 // prolate-080.off    Icosphere(3) stretched along z to the reduced volume 0.8
 // sphere41k.obj      the noisy 40,962-vertex sphere of solver_benchmark
@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
         cap[t] |= sphere.positions(2, sphere.triangles(s, t)) > 0.6;
     }
     WriteMesh(folder + "/sphere-hole.off", RemoveTriangles(sphere, cap));
-    WriteMesh(folder + "/oblate-062.off", Spheroid(3, 0.62, /*oblate=*/true));
+    WriteMesh(folder + "/oblate-062.off", Spheroid(4, 0.62, /*oblate=*/true));
     WriteMesh(folder + "/prolate-080.off", Spheroid(3, 0.8, /*oblate=*/false));
   } catch (const std::exception& error) {
     std::fprintf(stderr, "make_shapes: %s\n", error.what());

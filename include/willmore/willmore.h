@@ -31,6 +31,7 @@
 #include "willmore/minimizer.h"
 #include "willmore/restoration.h"
 #include "willmore/solve_summary.h"
+#include "willmore/surface_constraints.h"
 #include "willmore/willmore_energy.h"
 
 namespace willmore {
@@ -67,6 +68,10 @@ struct MinimizeOptions {
   SolverOptions solver;
   StoppingRules rules;
   int fixed_rings = 1;
+  // Area and volume held or prescribed (surface_constraints.h); with any,
+  // the automatic solver is preconditioned-lbfgs, and the summary's
+  // `constraints` reports the values and the multipliers.
+  ConstraintRequest constraints;
 };
 
 // A Willmore surface: W minimised over the free vertices (over the region
@@ -81,6 +86,8 @@ struct FlowCallOptions {
   // rules.max_iterations is the number of steps.
   StoppingRules rules;
   int fixed_rings = 1;
+  // Area and volume held or prescribed; every step keeps them.
+  ConstraintRequest constraints;
 };
 
 // Willmore flow from (V, F) (flow.h).

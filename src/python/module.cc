@@ -95,6 +95,20 @@ py::dict SummaryDict(const SolveSummary& summary) {
   report["final_W"] = summary.final_W;
   report["iterations"] = static_cast<int>(summary.trace.size()) - 1;
   report["total_time"] = summary.total_time;
+  if (summary.constraints) {
+    const ConstraintReport& c = *summary.constraints;
+    py::dict constraints;
+    if (c.targets.area) constraints["target_area"] = *c.targets.area;
+    if (c.targets.volume) constraints["target_volume"] = *c.targets.volume;
+    constraints["area"] = c.area;
+    constraints["volume"] = c.volume;
+    constraints["reduced_volume"] = c.reduced_volume;
+    constraints["relative_violation"] = c.relative_violation;
+    constraints["pressure"] = c.multipliers.pressure;
+    constraints["tension"] = c.multipliers.tension;
+    constraints["stationarity"] = c.multipliers.stationarity;
+    report["constraints"] = constraints;
+  }
   py::list W, gradient;
   for (const IterationRecord& record : summary.trace) {
     W.append(record.W);
@@ -198,8 +212,12 @@ PYBIND11_MODULE(willmore, m) {
       [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
          const std::string& solver, int max_iterations, double max_time,
          const std::optional<Eigen::VectorXi>& free,
-         const std::string& boundary, int num_threads) {
+         const std::string& boundary, int num_threads, bool keep_area,
+         bool keep_volume, std::optional<double> area,
+         std::optional<double> volume, std::optional<double> reduced_volume) {
         MinimizeOptions options;
+        options.constraints = {keep_area, keep_volume, area, volume,
+                               reduced_volume};
         options.energy = EnergyOptionsFor(boundary, {}, num_threads);
         options.solver.num_threads = num_threads;
         options.automatic_solver = solver == "auto";
@@ -217,16 +235,25 @@ PYBIND11_MODULE(willmore, m) {
       py::arg("V"), py::arg("F"), py::arg("solver") = "auto",
       py::arg("max_iterations") = 200, py::arg("max_time") = 0.0,
       py::arg("free") = py::none(), py::arg("boundary") = "fixed",
-      py::arg("num_threads") = 0,
+      py::arg("num_threads") = 0, py::arg("keep_area") = false,
+      py::arg("keep_volume") = false, py::arg("area") = py::none(),
+      py::arg("volume") = py::none(), py::arg("reduced_volume") = py::none(),
       "A Willmore surface: W minimised over the free vertices (a boolean "
-      "array; default: the boundary convention).  Returns (V, report).");
+      "array; default: the boundary convention), optionally at fixed area "
+      "and volume (keep_area, keep_volume, area, volume, reduced_volume; "
+      "the report's 'constraints' gives the values, the pressure and the "
+      "tension).  Returns (V, report).");
   m.def(
       "flow",
       [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
          const std::string& integrator, double dt, int steps, bool adaptive_dt,
          const std::optional<Eigen::VectorXi>& free,
-         const std::string& boundary) {
+         const std::string& boundary, bool keep_area, bool keep_volume,
+         std::optional<double> area, std::optional<double> volume,
+         std::optional<double> reduced_volume) {
         FlowCallOptions options;
+        options.constraints = {keep_area, keep_volume, area, volume,
+                               reduced_volume};
         options.energy = EnergyOptionsFor(boundary, {}, 0);
         if (!ParseIntegrator(integrator, &options.flow.integrator))
           throw OptionsError("unknown integrator '" + integrator + "'");
@@ -244,8 +271,11 @@ PYBIND11_MODULE(willmore, m) {
       py::arg("V"), py::arg("F"), py::arg("integrator") = "semi-implicit",
       py::arg("dt") = 1e-2, py::arg("steps") = 100,
       py::arg("adaptive_dt") = false, py::arg("free") = py::none(),
-      py::arg("boundary") = "fixed",
-      "Willmore flow for `steps` steps of dt.  Returns (V, report).");
+      py::arg("boundary") = "fixed", py::arg("keep_area") = false,
+      py::arg("keep_volume") = false, py::arg("area") = py::none(),
+      py::arg("volume") = py::none(), py::arg("reduced_volume") = py::none(),
+      "Willmore flow for `steps` steps of dt, optionally at fixed area and "
+      "volume (as minimize).  Returns (V, report).");
   m.def(
       "denoise",
       [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, double scale,

@@ -146,6 +146,22 @@ def test_flow_lowers_W():
     assert willmore.energy(V2, F)["W"] == pytest.approx(report["final_W"])
 
 
+def test_minimize_at_fixed_area_and_volume_holds_them():
+    V, F = willmore.read_mesh(os.path.join(DATA, "prolate-080.off"))
+    V2, report = willmore.minimize(V, F, keep_area=True, keep_volume=True,
+                                   max_iterations=30)
+    c = report["constraints"]
+    assert c["area"] == pytest.approx(c["target_area"], rel=1e-10)
+    assert c["volume"] == pytest.approx(c["target_volume"], rel=1e-10)
+    assert c["reduced_volume"] == pytest.approx(0.8, rel=1e-9)
+    assert report["final_W"] < report["initial_W"]
+    _, flowed = willmore.flow(V, F, steps=3, dt=1e-5, reduced_volume=0.75)
+    assert flowed["constraints"]["reduced_volume"] == pytest.approx(0.75,
+                                                                     rel=1e-10)
+    with pytest.raises(ValueError, match="reduced volume must lie"):
+        willmore.minimize(V, F, reduced_volume=1.5)
+
+
 @pytest.mark.parametrize("V, F, message", [
     (np.zeros((3, 2)), np.array([[0, 1, 2]]), "V must be n x 3"),
     (np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], float), np.array([[0, 1, 5]]),
