@@ -48,7 +48,7 @@ bool ProjectAndMeasureDrift(const ConstraintProjector* constraints,
 // x have drifted from their projection P(x) by more than `limit` (root mean
 // square a vertex).  The solver minimises W(P(x)) with the gradient's
 // tangential part, which is W(P(x))'s gradient only on the constraint set:
-// left alone, x drifts along the normals (by 0.04 edge lengths a vertex on
+// left alone, x drifts along the normals (by 0.3 edge lengths a vertex on
 // the oblate 642-vertex spheroid) until the line search finds no descent.
 // The next round starts from P(x).
 class DriftCallback : public ceres::IterationCallback {
