@@ -255,8 +255,7 @@ class Validator {
     }
   }
 
-  // Non-manifold edges and inconsistent orientation.  A repair first tries
-  // to flip faces into agreement, component by component.
+  // Non-manifold edges, then the orientation.
   void CheckEdges() {
     std::vector<Halfedge> halfedges = SortedHalfedges(triangles_, alive_);
     int worst_triangle = -1;
@@ -284,66 +283,67 @@ class Validator {
     if (worst_triangle >= 0) {
       Offend(worst_triangle, &report_.non_manifold_edge_faces, worst_message);
     }
-    if (repair_) {
-      FlipToConsistentOrientation();
-      return;
-    }
-    ForEachEdge(halfedges, [&](size_t begin, size_t end) {
-      if (end - begin != 2) return;
-      const Halfedge& a = halfedges[begin];
-      const Halfedge& b = halfedges[begin + 1];
-      if (a.from == b.from) {
-        offend_first(b.triangle, "orientation disagrees with " +
-                                     DescribeFace(soup_, source_[a.triangle]) +
-                                     ": both run from vertex " +
-                                     std::to_string(a.from) + " to " +
-                                     std::to_string(a.to));
-      }
-    });
-    if (worst_triangle >= 0) {
-      Offend(worst_triangle, &report_.orientation_conflict_faces,
-             worst_message);
-    }
+    // Orientation: an orientable mesh is re-oriented (the minority of each
+    // component flipped to agree with the rest), and one that cannot be
+    // oriented is kept as it came: W needs no orientation.
+    OrientComponents();
   }
 
-  void FlipToConsistentOrientation() {
+  // Flips faces into agreement, component by component across manifold
+  // edges: each component's faces are 2-coloured by "flipped or not"; a
+  // component where that fails (a Moebius band, a Klein bottle) is left as
+  // it came and counted as non-orientable.  Of the two consistent
+  // orientations, the one that flips fewer faces wins.
+  void OrientComponents() {
     std::vector<Halfedge> halfedges = SortedHalfedges(triangles_, alive_);
-    // Neighbours across manifold edges.
     const int n = static_cast<int>(triangles_.size());
-    std::vector<std::vector<int>> neighbours(n);
+    // Neighbours across manifold edges, and whether they agree.
+    std::vector<std::vector<std::pair<int, bool>>> neighbours(n);
     ForEachEdge(halfedges, [&](size_t begin, size_t end) {
       if (end - begin != 2) return;
-      neighbours[halfedges[begin].triangle].push_back(
-          halfedges[begin + 1].triangle);
-      neighbours[halfedges[begin + 1].triangle].push_back(
-          halfedges[begin].triangle);
+      const int a = halfedges[begin].triangle,
+                b = halfedges[begin + 1].triangle;
+      const bool agree = OrientationsAgree(triangles_[a], triangles_[b]);
+      neighbours[a].push_back({b, agree});
+      neighbours[b].push_back({a, agree});
     });
-    std::vector<char> visited(n, 0);
-    std::vector<int> queue;
+    std::vector<signed char> flip(n, -1);  // -1: not reached yet
+    std::vector<int> component;
+    int non_orientable = 0;
     for (int seed = 0; seed < n; ++seed) {
-      if (!alive_[seed] || visited[seed]) continue;
-      visited[seed] = 1;
-      queue.assign(1, seed);
-      for (size_t q = 0; q < queue.size(); ++q) {
-        const int t = queue[q];
-        if (!alive_[t]) continue;
-        for (int u : neighbours[t]) {
+      if (!alive_[seed] || flip[seed] >= 0) continue;
+      flip[seed] = 0;
+      component.assign(1, seed);
+      bool orientable = true;
+      for (size_t q = 0; q < component.size(); ++q) {
+        const int t = component[q];
+        for (const auto& [u, agree] : neighbours[t]) {
           if (!alive_[u]) continue;
-          const bool agree = OrientationsAgree(triangles_[t], triangles_[u]);
-          if (!visited[u]) {
-            visited[u] = 1;
-            if (!agree) {
-              std::swap(triangles_[u][1], triangles_[u][2]);
-              ++report_.flipped_faces;
-            }
-            queue.push_back(u);
-          } else if (!agree) {
-            // A Moebius band or similar: no orientation fits both.
-            Offend(u, &report_.orientation_conflict_faces, "");
+          const signed char wanted = agree ? flip[t] : !flip[t];
+          if (flip[u] < 0) {
+            flip[u] = wanted;
+            component.push_back(u);
+          } else if (flip[u] != wanted) {
+            orientable = false;
           }
         }
       }
+      if (!orientable) {
+        ++non_orientable;
+        continue;
+      }
+      const int flips = static_cast<int>(std::count_if(
+          component.begin(), component.end(), [&](int t) { return flip[t]; }));
+      const bool invert = 2 * flips > static_cast<int>(component.size());
+      for (int t : component) {
+        if (flip[t] != invert) {
+          std::swap(triangles_[t][1], triangles_[t][2]);
+          ++report_.flipped_faces;
+        }
+      }
     }
+    // A repair runs this pass again after each round of removals.
+    report_.non_orientable_components = non_orientable;
   }
 
   // True when a and b, sharing an edge, run through it in opposite directions.
@@ -503,7 +503,6 @@ std::string MeshRepairReport::Summary() const {
   add(degenerate_faces, "degenerate");
   add(duplicate_faces, "duplicate");
   add(non_manifold_edge_faces, "at non-manifold edges");
-  add(orientation_conflict_faces, "with no consistent orientation");
   add(non_manifold_vertex_faces, "at non-manifold vertices");
   add(other_component_faces, "in smaller components");
   if (!parts.empty()) {
@@ -514,6 +513,9 @@ std::string MeshRepairReport::Summary() const {
   }
   text += ", flipped " + std::to_string(flipped_faces) + " faces, dropped " +
           std::to_string(unreferenced_vertices) + " unreferenced vertices";
+  if (non_orientable_components > 0)
+    text += "; " + std::to_string(non_orientable_components) +
+            " non-orientable components kept as they came";
   return text;
 }
 
@@ -525,7 +527,9 @@ TriangleMesh BuildTriangleMesh(const PolygonSoup& soup, const std::string& path,
   return validator.Run();
 }
 
-void CheckTriangleMesh(const TriangleMesh& mesh, const std::string& name) {
+TriangleMesh CheckTriangleMesh(const TriangleMesh& mesh,
+                               const std::string& name,
+                               MeshRepairReport* report) {
   // A file's unreferenced vertices are dropped when it is read; a mesh made
   // in memory must not have any (its rings would be empty).
   std::vector<char> used(mesh.num_vertices(), 0);
@@ -548,7 +552,7 @@ void CheckTriangleMesh(const TriangleMesh& mesh, const std::string& name) {
     soup.AddPolygon(
         {mesh.triangles(0, t), mesh.triangles(1, t), mesh.triangles(2, t)}, 0);
   }
-  BuildTriangleMesh(soup, name);
+  return BuildTriangleMesh(soup, name, {}, report);
 }
 
 }  // namespace willmore

@@ -98,6 +98,76 @@ TriangleMesh Icosphere(int levels) {
   return mesh;
 }
 
+namespace {
+
+// Two triangles (a, b, c) and (a, c, d) of the quad a b c d, appended.
+void AddQuad(int a, int b, int c, int d, std::vector<Eigen::Vector3i>* out) {
+  out->emplace_back(a, b, c);
+  out->emplace_back(a, c, d);
+}
+
+}  // namespace
+
+TriangleMesh MoebiusStrip(int num_around, int num_across, double width) {
+  std::vector<Eigen::Vector3d> points;
+  const auto index = [num_across](int i, int j) {
+    return i * (num_across + 1) + j;
+  };
+  for (int i = 0; i < num_around; ++i) {
+    const double u = 2 * M_PI * i / num_around;
+    for (int j = 0; j <= num_across; ++j) {
+      const double s = width * (2.0 * j / num_across - 1);
+      const double radius = 1 + s * std::cos(u / 2);
+      points.emplace_back(radius * std::cos(u), radius * std::sin(u),
+                          s * std::sin(u / 2));
+    }
+  }
+  std::vector<Eigen::Vector3i> triangles;
+  for (int i = 0; i < num_around; ++i) {
+    for (int j = 0; j < num_across; ++j) {
+      // Across the seam, column 0 comes back with s reversed.
+      const bool seam = i + 1 == num_around;
+      const int next = seam ? 0 : i + 1;
+      const int j0 = seam ? num_across - j : j;
+      const int j1 = seam ? num_across - j - 1 : j + 1;
+      AddQuad(index(i, j), index(next, j0), index(next, j1), index(i, j + 1),
+              &triangles);
+    }
+  }
+  return FromLists(points, triangles);
+}
+
+TriangleMesh KleinBottle(double r, int num_u, int num_v) {
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < num_u; ++i) {
+    const double u = 2 * M_PI * i / num_u;
+    for (int j = 0; j < num_v; ++j) {
+      const double v = 2 * M_PI * (j + 0.5) / num_v;
+      const double radius =
+          r + std::cos(u / 2) * std::sin(v) - std::sin(u / 2) * std::sin(2 * v);
+      points.emplace_back(
+          radius * std::cos(u), radius * std::sin(u),
+          std::sin(u / 2) * std::sin(v) + std::cos(u / 2) * std::sin(2 * v));
+    }
+  }
+  const auto index = [num_v](int i, int j) {
+    return i * num_v + (j % num_v + num_v) % num_v;
+  };
+  std::vector<Eigen::Vector3i> triangles;
+  for (int i = 0; i < num_u; ++i) {
+    for (int j = 0; j < num_v; ++j) {
+      // Across the seam, v comes back as 2 pi - v: index num_v - 1 - j.
+      const bool seam = i + 1 == num_u;
+      const int next = seam ? 0 : i + 1;
+      const int j0 = seam ? num_v - 1 - j : j;
+      const int j1 = seam ? num_v - 2 - j : j + 1;
+      AddQuad(index(i, j), index(next, j0), index(next, j1), index(i, j + 1),
+              &triangles);
+    }
+  }
+  return FromLists(points, triangles);
+}
+
 TriangleMesh Spheroid(int levels, double reduced_volume, bool oblate) {
   const TriangleMesh sphere = Icosphere(levels);
   const auto scaled = [&sphere](double factor) {

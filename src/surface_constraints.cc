@@ -108,7 +108,7 @@ std::string ConstraintRefusal(const SurfaceConstraints& constraints,
   std::sort(sides.begin(), sides.end());
   if (std::adjacent_find(sides.begin(), sides.end()) != sides.end())
     return "an enclosed volume needs consistently oriented faces, and this "
-           "mesh's cannot be (or are not) oriented";
+           "mesh cannot be oriented";
   for (const auto& [a, b] : sides) {
     if (!std::binary_search(sides.begin(), sides.end(), std::make_pair(b, a)))
       return "an enclosed volume needs a closed mesh, and this one has a "

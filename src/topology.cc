@@ -13,7 +13,6 @@ MeshTopology BuildTopology(const TriangleMesh& mesh) {
   auto from = [&](int h) { return mesh.triangles(h % 3, h / 3); };
   auto to = [&](int h) { return mesh.triangles((h % 3 + 1) % 3, h / 3); };
   auto third = [&](int h) { return mesh.triangles((h % 3 + 2) % 3, h / 3); };
-  auto prev = [](int h) { return 3 * (h / 3) + (h % 3 + 2) % 3; };
 
   MeshTopology topology;
   topology.num_vertices = mesh.num_vertices();
@@ -55,68 +54,121 @@ MeshTopology BuildTopology(const TriangleMesh& mesh) {
     }
   }
 
-  // Diamonds and boundary edges, in halfedge order.
-  std::vector<int> boundary_out(mesh.num_vertices(), -1);
+  // Diamonds and boundary edges, in halfedge order.  The diamond of h's
+  // edge is (third(o), to(h), third(h), from(h)) whichever way o runs.
+  std::vector<int> boundary_count(n, 0);
+  std::vector<int> boundary_out(n, -1);
   for (int h = 0; h < num_halfedges; ++h) {
     const int o = topology.opposite[h];
     if (o < 0) {
       topology.boundary_edges.push_back({from(h), to(h), third(h), h / 3});
-      if (boundary_out[from(h)] >= 0) {
+      if (++boundary_count[from(h)] > 2 || ++boundary_count[to(h)] > 2) {
         throw std::invalid_argument("BuildTopology: non-manifold vertex");
       }
-      boundary_out[from(h)] = h;
+      if (boundary_out[from(h)] < 0) boundary_out[from(h)] = h;
     } else if (h < o) {
+      if (from(h) == from(o)) topology.consistently_oriented = false;
       // h = i -> j in (i, j, l); o = j -> i in (j, i, k).
       topology.diamonds.push_back({{third(o), to(h), third(h), from(h)}});
     }
   }
+  // The boundary edges at each vertex (two on a manifold boundary).
+  std::vector<std::array<int, 2>> boundary_neighbours(n, {-1, -1});
+  for (const BoundaryEdge& e : topology.boundary_edges) {
+    for (const auto& [a, b] : {std::pair<int, int>{e.from, e.to},
+                               std::pair<int, int>{e.to, e.from}}) {
+      boundary_neighbours[a][boundary_neighbours[a][0] < 0 ? 0 : 1] = b;
+    }
+  }
 
-  // Boundary loops: follow each boundary halfedge to the next one.
+  // Boundary loops: from each vertex to the boundary neighbour it was not
+  // reached from.  The first step follows a boundary halfedge out of the
+  // start, so that on an oriented mesh the loop runs along its halfedges
+  // (the surface on the left).
   topology.loop_of_vertex.assign(mesh.num_vertices(), -1);
   for (int start = 0; start < mesh.num_vertices(); ++start) {
-    if (boundary_out[start] < 0 || topology.loop_of_vertex[start] >= 0)
+    if (boundary_count[start] == 0 || topology.loop_of_vertex[start] >= 0)
       continue;
     const int loop = static_cast<int>(topology.boundary_loops.size());
     std::vector<int> vertices;
+    int previous = -1;
     int v = start;
+    int next = boundary_out[start] >= 0 ? to(boundary_out[start])
+                                        : boundary_neighbours[start][0];
     do {
       topology.loop_of_vertex[v] = loop;
       vertices.push_back(v);
-      v = to(boundary_out[v]);
+      previous = v;
+      v = next;
+      const std::array<int, 2>& around = boundary_neighbours[v];
+      next = around[0] == previous ? around[1] : around[0];
     } while (v != start);
     topology.boundary_loops.push_back(std::move(vertices));
   }
 
-  // Rings: rotate counter-clockwise around each vertex through
-  // h -> opposite(prev(h)), starting at the outgoing boundary halfedge if
-  // there is one.
+  // Rings: around each vertex v from face to face across the edges at v.
+  // In a face (v, u, w) entered across the edge (v, u), the ring's next
+  // neighbour is w, and the walk crosses (v, w) into the next face.  It
+  // starts at an outgoing boundary halfedge if there is one (any boundary
+  // edge on an unoriented mesh), else at v's first outgoing halfedge, so
+  // that on an oriented mesh the ring runs counter-clockwise.
   std::vector<int> outgoing(mesh.num_vertices(), -1);
+  std::vector<int> incoming_boundary(mesh.num_vertices(), -1);
   for (int h = 0; h < num_halfedges; ++h) {
     if (outgoing[from(h)] < 0) outgoing[from(h)] = h;
+    if (topology.opposite[h] < 0 && incoming_boundary[to(h)] < 0)
+      incoming_boundary[to(h)] = h;
   }
+  // The halfedge of face f on the edge (a, b), either way.
+  auto side = [&](int f, int a, int b) {
+    for (int c = 0; c < 3; ++c) {
+      const int h = 3 * f + c;
+      if ((from(h) == a && to(h) == b) || (from(h) == b && to(h) == a))
+        return h;
+    }
+    return -1;
+  };
   topology.ring_offsets.assign(mesh.num_vertices() + 1, 0);
   topology.ring_neighbors.reserve(num_halfedges +
                                   topology.boundary_edges.size());
   for (int v = 0; v < mesh.num_vertices(); ++v) {
     topology.ring_offsets[v] = static_cast<int>(topology.ring_neighbors.size());
-    const int first = boundary_out[v] >= 0 ? boundary_out[v] : outgoing[v];
+    int first_face = -1, entry = -1;
+    if (boundary_out[v] >= 0) {
+      first_face = boundary_out[v] / 3;
+      entry = to(boundary_out[v]);
+    } else if (incoming_boundary[v] >= 0) {
+      // An unoriented mesh's boundary vertex whose boundary edges both
+      // come in.
+      first_face = incoming_boundary[v] / 3;
+      entry = from(incoming_boundary[v]);
+    } else if (outgoing[v] >= 0) {
+      first_face = outgoing[v] / 3;
+      entry = to(outgoing[v]);
+    }
     // A vertex in no triangle has no ring to walk (validated meshes have
     // none; one made in memory may).
-    if (first < 0) {
+    if (first_face < 0) {
       throw std::invalid_argument("BuildTopology: vertex " + std::to_string(v) +
                                   " is in no triangle");
     }
-    int h = first;
+    int face = first_face, u = entry;
     for (;;) {
-      topology.ring_neighbors.push_back(to(h));
-      const int back = topology.opposite[prev(h)];
-      if (back < 0) {
-        // Reached the boundary edge coming into v.
-        topology.ring_neighbors.push_back(from(prev(h)));
+      topology.ring_neighbors.push_back(u);
+      int w = -1;
+      for (int c = 0; c < 3; ++c) {
+        const int corner = mesh.triangles(c, face);
+        if (corner != v && corner != u) w = corner;
+      }
+      const int crossing = topology.opposite[side(face, v, w)];
+      if (crossing < 0) {
+        // Reached the boundary edge (v, w).
+        topology.ring_neighbors.push_back(w);
         break;
       }
-      h = back;
-      if (h == first) break;
+      face = crossing / 3;
+      u = w;
+      if (face == first_face) break;
     }
   }
   topology.ring_offsets[mesh.num_vertices()] =

@@ -21,8 +21,7 @@ TriangleMesh MeshFromMatrices(const Eigen::MatrixXd& V,
   TriangleMesh mesh;
   mesh.positions = V.transpose();
   mesh.triangles = F.transpose();
-  CheckTriangleMesh(mesh, "(V, F)");
-  return mesh;
+  return CheckTriangleMesh(mesh, "(V, F)");
 }
 
 double Energy(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
@@ -56,6 +55,15 @@ CheckedMesh Check(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                        " boundary loops");
   }
   return checked;
+}
+
+// Refuses a mesh that cannot be oriented where `what` needs an orientation.
+void RequireOrientation(const CheckedMesh& checked, const std::string& what) {
+  if (!checked.topology.consistently_oriented) {
+    throw InputError("(V, F): " + what +
+                     " needs an orientation (normals, an inside), and this "
+                     "mesh cannot be oriented");
+  }
 }
 
 void CheckRules(const StoppingRules& rules) {
@@ -169,6 +177,7 @@ DenoiseResult Denoise(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
   std::string why;
   if (!ValidateDenoiseOptions(options, &why)) throw OptionsError(why);
   const CheckedMesh checked = Check(V, F, energy_options);
+  RequireOrientation(checked, "denoising");
   const WillmoreEnergy energy(checked.topology, energy_options);
   const std::vector<char> fixed = FixedFrom(free, checked, energy_options, 1);
   // The iteration limit is the options' (per step); the rest is the
@@ -196,6 +205,7 @@ Result Restore(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
   if (free.empty())
     throw OptionsError("(V, F): restore needs a selection of free vertices");
   const CheckedMesh checked = Check(V, F, energy_options);
+  RequireOrientation(checked, "restoration along the normals");
   const WillmoreEnergy energy(checked.topology, energy_options);
   const std::vector<char> fixed = FixedFrom(free, checked, energy_options, 1);
   Eigen::Matrix3Xd x = checked.mesh.positions;
@@ -213,6 +223,7 @@ FillMatrixResult Fill(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
   if (!(border_area >= 0 && border_area <= 1))
     throw OptionsError("the border area fraction must be in [0, 1]");
   const CheckedMesh checked = Check(V, F, options.energy);
+  RequireOrientation(checked, "filling");
   const int num_loops = checked.topology.num_boundary_loops();
   if (num_loops == 0) throw InputError("(V, F): the mesh has no hole to fill");
   FillMatrixResult result;

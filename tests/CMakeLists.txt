@@ -47,7 +47,8 @@ willmore_tests(willmore_energy_tests LABEL energy SOURCES
   mesh_io_test.cc
   json_writer_test.cc
   hole_filling_test.cc
-  surface_constraints_test.cc)
+  surface_constraints_test.cc
+  non_orientable_test.cc)
 willmore_tests(willmore_tests LIBRARIES willmore_core willmore_cli SOURCES
   linearized_operator_test.cc
   cost_functions_test.cc
@@ -62,7 +63,8 @@ willmore_tests(willmore_tests LIBRARIES willmore_core willmore_cli SOURCES
   bilaplace_preconditioner_test.cc
   cli_test.cc
   cli_front_end_test.cc
-  constrained_solve_test.cc)
+  constrained_solve_test.cc
+  non_orientable_solve_test.cc)
 add_dependencies(willmore_tests willmore)
 
 # The Python module's pytest suite (tests/python), with the interpreter the

@@ -81,10 +81,7 @@ const std::vector<BadInput>& BadMeshes() {
       BadInput{
           "NonManifoldVertex", "nmv.off",
           Off("0 0 0\n1 0 0\n0 1 0\n-1 0 0\n0 -1 0\n", {"3 0 1 2", "3 0 3 4"}),
-          "vertex 0 (line 3): non-manifold vertex"},
-      BadInput{"InconsistentOrientation", "ori.off",
-               Off(kGrid, {"3 0 1 2", "3 0 3 2"}),
-               "face 1 (line 10): orientation disagrees with face 0"}};
+          "vertex 0 (line 3): non-manifold vertex"}};
   return meshes;
 }
 

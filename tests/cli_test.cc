@@ -632,6 +632,54 @@ TEST_F(CliTest, InterruptedFlowKeepsItsBestStateAndExits130) {
   EXPECT_LT(reported_W, energy.Evaluate(noisy.positions));
 }
 
+// A Moebius strip and a Klein bottle: W, minimize and flow take them, the
+// output keeps each face as it came, and what needs an orientation refuses
+// them in one line with no output.
+TEST_F(CliTest, NonOrientableMeshes) {
+  const TriangleMesh strip = MoebiusStrip(24, 4, 0.3);
+  const TriangleMesh klein = KleinBottle(3, 24, 12);
+  WriteMesh(folder_ + "/strip.off", strip);
+  WriteMesh(folder_ + "/klein.off", klein);
+  const Result energy =
+      RunWillmore("energy --input=" + folder_ + "/klein.off", folder_);
+  ASSERT_EQ(energy.status, 0) << energy.err;
+  const WillmoreEnergy klein_energy(BuildTopology(klein), EnergyOptions());
+  EXPECT_NEAR(JsonNumber(energy.out, "W"),
+              klein_energy.Evaluate(klein.positions), 1e-9);
+  for (const std::string command :
+       {"minimize --max_iterations=20", "flow --steps=3 --dt=1e-4"}) {
+    const Result r =
+        RunWillmore(command + " --input=" + folder_ +
+                        "/strip.off --output=" + folder_ + "/moved.off",
+                    folder_);
+    ASSERT_EQ(r.status, 0) << command << ": " << r.err;
+    const TriangleMesh moved = ReadMesh(folder_ + "/moved.off");
+    EXPECT_EQ(moved.triangles, strip.triangles) << command;
+    EXPECT_LT(JsonNumber(r.out, "W"),
+              WillmoreEnergy(BuildTopology(strip), EnergyOptions())
+                  .Evaluate(strip.positions))
+        << command;
+  }
+  for (const auto& [command, expected] :
+       std::vector<std::pair<std::string, std::string>>{
+           {"fill --input=$D/strip.off", "fill (its patches"},
+           {"denoise --input=$D/klein.off", "denoise (it moves"},
+           {"restore --input=$D/strip.off --free_sphere=1,0,0,0.5",
+            "restore --along_normals"},
+           {"minimize --input=$D/klein.off --keep_volume",
+            "consistently oriented faces"}}) {
+    std::string arguments = command + " --output=$D/out.ply";
+    for (size_t at; (at = arguments.find("$D")) != std::string::npos;)
+      arguments.replace(at, 2, folder_);
+    const Result r = RunWillmore(arguments, folder_);
+    EXPECT_EQ(r.status, 1) << command;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("cannot be oriented"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(Exists(folder_ + "/out.ply")) << command;
+  }
+}
+
 TEST_F(CliTest, RestoreAndDenoiseRun) {
   TriangleMesh sphere = Icosphere(3);
   PerturbVertices(0.01, 4, &sphere);
@@ -1092,8 +1140,8 @@ TEST_F(CliTest, MixedBoundaryWithTwoLoops) {
 // --repair through the command line, --sparse_backend, --metric_strength
 // and compare's --run_time, each with its effect checked.
 TEST_F(CliTest, RepairBackendMetricAndRunTimeTakeEffect) {
-  // A hexagon fan with one triangle reversed: refused, and with --repair
-  // re-oriented to the same W as the consistent fan.
+  // A hexagon fan with one triangle reversed: re-oriented, said on stderr,
+  // to the same W as the consistent fan, with or without --repair.
   TriangleMesh fan = RegularPolygonFan(6);
   fan.positions(2, 6) = 0.3;  // lift the centre: W > 0
   WriteMesh(folder_ + "/good.off", fan);
@@ -1108,9 +1156,12 @@ TEST_F(CliTest, RepairBackendMetricAndRunTimeTakeEffect) {
     off << "3 " << fan.triangles(0, f) << " " << fan.triangles(1, f) << " "
         << fan.triangles(2, f) << "\n";
   testing::WriteText(folder_ + "/flipped.off", off.str());
-  const Result refused =
+  const Result reoriented =
       RunWillmore("energy --input=" + folder_ + "/flipped.off", folder_);
-  EXPECT_NE(refused.status, 0);
+  ASSERT_EQ(reoriented.status, 0) << reoriented.err;
+  EXPECT_NE(reoriented.err.find("flipped.off: re-oriented 1 faces"),
+            std::string::npos)
+      << reoriented.err;
   const Result repaired = RunWillmore(
       "energy --input=" + folder_ + "/flipped.off --repair", folder_);
   ASSERT_EQ(repaired.status, 0) << repaired.err;
@@ -1118,6 +1169,8 @@ TEST_F(CliTest, RepairBackendMetricAndRunTimeTakeEffect) {
       RunWillmore("energy --input=" + folder_ + "/good.off", folder_);
   EXPECT_GT(JsonNumber(good.out, "W"), 0.01);
   EXPECT_NEAR(JsonNumber(repaired.out, "W"), JsonNumber(good.out, "W"), 1e-12);
+  EXPECT_NEAR(JsonNumber(reoriented.out, "W"), JsonNumber(good.out, "W"),
+              1e-12);
   // --sparse_backend=eigen: dogleg still lowers W tenfold.  Not under the
   // sanitizers: there AddressSanitizer reports an invalid free inside the
   // prebuilt Ceres's EIGEN_SPARSE Cholesky (Debian's libceres.a, built

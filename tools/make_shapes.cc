@@ -17,6 +17,8 @@
 // oblate-062.off     Icosphere(4) squashed along z to the reduced volume
 //                    0.62 (the red blood cell's start; configs/rbc.flags)
 // prolate-080.off    Icosphere(3) stretched along z to the reduced volume 0.8
+// moebius.off        a Moebius strip (48 x 6 quads, half-width 0.3)
+// klein-bottle.off   the figure-8 Klein bottle, r = 3, on 48 x 24 quads
 // sphere41k.obj      the noisy 40,962-vertex sphere of solver_benchmark
 //                    (6 projected levels, radial noise 0.0095, seed 1)
 #include <cstdio>
@@ -51,6 +53,8 @@ int main(int argc, char** argv) {
     WriteMesh(folder + "/sphere-hole.off", RemoveTriangles(sphere, cap));
     WriteMesh(folder + "/oblate-062.off", Spheroid(4, 0.62, /*oblate=*/true));
     WriteMesh(folder + "/prolate-080.off", Spheroid(3, 0.8, /*oblate=*/false));
+    WriteMesh(folder + "/moebius.off", MoebiusStrip(48, 6, 0.3));
+    WriteMesh(folder + "/klein-bottle.off", KleinBottle(3, 48, 24));
   } catch (const std::exception& error) {
     std::fprintf(stderr, "make_shapes: %s\n", error.what());
     return 1;

@@ -28,6 +28,22 @@ TriangleMesh SubdivideMidpoint(const TriangleMesh& mesh,
 // sphere (10 * 4^levels + 2 vertices).
 TriangleMesh Icosphere(int levels);
 
+// A Moebius strip: the segment s in [-width, width] at distance 1 from the
+// z axis, turned by u / 2 about the circle's tangent as it goes once round
+// (u in [0, 2 pi)): (1 + s cos(u/2)) (cos u, sin u) and z = s sin(u/2), on
+// `num_around` x `num_across` quads cut by diagonals.  The seam glues
+// (2 pi, s) to (0, -s), so no orientation of the faces agrees everywhere.
+TriangleMesh MoebiusStrip(int num_around, int num_across, double width);
+
+// The figure-8 immersion of the Klein bottle, radius r > 2:
+//   x, y = (r + cos(u/2) sin v - sin(u/2) sin 2v) (cos u, sin u),
+//   z = sin(u/2) sin v + cos(u/2) sin 2v,
+// u, v in [0, 2 pi), sampled at the half steps v = 2 pi (j + 1/2) / num_v
+// (so that no vertex lies on the self-intersection circle v = 0, pi), on
+// quads cut by diagonals.  (u + 2 pi, v) is (u, 2 pi - v): closed, and not
+// orientable.  num_v must be even.
+TriangleMesh KleinBottle(double r, int num_u, int num_v);
+
 // Icosphere(levels) scaled along z until its reduced volume
 // 6 sqrt(pi) V / A^(3/2) (surface_constraints.h) is `reduced_volume`, in
 // (0, 1): squashed (oblate, the start of the red blood cell) or stretched

@@ -3,6 +3,14 @@
 //
 // Halfedge h = 3 f + c of triangle f runs from corner c to corner c + 1
 // (mod 3); its face lies on its left.
+//
+// Nothing here needs the faces to be consistently oriented: beta is
+// symmetric under reversing the diamond's cycle, so a diamond is the edge
+// and its two opposite vertices whatever the faces' orientations, and the
+// rings and loops are walked across edges, not along halfedge directions.
+// A mesh that cannot be oriented (a Moebius strip, a Klein bottle) has
+// consistently_oriented false; on an oriented one the rings run
+// counter-clockwise and the loops keep the surface on their left.
 #ifndef WILLMORE_TOPOLOGY_H_
 #define WILLMORE_TOPOLOGY_H_
 
@@ -15,7 +23,8 @@ namespace willmore {
 
 // The diamond of an interior edge (i, j), whose triangles are (i, j, l) and
 // (j, i, k), stored as the cycle (k, j, l, i) of the paper's Figure 1.  The
-// cycle runs around the two triangles in their orientation, and the edge
+// cycle runs around the two triangles in their orientation (in the first
+// triangle's where the two disagree), and the edge
 // vectors a = v_j - v_k, b = v_l - v_j, c = v_i - v_l, d = v_k - v_i are
 // the differences of consecutive cycle entries.
 struct Diamond {
@@ -60,11 +69,17 @@ struct MeshTopology {
   int num_boundary_loops() const {
     return static_cast<int>(boundary_loops.size());
   }
+  // False when two triangles run through a shared edge in the same
+  // direction: after validation (which re-orients every orientable mesh),
+  // a mesh that cannot be oriented.  Volume, normals and hole patches need
+  // an orientation; W does not.
+  bool consistently_oriented = true;
+
   bool is_boundary_vertex(int v) const { return loop_of_vertex[v] >= 0; }
   bool is_closed() const { return boundary_edges.empty(); }
 };
 
-// Requires a mesh that passed mesh_validation.h (manifold, oriented).
+// Requires a mesh that passed mesh_validation.h (manifold).
 MeshTopology BuildTopology(const TriangleMesh& mesh);
 
 // The distinct neighbours of every vertex through the triangles' sides,

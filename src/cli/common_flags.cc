@@ -1,5 +1,6 @@
 #include "common_flags.h"
 
+#include <glog/logging.h>
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -129,8 +130,28 @@ TriangleMesh LoadInputMesh(MeshRepairReport* report) {
   TriangleMesh mesh = ReadMesh(FLAGS_input, options, report);
   if (FLAGS_repair) {
     std::cerr << FLAGS_input << ": repair " << report->Summary() << "\n";
+  } else {
+    if (report->flipped_faces > 0) {
+      std::cerr << FLAGS_input << ": re-oriented " << report->flipped_faces
+                << " faces to agree with their neighbours\n";
+    }
+    // Not a line of its own by default: where an orientation is needed the
+    // refusal says why in its one line.
+    if (report->non_orientable_components > 0) {
+      VLOG(1) << FLAGS_input
+              << ": cannot be oriented (like a Moebius strip or a Klein "
+                 "bottle); W needs no orientation, and each face is kept as "
+                 "it came";
+    }
   }
   return mesh;
+}
+
+void RequireOrientation(const MeshTopology& topology, const std::string& what) {
+  if (topology.consistently_oriented) return;
+  throw InputError(FLAGS_input + ": " + what +
+                   " needs an orientation (normals, an inside), and this mesh "
+                   "cannot be oriented");
 }
 
 EnergyOptions EnergyOptionsFromFlags() {

@@ -8,6 +8,7 @@
 
 #include "willmore/mesh.h"
 #include "willmore/mesh_validation.h"
+#include "willmore/topology.h"
 #include "willmore/willmore_energy.h"
 
 DECLARE_string(input);
@@ -42,6 +43,9 @@ TriangleMesh LoadInputMesh(MeshRepairReport* report);
 EnergyOptions EnergyOptionsFromFlags();
 // Refuses --free_loops entries beyond the mesh's loops.
 void CheckFreeLoops(const EnergyOptions& options, int num_loops);
+// Refuses, naming --input, a mesh that cannot be oriented where `what`
+// (a command or an option) needs an orientation.
+void RequireOrientation(const MeshTopology& topology, const std::string& what);
 
 // Refuses an output path that is the input (unless --overwrite) or lies in
 // a folder that does not exist.  `flag` names the flag for the message.

@@ -69,6 +69,7 @@ int RunDenoiseCommand() {
   MeshRepairReport repair;
   const TriangleMesh input = LoadInputMesh(&repair);
   const MeshTopology topology = BuildTopology(input);
+  RequireOrientation(topology, "denoise (it moves vertices along normals)");
   CheckFreeLoops(energy_options, topology.num_boundary_loops());
   const WillmoreEnergy energy(topology, energy_options);
   const std::vector<char> fixed =

@@ -118,6 +118,8 @@ int RunFillCommand() {
   MeshRepairReport repair;
   const TriangleMesh input = LoadInputMesh(&repair);
   const MeshTopology input_topology = BuildTopology(input);
+  RequireOrientation(input_topology,
+                     "fill (its patches take the surface's orientation)");
   EnergyOptions energy_options = EnergyOptionsFromFlags();
   energy_options.num_threads = FLAGS_num_threads;
   CheckFreeLoops(energy_options, input_topology.num_boundary_loops());

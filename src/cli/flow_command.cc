@@ -144,7 +144,7 @@ int RunFlowCommand() {
   const SolveSummary summary =
       Flow(energy, fixed, flow, rules, &result.positions);
   WriteResults(*FindCommand("flow"), input, topology, energy, result, summary);
-  if (topology.is_closed()) {
+  if (topology.is_closed() && topology.consistently_oriented) {
     const double before = EnclosedVolume(input.positions, input.triangles);
     const double after = EnclosedVolume(result.positions, input.triangles);
     LOG(INFO) << "enclosed volume " << before << " -> " << after << " ("

@@ -67,6 +67,10 @@ int RunMinimization(const std::string& command_name,
   MeshRepairReport repair;
   const TriangleMesh input = LoadInputMesh(&repair);
   const MeshTopology topology = BuildTopology(input);
+  if (command_name == "restore" && FLAGS_along_normals)
+    RequireOrientation(topology,
+                       "restore --along_normals (the default; "
+                       "--along_normals=false needs none)");
   CheckFreeLoops(energy_options, topology.num_boundary_loops());
   const WillmoreEnergy energy(topology, energy_options);
   const std::vector<char> fixed = choose_fixed(input, topology, energy_options);
