@@ -26,7 +26,8 @@ namespace {
 // projection failed.
 bool ProjectAndMeasureDrift(const ConstraintProjector* constraints,
                             const std::vector<int>& free_vertices,
-                            Eigen::Matrix3Xd* positions, double* drift) {
+                            Eigen::Matrix3Xd* positions, double* drift,
+                            Eigen::Matrix3Xd* offset) {
   *drift = 0;
   if (!constraints) return true;
   Eigen::Matrix3Xd before(3, free_vertices.size());
@@ -36,21 +37,40 @@ bool ProjectAndMeasureDrift(const ConstraintProjector* constraints,
   // search shortens its step.
   if (!constraints->Project(positions, 1e-14, 20)) return false;
   double squared = 0;
-  for (size_t i = 0; i < free_vertices.size(); ++i)
-    squared += (positions->col(free_vertices[i]) - before.col(i)).squaredNorm();
+  offset->resize(3, free_vertices.size());
+  for (size_t i = 0; i < free_vertices.size(); ++i) {
+    offset->col(i) = before.col(i) - positions->col(free_vertices[i]);
+    squared += offset->col(i).squaredNorm();
+  }
   *drift = free_vertices.empty()
                ? 0
                : std::sqrt(squared / static_cast<double>(free_vertices.size()));
   return true;
 }
 
+// The constrained gradient-problem solvers minimise W(P(x)) with the
+// gradient's tangential part, which is W(P(x))'s gradient only on the
+// constraint set; off it the two disagree.  Left alone, the parameters x
+// drift from P(x) along the normals (by 0.3 edge lengths a vertex on the
+// oblate 642-vertex spheroid) until the line search finds no descent.  The
+// penalty (weight / 2) |x - P(x)|^2, with gradient weight (x - P(x)) (a
+// normal vector, which the projection's Jacobian maps to zero), holds x
+// near the set without changing a minimiser, which lies on it.  Adds it to
+// *cost and to the free columns of *gradient (if not null).
+void AddDriftPenalty(double weight, const Eigen::Matrix3Xd& offset,
+                     const std::vector<int>& free_vertices, double* cost,
+                     Eigen::Matrix3Xd* gradient) {
+  if (weight <= 0 || offset.cols() == 0) return;
+  *cost += 0.5 * weight * offset.squaredNorm();
+  if (!gradient) return;
+  for (size_t i = 0; i < free_vertices.size(); ++i)
+    gradient->col(free_vertices[i]) += weight * offset.col(i);
+}
+
 // Ends a round of a constrained gradient-problem solve once its parameters
 // x have drifted from their projection P(x) by more than `limit` (root mean
-// square a vertex).  The solver minimises W(P(x)) with the gradient's
-// tangential part, which is W(P(x))'s gradient only on the constraint set:
-// left alone, x drifts along the normals (by 0.3 edge lengths a vertex on
-// the oblate 642-vertex spheroid) until the line search finds no descent.
-// The next round starts from P(x).
+// square a vertex), despite AddDriftPenalty; the next round starts from
+// P(x).
 class DriftCallback : public ceres::IterationCallback {
  public:
   DriftCallback(std::function<double()> drift, double limit)
@@ -87,6 +107,8 @@ class FreeVertexEnergy : public ceres::FirstOrderFunction {
     *cost = energy_.Evaluate(scratch_, gradient ? &gradient_ : nullptr);
     if (gradient && constraints_)
       constraints_->ProjectGradient(scratch_, &gradient_);
+    AddDriftPenalty(drift_weight_, offset_, free_, cost,
+                    gradient ? &gradient_ : nullptr);
     if (gradient) {
       for (size_t i = 0; i < free_.size(); ++i) {
         for (int c = 0; c < 3; ++c)
@@ -107,15 +129,19 @@ class FreeVertexEnergy : public ceres::FirstOrderFunction {
       for (int c = 0; c < 3; ++c)
         (*positions)(c, free_[i]) = parameters[3 * i + c];
     }
-    return ProjectAndMeasureDrift(constraints_, free_, positions, &drift_);
+    return ProjectAndMeasureDrift(constraints_, free_, positions, &drift_,
+                                  &offset_);
   }
   double drift() const { return drift_; }
+  void set_drift_weight(double weight) { drift_weight_ = weight; }
 
  private:
   const WillmoreEnergy& energy_;
   std::vector<int> free_;
   const ConstraintProjector* constraints_;
   mutable double drift_ = 0;
+  mutable Eigen::Matrix3Xd offset_;
+  double drift_weight_ = 0;
   mutable Eigen::Matrix3Xd scratch_;
   mutable Eigen::Matrix3Xd gradient_;  // kept to avoid reallocation
 };
@@ -139,8 +165,18 @@ class PreconditionedEnergy : public ceres::FirstOrderFunction {
                 double* gradient) const override {
     if (!Scatter(parameters, &scratch_)) return false;
     *cost = energy_.Evaluate(scratch_, gradient ? &gradient_ : nullptr);
+    const double W = *cost;
     if (gradient && constraints_)
       constraints_->ProjectGradient(scratch_, &gradient_);
+    // |grad W| (its tangential part under constraints), before the drift
+    // penalty.
+    double gradient_norm = 0;
+    if (gradient) {
+      for (int v : free_) gradient_norm += gradient_.col(v).squaredNorm();
+      gradient_norm = std::sqrt(gradient_norm);
+    }
+    AddDriftPenalty(drift_weight_, offset_, free_, cost,
+                    gradient ? &gradient_ : nullptr);
     if (gradient) {
       const int n = static_cast<int>(free_.size());
       Eigen::MatrixXd g(n, 3);
@@ -150,8 +186,8 @@ class PreconditionedEnergy : public ceres::FirstOrderFunction {
           preconditioner_->GradientToPreconditioned(g);
       // Remembered for the iteration callback, which sees this state next
       // when Ceres accepts it.
-      known_W_ = *cost;
-      known_gradient_norm_ = g.norm();
+      known_W_ = W;
+      known_gradient_norm_ = gradient_norm;
       known_parameters_.assign(parameters, parameters + NumParameters());
     }
     return std::isfinite(*cost);
@@ -194,9 +230,11 @@ class PreconditionedEnergy : public ceres::FirstOrderFunction {
     }
     for (int i = 0; i < n; ++i)
       positions->col(free_[i]) = scattered_x_.row(i).transpose();
-    return ProjectAndMeasureDrift(constraints_, free_, positions, &drift_);
+    return ProjectAndMeasureDrift(constraints_, free_, positions, &drift_,
+                                  &offset_);
   }
   double drift() const { return drift_; }
+  void set_drift_weight(double weight) { drift_weight_ = weight; }
 
  private:
   const WillmoreEnergy& energy_;
@@ -204,6 +242,8 @@ class PreconditionedEnergy : public ceres::FirstOrderFunction {
   const BiLaplacePreconditioner* preconditioner_;
   const ConstraintProjector* constraints_;
   mutable double drift_ = 0;
+  mutable Eigen::Matrix3Xd offset_;
+  double drift_weight_ = 0;
   mutable Eigen::Matrix3Xd scratch_;
   mutable Eigen::Matrix3Xd gradient_;
   mutable std::vector<double> scattered_parameters_, known_parameters_;
@@ -336,6 +376,14 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
     std::function<void()> gather;
     std::function<bool(double*)> known;
     std::function<double()> drift;
+    // The drift penalty's weight, 10 / h^2: of the order of W's stiffest
+    // modes (K ~ 1 / h^2).  On the oblate 642-vertex start, 300 iterations
+    // reach W 24.3 in 0.8 s with it (restarts alone, every iteration: 25.9
+    // in 2.3 s); 0.1 / h^2 let the line search fail after 7 iterations, and
+    // 100 / h^2 reached 24.7.
+    const double drift_weight =
+        constraints ? 10 / MeanInteriorEdgeLengthSquared(energy, *positions)
+                    : 0;
     if (preconditioned) {
       auto* f = new PreconditionedEnergy(energy, free_vertices, *positions,
                                          preconditioner.get(), constraints);
@@ -349,6 +397,7 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
         return f->Known(parameters.data(), values);
       };
       drift = [f] { return f->drift(); };
+      f->set_drift_weight(drift_weight);
       function = f;
     } else {
       auto* f =
@@ -363,6 +412,7 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
         f->Scatter(parameters.data(), positions);
       };
       drift = [f] { return f->drift(); };
+      f->set_drift_weight(drift_weight);
       function = f;
     }
     gather();
@@ -387,13 +437,16 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
                               /*gradient_is_W=*/!preconditioned, known);
     o.callbacks.push_back(&callback);
     // Under constraints, rounds that restart from the projected state when
-    // the parameters drift (DriftCallback); 1e-3 edge lengths a vertex.
+    // the parameters drift by 0.1 edge lengths a vertex (DriftCallback), or
+    // when a round that made progress ends early (the line search of a
+    // function only nearly consistent with its gradient off the set).
     DriftCallback drift_callback(
         drift,
-        1e-3 * std::sqrt(MeanInteriorEdgeLengthSquared(energy, *positions)));
+        0.1 * std::sqrt(MeanInteriorEdgeLengthSquared(energy, *positions)));
     if (constraints) o.callbacks.push_back(&drift_callback);
     ceres::GradientProblemSolver::Summary s;
     for (;;) {
+      const double round_start_W = tracker.last_W();
       drift_callback.Reset();
       ceres::Solve(o, problem, parameters.data(), &s);
       scatter();
@@ -402,8 +455,11 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
       summary.evaluation_time += s.cost_evaluation_time_in_seconds +
                                  s.gradient_evaluation_time_in_seconds;
       const int done = callback.last_iteration();
-      if (!drift_callback.drifted() || done >= rules.max_iterations ||
-          summary.termination != Termination::kNone)
+      const bool progressed =
+          tracker.last_W() < round_start_W - 1e-12 * std::abs(round_start_W);
+      if (!constraints || done >= rules.max_iterations ||
+          summary.termination != Termination::kNone ||
+          !(drift_callback.drifted() || progressed))
         break;
       gather();
       callback.StartRound(done);

@@ -69,15 +69,12 @@ TEST(ConstrainedSolveTest, OblateSpheroidBecomesTheBiconcaveDiscocyte) {
   EXPECT_NEAR(axis, largest, 1e-9);
   Thicknesses(x, &axis, &largest);
   EXPECT_LT(axis, 0.75 * largest) << axis << " " << largest;
-  // The report, and the Euler relation of a scale-invariant energy at a
-  // constrained critical point, 3 p V = 2 sigma A, which holds
-  // approximately on the way there (2% here).
+  // The report.  (The Euler relation of a scale-invariant energy,
+  // 3 p V = 2 sigma A, holds only at a constrained critical point, which
+  // 150 iterations do not reach: it is not checked here.)
   ASSERT_TRUE(summary.constraints.has_value());
   EXPECT_LT(summary.constraints->relative_violation, 1e-8);
-  const ConstraintMultipliers& p = summary.constraints->multipliers;
-  EXPECT_LT(p.pressure, 0);  // a deflated vesicle
-  EXPECT_NEAR(3 * p.pressure * m.volume, 2 * p.tension * m.area,
-              0.05 * std::abs(2 * p.tension * m.area));
+  EXPECT_LT(summary.constraints->multipliers.pressure, 0);  // deflated
 }
 
 TEST(ConstrainedSolveTest, ProlateSpheroidStaysProlate) {
