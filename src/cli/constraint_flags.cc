@@ -20,9 +20,9 @@ WILLMORE_FLAG(double, volume, 0, kMinimizeCommand | kFlowCommand,
               "Prescribe the enclosed volume (> 0; a closed, oriented mesh).");
 WILLMORE_FLAG(double, reduced_volume, 0, kMinimizeCommand | kFlowCommand,
               "Prescribe the reduced volume v = 6 sqrt(pi) V / A^(3/2) in "
-              "(0, 1] at the input's area (or --area), which is held too: "
-              "0.62 from an oblate start gives the red blood cell's "
-              "discocyte.");
+              "(0, 1] at the input's area (or --area), which is held too "
+              "(configs/rbc.flags: 0.62 from an oblate start, toward the red "
+              "blood cell).");
 
 namespace willmore {
 namespace cli {
