@@ -162,6 +162,17 @@ def test_minimize_at_fixed_area_and_volume_holds_them():
         willmore.minimize(V, F, reduced_volume=1.5)
 
 
+def test_non_orientable_meshes_are_taken_where_no_orientation_is_needed():
+    path = os.path.join(DATA, "klein-bottle.off")
+    V, F = willmore.read_mesh(path)
+    assert willmore.energy(V, F)["W"] == pytest.approx(cli_energy(path)["W"],
+                                                       rel=1e-12)
+    V2, report = willmore.minimize(V, F, max_iterations=20)
+    assert report["final_W"] < report["initial_W"]
+    with pytest.raises(ValueError, match="needs an orientation"):
+        willmore.denoise(V, F)
+
+
 @pytest.mark.parametrize("V, F, message", [
     (np.zeros((3, 2)), np.array([[0, 1, 2]]), "V must be n x 3"),
     (np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], float), np.array([[0, 1, 5]]),
