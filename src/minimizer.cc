@@ -35,7 +35,7 @@ bool ProjectAndMeasureDrift(const ConstraintProjector* constraints,
     before.col(i) = positions->col(free_vertices[i]);
   // A trial point that 8 steps cannot bring back is refused, and the line
   // search shortens its step.
-  if (!constraints->Project(positions, 1e-14, 20)) return false;
+  if (!constraints->Project(positions, 1e-13, 20)) return false;
   double squared = 0;
   offset->resize(3, free_vertices.size());
   for (size_t i = 0; i < free_vertices.size(); ++i) {
@@ -65,6 +65,42 @@ void AddDriftPenalty(double weight, const Eigen::Matrix3Xd& offset,
   if (!gradient) return;
   for (size_t i = 0; i < free_vertices.size(); ++i)
     gradient->col(free_vertices[i]) += weight * offset.col(i);
+}
+
+// The last evaluation that met the constraints.
+struct LastValidEvaluation {
+  double cost = 0;
+  std::vector<double> gradient;
+};
+
+// A trial point that the projection cannot bring back.  Without
+// constraints the evaluation fails and Ceres shortens the step.  With
+// them, such points are common (the preconditioned steps are long), and
+// Ceres 2.1's Wolfe line search gives up at the first failed evaluation of
+// its zoom phase (a 1106-vertex UV spheroid ended FAILURE at iteration 0):
+// the point gets a finite cost far above the last valid one, which the line
+// search backs away from, and that one's gradient.
+bool FarFromTheConstraints(const ConstraintProjector* constraints,
+                           int num_parameters, double* cost, double* gradient,
+                           const LastValidEvaluation* last) {
+  if (!constraints) return false;
+  *cost = 1e6 * (1 + std::abs(last->cost));
+  if (gradient) {
+    for (int i = 0; i < num_parameters; ++i) {
+      gradient[i] = static_cast<int>(last->gradient.size()) == num_parameters
+                        ? last->gradient[i]
+                        : 0;
+    }
+  }
+  return true;
+}
+
+// Remembers a valid evaluation for FarFromTheConstraints.
+void RememberEvaluation(double cost, const double* gradient, int num_parameters,
+                        LastValidEvaluation* last) {
+  if (!std::isfinite(cost)) return;
+  last->cost = cost;
+  if (gradient) last->gradient.assign(gradient, gradient + num_parameters);
 }
 
 // Ends a round of a constrained gradient-problem solve once its parameters
@@ -103,7 +139,9 @@ class FreeVertexEnergy : public ceres::FirstOrderFunction {
 
   bool Evaluate(const double* parameters, double* cost,
                 double* gradient) const override {
-    if (!Scatter(parameters, &scratch_)) return false;
+    if (!Scatter(parameters, &scratch_))
+      return FarFromTheConstraints(constraints_, NumParameters(), cost,
+                                   gradient, &last_);
     *cost = energy_.Evaluate(scratch_, gradient ? &gradient_ : nullptr);
     if (gradient && constraints_)
       constraints_->ProjectGradient(scratch_, &gradient_);
@@ -115,6 +153,7 @@ class FreeVertexEnergy : public ceres::FirstOrderFunction {
           gradient[3 * i + c] = gradient_(c, free_[i]);
       }
     }
+    RememberEvaluation(*cost, gradient, NumParameters(), &last_);
     return std::isfinite(*cost);
   }
   int NumParameters() const override {
@@ -142,6 +181,7 @@ class FreeVertexEnergy : public ceres::FirstOrderFunction {
   mutable double drift_ = 0;
   mutable Eigen::Matrix3Xd offset_;
   double drift_weight_ = 0;
+  mutable LastValidEvaluation last_;
   mutable Eigen::Matrix3Xd scratch_;
   mutable Eigen::Matrix3Xd gradient_;  // kept to avoid reallocation
 };
@@ -163,7 +203,9 @@ class PreconditionedEnergy : public ceres::FirstOrderFunction {
 
   bool Evaluate(const double* parameters, double* cost,
                 double* gradient) const override {
-    if (!Scatter(parameters, &scratch_)) return false;
+    if (!Scatter(parameters, &scratch_))
+      return FarFromTheConstraints(constraints_, NumParameters(), cost,
+                                   gradient, &last_);
     *cost = energy_.Evaluate(scratch_, gradient ? &gradient_ : nullptr);
     const double W = *cost;
     if (gradient && constraints_)
@@ -190,6 +232,7 @@ class PreconditionedEnergy : public ceres::FirstOrderFunction {
       known_gradient_norm_ = gradient_norm;
       known_parameters_.assign(parameters, parameters + NumParameters());
     }
+    RememberEvaluation(*cost, gradient, NumParameters(), &last_);
     return std::isfinite(*cost);
   }
 
@@ -244,6 +287,7 @@ class PreconditionedEnergy : public ceres::FirstOrderFunction {
   mutable double drift_ = 0;
   mutable Eigen::Matrix3Xd offset_;
   double drift_weight_ = 0;
+  mutable LastValidEvaluation last_;
   mutable Eigen::Matrix3Xd scratch_;
   mutable Eigen::Matrix3Xd gradient_;
   mutable std::vector<double> scattered_parameters_, known_parameters_;

@@ -129,6 +129,76 @@ TEST(ConstrainedSolveTest, EveryFlowStepHoldsAreaAndVolume) {
   }
 }
 
+// A latitude-longitude sphere (poles of valence `num_lon`), squashed along
+// z to the reduced volume 0.62.
+TriangleMesh OblateUvSphere(int num_lat, int num_lon) {
+  TriangleMesh mesh;
+  const int n = 2 + (num_lat - 1) * num_lon;
+  mesh.positions.resize(3, n);
+  mesh.positions.col(0) = Eigen::Vector3d(0, 0, 1);
+  mesh.positions.col(n - 1) = Eigen::Vector3d(0, 0, -1);
+  const auto id = [&](int i, int j) {
+    return 1 + (i - 1) * num_lon + (j % num_lon + num_lon) % num_lon;
+  };
+  for (int i = 1; i < num_lat; ++i) {
+    const double theta = M_PI * i / num_lat;
+    for (int j = 0; j < num_lon; ++j) {
+      const double phi = 2 * M_PI * (j + 0.5 * (i % 2)) / num_lon;
+      mesh.positions.col(id(i, j)) =
+          Eigen::Vector3d(std::sin(theta) * std::cos(phi),
+                          std::sin(theta) * std::sin(phi), std::cos(theta));
+    }
+  }
+  std::vector<Eigen::Vector3i> faces;
+  for (int j = 0; j < num_lon; ++j)
+    faces.emplace_back(0, id(1, j), id(1, j + 1));
+  for (int i = 1; i + 1 < num_lat; ++i) {
+    for (int j = 0; j < num_lon; ++j) {
+      if (i % 2 == 1) {
+        faces.emplace_back(id(i, j), id(i + 1, j), id(i + 1, j + 1));
+        faces.emplace_back(id(i, j), id(i + 1, j + 1), id(i, j + 1));
+      } else {
+        faces.emplace_back(id(i, j), id(i + 1, j - 1), id(i + 1, j));
+        faces.emplace_back(id(i, j), id(i + 1, j), id(i, j + 1));
+      }
+    }
+  }
+  for (int j = 0; j < num_lon; ++j)
+    faces.emplace_back(n - 1, id(num_lat - 1, j + 1), id(num_lat - 1, j));
+  mesh.triangles.resize(3, static_cast<int>(faces.size()));
+  for (size_t f = 0; f < faces.size(); ++f) mesh.triangles.col(f) = faces[f];
+  double low = 1e-3, high = 1;
+  for (int k = 0; k < 100; ++k) {
+    const double middle = (low + high) / 2;
+    Eigen::Matrix3Xd x = mesh.positions;
+    x.row(2) *= middle;
+    const Measures m = Measure(x, mesh.triangles);
+    (ReducedVolume(m.area, m.volume) > 0.62 ? high : low) = middle;
+  }
+  mesh.positions.row(2) *= (low + high) / 2;
+  return mesh;
+}
+
+TEST(ConstrainedSolveTest, TrialPointsFarFromTheConstraintsDoNotEndTheSolve) {
+  // Its first preconditioned step is so long that the projection cannot
+  // bring every trial point back; that used to end the solve in FAILURE at
+  // iteration 0.
+  const TriangleMesh mesh = OblateUvSphere(24, 48);
+  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions{});
+  const std::vector<char> fixed(mesh.positions.cols(), 0);
+  const ConstraintProjector projector(mesh.triangles, fixed, HoldBoth(mesh));
+  SolverOptions options;
+  options.solver = SolverKind::kPreconditionedLbfgs;
+  StoppingRules rules;
+  rules.max_iterations = 50;
+  Eigen::Matrix3Xd x = mesh.positions;
+  const SolveSummary summary =
+      Minimize(energy, fixed, options, rules, &x, &projector);
+  EXPECT_NE(summary.termination, Termination::kFailure) << summary.message;
+  EXPECT_LT(summary.final_W, 0.5 * summary.initial_W);
+  EXPECT_LT(summary.constraints->relative_violation, 1e-8);
+}
+
 TEST(ConstrainedSolveTest, TrustRegionsAreRefused) {
   const TriangleMesh mesh = Spheroid(1, 0.8, /*oblate=*/true);
   const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions{});

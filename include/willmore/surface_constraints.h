@@ -112,8 +112,11 @@ class ConstraintProjector {
   // order), until every relative violation is below `tolerance`.  False,
   // with `positions` as they came, when `max_steps` damped steps do not get
   // there (Gauss-Newton converges quadratically from near the set: a solver
-  // probing far-off trial points asks for few steps and fails fast).
-  bool Project(Eigen::Matrix3Xd* positions, double tolerance = 1e-14,
+  // probing far-off trial points asks for few steps and fails fast).  The
+  // sums' roundoff reaches 1e-14 on some meshes (a 1106-vertex UV spheroid,
+  // whose line searches then failed on every trial point): 1e-13 is the
+  // default.
+  bool Project(Eigen::Matrix3Xd* positions, double tolerance = 1e-13,
                int max_steps = 50) const;
 
   // Removes from `gradient` its least-squares component in the span of the
