@@ -45,19 +45,26 @@ SurfaceConstraints HoldBoth(const TriangleMesh& mesh) {
   return targets;
 }
 
-TEST(ConstrainedSolveTest, OblateSpheroidBecomesTheBiconcaveDiscocyte) {
-  const TriangleMesh mesh = Spheroid(3, 0.62, /*oblate=*/true);
+// preconditioned-lbfgs (the automatic choice under constraints) from the
+// mesh's positions into *x, holding its area and volume.
+SolveSummary MinimizeHoldingBoth(const TriangleMesh& mesh, int max_iterations,
+                                 Eigen::Matrix3Xd* x) {
   const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions{});
   const std::vector<char> fixed(mesh.positions.cols(), 0);
-  const SurfaceConstraints targets = HoldBoth(mesh);
-  const ConstraintProjector projector(mesh.triangles, fixed, targets);
+  const ConstraintProjector projector(mesh.triangles, fixed, HoldBoth(mesh));
   SolverOptions options;
   options.solver = SolverKind::kPreconditionedLbfgs;
   StoppingRules rules;
-  rules.max_iterations = 150;
-  Eigen::Matrix3Xd x = mesh.positions;
-  const SolveSummary summary =
-      Minimize(energy, fixed, options, rules, &x, &projector);
+  rules.max_iterations = max_iterations;
+  *x = mesh.positions;
+  return Minimize(energy, fixed, options, rules, x, &projector);
+}
+
+TEST(ConstrainedSolveTest, OblateSpheroidBecomesTheBiconcaveDiscocyte) {
+  const TriangleMesh mesh = Spheroid(3, 0.62, /*oblate=*/true);
+  const SurfaceConstraints targets = HoldBoth(mesh);
+  Eigen::Matrix3Xd x;
+  const SolveSummary summary = MinimizeHoldingBoth(mesh, 150, &x);
   const Measures m = Measure(x, mesh.triangles);
   EXPECT_NEAR(m.area / *targets.area, 1, 1e-8);
   EXPECT_NEAR(m.volume / *targets.volume, 1, 1e-8);
@@ -79,16 +86,8 @@ TEST(ConstrainedSolveTest, OblateSpheroidBecomesTheBiconcaveDiscocyte) {
 
 TEST(ConstrainedSolveTest, ProlateSpheroidStaysProlate) {
   const TriangleMesh mesh = Spheroid(2, 0.8, /*oblate=*/false);
-  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions{});
-  const std::vector<char> fixed(mesh.positions.cols(), 0);
-  const ConstraintProjector projector(mesh.triangles, fixed, HoldBoth(mesh));
-  SolverOptions options;
-  options.solver = SolverKind::kPreconditionedLbfgs;
-  StoppingRules rules;
-  rules.max_iterations = 100;
-  Eigen::Matrix3Xd x = mesh.positions;
-  const SolveSummary summary =
-      Minimize(energy, fixed, options, rules, &x, &projector);
+  Eigen::Matrix3Xd x;
+  const SolveSummary summary = MinimizeHoldingBoth(mesh, 100, &x);
   EXPECT_LT(summary.final_W, summary.initial_W);
   EXPECT_LT(summary.constraints->relative_violation, 1e-8);
   const double length = x.row(2).maxCoeff() - x.row(2).minCoeff();
@@ -183,17 +182,9 @@ TEST(ConstrainedSolveTest, TrialPointsFarFromTheConstraintsDoNotEndTheSolve) {
   // Its first preconditioned step is so long that the projection cannot
   // bring every trial point back; that used to end the solve in FAILURE at
   // iteration 0.
-  const TriangleMesh mesh = OblateUvSphere(24, 48);
-  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions{});
-  const std::vector<char> fixed(mesh.positions.cols(), 0);
-  const ConstraintProjector projector(mesh.triangles, fixed, HoldBoth(mesh));
-  SolverOptions options;
-  options.solver = SolverKind::kPreconditionedLbfgs;
-  StoppingRules rules;
-  rules.max_iterations = 50;
-  Eigen::Matrix3Xd x = mesh.positions;
+  Eigen::Matrix3Xd x;
   const SolveSummary summary =
-      Minimize(energy, fixed, options, rules, &x, &projector);
+      MinimizeHoldingBoth(OblateUvSphere(24, 48), 50, &x);
   EXPECT_NE(summary.termination, Termination::kFailure) << summary.message;
   EXPECT_LT(summary.final_W, 0.5 * summary.initial_W);
   EXPECT_LT(summary.constraints->relative_violation, 1e-8);
