@@ -129,6 +129,14 @@ SolveSummary SolveOverFreeRegion(
                       region_energy.Evaluate(region.mesh.positions);
   StoppingRules region_rules = rules;
   region_rules.target_W = rules.target_W - rest;
+  // Progress reports the whole mesh's W, as the trace does.
+  if (rules.on_progress) {
+    region_rules.on_progress = [&rules, rest](const ProgressUpdate& update) {
+      ProgressUpdate whole = update;
+      whole.record.W += rest;
+      rules.on_progress(whole);
+    };
+  }
   SolveSummary summary =
       solve(region_energy, region.mesh.triangles, region.fixed, region_rules,
             &region.mesh.positions);

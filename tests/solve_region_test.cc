@@ -115,11 +115,20 @@ TEST(SolveRegionTest, MinimizeOverTheRegionMatchesTheWholeMesh) {
   rules.max_iterations = 100;
   Eigen::Matrix3Xd whole = sphere.positions, part = sphere.positions;
   const SolveSummary a = Minimize(energy, fixed, options, rules, &whole);
+  // Progress reports the whole mesh's W, as the trace does, not the
+  // region's.
+  std::vector<double> reported;
+  rules.on_progress = [&reported](const ProgressUpdate& update) {
+    reported.push_back(update.record.W);
+  };
   bool restricted = false;
   const SolveSummary b =
       MinimizeOverFreeRegion(sphere, energy, EnergyOptions(), fixed, options,
                              rules, &part, &restricted);
   EXPECT_TRUE(restricted);
+  ASSERT_FALSE(reported.empty());
+  EXPECT_NEAR(reported.front(), a.initial_W, 1e-9 * a.initial_W);
+  EXPECT_NEAR(reported.back(), b.trace.back().W, 1e-9 * a.initial_W);
   EXPECT_NEAR(b.initial_W, a.initial_W, 1e-9 * a.initial_W);
   EXPECT_NEAR(b.final_W, energy.Evaluate(part), 1e-9 * b.final_W);
   EXPECT_NEAR(b.final_W, a.final_W, 1e-6 * a.initial_W);
