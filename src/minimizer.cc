@@ -21,92 +21,102 @@
 namespace willmore {
 namespace {
 
-// Projects `positions` onto `constraints` (if any) and sets *drift to the
-// root-mean-square distance the free vertices moved; false if the
-// projection failed.
-bool ProjectAndMeasureDrift(const ConstraintProjector* constraints,
-                            const std::vector<int>& free_vertices,
-                            Eigen::Matrix3Xd* positions, double* drift,
-                            Eigen::Matrix3Xd* offset) {
-  *drift = 0;
-  if (!constraints) return true;
-  Eigen::Matrix3Xd before(3, free_vertices.size());
-  for (size_t i = 0; i < free_vertices.size(); ++i)
-    before.col(i) = positions->col(free_vertices[i]);
-  // A trial point that 8 steps cannot bring back is refused, and the line
-  // search shortens its step.
-  if (!constraints->Project(positions, 1e-13, 20)) return false;
-  double squared = 0;
-  offset->resize(3, free_vertices.size());
-  for (size_t i = 0; i < free_vertices.size(); ++i) {
-    offset->col(i) = before.col(i) - positions->col(free_vertices[i]);
-    squared += offset->col(i).squaredNorm();
+// How a gradient-problem function holds area and volume constraints (none
+// when `constraints` is null, and then every call below is a no-op).
+//
+// The constrained solvers minimise W(P(x)), P the projection onto the
+// constraint set, with the gradient's tangential part, which is
+// W(P(x))'s gradient only on the set; off it the two disagree.  Left alone,
+// the parameters x drift from P(x) along the normals (by 0.3 edge lengths a
+// vertex on the oblate 642-vertex spheroid) until the line search finds no
+// descent.  The penalty (weight / 2) |x - P(x)|^2, with gradient
+// weight (x - P(x)) (a normal vector, which the projection's Jacobian maps
+// to zero), holds x near the set without changing a minimiser, which lies
+// on it.
+class ConstraintHold {
+ public:
+  ConstraintHold(const ConstraintProjector* constraints, double drift_weight)
+      : constraints_(constraints), drift_weight_(drift_weight) {}
+
+  // Projects `positions` (the parameters' x) onto the constraints,
+  // remembering x - P(x) over the free vertices and its root-mean-square
+  // size a vertex (drift()); false if the projection failed.
+  bool Project(const std::vector<int>& free_vertices,
+               Eigen::Matrix3Xd* positions) const {
+    drift_ = 0;
+    if (!constraints_) return true;
+    offset_.resize(3, free_vertices.size());
+    for (size_t i = 0; i < free_vertices.size(); ++i)
+      offset_.col(i) = positions->col(free_vertices[i]);
+    // A trial point that 20 steps cannot bring back is refused
+    // (FarPoint).
+    if (!constraints_->Project(positions, 1e-13, 20)) return false;
+    for (size_t i = 0; i < free_vertices.size(); ++i)
+      offset_.col(i) -= positions->col(free_vertices[i]);
+    drift_ = free_vertices.empty()
+                 ? 0
+                 : offset_.norm() /
+                       std::sqrt(static_cast<double>(free_vertices.size()));
+    return true;
   }
-  *drift = free_vertices.empty()
-               ? 0
-               : std::sqrt(squared / static_cast<double>(free_vertices.size()));
-  return true;
-}
+  double drift() const { return drift_; }
 
-// The constrained gradient-problem solvers minimise W(P(x)) with the
-// gradient's tangential part, which is W(P(x))'s gradient only on the
-// constraint set; off it the two disagree.  Left alone, the parameters x
-// drift from P(x) along the normals (by 0.3 edge lengths a vertex on the
-// oblate 642-vertex spheroid) until the line search finds no descent.  The
-// penalty (weight / 2) |x - P(x)|^2, with gradient weight (x - P(x)) (a
-// normal vector, which the projection's Jacobian maps to zero), holds x
-// near the set without changing a minimiser, which lies on it.  Adds it to
-// *cost and to the free columns of *gradient (if not null).
-void AddDriftPenalty(double weight, const Eigen::Matrix3Xd& offset,
-                     const std::vector<int>& free_vertices, double* cost,
-                     Eigen::Matrix3Xd* gradient) {
-  if (weight <= 0 || offset.cols() == 0) return;
-  *cost += 0.5 * weight * offset.squaredNorm();
-  if (!gradient) return;
-  for (size_t i = 0; i < free_vertices.size(); ++i)
-    gradient->col(free_vertices[i]) += weight * offset.col(i);
-}
+  // grad W's tangential part at P(x).
+  void ProjectGradient(const Eigen::Matrix3Xd& positions,
+                       Eigen::Matrix3Xd* gradient) const {
+    if (constraints_) constraints_->ProjectGradient(positions, gradient);
+  }
 
-// The last evaluation that met the constraints.
-struct LastValidEvaluation {
-  double cost = 0;
-  std::vector<double> gradient;
-};
+  // Adds the drift penalty of the last Project to *cost and to the free
+  // columns of *gradient (if not null).
+  void AddDriftPenalty(const std::vector<int>& free_vertices, double* cost,
+                       Eigen::Matrix3Xd* gradient) const {
+    if (!constraints_ || drift_weight_ <= 0 || offset_.cols() == 0) return;
+    *cost += 0.5 * drift_weight_ * offset_.squaredNorm();
+    if (!gradient) return;
+    for (size_t i = 0; i < free_vertices.size(); ++i)
+      gradient->col(free_vertices[i]) += drift_weight_ * offset_.col(i);
+  }
 
-// A trial point that the projection cannot bring back.  Without
-// constraints the evaluation fails and Ceres shortens the step.  With
-// them, such points are common (the preconditioned steps are long), and
-// Ceres 2.1's Wolfe line search gives up at the first failed evaluation of
-// its zoom phase (a 1106-vertex UV spheroid ended FAILURE at iteration 0):
-// the point gets a finite cost far above the last valid one, which the line
-// search backs away from, and that one's gradient.
-bool FarFromTheConstraints(const ConstraintProjector* constraints,
-                           int num_parameters, double* cost, double* gradient,
-                           const LastValidEvaluation* last) {
-  if (!constraints) return false;
-  *cost = 1e6 * (1 + std::abs(last->cost));
-  if (gradient) {
-    for (int i = 0; i < num_parameters; ++i) {
-      gradient[i] = static_cast<int>(last->gradient.size()) == num_parameters
-                        ? last->gradient[i]
-                        : 0;
+  // The evaluation of a trial point that the projection cannot bring back.
+  // Without constraints the evaluation fails and Ceres shortens the step.
+  // With them, such points are common (the preconditioned steps are long),
+  // and Ceres 2.1's Wolfe line search gives up at the first failed
+  // evaluation of its zoom phase (a 1106-vertex UV spheroid ended FAILURE
+  // at iteration 0): the point gets a finite cost far above the last valid
+  // one, which the line search backs away from, and that one's gradient.
+  bool FarPoint(int num_parameters, double* cost, double* gradient) const {
+    if (!constraints_) return false;
+    *cost = 1e6 * (1 + std::abs(last_cost_));
+    if (gradient) {
+      const bool known =
+          static_cast<int>(last_gradient_.size()) == num_parameters;
+      for (int i = 0; i < num_parameters; ++i)
+        gradient[i] = known ? last_gradient_[i] : 0;
     }
+    return true;
   }
-  return true;
-}
 
-// Remembers a valid evaluation for FarFromTheConstraints.
-void RememberEvaluation(double cost, const double* gradient, int num_parameters,
-                        LastValidEvaluation* last) {
-  if (!std::isfinite(cost)) return;
-  last->cost = cost;
-  if (gradient) last->gradient.assign(gradient, gradient + num_parameters);
-}
+  // Remembers a valid evaluation for FarPoint.
+  void Remember(double cost, const double* gradient, int num_parameters) const {
+    if (!constraints_ || !std::isfinite(cost)) return;
+    last_cost_ = cost;
+    if (gradient) last_gradient_.assign(gradient, gradient + num_parameters);
+  }
+
+ private:
+  const ConstraintProjector* constraints_;
+  double drift_weight_;
+  mutable double drift_ = 0;
+  mutable Eigen::Matrix3Xd offset_;  // x - P(x), a column per free vertex
+  mutable double last_cost_ = 0;
+  mutable std::vector<double> last_gradient_;
+};
 
 // Ends a round of a constrained gradient-problem solve once its parameters
 // x have drifted from their projection P(x) by more than `limit` (root mean
-// square a vertex), despite AddDriftPenalty; the next round starts from
-// P(x).
+// square a vertex), despite the drift penalty (ConstraintHold); the next
+// round starts from P(x).
 class DriftCallback : public ceres::IterationCallback {
  public:
   DriftCallback(std::function<double()> drift, double limit)
@@ -130,30 +140,26 @@ class DriftCallback : public ceres::IterationCallback {
 class FreeVertexEnergy : public ceres::FirstOrderFunction {
  public:
   FreeVertexEnergy(const WillmoreEnergy& energy, std::vector<int> free_vertices,
-                   const Eigen::Matrix3Xd& positions,
-                   const ConstraintProjector* constraints)
+                   const Eigen::Matrix3Xd& positions, ConstraintHold hold)
       : energy_(energy),
         free_(std::move(free_vertices)),
-        constraints_(constraints),
+        hold_(std::move(hold)),
         scratch_(positions) {}
 
   bool Evaluate(const double* parameters, double* cost,
                 double* gradient) const override {
     if (!Scatter(parameters, &scratch_))
-      return FarFromTheConstraints(constraints_, NumParameters(), cost,
-                                   gradient, &last_);
+      return hold_.FarPoint(NumParameters(), cost, gradient);
     *cost = energy_.Evaluate(scratch_, gradient ? &gradient_ : nullptr);
-    if (gradient && constraints_)
-      constraints_->ProjectGradient(scratch_, &gradient_);
-    AddDriftPenalty(drift_weight_, offset_, free_, cost,
-                    gradient ? &gradient_ : nullptr);
+    if (gradient) hold_.ProjectGradient(scratch_, &gradient_);
+    hold_.AddDriftPenalty(free_, cost, gradient ? &gradient_ : nullptr);
     if (gradient) {
       for (size_t i = 0; i < free_.size(); ++i) {
         for (int c = 0; c < 3; ++c)
           gradient[3 * i + c] = gradient_(c, free_[i]);
       }
     }
-    RememberEvaluation(*cost, gradient, NumParameters(), &last_);
+    hold_.Remember(*cost, gradient, NumParameters());
     return std::isfinite(*cost);
   }
   int NumParameters() const override {
@@ -168,20 +174,14 @@ class FreeVertexEnergy : public ceres::FirstOrderFunction {
       for (int c = 0; c < 3; ++c)
         (*positions)(c, free_[i]) = parameters[3 * i + c];
     }
-    return ProjectAndMeasureDrift(constraints_, free_, positions, &drift_,
-                                  &offset_);
+    return hold_.Project(free_, positions);
   }
-  double drift() const { return drift_; }
-  void set_drift_weight(double weight) { drift_weight_ = weight; }
+  double drift() const { return hold_.drift(); }
 
  private:
   const WillmoreEnergy& energy_;
   std::vector<int> free_;
-  const ConstraintProjector* constraints_;
-  mutable double drift_ = 0;
-  mutable Eigen::Matrix3Xd offset_;
-  double drift_weight_ = 0;
-  mutable LastValidEvaluation last_;
+  ConstraintHold hold_;
   mutable Eigen::Matrix3Xd scratch_;
   mutable Eigen::Matrix3Xd gradient_;  // kept to avoid reallocation
 };
@@ -194,22 +194,20 @@ class PreconditionedEnergy : public ceres::FirstOrderFunction {
                        std::vector<int> free_vertices,
                        const Eigen::Matrix3Xd& positions,
                        const BiLaplacePreconditioner* preconditioner,
-                       const ConstraintProjector* constraints)
+                       ConstraintHold hold)
       : energy_(energy),
         free_(std::move(free_vertices)),
         preconditioner_(preconditioner),
-        constraints_(constraints),
+        hold_(std::move(hold)),
         scratch_(positions) {}
 
   bool Evaluate(const double* parameters, double* cost,
                 double* gradient) const override {
     if (!Scatter(parameters, &scratch_))
-      return FarFromTheConstraints(constraints_, NumParameters(), cost,
-                                   gradient, &last_);
+      return hold_.FarPoint(NumParameters(), cost, gradient);
     *cost = energy_.Evaluate(scratch_, gradient ? &gradient_ : nullptr);
     const double W = *cost;
-    if (gradient && constraints_)
-      constraints_->ProjectGradient(scratch_, &gradient_);
+    if (gradient) hold_.ProjectGradient(scratch_, &gradient_);
     // |grad W| (its tangential part under constraints), before the drift
     // penalty.
     double gradient_norm = 0;
@@ -217,8 +215,7 @@ class PreconditionedEnergy : public ceres::FirstOrderFunction {
       for (int v : free_) gradient_norm += gradient_.col(v).squaredNorm();
       gradient_norm = std::sqrt(gradient_norm);
     }
-    AddDriftPenalty(drift_weight_, offset_, free_, cost,
-                    gradient ? &gradient_ : nullptr);
+    hold_.AddDriftPenalty(free_, cost, gradient ? &gradient_ : nullptr);
     if (gradient) {
       const int n = static_cast<int>(free_.size());
       Eigen::MatrixXd g(n, 3);
@@ -232,7 +229,7 @@ class PreconditionedEnergy : public ceres::FirstOrderFunction {
       known_gradient_norm_ = gradient_norm;
       known_parameters_.assign(parameters, parameters + NumParameters());
     }
-    RememberEvaluation(*cost, gradient, NumParameters(), &last_);
+    hold_.Remember(*cost, gradient, NumParameters());
     return std::isfinite(*cost);
   }
 
@@ -273,21 +270,15 @@ class PreconditionedEnergy : public ceres::FirstOrderFunction {
     }
     for (int i = 0; i < n; ++i)
       positions->col(free_[i]) = scattered_x_.row(i).transpose();
-    return ProjectAndMeasureDrift(constraints_, free_, positions, &drift_,
-                                  &offset_);
+    return hold_.Project(free_, positions);
   }
-  double drift() const { return drift_; }
-  void set_drift_weight(double weight) { drift_weight_ = weight; }
+  double drift() const { return hold_.drift(); }
 
  private:
   const WillmoreEnergy& energy_;
   std::vector<int> free_;
   const BiLaplacePreconditioner* preconditioner_;
-  const ConstraintProjector* constraints_;
-  mutable double drift_ = 0;
-  mutable Eigen::Matrix3Xd offset_;
-  double drift_weight_ = 0;
-  mutable LastValidEvaluation last_;
+  ConstraintHold hold_;
   mutable Eigen::Matrix3Xd scratch_;
   mutable Eigen::Matrix3Xd gradient_;
   mutable std::vector<double> scattered_parameters_, known_parameters_;
@@ -425,12 +416,13 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
     // reach W 24.3 in 0.8 s with it (restarts alone, every iteration: 25.9
     // in 2.3 s); 0.1 / h^2 let the line search fail after 7 iterations, and
     // 100 / h^2 reached 24.7.
-    const double drift_weight =
+    const ConstraintHold hold(
+        constraints,
         constraints ? 10 / MeanInteriorEdgeLengthSquared(energy, *positions)
-                    : 0;
+                    : 0);
     if (preconditioned) {
       auto* f = new PreconditionedEnergy(energy, free_vertices, *positions,
-                                         preconditioner.get(), constraints);
+                                         preconditioner.get(), hold);
       gather = [f, &parameters, positions] {
         f->Gather(*positions, parameters.data());
       };
@@ -441,11 +433,9 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
         return f->Known(parameters.data(), values);
       };
       drift = [f] { return f->drift(); };
-      f->set_drift_weight(drift_weight);
       function = f;
     } else {
-      auto* f =
-          new FreeVertexEnergy(energy, free_vertices, *positions, constraints);
+      auto* f = new FreeVertexEnergy(energy, free_vertices, *positions, hold);
       gather = [&free_vertices, &parameters, positions] {
         for (size_t i = 0; i < free_vertices.size(); ++i) {
           for (int c = 0; c < 3; ++c)
@@ -456,7 +446,6 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
         f->Scatter(parameters.data(), positions);
       };
       drift = [f] { return f->drift(); };
-      f->set_drift_weight(drift_weight);
       function = f;
     }
     gather();

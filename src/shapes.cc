@@ -101,18 +101,38 @@ TriangleMesh Icosphere(int levels) {
 namespace {
 
 // Two triangles (a, b, c) and (a, c, d) of the quad a b c d, appended.
-void AddQuad(int a, int b, int c, int d, std::vector<Eigen::Vector3i>* out) {
-  out->emplace_back(a, b, c);
-  out->emplace_back(a, c, d);
+// The triangles of a grid of `num_u` columns of `num_rows` points (point
+// (i, j) at i * num_rows + j), closed around i with a twist: column
+// num_u is column 0 with its rows reversed, j -> num_rows - 1 - j (a
+// Moebius strip's seam, or a Klein bottle's).  With `periodic_rows` row
+// num_rows is row 0 too.  Each quad (a, b, c, d) is cut into (a, b, c) and
+// (a, c, d).
+std::vector<Eigen::Vector3i> TwistedGridTriangles(int num_u, int num_rows,
+                                                  bool periodic_rows) {
+  const auto index = [num_rows](int i, int j) {
+    return i * num_rows + (j % num_rows + num_rows) % num_rows;
+  };
+  std::vector<Eigen::Vector3i> triangles;
+  const int num_quad_rows = periodic_rows ? num_rows : num_rows - 1;
+  for (int i = 0; i < num_u; ++i) {
+    for (int j = 0; j < num_quad_rows; ++j) {
+      const bool seam = i + 1 == num_u;
+      const int next = seam ? 0 : i + 1;
+      const int j0 = seam ? num_rows - 1 - j : j;
+      const int j1 = seam ? num_rows - 2 - j : j + 1;
+      const int a = index(i, j), b = index(next, j0), c = index(next, j1),
+                d = index(i, j + 1);
+      triangles.emplace_back(a, b, c);
+      triangles.emplace_back(a, c, d);
+    }
+  }
+  return triangles;
 }
 
 }  // namespace
 
 TriangleMesh MoebiusStrip(int num_around, int num_across, double width) {
   std::vector<Eigen::Vector3d> points;
-  const auto index = [num_across](int i, int j) {
-    return i * (num_across + 1) + j;
-  };
   for (int i = 0; i < num_around; ++i) {
     const double u = 2 * M_PI * i / num_around;
     for (int j = 0; j <= num_across; ++j) {
@@ -122,19 +142,9 @@ TriangleMesh MoebiusStrip(int num_around, int num_across, double width) {
                           s * std::sin(u / 2));
     }
   }
-  std::vector<Eigen::Vector3i> triangles;
-  for (int i = 0; i < num_around; ++i) {
-    for (int j = 0; j < num_across; ++j) {
-      // Across the seam, column 0 comes back with s reversed.
-      const bool seam = i + 1 == num_around;
-      const int next = seam ? 0 : i + 1;
-      const int j0 = seam ? num_across - j : j;
-      const int j1 = seam ? num_across - j - 1 : j + 1;
-      AddQuad(index(i, j), index(next, j0), index(next, j1), index(i, j + 1),
-              &triangles);
-    }
-  }
-  return FromLists(points, triangles);
+  // Across the seam, column 0 comes back with s reversed.
+  return FromLists(points, TwistedGridTriangles(num_around, num_across + 1,
+                                                /*periodic_rows=*/false));
 }
 
 TriangleMesh KleinBottle(double r, int num_u, int num_v) {
@@ -150,26 +160,17 @@ TriangleMesh KleinBottle(double r, int num_u, int num_v) {
           std::sin(u / 2) * std::sin(v) + std::cos(u / 2) * std::sin(2 * v));
     }
   }
-  const auto index = [num_v](int i, int j) {
-    return i * num_v + (j % num_v + num_v) % num_v;
-  };
-  std::vector<Eigen::Vector3i> triangles;
-  for (int i = 0; i < num_u; ++i) {
-    for (int j = 0; j < num_v; ++j) {
-      // Across the seam, v comes back as 2 pi - v: index num_v - 1 - j.
-      const bool seam = i + 1 == num_u;
-      const int next = seam ? 0 : i + 1;
-      const int j0 = seam ? num_v - 1 - j : j;
-      const int j1 = seam ? num_v - 2 - j : j + 1;
-      AddQuad(index(i, j), index(next, j0), index(next, j1), index(i, j + 1),
-              &triangles);
-    }
-  }
-  return FromLists(points, triangles);
+  // Across the seam, v comes back as 2 pi - v: row num_v - 1 - j.
+  return FromLists(points,
+                   TwistedGridTriangles(num_u, num_v, /*periodic_rows=*/true));
 }
 
 TriangleMesh Spheroid(int levels, double reduced_volume, bool oblate) {
-  const TriangleMesh sphere = Icosphere(levels);
+  return ScaledToReducedVolume(Icosphere(levels), reduced_volume, oblate);
+}
+
+TriangleMesh ScaledToReducedVolume(const TriangleMesh& sphere,
+                                   double reduced_volume, bool oblate) {
   const auto scaled = [&sphere](double factor) {
     TriangleMesh mesh = sphere;
     mesh.positions.row(2) *= factor;

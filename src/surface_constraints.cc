@@ -20,22 +20,29 @@ Eigen::Vector3d Centre(const Eigen::Matrix3Xd& positions) {
                               : Eigen::Vector3d::Zero();
 }
 
-// The least-squares coefficients y of `target` on the matrices `basis`
-// (inner product: the sum over every entry), by the pseudo-inverse of their
-// Gram matrix: at a round sphere grad A and grad V are parallel.
-Eigen::VectorXd FitCoefficients(const std::vector<Eigen::Matrix3Xd>& basis,
-                                const Eigen::Matrix3Xd& target) {
+// The pseudo-inverse solve of the Gram matrix of `basis` (inner product:
+// the sum over every entry) against `right`: at a round sphere grad A and
+// grad V are parallel, and the Gram matrix is singular.
+Eigen::VectorXd SolveGram(const std::vector<Eigen::Matrix3Xd>& basis,
+                          const Eigen::VectorXd& right) {
   const int k = static_cast<int>(basis.size());
   Eigen::MatrixXd gram(k, k);
-  Eigen::VectorXd right(k);
   for (int a = 0; a < k; ++a) {
-    right(a) = basis[a].cwiseProduct(target).sum();
     for (int b = 0; b < k; ++b)
       gram(a, b) = basis[a].cwiseProduct(basis[b]).sum();
   }
   Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> solver(gram);
   solver.setThreshold(1e-12);
   return solver.solve(right);
+}
+
+// The least-squares coefficients y of `target` on the matrices `basis`.
+Eigen::VectorXd FitCoefficients(const std::vector<Eigen::Matrix3Xd>& basis,
+                                const Eigen::Matrix3Xd& target) {
+  Eigen::VectorXd right(static_cast<int>(basis.size()));
+  for (size_t a = 0; a < basis.size(); ++a)
+    right(a) = basis[a].cwiseProduct(target).sum();
+  return SolveGram(basis, right);
 }
 
 std::string Number(double value) {
@@ -117,6 +124,18 @@ std::string ConstraintRefusal(const SurfaceConstraints& constraints,
   if (!(VolumeAndGradient(positions, triangles, nullptr) > 0))
     return "the enclosed volume is not positive: the faces point inward";
   return "";
+}
+
+SurfaceConstraints ConstraintsForMesh(const ConstraintRequest& request,
+                                      const Eigen::Matrix3Xd& positions,
+                                      const Eigen::Matrix3Xi& triangles,
+                                      const std::string& name) {
+  const SurfaceConstraints targets = ResolveConstraints(
+      request, AreaAndGradient(positions, triangles, nullptr),
+      VolumeAndGradient(positions, triangles, nullptr));
+  const std::string refusal = ConstraintRefusal(targets, positions, triangles);
+  if (!refusal.empty()) throw InputError(name + ": " + refusal);
+  return targets;
 }
 
 double ReducedVolume(double area, double volume) {
@@ -212,17 +231,9 @@ bool ConstraintProjector::Project(Eigen::Matrix3Xd* positions, double tolerance,
     if (violation <= tolerance) return true;
     // The Gauss-Newton step: the shortest move that zeroes the linearised
     // violations, x -= G^T (G G^T)^+ r.
-    const int k = static_cast<int>(gradients.size());
-    Eigen::MatrixXd gram(k, k);
-    for (int a = 0; a < k; ++a) {
-      for (int b = 0; b < k; ++b)
-        gram(a, b) = gradients[a].cwiseProduct(gradients[b]).sum();
-    }
-    Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> solver(gram);
-    solver.setThreshold(1e-12);
-    const Eigen::VectorXd y = solver.solve(residual);
+    const Eigen::VectorXd y = SolveGram(gradients, residual);
     Eigen::Matrix3Xd step = Eigen::Matrix3Xd::Zero(3, positions->cols());
-    for (int a = 0; a < k; ++a) step -= y(a) * gradients[a];
+    for (size_t a = 0; a < gradients.size(); ++a) step -= y(a) * gradients[a];
     // Damped: halve the step until the violation falls.
     const Eigen::Matrix3Xd here = *positions;
     bool improved = false;

@@ -1,6 +1,7 @@
 #include "willmore/willmore.h"
 
 #include <algorithm>
+#include <optional>
 #include <string>
 
 #include "willmore/mesh_validation.h"
@@ -109,13 +110,7 @@ SurfaceConstraints TargetsFor(const ConstraintRequest& request,
         "area and volume constraints do not go with the free boundary (its "
         "vertices at infinity have no area or volume)");
   }
-  const SurfaceConstraints targets = ResolveConstraints(
-      request, AreaAndGradient(mesh.positions, mesh.triangles, nullptr),
-      VolumeAndGradient(mesh.positions, mesh.triangles, nullptr));
-  const std::string refusal =
-      ConstraintRefusal(targets, mesh.positions, mesh.triangles);
-  if (!refusal.empty()) throw InputError("(V, F): " + refusal);
-  return targets;
+  return ConstraintsForMesh(request, mesh.positions, mesh.triangles, "(V, F)");
 }
 
 }  // namespace
@@ -160,9 +155,12 @@ Result Flow(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
       FixedFrom(free, checked, options.energy, options.fixed_rings);
   const SurfaceConstraints targets =
       TargetsFor(options.constraints, checked.mesh, options.energy);
-  const ConstraintProjector projector(checked.mesh.triangles, fixed, targets);
   FlowOptions flow = options.flow;
-  if (!targets.empty()) flow.constraints = &projector;
+  std::optional<ConstraintProjector> projector;
+  if (!targets.empty()) {
+    projector.emplace(checked.mesh.triangles, fixed, targets);
+    flow.constraints = &*projector;
+  }
   Eigen::Matrix3Xd x = checked.mesh.positions;
   Result result;
   result.summary = Flow(energy, fixed, flow, options.rules, &x);

@@ -166,16 +166,7 @@ TriangleMesh OblateUvSphere(int num_lat, int num_lon) {
     faces.emplace_back(n - 1, id(num_lat - 1, j + 1), id(num_lat - 1, j));
   mesh.triangles.resize(3, static_cast<int>(faces.size()));
   for (size_t f = 0; f < faces.size(); ++f) mesh.triangles.col(f) = faces[f];
-  double low = 1e-3, high = 1;
-  for (int k = 0; k < 100; ++k) {
-    const double middle = (low + high) / 2;
-    Eigen::Matrix3Xd x = mesh.positions;
-    x.row(2) *= middle;
-    const Measures m = Measure(x, mesh.triangles);
-    (ReducedVolume(m.area, m.volume) > 0.62 ? high : low) = middle;
-  }
-  mesh.positions.row(2) *= (low + high) / 2;
-  return mesh;
+  return ScaledToReducedVolume(mesh, 0.62, /*oblate=*/true);
 }
 
 TEST(ConstrainedSolveTest, TrialPointsFarFromTheConstraintsDoNotEndTheSolve) {

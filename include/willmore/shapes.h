@@ -50,6 +50,10 @@ TriangleMesh KleinBottle(double r, int num_u, int num_v);
 // (prolate).  The scale is found by bisection on the mesh's own measures,
 // to 1e-12.
 TriangleMesh Spheroid(int levels, double reduced_volume, bool oblate);
+// The same for any closed mesh round the z axis (Spheroid's is the
+// icosphere).
+TriangleMesh ScaledToReducedVolume(const TriangleMesh& sphere,
+                                   double reduced_volume, bool oblate);
 
 // A torus of revolution around the z axis, with centre-line radius R and
 // tube radius r, sampled on the grid of its curvature lines: `num_minor`

@@ -60,6 +60,14 @@ std::string ConstraintRefusal(const SurfaceConstraints& constraints,
                               const Eigen::Matrix3Xd& positions,
                               const Eigen::Matrix3Xi& triangles);
 
+// ResolveConstraints at the area and volume of (positions, triangles), then
+// ConstraintRefusal: what the mesh cannot hold throws InputError starting
+// with `name` (a file, "(V, F)").
+SurfaceConstraints ConstraintsForMesh(const ConstraintRequest& request,
+                                      const Eigen::Matrix3Xd& positions,
+                                      const Eigen::Matrix3Xi& triangles,
+                                      const std::string& name);
+
 // v = 6 sqrt(pi) V / A^(3/2): 1 for a round sphere, below 1 for any other
 // closed surface (the isoperimetric inequality).
 double ReducedVolume(double area, double volume);

@@ -75,19 +75,9 @@ SurfaceConstraints ConstraintsFromFlags(const TriangleMesh& mesh,
   if (WILLMORE_FLAG_GIVEN(volume)) request.volume = FLAGS_volume;
   if (WILLMORE_FLAG_GIVEN(reduced_volume))
     request.reduced_volume = FLAGS_reduced_volume;
-  const bool needs_volume =
-      request.keep_volume || request.volume || request.reduced_volume;
-  if (needs_volume) {
-    SurfaceConstraints volume_only;
-    volume_only.volume = 1;
-    const std::string refusal =
-        ConstraintRefusal(volume_only, mesh.positions, mesh.triangles);
-    if (!refusal.empty()) throw InputError(FLAGS_input + ": " + refusal);
-  }
   try {
-    return ResolveConstraints(
-        request, AreaAndGradient(mesh.positions, mesh.triangles, nullptr),
-        VolumeAndGradient(mesh.positions, mesh.triangles, nullptr));
+    return ConstraintsForMesh(request, mesh.positions, mesh.triangles,
+                              FLAGS_input);
   } catch (const OptionsError& error) {
     throw UsageError(error.what());
   }

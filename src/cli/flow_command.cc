@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 
 #include "command_registry.h"
 #include "common_flags.h"
@@ -116,8 +117,11 @@ int RunFlowCommand() {
   // holds the input's measures, not the checkpoint's).
   const SurfaceConstraints targets =
       ConstraintsFromFlags(input, energy_options);
-  const ConstraintProjector projector(input.triangles, fixed, targets);
-  if (!targets.empty()) flow.constraints = &projector;
+  std::optional<ConstraintProjector> projector;
+  if (!targets.empty()) {
+    projector.emplace(input.triangles, fixed, targets);
+    flow.constraints = &*projector;
+  }
   TriangleMesh result = input;
   FlowState resumed;
   if (!FLAGS_resume.empty()) {

@@ -83,7 +83,6 @@ int RunMinimization(const std::string& command_name,
   const SurfaceConstraints targets =
       command_name == "minimize" ? ConstraintsFromFlags(input, energy_options)
                                  : SurfaceConstraints{};
-  const ConstraintProjector projector(input.triangles, fixed, targets);
   if (!targets.empty() && !automatic &&
       !SolverTakesConstraints(solver.solver)) {
     throw UsageError(
@@ -104,6 +103,7 @@ int RunMinimization(const std::string& command_name,
   SolveSummary summary;
   if (!targets.empty()) {
     // The volume and area are global: the whole mesh is solved.
+    const ConstraintProjector projector(input.triangles, fixed, targets);
     summary =
         Minimize(energy, fixed, solver, rules, &result.positions, &projector);
   } else if (command_name == "restore" && FLAGS_along_normals) {
