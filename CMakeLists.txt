@@ -74,6 +74,7 @@ add_library(willmore_energy
   src/topology.cc
   src/willmore_energy.cc
   src/linearized_operator.cc
+  src/willmore_hessian.cc
   src/json_writer.cc
   src/shapes.cc
   src/vertex_constraints.cc

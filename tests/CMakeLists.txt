@@ -43,6 +43,7 @@ willmore_tests(willmore_energy_tests LABEL energy SOURCES
   diamond_angle_test.cc
   corner_angle_test.cc
   willmore_energy_test.cc
+  willmore_hessian_test.cc
   topology_test.cc
   mesh_io_test.cc
   json_writer_test.cc

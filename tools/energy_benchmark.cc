@@ -17,6 +17,7 @@
 #include "willmore/shapes.h"
 #include "willmore/topology.h"
 #include "willmore/willmore_energy.h"
+#include "willmore/willmore_hessian.h"
 #include "willmore/willmore_problem.h"
 
 namespace willmore {
@@ -119,6 +120,42 @@ void BM_LinearizedOperator(benchmark::State& state) {
                          benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_LinearizedOperator)->Arg(6)->Unit(benchmark::kMillisecond);
+
+// The exact Hessian (willmore_hessian.h), assembled into its 3 x 3 blocks
+// (the pattern built once, outside the loop), and its product with a
+// vector, which each conjugate-gradient iteration of Newton's method pays.
+void BM_Hessian(benchmark::State& state) {
+  const TriangleMesh& mesh = Mesh(static_cast<int>(state.range(0)));
+  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
+  WillmoreHessian hessian(energy);
+  const int threads = static_cast<int>(state.range(1));
+  for (auto _ : state) {
+    hessian.Evaluate(mesh.positions, threads);
+    benchmark::ClobberMemory();
+  }
+  state.counters["diamonds_per_second"] =
+      benchmark::Counter(static_cast<double>(energy.diamond_terms().size()),
+                         benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_Hessian)
+    ->Args({4, 1})
+    ->Args({6, 1})
+    ->Args({6, 2})
+    ->Unit(benchmark::kMillisecond);
+
+void BM_HessianProduct(benchmark::State& state) {
+  const TriangleMesh& mesh = Mesh(static_cast<int>(state.range(0)));
+  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
+  WillmoreHessian hessian(energy);
+  hessian.Evaluate(mesh.positions);
+  const Eigen::VectorXd x = Eigen::VectorXd::Ones(hessian.size());
+  Eigen::VectorXd y;
+  for (auto _ : state) {
+    hessian.Multiply(x, &y);
+    benchmark::DoNotOptimize(y.data());
+  }
+}
+BENCHMARK(BM_HessianProduct)->Arg(4)->Arg(6)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace willmore

@@ -113,19 +113,20 @@ inline double Atan2NonNegative(double y, double x) {
 // e_s, e_{s+1}, e_{s+2}, e_{s+3} in grad_{p_s} beta, from the unit-vector
 // dot products dot[m][n] = <E_m, E_n>, the inverse edge lengths, cos beta
 // and -1/sin beta.  Shared by the scalar frame and the batched kernel.
-inline void F1Coefficients(int s, const double dot[4][4],
-                           const double inverse_length[4], double cos_beta,
-                           double minus_inverse_sin, double coefficient[4]) {
+// Templated on the scalar so that the Hessian (willmore_hessian.cc) can
+// differentiate this very formula with dual numbers.
+template <typename T>
+inline void F1Coefficients(int s, const T dot[4][4], const T inverse_length[4],
+                           const T& cos_beta, const T& minus_inverse_sin,
+                           T coefficient[4]) {
   const int a = s, b = (s + 1) & 3, c = (s + 2) & 3, d = (s + 3) & 3;
-  const double bc_over_ad = dot[b][c] * inverse_length[a] * inverse_length[d];
-  const double alpha =
-      cos_beta * inverse_length[a] * inverse_length[a] - bc_over_ad;
-  const double beta = inverse_length[b] * (dot[a][c] * inverse_length[d] +
-                                           dot[c][d] * inverse_length[a]);
-  const double gamma = inverse_length[c] * (dot[a][b] * inverse_length[d] +
-                                            dot[b][d] * inverse_length[a]);
-  const double delta =
-      cos_beta * inverse_length[d] * inverse_length[d] - bc_over_ad;
+  const T bc_over_ad = dot[b][c] * inverse_length[a] * inverse_length[d];
+  const T alpha = cos_beta * inverse_length[a] * inverse_length[a] - bc_over_ad;
+  const T beta = inverse_length[b] * (dot[a][c] * inverse_length[d] +
+                                      dot[c][d] * inverse_length[a]);
+  const T gamma = inverse_length[c] * (dot[a][b] * inverse_length[d] +
+                                       dot[b][d] * inverse_length[a]);
+  const T delta = cos_beta * inverse_length[d] * inverse_length[d] - bc_over_ad;
   // -sin(beta) grad_{p_s} = alpha a' + beta b' - gamma c' - delta d'.
   coefficient[0] = minus_inverse_sin * alpha;
   coefficient[1] = minus_inverse_sin * beta;
