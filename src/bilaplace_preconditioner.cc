@@ -1,15 +1,14 @@
 #include "bilaplace_preconditioner.h"
 
 #include <cmath>
-#include <thread>
 
 namespace willmore {
 
 BiLaplacePreconditioner::BiLaplacePreconditioner(
     int num_vertices, const std::vector<std::pair<int, int>>& edges,
     const std::vector<int>& free_vertices, double identity, double weight,
-    double shift, int num_threads)
-    : size_(static_cast<int>(free_vertices.size())), num_threads_(num_threads) {
+    double shift)
+    : size_(static_cast<int>(free_vertices.size())) {
   std::vector<int> column(num_vertices, -1);
   for (int i = 0; i < size_; ++i) column[free_vertices[i]] = i;
   // L_f: the graph Laplacian, free columns only.
@@ -43,6 +42,66 @@ BiLaplacePreconditioner::BiLaplacePreconditioner(
   }
   llt_.compute(a_);
   ok_ = llt_.info() == Eigen::Success;
+  if (!ok_) return;
+  factor_ = llt_.matrixL();
+  permutation_ = llt_.permutationP().indices();
+}
+
+void BiLaplacePreconditioner::SolveVertexMajor(double* b) const {
+  const int n = size_;
+  std::vector<double> permuted(3 * static_cast<size_t>(n));
+  double* c = permuted.data();
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < 3; ++k) c[3 * permutation_[i] + k] = b[3 * i + k];
+  }
+  const int* start = factor_.outerIndexPtr();
+  const int* row = factor_.innerIndexPtr();
+  const double* value = factor_.valuePtr();
+  // L y = c, column by column; the diagonal is each column's first entry.
+  for (int j = 0; j < n; ++j) {
+    const double inverse = 1.0 / value[start[j]];
+    const double y[3] = {c[3 * j] * inverse, c[3 * j + 1] * inverse,
+                         c[3 * j + 2] * inverse};
+    c[3 * j] = y[0];
+    c[3 * j + 1] = y[1];
+    c[3 * j + 2] = y[2];
+    for (int p = start[j] + 1; p < start[j + 1]; ++p) {
+      double* target = c + 3 * row[p];
+      target[0] -= value[p] * y[0];
+      target[1] -= value[p] * y[1];
+      target[2] -= value[p] * y[2];
+    }
+  }
+  // L^T z = y.
+  for (int j = n - 1; j >= 0; --j) {
+    double z[3] = {c[3 * j], c[3 * j + 1], c[3 * j + 2]};
+    for (int p = start[j] + 1; p < start[j + 1]; ++p) {
+      const double* known = c + 3 * row[p];
+      z[0] -= value[p] * known[0];
+      z[1] -= value[p] * known[1];
+      z[2] -= value[p] * known[2];
+    }
+    const double inverse = 1.0 / value[start[j]];
+    for (int k = 0; k < 3; ++k) c[3 * j + k] = z[k] * inverse;
+  }
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < 3; ++k) b[3 * i + k] = c[3 * permutation_[i] + k];
+  }
+}
+
+void BiLaplacePreconditioner::MultiplyVertexMajor(const double* x,
+                                                  double* y) const {
+  // a_ is symmetric: row i's entries are column i's.
+  for (int i = 0; i < size_; ++i) {
+    double sum[3] = {0, 0, 0};
+    for (Eigen::SparseMatrix<double>::InnerIterator it(a_, i); it; ++it) {
+      const double* source = x + 3 * it.row();
+      sum[0] += it.value() * source[0];
+      sum[1] += it.value() * source[1];
+      sum[2] += it.value() * source[2];
+    }
+    for (int k = 0; k < 3; ++k) y[3 * i + k] = sum[k];
+  }
 }
 
 // The variables are y = A x: x = A^{-1} y, and dW/dy = A^{-1} dW/dx (A is
@@ -64,18 +123,10 @@ Eigen::MatrixXd BiLaplacePreconditioner::GradientToPreconditioned(
 }
 
 Eigen::MatrixXd BiLaplacePreconditioner::Solve(const Eigen::MatrixXd& b) const {
-  // The triangular solves are memory-bound and one column at a time: on a
-  // large mesh the last column goes to a second thread (2 cores: 1.4x).
-  const int threads =
-      num_threads_ > 0 ? num_threads_
-                       : static_cast<int>(std::thread::hardware_concurrency());
-  if (size_ < 20000 || b.cols() < 2 || threads < 2) return llt_.solve(b);
-  Eigen::MatrixXd x(b.rows(), b.cols());
-  const Eigen::Index last = b.cols() - 1;
-  std::thread other([&] { x.col(last) = llt_.solve(b.col(last)); });
-  x.leftCols(last) = llt_.solve(b.leftCols(last));
-  other.join();
-  return x;
+  if (b.cols() != 3) return llt_.solve(b);
+  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> rows = b;
+  SolveVertexMajor(rows.data());
+  return rows;
 }
 
 }  // namespace willmore

@@ -41,13 +41,11 @@ namespace willmore {
 class BiLaplacePreconditioner {
  public:
   // The graph is given by its undirected `edges` (each once); the
-  // variables are the vertices of `free_vertices`, in order.  num_threads 0
-  // means the hardware's (the solves of large meshes use two).
+  // variables are the vertices of `free_vertices`, in order.
   BiLaplacePreconditioner(int num_vertices,
                           const std::vector<std::pair<int, int>>& edges,
                           const std::vector<int>& free_vertices,
-                          double identity, double weight, double shift,
-                          int num_threads = 0);
+                          double identity, double weight, double shift);
 
   bool ok() const { return ok_; }
   int size() const { return size_; }
@@ -57,14 +55,26 @@ class BiLaplacePreconditioner {
   // The gradient in y from the gradient in x: A^{-1} g.
   Eigen::MatrixXd GradientToPreconditioned(const Eigen::MatrixXd& g) const;
 
+  // A^{-1} b and A b for b of size() rows and three columns stored row by
+  // row (vertex by vertex, x y z; Newton's vectors), in place.  The solve
+  // takes the three columns in one pass over the Cholesky factor, where a
+  // column-major solve makes three: the noisy 41k sphere's
+  // preconditioned-lbfgs in 4.8 s instead of 7.3 s on one thread, and in
+  // 4.4 s on one against 5.3 s with the columns split between two.
+  void SolveVertexMajor(double* b) const;
+  void MultiplyVertexMajor(const double* x, double* y) const;
+
  private:
   Eigen::MatrixXd Solve(const Eigen::MatrixXd& b) const;
 
   int size_ = 0;
-  int num_threads_ = 0;  // 0: the hardware's
   bool ok_ = false;
   Eigen::SparseMatrix<double> a_;
   Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt_;
+  // The factor: P A P^T = L L^T, with L lower triangular (by columns) and
+  // (P b)[permutation_[i]] = b[i].
+  Eigen::SparseMatrix<double> factor_;
+  Eigen::VectorXi permutation_;
 };
 
 }  // namespace willmore

@@ -75,7 +75,7 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
     preconditioner = std::make_unique<BiLaplacePreconditioner>(
         static_cast<int>(positions->cols()), DiamondEdges(energy),
         free_vertices, /*identity=*/1, /*weight=*/options.metric_strength,
-        /*shift=*/0, options.solver.num_threads);
+        /*shift=*/0);
     if (!preconditioner->ok())
       throw SolverError("the bi-Laplace preconditioner is singular");
   }

@@ -13,6 +13,7 @@
 #include "bilaplace_preconditioner.h"
 #include "ceres_driver.h"
 #include "gradient_equations.h"
+#include "trust_region_newton.h"
 #include "willmore/diamond_angle.h"
 #include "willmore/errors.h"
 #include "willmore/flow.h"
@@ -358,7 +359,12 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
   ProgressTracker tracker(energy, fixed, rules, &summary);
   // Set where the result gets back the input's centroid and size.
   Eigen::Matrix3Xd start_positions;
-  if (IsCeresProblemSolver(options.solver)) {
+  if (options.solver == SolverKind::kNewton) {
+    if (std::count(fixed.begin(), fixed.end(), 1) == 0)
+      start_positions = *positions;
+    MinimizeByNewton(energy, fixed, options, rules, &tracker, positions,
+                     &summary);
+  } else if (IsCeresProblemSolver(options.solver)) {
     ceres::Solver::Options ceres_options =
         CeresSolverOptions(options, rules.max_iterations);
     SetFillReducingOrdering(energy, fixed, options.residual, positions,
@@ -401,7 +407,7 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
           free_vertices, /*identity=*/0,
           /*weight=*/1 /
               std::sqrt(MeanInteriorEdgeLengthSquared(energy, *positions)),
-          options.preconditioner_shift, options.num_threads);
+          options.preconditioner_shift);
       if (!preconditioner->ok())
         throw SolverError("the bi-Laplace preconditioner is singular");
     }

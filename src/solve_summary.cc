@@ -111,8 +111,11 @@ bool ProgressTracker::Record(int iteration, const Eigen::Matrix3Xd& positions,
       return false;
     }
   }
-  if (std::isfinite(W) && W < best_W_) {
-    best_W_ = W;
+  // Within roundoff of the best, a later iterate is as good (and Newton's
+  // endgame there lowers |grad W|).
+  if (std::isfinite(W) &&
+      (W < best_W_ || (roundoff_ > 0 && W <= best_W_ + roundoff_))) {
+    best_W_ = std::min(best_W_, W);
     best_ = positions;
   }
   if (rules_.on_progress) {
@@ -164,7 +167,7 @@ bool ProgressTracker::Record(int iteration, const Eigen::Matrix3Xd& positions,
 void ProgressTracker::Finish(Eigen::Matrix3Xd* positions) {
   const double W = energy_.Evaluate(*positions);
   if (best_.cols() == positions->cols() &&
-      (collapsed_ || !std::isfinite(W) || best_W_ < W)) {
+      (collapsed_ || !std::isfinite(W) || best_W_ + roundoff_ < W)) {
     *positions = best_;
     summary_->restored_best_iterate = true;
   }

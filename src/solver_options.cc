@@ -17,6 +17,7 @@ const std::pair<SolverKind, const char*> kSolverNames[] = {
     {SolverKind::kPreconditionedLbfgs, "preconditioned-lbfgs"},
     {SolverKind::kPreconditionedNcg, "preconditioned-ncg"},
     {SolverKind::kSemiImplicit, "semi-implicit"},
+    {SolverKind::kNewton, "newton"},
 };
 
 }  // namespace
@@ -63,7 +64,7 @@ bool IsCeresProblemSolver(SolverKind kind) {
          kind != SolverKind::kGradientNcg &&
          kind != SolverKind::kPreconditionedLbfgs &&
          kind != SolverKind::kPreconditionedNcg &&
-         kind != SolverKind::kSemiImplicit;
+         kind != SolverKind::kSemiImplicit && kind != SolverKind::kNewton;
 }
 
 bool IsTrustRegionSolver(SolverKind kind) {

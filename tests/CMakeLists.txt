@@ -52,6 +52,7 @@ willmore_tests(willmore_energy_tests LABEL energy SOURCES
   non_orientable_test.cc)
 willmore_tests(willmore_tests LIBRARIES willmore_core willmore_cli SOURCES
   linearized_operator_test.cc
+  newton_test.cc
   cost_functions_test.cc
   solver_test.cc
   restoration_test.cc

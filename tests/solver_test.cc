@@ -346,6 +346,16 @@ TEST(SolverTest, CocircularTorusGridStallsHonestlyAndChordDoglegMoves) {
     if (options.solver == SolverKind::kDogleg ||
         options.solver == SolverKind::kLevenbergMarquardt) {
       EXPECT_LT(summary.final_W, 0.8 * summary.initial_W) << name;
+    } else if (options.solver == SolverKind::kNewton ||
+               options.solver == SolverKind::kPreconditionedLbfgs ||
+               options.solver == SolverKind::kPreconditionedNcg) {
+      // Newton accepts steps that lower |grad W| within W's roundoff, and
+      // the preconditioned variables' round trip x = A^{-1} (A x) is exact
+      // only to roundoff.
+      EXPECT_EQ(summary.termination, Termination::kStalled) << name;
+      EXPECT_NEAR(summary.final_W, summary.initial_W,
+                  1e-13 * summary.initial_W)
+          << name;
     } else {
       EXPECT_EQ(summary.termination, Termination::kStalled) << name;
       EXPECT_EQ(summary.final_W, summary.initial_W) << name;

@@ -26,7 +26,7 @@ if(WILLMORE_BUILD_TESTS)
     COMMAND ${CMAKE_COMMAND}
       "-DCOMMAND=$<TARGET_FILE:solver_benchmark>;--case_name=spot;--solvers=dogleg;--data_dir=${PROJECT_SOURCE_DIR}/data;--num_threads=1;--max_time=1e9;--max_iterations=500"
       -DSTATUS=zero
-      "-DREGEX=\\| dogleg \\| chord \\| [^|]+\\| [0-9]+ \\| [^|]+\\| [^|]+\\| [0-9.]+ \\| TARGET_REACHED \\|"
+      "-DREGEX=\\| dogleg \\| chord \\| [^|]+\\| [0-9]+ \\| [^|]+\\| [^|]+\\| [0-9.]+ \\| [^|]+\\| TARGET_REACHED \\|"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.cmake)
   add_test(NAME make_shapes_names_a_missing_folder
     COMMAND ${CMAKE_COMMAND}

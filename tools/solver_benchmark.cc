@@ -1,10 +1,14 @@
 // Time to a target energy for every solver, on the test inputs.
 //
-//   build/tools/solver_benchmark [--case_name=ico4|sphere41k|spot|all]
+//   build/tools/solver_benchmark
+//   [--case_name=ico4|sphere642|sphere41k|spot|all]
 //                                [--solvers=a,b] [--max_time=S]
 //
 // ico4: the icosahedron split linearly four times (2562 vertices), to
 //   W < 1e-7.
+// sphere642: an icosphere of 3 projected levels (642 vertices) with radial
+//   noise of relative amplitude 0.03 (0.2 edge lengths, seed 1), to
+//   W < 1e-10 (Newton's target; the "noisy 642-vertex sphere").
 // sphere41k: an icosphere of 6 projected levels (40,962 vertices) with
 //   radial noise of relative amplitude 0.0095 (seed 1; W0 = 28070, the
 //   issue's sphere had 27994), to W/2 = 0.0127.
@@ -32,15 +36,18 @@
 #include "willmore/vertex_constraints.h"
 #include "willmore/vertex_selection.h"
 
-DEFINE_string(case_name, "all", "ico4, sphere41k, spot or all");
+DEFINE_string(case_name, "all", "ico4, sphere642, sphere41k, spot or all");
 DEFINE_string(data_dir, "data", "the project's data folder (for spot)");
 DEFINE_string(solvers,
-              "preconditioned-lbfgs,semi-implicit,lm,dogleg,lbfgs,ncg,"
+              "newton,preconditioned-lbfgs,semi-implicit,lm,dogleg,lbfgs,ncg,"
               "gradient-lbfgs,gradient-ncg",
               "comma-separated solver names");
 DEFINE_string(residuals, "chord",
               "comma-separated residual forms for Ceres solvers (chord, "
               "scalar; gradient for lm and dogleg)");
+DEFINE_double(target, -1,
+              "target W in place of the case's (negative: the case's own; "
+              "ico4's Newton target is 1e-12)");
 DEFINE_double(max_time, 30, "time cap per run, seconds");
 DEFINE_int32(max_iterations, 2000, "iteration cap per run");
 DEFINE_int32(num_threads, 0, "threads (0: hardware)");
@@ -72,14 +79,15 @@ void RunCase(const std::string& name, const TriangleMesh& mesh, double target_W,
   const WillmoreEnergy energy(topology, energy_options);
   if (fixed.empty()) fixed.assign(mesh.num_vertices(), 0);
   const long num_free = std::count(fixed.begin(), fixed.end(), 0);
+  if (FLAGS_target >= 0) target_W = FLAGS_target;
   std::printf("\n%s: %d vertices (%ld free), W0 = %.6g, target W <= %.4g\n",
               name.c_str(), mesh.num_vertices(), num_free,
               energy.Evaluate(mesh.positions), target_W);
   std::printf(
       "| solver | residual | final W | iterations | evaluations "
       "(cost/gradient) | time (s) | time to target "
-      "(s) | termination |\n");
-  std::printf("|---|---|---|---|---|---|---|---|\n");
+      "(s) | final / first grad W | termination |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& solver_name : Split(FLAGS_solvers)) {
     SolverOptions options;
     if (!ParseSolver(solver_name, &options.solver)) {
@@ -119,11 +127,21 @@ void RunCase(const std::string& name, const TriangleMesh& mesh, double target_W,
       char reached_text[32] = "-";
       if (reached >= 0)
         std::snprintf(reached_text, sizeof(reached_text), "%.3f", reached);
-      std::printf("| %s | %s | %.4g | %d | %d/%d | %.3f | %s | %s |\n",
+      // |grad W| at the result against the start's.
+      Eigen::Matrix3Xd g0, g1;
+      energy.Evaluate(mesh.positions, &g0);
+      energy.Evaluate(x, &g1);
+      double n0 = 0, n1 = 0;
+      for (int v = 0; v < mesh.num_vertices(); ++v) {
+        if (fixed[v]) continue;
+        n0 += g0.col(v).squaredNorm();
+        n1 += g1.col(v).squaredNorm();
+      }
+      std::printf("| %s | %s | %.4g | %d | %d/%d | %.3f | %s | %.1e | %s |\n",
                   solver_name.c_str(), residual.c_str(), s.final_W,
                   static_cast<int>(s.trace.size()) - 1, s.residual_evaluations,
                   s.jacobian_evaluations, s.total_time, reached_text,
-                  ToString(s.termination).c_str());
+                  std::sqrt(n1 / n0), ToString(s.termination).c_str());
       std::fflush(stdout);
     }
   }
@@ -138,6 +156,9 @@ int main(int argc, char** argv) {
   KeepLargeAllocationsOnTheHeap();
   if (FLAGS_case_name == "all" || FLAGS_case_name == "ico4") {
     RunCase("ico4", SubdividedIcosahedron(4), 1e-7);
+  }
+  if (FLAGS_case_name == "all" || FLAGS_case_name == "sphere642") {
+    RunCase("sphere642", NoisyIcosphere(3, 0.03, 1), 1e-10);
   }
   if (FLAGS_case_name == "all" || FLAGS_case_name == "sphere41k") {
     RunCase("sphere41k", NoisySphere41k(), 2 * 0.0127);

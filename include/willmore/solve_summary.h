@@ -124,6 +124,10 @@ class ProgressTracker {
   // its checkpoint kept; 0 leaves it to the first record).
   double reference_edge() const { return initial_shortest_edge_; }
   void set_reference_edge(double length) { initial_shortest_edge_ = length; }
+  // W's roundoff: a record within it of the best becomes the best, and
+  // Finish restores the best only if it beats the result by more (0 by
+  // default: the lowest W wins).
+  void set_roundoff(double roundoff) { roundoff_ = roundoff; }
   // Puts the best recorded iterate into `positions` if it beats them.
   void Finish(Eigen::Matrix3Xd* positions);
   double Elapsed() const;
@@ -139,6 +143,7 @@ class ProgressTracker {
 
   Eigen::Matrix3Xd best_;
   double best_W_;
+  double roundoff_ = 0;
   double last_W_ = 0;
   // The edges with a free end (only for min_edge_ratio > 0), the shortest
   // of them at the first record, and whether a later one fell below.

@@ -27,15 +27,18 @@ enum class SolverKind {
   kPreconditionedLbfgs,
   kPreconditionedNcg,
   kSemiImplicit,
+  // Trust-region Newton on the exact Hessian (src/trust_region_newton.h).
+  kNewton,
 };
 
 // lm, dogleg, lbfgs, bfgs, ncg, steepest, gradient-lbfgs, gradient-ncg,
-// preconditioned-lbfgs, preconditioned-ncg, semi-implicit.
+// preconditioned-lbfgs, preconditioned-ncg, semi-implicit, newton.
 std::string SolverName(SolverKind kind);
 bool ParseSolver(const std::string& text, SolverKind* kind);
 std::vector<std::string> SolverNames();
-bool IsCeresProblemSolver(SolverKind kind);  // trust region or line search
-bool IsTrustRegionSolver(SolverKind kind);   // lm or dogleg
+bool IsCeresProblemSolver(
+    SolverKind kind);  // Ceres' trust region or line search
+bool IsTrustRegionSolver(SolverKind kind);  // lm or dogleg
 
 enum class TrustRegionLinearSolver { kSparseNormalCholesky, kCgnr };
 enum class SparseBackend { kSuiteSparse, kEigen };

@@ -18,14 +18,14 @@
 #include "willmore/solver_comparison.h"
 #include "willmore/topology.h"
 
-WILLMORE_FLAG(
-    string, solvers,
-    "preconditioned-lbfgs,preconditioned-ncg,semi-implicit,backward-euler,lm,"
-    "dogleg,lbfgs,ncg,steepest,"
-    "gradient-lbfgs,gradient-ncg",
-    kCompareCommand,
-    "Comma-separated solvers (any --solver name, and "
-    "backward-euler); bfgs is dense, so not in the default.");
+WILLMORE_FLAG(string, solvers,
+              "newton,preconditioned-lbfgs,preconditioned-ncg,semi-implicit,"
+              "backward-euler,lm,"
+              "dogleg,lbfgs,ncg,steepest,"
+              "gradient-lbfgs,gradient-ncg",
+              kCompareCommand,
+              "Comma-separated solvers (any --solver name, and "
+              "backward-euler); bfgs is dense, so not in the default.");
 WILLMORE_FLAG(string, residuals, "chord", kCompareCommand,
               "Comma-separated residual forms (chord, scalar, "
               "gradient) for the Ceres solvers and backward Euler; gradient "

@@ -20,8 +20,9 @@ WILLMORE_PATH_FLAG(output, "", kWritingCommands,
                    "Output mesh (.obj, .off or .ply).");
 WILLMORE_FLAG(string, solver, "", kSolvingCommands,
               "lm, dogleg, lbfgs, bfgs, ncg, steepest, gradient-lbfgs, "
-              "gradient-ncg, preconditioned-lbfgs, preconditioned-ncg or "
-              "semi-implicit; minimize, restore and fill also take 'auto' (the "
+              "gradient-ncg, preconditioned-lbfgs, preconditioned-ncg, "
+              "semi-implicit or newton (trust-region Newton on the exact "
+              "Hessian); minimize, restore and fill also take 'auto' (the "
               "default): preconditioned-lbfgs for closed meshes without "
               "cocircular diamonds and for fill, dogleg otherwise.  flow "
               "--integrator=backward-euler defaults to lm.");

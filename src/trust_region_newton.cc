@@ -1,0 +1,284 @@
+#include "trust_region_newton.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <thread>
+
+#include "bilaplace_preconditioner.h"
+#include "willmore/errors.h"
+#include "willmore/willmore_hessian.h"
+
+namespace willmore {
+namespace {
+
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since)
+      .count();
+}
+
+// M^{-1} r for the bi-Laplace metric M = A^2, on vectors ordered vertex by
+// vertex (the preconditioner works a coordinate column at a time).
+class BiLaplaceMetric {
+ public:
+  explicit BiLaplaceMetric(const BiLaplacePreconditioner* a) : a_(a) {}
+  // y = M x.
+  void Apply(const Eigen::VectorXd& x, Eigen::VectorXd* y) const {
+    half_.resize(x.size());
+    y->resize(x.size());
+    a_->MultiplyVertexMajor(x.data(), half_.data());
+    a_->MultiplyVertexMajor(half_.data(), y->data());
+  }
+  // y = M^{-1} r.
+  void ApplyInverse(const Eigen::VectorXd& r, Eigen::VectorXd* y) const {
+    *y = r;
+    a_->SolveVertexMajor(y->data());
+    a_->SolveVertexMajor(y->data());
+  }
+
+ private:
+  const BiLaplacePreconditioner* a_;
+  mutable Eigen::VectorXd half_;
+};
+
+struct SubproblemResult {
+  Eigen::VectorXd step;
+  double step_metric_norm = 0;  // |step|_M
+  double predicted_decrease = 0;
+  int iterations = 0;
+  bool on_boundary = false;
+  bool negative_curvature = false;
+};
+
+// The positive tau with |z + tau d|_M = radius, from z^T M z, z^T M d and
+// d^T M d.
+double ToBoundary(double zz, double zd, double dd, double radius) {
+  const double discriminant =
+      std::max(0.0, zd * zd + dd * (radius * radius - zz));
+  return (-zd + std::sqrt(discriminant)) / dd;
+}
+
+// Steihaug's truncated preconditioned CG for min g^T p + p^T H_l p / 2,
+// |p|_M <= radius, with H_l = H + regularisation M (Nocedal and Wright,
+// Algorithm 7.2, with the M-norms of the iterates updated by recurrence);
+// the predicted decrease is that of the unregularised model.
+SubproblemResult SolveSubproblem(const WillmoreHessian& hessian,
+                                 const BiLaplaceMetric& metric,
+                                 const Eigen::VectorXd& g, double radius,
+                                 double forcing, double regularisation,
+                                 int max_iterations) {
+  SubproblemResult out;
+  const int size = static_cast<int>(g.size());
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(size), r = g, y, d, hd;
+  metric.ApplyInverse(r, &y);
+  d = -y;
+  double ry = r.dot(y), zz = 0, zd = 0, dd = ry;
+  const double tolerance = forcing * g.norm();
+  Eigen::VectorXd md;
+  for (int j = 0; j < max_iterations && r.norm() > tolerance; ++j) {
+    ++out.iterations;
+    hessian.Multiply(d, &hd);
+    metric.Apply(d, &md);
+    hd += regularisation * md;
+    const double curvature = d.dot(hd);
+    if (!(curvature > 0)) {
+      z += ToBoundary(zz, zd, dd, radius) * d;
+      out.on_boundary = out.negative_curvature = true;
+      break;
+    }
+    const double alpha = ry / curvature;
+    const double zz_next = zz + 2 * alpha * zd + alpha * alpha * dd;
+    if (zz_next >= radius * radius) {
+      z += ToBoundary(zz, zd, dd, radius) * d;
+      out.on_boundary = true;
+      break;
+    }
+    z += alpha * d;
+    r += alpha * hd;
+    zz = zz_next;
+    metric.ApplyInverse(r, &y);
+    const double ry_next = r.dot(y);
+    const double beta = ry_next / ry;
+    ry = ry_next;
+    zd = beta * (zd + alpha * dd);
+    dd = ry + beta * beta * dd;
+    d = beta * d - y;
+  }
+  out.step_metric_norm = out.on_boundary ? radius : std::sqrt(zz);
+  hessian.Multiply(z, &hd);  // H alone
+  out.predicted_decrease = -(g.dot(z) + 0.5 * z.dot(hd));
+  out.step = std::move(z);
+  return out;
+}
+
+// The range of the regularisation's factor: it starts at the smallest,
+// triples after a subproblem that met negative curvature and halves back
+// after a step that the model predicted well.  Measured (solver_benchmark
+// --target=0, to |grad W| < 1e-12 of the start; iterations on ico4 and on
+// the noisy 642-vertex sphere): with lambda scaled by |g| / |g_0| and H's
+// Rayleigh quotient at the start instead, fixed factors of 0.1 and 0.3 took
+// 9 and 31 (15 on negative curvature), 14 and 11; as here, smallest factors
+// of 1, 0.3, 0.1 and 0.03 took 11 and 22, 10 and 9, 17 and 23, 22 and 24.
+// With no regularisation (Steihaug's method alone) ico4 stalled at
+// W = 5e-13 with |grad W| at 1e-10 of its start after 40 iterations, half
+// of them rejected: steps along the sphere's null space, where the model is
+// flat and W is not.
+constexpr double kSmallestRegularisation = 0.3;
+constexpr double kLargestRegularisation = 10;
+
+}  // namespace
+
+NewtonStatistics MinimizeByNewton(const WillmoreEnergy& energy,
+                                  const std::vector<char>& fixed,
+                                  const SolverOptions& options,
+                                  const StoppingRules& rules,
+                                  ProgressTracker* tracker,
+                                  Eigen::Matrix3Xd* positions,
+                                  SolveSummary* summary) {
+  NewtonStatistics statistics;
+  std::vector<int> free_vertices, variable_of_vertex(positions->cols(), -1);
+  for (int v = 0; v < positions->cols(); ++v) {
+    if (fixed[v]) continue;
+    variable_of_vertex[v] = static_cast<int>(free_vertices.size());
+    free_vertices.push_back(v);
+  }
+  const int n = static_cast<int>(free_vertices.size());
+  const int threads =
+      options.num_threads > 0
+          ? options.num_threads
+          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const double h = std::sqrt(MeanInteriorEdgeLengthSquared(energy, *positions));
+  const BiLaplacePreconditioner preconditioner(
+      static_cast<int>(positions->cols()), DiamondEdges(energy), free_vertices,
+      /*identity=*/0, /*weight=*/1 / h, options.preconditioner_shift);
+  if (!preconditioner.ok())
+    throw SolverError("the bi-Laplace preconditioner is singular");
+  const BiLaplaceMetric metric(&preconditioner);
+  WillmoreHessian hessian(energy, variable_of_vertex);
+
+  Eigen::Matrix3Xd gradient;
+  auto evaluate = [&](const Eigen::Matrix3Xd& x, Eigen::VectorXd* g) {
+    const double W = energy.Evaluate(x, &gradient);
+    g->resize(3 * n);
+    for (int i = 0; i < n; ++i)
+      g->segment<3>(3 * i) = gradient.col(free_vertices[i]);
+    ++summary->residual_evaluations;
+    return W;
+  };
+  Eigen::VectorXd g, trial_g;
+  double W = evaluate(*positions, &g);
+  double known[2] = {W, g.norm()};
+  if (!tracker->Record(0, *positions, 0, true, known)) return statistics;
+  const double initial_gradient = g.norm();
+  // W is a sum of |V| terms W_v = (sum of beta) - 2 pi, each known to a few
+  // ulps of 2 pi: below this, decreases are roundoff.
+  const double W_floor = 1e-15 * energy.num_counted_slots();
+  tracker->set_roundoff(W_floor);
+  // The first radius: a step whose bi-Laplace norm is one mean edge length
+  // a vertex; the ratio test adjusts it from there.
+  const double initial_radius = std::sqrt(static_cast<double>(n));
+  double radius = initial_radius;
+  Eigen::Matrix3Xd trial = *positions;
+  int iteration = 0;
+  int rejected_in_a_row = 0;
+  // The regularisation lambda = factor h |g|_rms (see the header).
+  double factor = kSmallestRegularisation;
+  while (iteration < rules.max_iterations) {
+    if (g.norm() <= options.gradient_tolerance * initial_gradient) {
+      summary->termination = Termination::kConvergence;
+      summary->message = "|grad W| fell below gradient_tolerance (" +
+                         std::to_string(options.gradient_tolerance) +
+                         ") of its start";
+      break;
+    }
+    ++iteration;
+    auto start = std::chrono::steady_clock::now();
+    hessian.Evaluate(*positions, threads);
+    statistics.hessian_time += Seconds(start);
+    ++summary->jacobian_evaluations;
+    start = std::chrono::steady_clock::now();
+    const double relative_gradient = g.norm() / initial_gradient;
+    // Quadratic convergence asks for a residual falling like |g|, but not
+    // below what the gradient tolerance needs.
+    const double forcing = std::max(
+        std::min(0.5, relative_gradient),
+        std::min(0.5, 0.1 * options.gradient_tolerance / relative_gradient));
+    const SubproblemResult sub = SolveSubproblem(
+        hessian, metric, g, radius, forcing,
+        factor * h * g.norm() / std::sqrt(static_cast<double>(n)),
+        std::max(50, 3 * n));
+    statistics.linear_solver_time += Seconds(start);
+    statistics.conjugate_gradient_iterations += sub.iterations;
+    statistics.negative_curvature_steps += sub.negative_curvature;
+    for (int i = 0; i < n; ++i) {
+      trial.col(free_vertices[i]) =
+          positions->col(free_vertices[i]) + sub.step.segment<3>(3 * i);
+    }
+    const double trial_W = evaluate(trial, &trial_g);
+    const double actual = W - trial_W;
+    bool accept;
+    double ratio;
+    if (sub.predicted_decrease > W_floor) {
+      ratio = actual / sub.predicted_decrease;
+      accept = std::isfinite(trial_W) && ratio > 1e-4;
+    } else {
+      // At W's roundoff: Newton's method on grad W = 0.
+      accept = std::isfinite(trial_W) && trial_g.norm() < g.norm() &&
+               actual > -W_floor;
+      ratio = accept ? 1 : 0;
+    }
+    if (sub.negative_curvature) {
+      factor = std::min(kLargestRegularisation, 3 * factor);
+    } else if (ratio > 0.75) {
+      factor = std::max(kSmallestRegularisation, factor / 2);
+    }
+    if (ratio < 0.25) {
+      radius = 0.25 * sub.step_metric_norm;
+    } else if (ratio > 0.75 && sub.on_boundary) {
+      radius *= 2;
+    }
+    if (accept) {
+      *positions = trial;
+      W = trial_W;
+      g.swap(trial_g);
+      rejected_in_a_row = 0;
+    } else {
+      ++rejected_in_a_row;
+    }
+    known[0] = W;
+    known[1] = g.norm();
+    if (!tracker->Record(iteration, *positions, radius, accept, known)) break;
+    // Rejections at the floor with a vanishing radius: nothing is left that
+    // roundoff does not swamp.
+    if (!accept && (rejected_in_a_row >= 8 ||
+                    sub.step.norm() <= 1e-15 * positions->norm())) {
+      summary->termination = Termination::kConvergence;
+      summary->message = "no step lowers W or |grad W| beyond roundoff";
+      break;
+    }
+    // A trust region that has shrunk a millionfold: W is not smooth where
+    // the iterates are (a cocircular diamond's kink, where |grad W| stays
+    // large; MarkStallsAtSingularDiamonds then says so).
+    if (radius < 1e-6 * initial_radius) {
+      summary->termination = Termination::kConvergence;
+      summary->message = "the trust region shrank to 1e-6 of its first radius";
+      break;
+    }
+  }
+  statistics.iterations = iteration;
+  if (summary->termination == Termination::kNone) {
+    summary->termination = Termination::kNoConvergence;
+    summary->message =
+        "completed " + std::to_string(rules.max_iterations) + " iterations";
+  }
+  summary->message += "; " +
+                      std::to_string(statistics.conjugate_gradient_iterations) +
+                      " conjugate-gradient iterations, " +
+                      std::to_string(statistics.negative_curvature_steps) +
+                      " Newton steps on negative curvature";
+  summary->linear_solver_time += statistics.linear_solver_time;
+  return statistics;
+}
+
+}  // namespace willmore
