@@ -600,6 +600,35 @@ TEST_F(CliTest, MinimizeWithTheGradientResidual) {
             1e-6 * energy.Evaluate(start.positions));
 }
 
+// Newton from the command line: the icosahedron split twice becomes the
+// round sphere to W's roundoff, and the report's message counts its
+// conjugate-gradient iterations.
+TEST_F(CliTest, MinimizeWithNewton) {
+  const TriangleMesh start = SubdividedIcosahedron(2);
+  WriteMesh(folder_ + "/start.obj", start);
+  const Result r = RunWillmore(
+      "minimize --input=" + folder_ + "/start.obj --output=" + folder_ +
+          "/round.ply --solver=newton --report=" + folder_ + "/r.json",
+      folder_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("\"termination\":\"CONVERGENCE\""), std::string::npos)
+      << r.out;
+  const TriangleMesh round = ReadMesh(folder_ + "/round.ply");
+  const WillmoreEnergy energy(BuildTopology(round), EnergyOptions());
+  EXPECT_LT(energy.Evaluate(round.positions), 1e-12);
+  EXPECT_NE(testing::ReadText(folder_ + "/r.json")
+                .find("conjugate-gradient iterations"),
+            std::string::npos);
+  // It holds no constraint: refused in one line, nothing written.
+  const Result refused = RunWillmore("minimize --input=" + folder_ +
+                                         "/start.obj --output=" + folder_ +
+                                         "/no.ply --solver=newton --keep_area",
+                                     folder_);
+  EXPECT_NE(refused.status, 0);
+  EXPECT_NE(refused.err.find("newton"), std::string::npos) << refused.err;
+  EXPECT_FALSE(Exists(folder_ + "/no.ply"));
+}
+
 TEST_F(CliTest, InterruptedFlowKeepsItsBestStateAndExits130) {
   TriangleMesh noisy = Icosphere(4);
   PerturbVertices(0.01, 1, &noisy);
