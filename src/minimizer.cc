@@ -303,7 +303,7 @@ bool SolverTakesConstraints(SolverKind kind) {
          kind == SolverKind::kGradientLbfgs ||
          kind == SolverKind::kGradientNcg ||
          kind == SolverKind::kPreconditionedLbfgs ||
-         kind == SolverKind::kPreconditionedNcg;
+         kind == SolverKind::kPreconditionedNcg || kind == SolverKind::kNewton;
 }
 
 namespace {
@@ -331,8 +331,8 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
     if (!SolverTakesConstraints(options.solver)) {
       throw OptionsError(
           "area and volume constraints are held by semi-implicit, "
-          "gradient-lbfgs, gradient-ncg, preconditioned-lbfgs and "
-          "preconditioned-ncg, not by " +
+          "gradient-lbfgs, gradient-ncg, preconditioned-lbfgs, "
+          "preconditioned-ncg and newton, not by " +
           SolverName(options.solver) +
           " (a constraint couples every vertex: its normal equations would be "
           "dense)");
@@ -363,7 +363,7 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
     if (std::count(fixed.begin(), fixed.end(), 1) == 0)
       start_positions = *positions;
     MinimizeByNewton(energy, fixed, options, rules, &tracker, positions,
-                     &summary);
+                     &summary, constraints);
   } else if (IsCeresProblemSolver(options.solver)) {
     ceres::Solver::Options ceres_options =
         CeresSolverOptions(options, rules.max_iterations);

@@ -1,5 +1,6 @@
 #include "trust_region_newton.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -30,16 +31,35 @@ class BiLaplaceMetric {
     a_->MultiplyVertexMajor(x.data(), half_.data());
     a_->MultiplyVertexMajor(half_.data(), y->data());
   }
-  // y = M^{-1} r.
+  // y = M^{-1} r, or under constraints with gradients J (the rows of
+  // SetConstraints), its projection onto the tangent space J y = 0 in M's
+  // metric: y = M^{-1} r - Y (J Y)^{-1} Y^T r with Y = M^{-1} J^T (the
+  // projected preconditioner of Gould, Hribar and Nocedal 2001, which keeps
+  // CG's iterates on the tangent space).
   void ApplyInverse(const Eigen::VectorXd& r, Eigen::VectorXd* y) const {
     *y = r;
     a_->SolveVertexMajor(y->data());
     a_->SolveVertexMajor(y->data());
+    if (y_.cols() > 0) *y -= y_ * gram_.solve(y_.transpose() * r);
+  }
+  // The constraint gradients as the columns of `jacobian` (none: no
+  // constraint).
+  void SetConstraints(const Eigen::MatrixXd& jacobian) {
+    y_.resize(jacobian.rows(), jacobian.cols());
+    for (int k = 0; k < jacobian.cols(); ++k) {
+      Eigen::VectorXd column = jacobian.col(k);
+      a_->SolveVertexMajor(column.data());
+      a_->SolveVertexMajor(column.data());
+      y_.col(k) = column;
+    }
+    gram_.compute(jacobian.transpose() * y_);
   }
 
  private:
   const BiLaplacePreconditioner* a_;
   mutable Eigen::VectorXd half_;
+  Eigen::MatrixXd y_;
+  Eigen::LDLT<Eigen::MatrixXd> gram_;
 };
 
 struct SubproblemResult {
@@ -67,16 +87,21 @@ SubproblemResult SolveSubproblem(const WillmoreHessian& hessian,
                                  const BiLaplaceMetric& metric,
                                  const Eigen::VectorXd& g, double radius,
                                  double forcing, double regularisation,
-                                 int max_iterations) {
+                                 int max_iterations, bool projected) {
   SubproblemResult out;
   const int size = static_cast<int>(g.size());
   Eigen::VectorXd z = Eigen::VectorXd::Zero(size), r = g, y, d, hd;
   metric.ApplyInverse(r, &y);
   d = -y;
   double ry = r.dot(y), zz = 0, zd = 0, dd = ry;
-  const double tolerance = forcing * g.norm();
+  // Under constraints r keeps its normal part; its size in the tangent
+  // space is sqrt(r^T y).
+  auto residual_size = [&] {
+    return projected ? std::sqrt(std::max(0.0, ry)) : r.norm();
+  };
+  const double tolerance = forcing * residual_size();
   Eigen::VectorXd md;
-  for (int j = 0; j < max_iterations && r.norm() > tolerance; ++j) {
+  for (int j = 0; j < max_iterations && residual_size() > tolerance; ++j) {
     ++out.iterations;
     hessian.Multiply(d, &hd);
     metric.Apply(d, &md);
@@ -129,13 +154,11 @@ constexpr double kLargestRegularisation = 10;
 
 }  // namespace
 
-NewtonStatistics MinimizeByNewton(const WillmoreEnergy& energy,
-                                  const std::vector<char>& fixed,
-                                  const SolverOptions& options,
-                                  const StoppingRules& rules,
-                                  ProgressTracker* tracker,
-                                  Eigen::Matrix3Xd* positions,
-                                  SolveSummary* summary) {
+NewtonStatistics MinimizeByNewton(
+    const WillmoreEnergy& energy, const std::vector<char>& fixed,
+    const SolverOptions& options, const StoppingRules& rules,
+    ProgressTracker* tracker, Eigen::Matrix3Xd* positions,
+    SolveSummary* summary, const ConstraintProjector* constraints) {
   NewtonStatistics statistics;
   std::vector<int> free_vertices, variable_of_vertex(positions->cols(), -1);
   for (int v = 0; v < positions->cols(); ++v) {
@@ -154,23 +177,42 @@ NewtonStatistics MinimizeByNewton(const WillmoreEnergy& energy,
       /*identity=*/0, /*weight=*/1 / h, options.preconditioner_shift);
   if (!preconditioner.ok())
     throw SolverError("the bi-Laplace preconditioner is singular");
-  const BiLaplaceMetric metric(&preconditioner);
+  BiLaplaceMetric metric(&preconditioner);
   WillmoreHessian hessian(energy, variable_of_vertex);
-
-  Eigen::Matrix3Xd gradient;
-  auto evaluate = [&](const Eigen::Matrix3Xd& x, Eigen::VectorXd* g) {
-    const double W = energy.Evaluate(x, &gradient);
-    g->resize(3 * n);
+  auto gather = [&](const Eigen::Matrix3Xd& full, Eigen::VectorXd* out) {
+    out->resize(3 * n);
     for (int i = 0; i < n; ++i)
-      g->segment<3>(3 * i) = gradient.col(free_vertices[i]);
-    ++summary->residual_evaluations;
-    return W;
+      out->segment<3>(3 * i) = full.col(free_vertices[i]);
   };
-  Eigen::VectorXd g, trial_g;
-  double W = evaluate(*positions, &g);
-  double known[2] = {W, g.norm()};
+
+  // W at a point, grad W over the free vertices, and the size of grad W
+  // that the tests read: its tangential part under constraints (which
+  // vanishes at a constrained critical point), with the multipliers.
+  struct State {
+    double W = 0;
+    Eigen::VectorXd g;
+    double gradient_norm = 0;
+    ConstraintMultipliers multipliers;
+  };
+  Eigen::Matrix3Xd gradient;
+  auto evaluate = [&](const Eigen::Matrix3Xd& x, State* state) {
+    state->W = energy.Evaluate(x, &gradient);
+    gather(gradient, &state->g);
+    if (constraints) {
+      state->multipliers = constraints->ProjectGradient(x, &gradient);
+      Eigen::VectorXd tangential;
+      gather(gradient, &tangential);
+      state->gradient_norm = tangential.norm();
+    } else {
+      state->gradient_norm = state->g.norm();
+    }
+    ++summary->residual_evaluations;
+  };
+  State current, trial_state;
+  evaluate(*positions, &current);
+  double known[2] = {current.W, current.gradient_norm};
   if (!tracker->Record(0, *positions, 0, true, known)) return statistics;
-  const double initial_gradient = g.norm();
+  const double initial_gradient = current.gradient_norm;
   // W is a sum of |V| terms W_v = (sum of beta) - 2 pi, each known to a few
   // ulps of 2 pi: below this, decreases are roundoff.
   const double W_floor = 1e-15 * energy.num_counted_slots();
@@ -185,7 +227,8 @@ NewtonStatistics MinimizeByNewton(const WillmoreEnergy& energy,
   // The regularisation lambda = factor h |g|_rms (see the header).
   double factor = kSmallestRegularisation;
   while (iteration < rules.max_iterations) {
-    if (g.norm() <= options.gradient_tolerance * initial_gradient) {
+    if (current.gradient_norm <=
+        options.gradient_tolerance * initial_gradient) {
       summary->termination = Termination::kConvergence;
       summary->message = "|grad W| fell below gradient_tolerance (" +
                          std::to_string(options.gradient_tolerance) +
@@ -195,19 +238,35 @@ NewtonStatistics MinimizeByNewton(const WillmoreEnergy& energy,
     ++iteration;
     auto start = std::chrono::steady_clock::now();
     hessian.Evaluate(*positions, threads);
+    if (constraints) {
+      // The Lagrangian W + sigma A - p V, and the tangent space.
+      hessian.AddMeasureHessians(*positions, constraints->triangles(),
+                                 current.multipliers.tension,
+                                 -current.multipliers.pressure);
+      Eigen::VectorXd violations;
+      std::vector<Eigen::Matrix3Xd> gradients;
+      constraints->Linearize(*positions, &violations, &gradients);
+      Eigen::MatrixXd jacobian(3 * n, gradients.size());
+      for (size_t k = 0; k < gradients.size(); ++k) {
+        Eigen::VectorXd column;
+        gather(gradients[k], &column);
+        jacobian.col(k) = column;
+      }
+      metric.SetConstraints(jacobian);
+    }
     statistics.hessian_time += Seconds(start);
     ++summary->jacobian_evaluations;
     start = std::chrono::steady_clock::now();
-    const double relative_gradient = g.norm() / initial_gradient;
+    const double relative_gradient = current.gradient_norm / initial_gradient;
     // Quadratic convergence asks for a residual falling like |g|, but not
     // below what the gradient tolerance needs.
     const double forcing = std::max(
         std::min(0.5, relative_gradient),
         std::min(0.5, 0.1 * options.gradient_tolerance / relative_gradient));
     const SubproblemResult sub = SolveSubproblem(
-        hessian, metric, g, radius, forcing,
-        factor * h * g.norm() / std::sqrt(static_cast<double>(n)),
-        std::max(50, 3 * n));
+        hessian, metric, current.g, radius, forcing,
+        factor * h * current.gradient_norm / std::sqrt(static_cast<double>(n)),
+        std::max(50, 3 * n), constraints != nullptr);
     statistics.linear_solver_time += Seconds(start);
     statistics.conjugate_gradient_iterations += sub.iterations;
     statistics.negative_curvature_steps += sub.negative_curvature;
@@ -215,18 +274,26 @@ NewtonStatistics MinimizeByNewton(const WillmoreEnergy& energy,
       trial.col(free_vertices[i]) =
           positions->col(free_vertices[i]) + sub.step.segment<3>(3 * i);
     }
-    const double trial_W = evaluate(trial, &trial_g);
-    const double actual = W - trial_W;
-    bool accept;
-    double ratio;
-    if (sub.predicted_decrease > W_floor) {
-      ratio = actual / sub.predicted_decrease;
-      accept = std::isfinite(trial_W) && ratio > 1e-4;
-    } else {
-      // At W's roundoff: Newton's method on grad W = 0.
-      accept = std::isfinite(trial_W) && trial_g.norm() < g.norm() &&
-               actual > -W_floor;
-      ratio = accept ? 1 : 0;
+    // Under constraints the step is tangent to them, and the projection
+    // back onto them is its second-order correction (the model's Hessian
+    // is the Lagrangian's for that reason).
+    const bool feasible =
+        !constraints || constraints->Project(&trial, 1e-13, 20);
+    bool accept = false;
+    double ratio = 0;
+    if (feasible) {
+      evaluate(trial, &trial_state);
+      const double actual = current.W - trial_state.W;
+      if (sub.predicted_decrease > W_floor) {
+        ratio = actual / sub.predicted_decrease;
+        accept = std::isfinite(trial_state.W) && ratio > 1e-4;
+      } else {
+        // At W's roundoff: Newton's method on grad W = 0.
+        accept = std::isfinite(trial_state.W) &&
+                 trial_state.gradient_norm < current.gradient_norm &&
+                 actual > -W_floor;
+        ratio = accept ? 1 : 0;
+      }
     }
     if (sub.negative_curvature) {
       factor = std::min(kLargestRegularisation, 3 * factor);
@@ -240,14 +307,13 @@ NewtonStatistics MinimizeByNewton(const WillmoreEnergy& energy,
     }
     if (accept) {
       *positions = trial;
-      W = trial_W;
-      g.swap(trial_g);
+      std::swap(current, trial_state);
       rejected_in_a_row = 0;
     } else {
       ++rejected_in_a_row;
     }
-    known[0] = W;
-    known[1] = g.norm();
+    known[0] = current.W;
+    known[1] = current.gradient_norm;
     if (!tracker->Record(iteration, *positions, radius, accept, known)) break;
     // Rejections at the floor with a vanishing radius: nothing is left that
     // roundoff does not swamp.

@@ -43,6 +43,7 @@
 
 #include "willmore/solve_summary.h"
 #include "willmore/solver_options.h"
+#include "willmore/surface_constraints.h"
 #include "willmore/willmore_energy.h"
 
 namespace willmore {
@@ -57,14 +58,17 @@ struct NewtonStatistics {
 
 // Minimises W over the vertices not held in `fixed`, from and into
 // `positions`, recording every iteration in `tracker` and setting the
-// summary's termination.
-NewtonStatistics MinimizeByNewton(const WillmoreEnergy& energy,
-                                  const std::vector<char>& fixed,
-                                  const SolverOptions& options,
-                                  const StoppingRules& rules,
-                                  ProgressTracker* tracker,
-                                  Eigen::Matrix3Xd* positions,
-                                  SolveSummary* summary);
+// summary's termination.  With `constraints` (area, volume), `positions`
+// must meet them: the steps are taken in their tangent space (CG with the
+// projected preconditioner) on the Hessian of the Lagrangian
+// W + sigma A - p V at the current multipliers, each trial point is
+// projected back onto them, and |grad W| in the trace is the tangential
+// part.
+NewtonStatistics MinimizeByNewton(
+    const WillmoreEnergy& energy, const std::vector<char>& fixed,
+    const SolverOptions& options, const StoppingRules& rules,
+    ProgressTracker* tracker, Eigen::Matrix3Xd* positions,
+    SolveSummary* summary, const ConstraintProjector* constraints = nullptr);
 
 }  // namespace willmore
 

@@ -208,14 +208,7 @@ WillmoreHessian::WillmoreHessian(const WillmoreEnergy& energy,
     }
   }
   blocks_.assign(column_.size(), Eigen::Matrix3d::Zero());
-  auto block_of = [&](int vs, int vt) {
-    const int row = variable_of_vertex_[vs], column = variable_of_vertex_[vt];
-    if (row < 0 || column < 0) return -1;
-    const auto begin = column_.begin() + row_start_[row],
-               end = column_.begin() + row_start_[row + 1];
-    return static_cast<int>(std::lower_bound(begin, end, column) -
-                            column_.begin());
-  };
+  auto block_of = [this](int vs, int vt) { return BlockOf(vs, vt); };
   for (const DiamondTerm& term : energy.diamond_terms()) {
     for (int s = 0; s < 4; ++s) {
       for (int t = 0; t < 4; ++t)
@@ -229,6 +222,92 @@ WillmoreHessian::WillmoreHessian(const WillmoreEnergy& energy,
       for (int t = 0; t < 3; ++t)
         corner_blocks_.push_back(block_of(v[s], v[t]));
     }
+  }
+}
+
+int WillmoreHessian::BlockOf(int vs, int vt) const {
+  const int row = variable_of_vertex_[vs], column = variable_of_vertex_[vt];
+  if (row < 0 || column < 0) return -1;
+  const auto begin = column_.begin() + row_start_[row],
+             end = column_.begin() + row_start_[row + 1];
+  const auto found = std::lower_bound(begin, end, column);
+  if (found == end || *found != column) return -1;
+  return static_cast<int>(found - column_.begin());
+}
+
+void WillmoreHessian::AddMeasureHessians(const Eigen::Matrix3Xd& x,
+                                         const Eigen::Matrix3Xi& triangles,
+                                         double area_weight,
+                                         double volume_weight) {
+  Eigen::Matrix<double, 9, 9> area, volume;
+  for (int t = 0; t < triangles.cols(); ++t) {
+    const int v[3] = {triangles(0, t), triangles(1, t), triangles(2, t)};
+    TriangleAreaHessian(x.col(v[0]), x.col(v[1]), x.col(v[2]), &area);
+    TriangleVolumeHessian(x.col(v[0]), x.col(v[1]), x.col(v[2]), &volume);
+    const Eigen::Matrix<double, 9, 9> sum =
+        area_weight * area + volume_weight * volume;
+    for (int s = 0; s < 3; ++s) {
+      for (int u = 0; u < 3; ++u) {
+        const int b = BlockOf(v[s], v[u]);
+        if (b >= 0) blocks_[b] += sum.block<3, 3>(3 * s, 3 * u);
+      }
+    }
+  }
+}
+
+void TriangleAreaHessian(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                         const Eigen::Vector3d& c,
+                         Eigen::Matrix<double, 9, 9>* hessian) {
+  // The gradient at b and c (as duals in b - a and c - a), then the rows
+  // and columns of a by translation invariance.  With N = u x w, u = b - a,
+  // w = c - a: d|N|/2 / db = w x N / (2 |N|), d/dc = N x u / (2 |N|).
+  Dual6 u[3], w[3];
+  for (int k = 0; k < 3; ++k) {
+    u[k] = Dual6::Variable(b[k] - a[k], k);
+    w[k] = Dual6::Variable(c[k] - a[k], 3 + k);
+  }
+  const Dual6 n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+                      u[0] * w[1] - u[1] * w[0]};
+  const Dual6 half_inverse =
+      0.5 / sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  const Dual6 gradient[2][3] = {{(w[1] * n[2] - w[2] * n[1]) * half_inverse,
+                                 (w[2] * n[0] - w[0] * n[2]) * half_inverse,
+                                 (w[0] * n[1] - w[1] * n[0]) * half_inverse},
+                                {(n[1] * u[2] - n[2] * u[1]) * half_inverse,
+                                 (n[2] * u[0] - n[0] * u[2]) * half_inverse,
+                                 (n[0] * u[1] - n[1] * u[0]) * half_inverse}};
+  Eigen::Matrix<double, 9, 9> h = Eigen::Matrix<double, 9, 9>::Zero();
+  for (int s = 0; s < 2; ++s) {
+    for (int k = 0; k < 3; ++k)
+      h.block<1, 6>(3 * s + k, 0) = gradient[s][k].slots.transpose();
+  }
+  CompleteByTranslationInvariance(&h);
+  // (b, c, a) to (a, b, c).
+  const int order[3] = {2, 0, 1};
+  for (int s = 0; s < 3; ++s) {
+    for (int t = 0; t < 3; ++t)
+      hessian->block<3, 3>(3 * s, 3 * t) =
+          h.block<3, 3>(3 * order[s], 3 * order[t]);
+  }
+}
+
+void TriangleVolumeHessian(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                           const Eigen::Vector3d& c,
+                           Eigen::Matrix<double, 9, 9>* hessian) {
+  // d vol / da = (b x c) / 6, so d^2 vol / da db = -[c]_x / 6 (the cross
+  // product matrix), and cyclically.
+  auto cross_matrix = [](const Eigen::Vector3d& v) {
+    Eigen::Matrix3d m;
+    m << 0, -v[2], v[1], v[2], 0, -v[0], -v[1], v[0], 0;
+    return m;
+  };
+  const Eigen::Vector3d p[3] = {a, b, c};
+  hessian->setZero();
+  for (int s = 0; s < 3; ++s) {
+    const int t = (s + 1) % 3, o = (s + 2) % 3;
+    // d/dp_t of (p_t x p_o) / 6 at row s: -[p_o]_x / 6.
+    hessian->block<3, 3>(3 * s, 3 * t) = -cross_matrix(p[o]) / 6;
+    hessian->block<3, 3>(3 * t, 3 * s) = cross_matrix(p[o]) / 6;
   }
 }
 

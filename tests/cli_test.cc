@@ -619,14 +619,6 @@ TEST_F(CliTest, MinimizeWithNewton) {
   EXPECT_NE(testing::ReadText(folder_ + "/r.json")
                 .find("conjugate-gradient iterations"),
             std::string::npos);
-  // It holds no constraint: refused in one line, nothing written.
-  const Result refused = RunWillmore("minimize --input=" + folder_ +
-                                         "/start.obj --output=" + folder_ +
-                                         "/no.ply --solver=newton --keep_area",
-                                     folder_);
-  EXPECT_NE(refused.status, 0);
-  EXPECT_NE(refused.err.find("newton"), std::string::npos) << refused.err;
-  EXPECT_FALSE(Exists(folder_ + "/no.ply"));
 }
 
 TEST_F(CliTest, InterruptedFlowKeepsItsBestStateAndExits130) {

@@ -7,6 +7,7 @@
 #include "willmore/errors.h"
 #include "willmore/minimizer.h"
 #include "willmore/shapes.h"
+#include "willmore/surface_constraints.h"
 #include "willmore/topology.h"
 
 namespace willmore {
@@ -149,21 +150,39 @@ TEST(NewtonTest, FixedBoundaryCapBackOntoTheSphere) {
   EXPECT_LT(largest, 1e-6);
 }
 
-TEST(NewtonTest, ConstraintsAreRefused) {
-  EXPECT_FALSE(SolverTakesConstraints(SolverKind::kNewton));
-  TriangleMesh mesh = Icosphere(2);
+// Under area and volume constraints: a noisy sphere held at its area
+// (and, separately, at its volume) has the round sphere of that area
+// (volume) as its minimum, W = 0 with no pressure or tension.  Newton in
+// the tangent space keeps the measure to roundoff at every iterate and
+// reaches the sphere to machine precision.
+TEST(NewtonTest, NoisySphereAtFixedAreaOrVolume) {
+  const TriangleMesh mesh = NoisyIcosphere(3, 0.03, 2);
   const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
-  ConstraintRequest request;
-  request.keep_area = true;
-  const ConstraintProjector projector(
-      mesh.triangles, std::vector<char>(mesh.num_vertices(), 0),
-      ConstraintsForMesh(request, mesh.positions, mesh.triangles, "sphere"));
-  SolverOptions options;
-  options.solver = SolverKind::kNewton;
-  Eigen::Matrix3Xd x = mesh.positions;
-  EXPECT_THROW(Minimize(energy, std::vector<char>(mesh.num_vertices(), 0),
-                        options, StoppingRules(), &x, &projector),
-               OptionsError);
+  const std::vector<char> fixed(mesh.num_vertices(), 0);
+  for (int which = 0; which < 2; ++which) {
+    ConstraintRequest request;
+    (which == 0 ? request.keep_area : request.keep_volume) = true;
+    const SurfaceConstraints targets =
+        ConstraintsForMesh(request, mesh.positions, mesh.triangles, "sphere");
+    const ConstraintProjector projector(mesh.triangles, fixed, targets);
+    SolverOptions options;
+    options.solver = SolverKind::kNewton;
+    options.num_threads = 1;
+    StoppingRules rules;
+    rules.max_iterations = 40;
+    Eigen::Matrix3Xd x = mesh.positions;
+    const SolveSummary s =
+        Minimize(energy, fixed, options, rules, &x, &projector);
+    EXPECT_EQ(s.termination, Termination::kConvergence) << s.message;
+    EXPECT_LT(s.final_W, 1e-10) << which;
+    ASSERT_TRUE(s.constraints.has_value());
+    EXPECT_LT(s.constraints->relative_violation, 1e-12);
+    const double measure = which == 0
+                               ? AreaAndGradient(x, mesh.triangles, nullptr)
+                               : VolumeAndGradient(x, mesh.triangles, nullptr);
+    const double target = which == 0 ? *targets.area : *targets.volume;
+    EXPECT_NEAR(measure, target, 1e-12 * target);
+  }
 }
 
 }  // namespace

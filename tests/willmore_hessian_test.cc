@@ -8,6 +8,7 @@
 #include "willmore/diamond_angle.h"
 #include "willmore/linearized_operator.h"
 #include "willmore/shapes.h"
+#include "willmore/surface_constraints.h"
 #include "willmore/topology.h"
 
 namespace willmore {
@@ -142,6 +143,44 @@ TEST(CornerAngleTermHessianTest, MatchesCentralDifferencesOfTheGradient) {
                                        &h));
     const Eigen::MatrixXd differenced = DifferencedJacobian(gradient, x, 1e-6);
     EXPECT_LT((h - differenced).norm(), 1e-6 * differenced.norm());
+  }
+}
+
+// The area and enclosed-volume Hessians, added to W's (AddMeasureHessians)
+// on a closed mesh, against central differences of the measures' exact
+// gradients (surface_constraints.h; the volume is taken about the centroid
+// there, which a closed mesh's volume does not depend on).
+TEST(MeasureHessianTest, AreaAndVolumeMatchCentralDifferences) {
+  TriangleMesh mesh = Icosphere(1);
+  PerturbVertices(0.05, 2, &mesh);
+  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
+  const int n = mesh.num_vertices();
+  Eigen::VectorXd x(3 * n);
+  for (int v = 0; v < n; ++v) x.segment<3>(3 * v) = mesh.positions.col(v);
+  for (int measure = 0; measure < 2; ++measure) {
+    WillmoreHessian w_only(energy), with_measure(energy);
+    w_only.Evaluate(mesh.positions);
+    with_measure.Evaluate(mesh.positions);
+    with_measure.AddMeasureHessians(mesh.positions, mesh.triangles,
+                                    measure == 0 ? 1 : 0, measure == 1 ? 1 : 0);
+    const Eigen::MatrixXd H =
+        Eigen::MatrixXd(with_measure.ToSparse() - w_only.ToSparse());
+    auto gradient = [&](const Eigen::VectorXd& z) {
+      const Eigen::Matrix3Xd p =
+          Eigen::Map<const Eigen::Matrix3Xd>(z.data(), 3, n);
+      Eigen::Matrix3Xd g;
+      if (measure == 0) {
+        AreaAndGradient(p, mesh.triangles, &g);
+      } else {
+        VolumeAndGradient(p, mesh.triangles, &g);
+      }
+      return Eigen::VectorXd(
+          Eigen::Map<const Eigen::VectorXd>(g.data(), 3 * n));
+    };
+    const Eigen::MatrixXd differenced = DifferencedJacobian(gradient, x, 1e-6);
+    EXPECT_LT((H - differenced).norm(), 1e-6 * differenced.norm())
+        << (measure == 0 ? "area" : "volume");
+    EXPECT_LT((H - H.transpose()).norm(), 1e-13 * H.norm());
   }
 }
 

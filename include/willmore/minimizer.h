@@ -40,7 +40,9 @@ SolverKind AutomaticSolver(const WillmoreEnergy& energy,
 // iterate stays on it.  The semi-implicit flow takes steps along the
 // tangential part of the gradient (flow.h); the gradient-problem solvers
 // (gradient-*, preconditioned-*) minimise W(P(x)), P the projection, with
-// the gradient's tangential part.  The trust regions and Ceres' line
+// the gradient's tangential part; newton takes its steps in the tangent
+// space on the Lagrangian's Hessian (trust_region_newton.h).  Ceres' trust
+// regions and line
 // searches are refused (OptionsError): a constraint couples every vertex,
 // and their normal equations would be dense.  summary.constraints reports
 // the result's values and multipliers.

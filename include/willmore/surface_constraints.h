@@ -143,13 +143,15 @@ class ConstraintProjector {
                           const Eigen::Matrix3Xd& energy_gradient) const;
 
   const SurfaceConstraints& targets() const { return targets_; }
+  const Eigen::Matrix3Xi& triangles() const { return triangles_; }
 
- private:
   // The held measures' relative violations and gradients (each divided by
-  // its target, so that the rows are of like size), free columns only.
+  // its target, so that the rows are of like size; area first, then
+  // volume), free columns only (held ones zero).
   void Linearize(const Eigen::Matrix3Xd& positions, Eigen::VectorXd* residual,
                  std::vector<Eigen::Matrix3Xd>* gradients) const;
 
+ private:
   Eigen::Matrix3Xi triangles_;
   std::vector<char> fixed_;
   SurfaceConstraints targets_;

@@ -55,6 +55,16 @@ bool CornerAngleTermHessian(const Eigen::Vector3d& apex,
                             double singular_sin_threshold,
                             Eigen::Matrix<double, 9, 9>* hessian);
 
+// The Hessians of a triangle's area |(b - a) x (c - a)| / 2 and of its
+// signed volume a . (b x c) / 6 (the tetrahedron to the origin, whose sum
+// over a closed mesh is the enclosed volume), in the order (a, b, c).
+void TriangleAreaHessian(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                         const Eigen::Vector3d& c,
+                         Eigen::Matrix<double, 9, 9>* hessian);
+void TriangleVolumeHessian(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                           const Eigen::Vector3d& c,
+                           Eigen::Matrix<double, 9, 9>* hessian);
+
 // The Hessian of W over the variable vertices, as 3 x 3 blocks.
 class WillmoreHessian {
  public:
@@ -70,6 +80,15 @@ class WillmoreHessian {
   // copy of the blocks, summed in a fixed order: bit-identical for a given
   // count.
   void Evaluate(const Eigen::Matrix3Xd& positions, int num_threads = 1);
+
+  // Adds area_weight times the Hessian of the total area of `triangles`
+  // and volume_weight times that of the enclosed volume: the Hessian of
+  // the Lagrangian W + sigma A - p V under area and volume constraints
+  // (surface_constraints.h).  Every triangle's vertex pairs must share a
+  // diamond (true of a closed mesh).
+  void AddMeasureHessians(const Eigen::Matrix3Xd& positions,
+                          const Eigen::Matrix3Xi& triangles, double area_weight,
+                          double volume_weight);
 
   int num_variable_vertices() const {
     return static_cast<int>(row_start_.size()) - 1;
@@ -88,6 +107,10 @@ class WillmoreHessian {
   }
 
  private:
+  // The block of vertices (vs, vt), or -1 where either is held or the
+  // pair shares no term.
+  int BlockOf(int vs, int vt) const;
+
   const WillmoreEnergy& energy_;
   std::vector<int> variable_of_vertex_;
   // Block rows: the blocks of row i are [row_start_[i], row_start_[i + 1]),

@@ -90,7 +90,7 @@ int RunMinimization(const std::string& command_name,
         " does not hold area or volume constraints (a constraint "
         "couples every vertex, and the normal equations would be "
         "dense); use auto, semi-implicit, gradient-lbfgs, "
-        "gradient-ncg, preconditioned-lbfgs or preconditioned-ncg");
+        "gradient-ncg, preconditioned-lbfgs, preconditioned-ncg or newton");
   }
   if (automatic && !(command_name == "restore" && FLAGS_along_normals)) {
     solver.solver = targets.empty()
