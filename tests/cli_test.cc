@@ -1300,10 +1300,10 @@ TEST_F(CliTest, EveryShippedConfigParses) {
   // Each config's flags exist and apply to its command (the command is on
   // the config's usage line); --help stops before any work.
   for (const char* config :
-       {"sphere", "cathead-fixed", "cathead-free", "torus", "pipe",
-        "shark-fill", "elephant-fill", "hexagon-hole-fill", "sphere-hole-fill",
-        "spot-restore", "bunny-restore", "bunny-denoise", "angel-denoise",
-        "elephant-denoise", "compare-ico4"}) {
+       {"sphere", "sphere-newton", "cathead-fixed", "cathead-free", "torus",
+        "pipe", "shark-fill", "elephant-fill", "hexagon-hole-fill",
+        "sphere-hole-fill", "spot-restore", "bunny-restore", "bunny-denoise",
+        "angel-denoise", "elephant-denoise", "compare-ico4"}) {
     const std::string path =
         std::string(WILLMORE_DATA_DIR) + "/../configs/" + config + ".flags";
     std::ifstream in(path);
