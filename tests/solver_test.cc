@@ -1,6 +1,7 @@
 // The paper's examples and the solvers' contracts, on small meshes.
 #include <gtest/gtest.h>
 
+#include <Eigen/SVD>
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
@@ -14,6 +15,7 @@
 #include "test_util.h"
 #include "willmore/flow.h"
 #include "willmore/linearized_operator.h"
+#include "willmore/mesh_io.h"
 #include "willmore/mesh_measures.h"
 #include "willmore/minimizer.h"
 #include "willmore/polygon_soup.h"
@@ -353,8 +355,7 @@ TEST(SolverTest, CocircularTorusGridStallsHonestlyAndChordDoglegMoves) {
       // the preconditioned variables' round trip x = A^{-1} (A x) is exact
       // only to roundoff.
       EXPECT_EQ(summary.termination, Termination::kStalled) << name;
-      EXPECT_NEAR(summary.final_W, summary.initial_W,
-                  1e-13 * summary.initial_W)
+      EXPECT_NEAR(summary.final_W, summary.initial_W, 1e-13 * summary.initial_W)
           << name;
     } else {
       EXPECT_EQ(summary.termination, Termination::kStalled) << name;
@@ -721,6 +722,57 @@ TEST(SolverTest, NearlyFoldedDiamondsAreHandled) {
     EXPECT_TRUE(x.allFinite()) << name;
     EXPECT_LT(summary.final_W, summary.initial_W) << name;
   }
+}
+
+}  // namespace
+}  // namespace willmore
+
+namespace willmore {
+namespace {
+
+// The paper's Figure 7: the cathead with a free boundary (its loop closed by
+// a vertex at infinity) flows to a flat convex polygon with W -> 0.  Dogleg
+// on the chord residual (configs/cathead-free.flags) gets there; the checks
+// are the shape's, not the solver's numbers: W near zero, every vertex in
+// one plane, and the boundary a convex polygon in it.
+TEST(PaperOutcomeTest, FreeCatheadBecomesAFlatConvexPolygon) {
+  const TriangleMesh cathead =
+      ReadMesh(std::string(WILLMORE_DATA_DIR) + "/cathead-jtem.obj");
+  const MeshTopology topology = BuildTopology(cathead);
+  ASSERT_EQ(topology.num_boundary_loops(), 1);
+  EnergyOptions energy_options;
+  energy_options.boundary = BoundaryMode::kFree;
+  const WillmoreEnergy energy(topology, energy_options);
+  SolverOptions options;
+  options.solver = SolverKind::kDogleg;
+  options.num_threads = 1;
+  StoppingRules rules;
+  rules.max_iterations = 400;
+  Eigen::Matrix3Xd x = cathead.positions;
+  const SolveSummary s = Minimize(
+      energy, std::vector<char>(cathead.num_vertices(), 0), options, rules, &x);
+  EXPECT_LT(s.final_W, 1e-6) << s.message;
+  const Eigen::Vector3d center = x.rowwise().mean();
+  const Eigen::Matrix3Xd centered = x.colwise() - center;
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(centered, Eigen::ComputeFullU);
+  const Eigen::Vector3d sigma = svd.singularValues();
+  EXPECT_LT(sigma[2], 1e-3 * sigma[0]);
+  // The boundary in the plane: every turn the same way.
+  const Eigen::Vector3d e1 = svd.matrixU().col(0), e2 = svd.matrixU().col(1);
+  const std::vector<int>& loop = topology.boundary_loops[0];
+  const int m = static_cast<int>(loop.size());
+  int left = 0, right = 0;
+  for (int k = 0; k < m; ++k) {
+    const Eigen::Vector3d a = centered.col(loop[k]),
+                          b = centered.col(loop[(k + 1) % m]),
+                          c = centered.col(loop[(k + 2) % m]);
+    const Eigen::Vector2d u((b - a).dot(e1), (b - a).dot(e2)),
+        w((c - b).dot(e1), (c - b).dot(e2));
+    const double turn = u.x() * w.y() - u.y() * w.x();
+    (turn > 0 ? left : right) += 1;
+  }
+  EXPECT_TRUE(left == m || right == m)
+      << left << " left, " << right << " right of " << m;
 }
 
 }  // namespace
