@@ -13,6 +13,11 @@
 //   semi-implicit step  one step (I/dt + K) dX = -grad W with CG (and with
 //                       LDL^T up to --max_ldlt_level: a direct factorisation
 //                       grows faster than linearly);
+//   minimize            the default `willmore minimize` on it (auto:
+//                       preconditioned-lbfgs), --minimize_iterations
+//                       iterations: its set-up (to the first record: the
+//                       bi-Laplace preconditioner's factorisation, mostly)
+//                       and its time an iteration after that;
 // and the peak resident memory of the process so far.  Times per vertex are
 // in microseconds.
 #include <gflags/gflags.h>
@@ -37,6 +42,8 @@
 DEFINE_int32(min_level, 5, "smallest icosphere level");
 DEFINE_int32(max_level, 8, "largest icosphere level (9: 2.6M vertices)");
 DEFINE_int32(max_ldlt_level, 7, "largest level timed with LDL^T");
+DEFINE_int32(minimize_iterations, 10,
+             "iterations of the default minimize timed (0: skip it)");
 DEFINE_bool(spatial_order, true,
             "renumber the vertices along a Morton (Z-order) curve first, as a "
             "mesh from a scanner or a mesher usually is; the icosphere's own "
@@ -154,13 +161,34 @@ void RunLevel(int level) {
   const double ldlt = level <= FLAGS_max_ldlt_level
                           ? semi_implicit(SemiImplicitLinearSolver::kLdlt)
                           : -1;
+  // The default minimize: its set-up and its time an iteration.
+  char minimize_text[2][64] = {"-", "-"};
+  if (FLAGS_minimize_iterations > 0) {
+    SolverOptions options;
+    options.solver = AutomaticSolver(energy, fixed, mesh.positions);
+    StoppingRules rules;
+    rules.max_iterations = FLAGS_minimize_iterations;
+    Eigen::Matrix3Xd y = mesh.positions;
+    const SolveSummary summary = Minimize(energy, fixed, options, rules, &y);
+    const double setup = summary.trace.front().wall_time;
+    const int iterations = static_cast<int>(summary.trace.size()) - 1;
+    const double each =
+        iterations > 0 ? (summary.trace.back().wall_time - setup) / iterations
+                       : 0;
+    std::snprintf(minimize_text[0], sizeof(minimize_text[0]), "%.3f (%.2f)",
+                  setup, 1e6 * setup / n);
+    std::snprintf(minimize_text[1], sizeof(minimize_text[1]), "%.3f (%.2f)",
+                  each, 1e6 * each / n);
+  }
   char ldlt_text[64] = "-";
   if (ldlt >= 0)
     std::snprintf(ldlt_text, sizeof(ldlt_text), "%.3f (%.2f)", ldlt,
                   1e6 * ldlt / n);
-  std::printf("| %d | %d | %.0f | %.3f (%.2f) | %.3f (%.2f) | %s | %.0f |\n",
-              level, n, ceres_bytes / n, be_seconds, 1e6 * be_seconds / n, cg,
-              1e6 * cg / n, ldlt_text, PeakResidentBytes() / (1 << 20));
+  std::printf(
+      "| %d | %d | %.0f | %.3f (%.2f) | %.3f (%.2f) | %s | %s | %s | %.0f |\n",
+      level, n, ceres_bytes / n, be_seconds, 1e6 * be_seconds / n, cg,
+      1e6 * cg / n, ldlt_text, minimize_text[0], minimize_text[1],
+      PeakResidentBytes() / (1 << 20));
   std::fflush(stdout);
 }
 
@@ -173,7 +201,8 @@ int main(int argc, char** argv) {
   std::printf(
       "| level | vertices | ceres bytes/vertex | BE step s (us/vertex) | "
       "semi-implicit CG step s (us/vertex) | semi-implicit LDL^T step s "
-      "(us/vertex) | peak RSS MiB |\n|---|---|---|---|---|---|---|\n");
+      "(us/vertex) | minimize set-up s (us/vertex) | minimize s/iteration "
+      "(us/vertex) | peak RSS MiB |\n|---|---|---|---|---|---|---|---|---|\n");
   for (int level = FLAGS_min_level; level <= FLAGS_max_level; ++level)
     willmore::RunLevel(level);
   return 0;
