@@ -29,6 +29,38 @@ uint64_t EdgeKey(int a, int b) {
   return (lo << 32) | hi;
 }
 
+// Sorts `items` by `less`, a strict total order that `bucket` (an index in
+// [0, num_buckets)) refines: items in a lower bucket come first.  A counting
+// sort into the buckets, then a comparison sort within each: linear in the
+// items when the buckets are small, as a vertex's are (a comparison sort of
+// the whole took a third of loading a 655k-vertex mesh).
+template <typename T, typename Bucket, typename Less>
+void BucketSort(int num_buckets, Bucket bucket, Less less,
+                std::vector<T>* items) {
+  std::vector<int> start(num_buckets + 1, 0);
+  for (const T& item : *items) ++start[bucket(item) + 1];
+  for (int b = 0; b < num_buckets; ++b) start[b + 1] += start[b];
+  std::vector<T> sorted(items->size());
+  std::vector<int> next(start.begin(), start.end() - 1);
+  for (const T& item : *items) sorted[next[bucket(item)]++] = item;
+  for (int b = 0; b < num_buckets; ++b) {
+    if (start[b + 1] - start[b] > 1)
+      std::sort(sorted.begin() + start[b], sorted.begin() + start[b + 1], less);
+  }
+  items->swap(sorted);
+}
+
+// One more than the largest vertex index of the live triangles.
+int VertexBound(const std::vector<Triangle>& triangles,
+                const std::vector<char>& alive) {
+  int bound = 0;
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    if (!alive[t]) continue;
+    for (int v : triangles[t]) bound = std::max(bound, v + 1);
+  }
+  return bound;
+}
+
 // Halfedges of the live triangles, grouped by undirected edge, each group
 // sorted by triangle index.
 std::vector<Halfedge> SortedHalfedges(const std::vector<Triangle>& triangles,
@@ -42,10 +74,13 @@ std::vector<Halfedge> SortedHalfedges(const std::vector<Triangle>& triangles,
       halfedges.push_back({EdgeKey(a, b), t, a, b});
     }
   }
-  std::sort(halfedges.begin(), halfedges.end(),
-            [](const Halfedge& x, const Halfedge& y) {
-              return x.key != y.key ? x.key < y.key : x.triangle < y.triangle;
-            });
+  BucketSort(
+      VertexBound(triangles, alive),
+      [](const Halfedge& h) { return static_cast<int>(h.key >> 32); },
+      [](const Halfedge& x, const Halfedge& y) {
+        return x.key != y.key ? x.key < y.key : x.triangle < y.triangle;
+      },
+      &halfedges);
   return halfedges;
 }
 
@@ -231,10 +266,14 @@ class Validator {
       std::sort(sorted.begin(), sorted.end());
       keys.push_back({sorted, t});
     }
-    std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
-      return a.sorted != b.sorted ? a.sorted < b.sorted
-                                  : a.triangle < b.triangle;
-    });
+    BucketSort(
+        VertexBound(triangles_, alive_),
+        [](const Key& key) { return key.sorted[0]; },
+        [](const Key& a, const Key& b) {
+          return a.sorted != b.sorted ? a.sorted < b.sorted
+                                      : a.triangle < b.triangle;
+        },
+        &keys);
     // Strict mode names the duplicate that comes first in the file.
     int first_duplicate = -1, original = -1;
     for (size_t i = 1; i < keys.size(); ++i) {
@@ -380,7 +419,13 @@ class Validator {
         fans.push_back({triangles_[t][c], corners.Find(3 * t + c), t});
       }
     }
-    std::sort(fans.begin(), fans.end());
+    BucketSort(
+        VertexBound(triangles_, alive_),
+        [](const std::array<int, 3>& fan) { return fan[0]; },
+        [](const std::array<int, 3>& a, const std::array<int, 3>& b) {
+          return a < b;
+        },
+        &fans);
     size_t begin = 0;
     while (begin < fans.size()) {
       size_t end = begin;
