@@ -97,6 +97,17 @@ def test_ico4_is_minimised_to_the_round_sphere():
     assert radii.std() / radii.mean() < 1e-4
 
 
+def test_newton_reaches_a_critical_point_to_machine_precision():
+    V, F = willmore.read_mesh(os.path.join(DATA, "ico4.obj"))
+    g0 = np.linalg.norm(willmore.gradient(V, F))
+    V2, report = willmore.minimize(V, F, solver="newton")
+    assert report["termination"] == "CONVERGENCE"
+    assert willmore.energy(V2, F)["W"] < 1e-12
+    # |grad W| of the result against the start's, from the module's own
+    # gradient: a critical point to roundoff.
+    assert np.linalg.norm(willmore.gradient(V2, F)) < 1e-10 * g0
+
+
 def test_fill_read_and_write_round_trip(tmp_path):
     V, F = willmore.read_mesh(os.path.join(DATA, "sphere-hole.off"))
     assert willmore.energy(V, F)["boundary_loops"] == 1
