@@ -315,20 +315,31 @@ NewtonStatistics MinimizeByNewton(
     known[0] = current.W;
     known[1] = current.gradient_norm;
     if (!tracker->Record(iteration, *positions, radius, accept, known)) break;
-    // Rejections at the floor with a vanishing radius: nothing is left that
-    // roundoff does not swamp.
-    if (!accept && (rejected_in_a_row >= 8 ||
-                    sub.step.norm() <= 1e-15 * positions->norm())) {
+    // Rejections at W's roundoff floor: nothing is left that roundoff does
+    // not swamp.
+    const bool at_floor = sub.predicted_decrease <= W_floor;
+    if (!accept && at_floor &&
+        (rejected_in_a_row >= 8 ||
+         sub.step.norm() <= 1e-15 * positions->norm())) {
       summary->termination = Termination::kConvergence;
       summary->message = "no step lowers W or |grad W| beyond roundoff";
       break;
     }
-    // A trust region that has shrunk a millionfold: W is not smooth where
-    // the iterates are (a cocircular diamond's kink, where |grad W| stays
-    // large; MarkStallsAtSingularDiamonds then says so).
+    // A trust region that has shrunk a millionfold above the floor: W is not
+    // smooth where the iterates are (a nearly cocircular diamond's kink,
+    // where |grad W| stays large), unless grad W has all but vanished.
     if (radius < 1e-6 * initial_radius) {
-      summary->termination = Termination::kConvergence;
-      summary->message = "the trust region shrank to 1e-6 of its first radius";
+      const double left = current.gradient_norm / initial_gradient;
+      summary->termination =
+          left <= 1e-6 ? Termination::kConvergence : Termination::kStalled;
+      summary->message =
+          "the trust region shrank to 1e-6 of its first radius with |grad W| "
+          "at " +
+          std::to_string(left) + " of its start" +
+          (left <= 1e-6 ? std::string()
+                        : std::string(": W has a kink here (a diamond near "
+                                      "beta = 0), which the chord residual's "
+                                      "lm and dogleg can pass"));
       break;
     }
   }

@@ -33,8 +33,9 @@
 // iterate is judged within that floor.
 //
 // Like every method driven by the gradient, Newton comes to rest at a
-// cocircular diamond's kink (where the trust region then shrinks); the
-// chord residual's trust regions pass those.
+// cocircular diamond's kink: the trust region then shrinks a millionfold
+// with |grad W| still large, and the ending is STALLED; the chord
+// residual's trust regions pass those.
 #ifndef WILLMORE_TRUST_REGION_NEWTON_H_
 #define WILLMORE_TRUST_REGION_NEWTON_H_
 
