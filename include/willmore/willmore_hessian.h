@@ -15,7 +15,9 @@
 // at once from forward-mode dual numbers carried through Equation (1)
 // itself (src/forward_dual.h): exact to roundoff, no step size.  Nine slots
 // suffice: beta is translation-invariant, so the rows and columns of the
-// fourth point are minus the sums of the other three.  Where
+// fourth point are minus the sums of the other three.  Assembly runs at
+// about 0.27 M diamonds a second on one core (energy_benchmark's
+// BM_Hessian), some twenty times the cost of the gradient.  Where
 // |sin beta| < the singular threshold the gradient is taken as zero, and so
 // is the Hessian.
 //
@@ -68,7 +70,8 @@ void TriangleVolumeHessian(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
 // The Hessian of W over the variable vertices, as 3 x 3 blocks.
 class WillmoreHessian {
  public:
-  // All vertices are variables.
+  // All vertices are variables.  `energy` must outlive the Hessian, which
+  // reads its terms at every Evaluate.
   explicit WillmoreHessian(const WillmoreEnergy& energy);
   // variable_of_vertex[v] is v's index among the variables, or -1 for a
   // held vertex (whose position is data).
