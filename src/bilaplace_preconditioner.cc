@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include "willmore/errors.h"
+#include "willmore/solver_options.h"
+
 namespace willmore {
 
 BiLaplacePreconditioner::BiLaplacePreconditioner(
@@ -127,6 +130,20 @@ Eigen::MatrixXd BiLaplacePreconditioner::Solve(const Eigen::MatrixXd& b) const {
   Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> rows = b;
   SolveVertexMajor(rows.data());
   return rows;
+}
+
+std::unique_ptr<BiLaplacePreconditioner> MinimisationPreconditioner(
+    const WillmoreEnergy& energy, const Eigen::Matrix3Xd& positions,
+    const std::vector<int>& free_vertices, double shift) {
+  auto preconditioner = std::make_unique<BiLaplacePreconditioner>(
+      static_cast<int>(positions.cols()), DiamondEdges(energy), free_vertices,
+      /*identity=*/0,
+      /*weight=*/1 /
+          std::sqrt(MeanInteriorEdgeLengthSquared(energy, positions)),
+      shift);
+  if (!preconditioner->ok())
+    throw SolverError("the bi-Laplace preconditioner is singular");
+  return preconditioner;
 }
 
 }  // namespace willmore

@@ -31,6 +31,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -76,6 +77,14 @@ class BiLaplacePreconditioner {
   Eigen::SparseMatrix<double> factor_;
   Eigen::VectorXi permutation_;
 };
+
+// The minimisation setting over `free_vertices` (identity 0, weight 1 / h
+// with h the mean interior edge length at `positions`, `shift`), as the
+// preconditioned solvers and Newton's method use it; throws SolverError
+// (errors.h) if it is singular.
+std::unique_ptr<BiLaplacePreconditioner> MinimisationPreconditioner(
+    const WillmoreEnergy& energy, const Eigen::Matrix3Xd& positions,
+    const std::vector<int>& free_vertices, double shift);
 
 }  // namespace willmore
 

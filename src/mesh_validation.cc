@@ -50,21 +50,11 @@ void BucketSort(int num_buckets, Bucket bucket, Less less,
   items->swap(sorted);
 }
 
-// One more than the largest vertex index of the live triangles.
-int VertexBound(const std::vector<Triangle>& triangles,
-                const std::vector<char>& alive) {
-  int bound = 0;
-  for (size_t t = 0; t < triangles.size(); ++t) {
-    if (!alive[t]) continue;
-    for (int v : triangles[t]) bound = std::max(bound, v + 1);
-  }
-  return bound;
-}
-
 // Halfedges of the live triangles, grouped by undirected edge, each group
 // sorted by triangle index.
 std::vector<Halfedge> SortedHalfedges(const std::vector<Triangle>& triangles,
-                                      const std::vector<char>& alive) {
+                                      const std::vector<char>& alive,
+                                      int num_vertices) {
   std::vector<Halfedge> halfedges;
   halfedges.reserve(3 * triangles.size());
   for (int t = 0; t < static_cast<int>(triangles.size()); ++t) {
@@ -75,7 +65,7 @@ std::vector<Halfedge> SortedHalfedges(const std::vector<Triangle>& triangles,
     }
   }
   BucketSort(
-      VertexBound(triangles, alive),
+      num_vertices,
       [](const Halfedge& h) { return static_cast<int>(h.key >> 32); },
       [](const Halfedge& x, const Halfedge& y) {
         return x.key != y.key ? x.key < y.key : x.triangle < y.triangle;
@@ -163,8 +153,24 @@ class Validator {
     }
     if (alive_[triangle]) {
       alive_[triangle] = 0;
+      halfedges_current_ = false;
       ++*counter;
     }
+  }
+
+  // Every vertex index of triangles_ is below this (out-of-range polygons
+  // are refused or dropped first).
+  int num_points() const { return static_cast<int>(soup_.points.size()); }
+
+  // The live triangles' halfedges sorted by edge (SortedHalfedges), kept
+  // until a triangle dies or flips: strict loading sorts them once where
+  // the edge, orientation and fan checks each sorted them again.
+  const std::vector<Halfedge>& Halfedges() {
+    if (!halfedges_current_) {
+      halfedges_ = SortedHalfedges(triangles_, alive_, num_points());
+      halfedges_current_ = true;
+    }
+    return halfedges_;
   }
 
   void CheckPolygonsAndTriangulate() {
@@ -267,8 +273,7 @@ class Validator {
       keys.push_back({sorted, t});
     }
     BucketSort(
-        VertexBound(triangles_, alive_),
-        [](const Key& key) { return key.sorted[0]; },
+        num_points(), [](const Key& key) { return key.sorted[0]; },
         [](const Key& a, const Key& b) {
           return a.sorted != b.sorted ? a.sorted < b.sorted
                                       : a.triangle < b.triangle;
@@ -296,7 +301,7 @@ class Validator {
 
   // Non-manifold edges, then the orientation.
   void CheckEdges() {
-    std::vector<Halfedge> halfedges = SortedHalfedges(triangles_, alive_);
+    const std::vector<Halfedge>& halfedges = Halfedges();
     int worst_triangle = -1;
     std::string worst_message;
     auto offend_first = [&](int triangle, const std::string& message) {
@@ -334,7 +339,7 @@ class Validator {
   // it came and counted as non-orientable.  Of the two consistent
   // orientations, the one that flips fewer faces wins.
   void OrientComponents() {
-    std::vector<Halfedge> halfedges = SortedHalfedges(triangles_, alive_);
+    const std::vector<Halfedge>& halfedges = Halfedges();
     const int n = static_cast<int>(triangles_.size());
     // Neighbours across manifold edges, and whether they agree.
     std::vector<std::vector<std::pair<int, bool>>> neighbours(n);
@@ -377,6 +382,7 @@ class Validator {
       for (int t : component) {
         if (flip[t] != invert) {
           std::swap(triangles_[t][1], triangles_[t][2]);
+          halfedges_current_ = false;
           ++report_.flipped_faces;
         }
       }
@@ -398,7 +404,7 @@ class Validator {
   // The corners at a vertex are joined across each edge two faces share;
   // more than one group of corners means the faces there form several fans.
   void CheckVertexFans() {
-    std::vector<Halfedge> halfedges = SortedHalfedges(triangles_, alive_);
+    const std::vector<Halfedge>& halfedges = Halfedges();
     const int n = static_cast<int>(triangles_.size());
     UnionFind corners(3 * n);
     ForEachEdge(halfedges, [&](size_t begin, size_t end) {
@@ -420,8 +426,7 @@ class Validator {
       }
     }
     BucketSort(
-        VertexBound(triangles_, alive_),
-        [](const std::array<int, 3>& fan) { return fan[0]; },
+        num_points(), [](const std::array<int, 3>& fan) { return fan[0]; },
         [](const std::array<int, 3>& a, const std::array<int, 3>& b) {
           return a < b;
         },
@@ -459,7 +464,7 @@ class Validator {
   void KeepLargestComponent() {
     const int n = static_cast<int>(triangles_.size());
     UnionFind components(n);
-    std::vector<Halfedge> halfedges = SortedHalfedges(triangles_, alive_);
+    const std::vector<Halfedge>& halfedges = Halfedges();
     ForEachEdge(halfedges, [&](size_t begin, size_t end) {
       for (size_t i = begin + 1; i < end; ++i) {
         components.Union(halfedges[begin].triangle, halfedges[i].triangle);
@@ -534,6 +539,8 @@ class Validator {
   std::vector<Triangle> triangles_;
   std::vector<int> source_;  // polygon of each triangle
   std::vector<char> alive_;
+  std::vector<Halfedge> halfedges_;
+  bool halfedges_current_ = false;
 };
 
 }  // namespace

@@ -402,14 +402,8 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
     }
     std::unique_ptr<BiLaplacePreconditioner> preconditioner;
     if (preconditioned) {
-      preconditioner = std::make_unique<BiLaplacePreconditioner>(
-          static_cast<int>(positions->cols()), DiamondEdges(energy),
-          free_vertices, /*identity=*/0,
-          /*weight=*/1 /
-              std::sqrt(MeanInteriorEdgeLengthSquared(energy, *positions)),
-          options.preconditioner_shift);
-      if (!preconditioner->ok())
-        throw SolverError("the bi-Laplace preconditioner is singular");
+      preconditioner = MinimisationPreconditioner(
+          energy, *positions, free_vertices, options.preconditioner_shift);
     }
     std::vector<double> parameters(3 * free_vertices.size());
     ceres::FirstOrderFunction* function = nullptr;

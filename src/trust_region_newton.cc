@@ -5,10 +5,9 @@
 #include <chrono>
 #include <cmath>
 #include <string>
-#include <thread>
 
 #include "bilaplace_preconditioner.h"
-#include "willmore/errors.h"
+#include "ceres_driver.h"
 #include "willmore/willmore_hessian.h"
 
 namespace willmore {
@@ -19,8 +18,8 @@ double Seconds(std::chrono::steady_clock::time_point since) {
       .count();
 }
 
-// M^{-1} r for the bi-Laplace metric M = A^2, on vectors ordered vertex by
-// vertex (the preconditioner works a coordinate column at a time).
+// The bi-Laplace metric M = A^2 and its inverse, on vectors ordered vertex
+// by vertex, x y z.
 class BiLaplaceMetric {
  public:
   explicit BiLaplaceMetric(const BiLaplacePreconditioner* a) : a_(a) {}
@@ -38,8 +37,7 @@ class BiLaplaceMetric {
   // CG's iterates on the tangent space).
   void ApplyInverse(const Eigen::VectorXd& r, Eigen::VectorXd* y) const {
     *y = r;
-    a_->SolveVertexMajor(y->data());
-    a_->SolveVertexMajor(y->data());
+    SolveM(y->data());
     if (y_.cols() > 0) *y -= y_ * gram_.solve(y_.transpose() * r);
   }
   // The constraint gradients as the columns of `jacobian` (none: no
@@ -48,14 +46,19 @@ class BiLaplaceMetric {
     y_.resize(jacobian.rows(), jacobian.cols());
     for (int k = 0; k < jacobian.cols(); ++k) {
       Eigen::VectorXd column = jacobian.col(k);
-      a_->SolveVertexMajor(column.data());
-      a_->SolveVertexMajor(column.data());
+      SolveM(column.data());
       y_.col(k) = column;
     }
     gram_.compute(jacobian.transpose() * y_);
   }
 
  private:
+  // x <- M^{-1} x = A^{-1} A^{-1} x, in place.
+  void SolveM(double* x) const {
+    a_->SolveVertexMajor(x);
+    a_->SolveVertexMajor(x);
+  }
+
   const BiLaplacePreconditioner* a_;
   mutable Eigen::VectorXd half_;
   Eigen::MatrixXd y_;
@@ -167,17 +170,12 @@ NewtonStatistics MinimizeByNewton(
     free_vertices.push_back(v);
   }
   const int n = static_cast<int>(free_vertices.size());
-  const int threads =
-      options.num_threads > 0
-          ? options.num_threads
-          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int threads = Threads(options.num_threads);
   const double h = std::sqrt(MeanInteriorEdgeLengthSquared(energy, *positions));
-  const BiLaplacePreconditioner preconditioner(
-      static_cast<int>(positions->cols()), DiamondEdges(energy), free_vertices,
-      /*identity=*/0, /*weight=*/1 / h, options.preconditioner_shift);
-  if (!preconditioner.ok())
-    throw SolverError("the bi-Laplace preconditioner is singular");
-  BiLaplaceMetric metric(&preconditioner);
+  const std::unique_ptr<BiLaplacePreconditioner> preconditioner =
+      MinimisationPreconditioner(energy, *positions, free_vertices,
+                                 options.preconditioner_shift);
+  BiLaplaceMetric metric(preconditioner.get());
   WillmoreHessian hessian(energy, variable_of_vertex);
   auto gather = [&](const Eigen::Matrix3Xd& full, Eigen::VectorXd* out) {
     out->resize(3 * n);

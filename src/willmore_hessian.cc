@@ -208,19 +208,17 @@ WillmoreHessian::WillmoreHessian(const WillmoreEnergy& energy,
     }
   }
   blocks_.assign(column_.size(), Eigen::Matrix3d::Zero());
-  auto block_of = [this](int vs, int vt) { return BlockOf(vs, vt); };
   for (const DiamondTerm& term : energy.diamond_terms()) {
     for (int s = 0; s < 4; ++s) {
       for (int t = 0; t < 4; ++t)
         diamond_blocks_.push_back(
-            block_of(term.diamond.cycle[s], term.diamond.cycle[t]));
+            BlockOf(term.diamond.cycle[s], term.diamond.cycle[t]));
     }
   }
   for (const CornerTerm& term : energy.corner_terms()) {
     const int v[3] = {term.apex, term.a, term.b};
     for (int s = 0; s < 3; ++s) {
-      for (int t = 0; t < 3; ++t)
-        corner_blocks_.push_back(block_of(v[s], v[t]));
+      for (int t = 0; t < 3; ++t) corner_blocks_.push_back(BlockOf(v[s], v[t]));
     }
   }
 }
