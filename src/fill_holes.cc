@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "willmore/mesh_measures.h"
 #include "willmore/restoration.h"
@@ -16,11 +18,14 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
   const auto start = std::chrono::steady_clock::now();
   FillResult result;
   result.mesh = mesh;
-  result.patches = TriangulateHoles(topology, loops, &result.mesh);
+  result.patches =
+      TriangulateHoles(topology, loops, &result.mesh, options.weld_pinches);
   if (options.refine) {
     RefineHolePatches(topology, options.refinement, &result.patches,
                       &result.mesh);
   }
+  result.output_index = RemoveWeldedCopies(&result.patches, &result.mesh);
+  result.output_index.resize(mesh.num_vertices());  // the input's alone
   result.triangulation_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
           .count();
@@ -90,45 +95,64 @@ int FindOuterBorder(const TriangleMesh& mesh, const MeshTopology& topology,
 }
 
 double LargestDihedralJump(const MeshTopology& original, int loop,
-                           const TriangleMesh& mesh,
-                           const MeshTopology& filled) {
-  const std::vector<int>& vertices = original.boundary_loops[loop];
-  const int n = static_cast<int>(vertices.size());
-  std::vector<int> position_in_loop(filled.num_vertices, -1);
-  for (int s = 0; s < n; ++s) position_in_loop[vertices[s]] = s;
-  auto is_loop_edge = [&](int a, int b) {
-    const int s = position_in_loop[a], t = position_in_loop[b];
-    return s >= 0 && t >= 0 && (t == (s + 1) % n || s == (t + 1) % n);
+                           const TriangleMesh& mesh, const MeshTopology& filled,
+                           const std::vector<int>& output_index) {
+  auto output = [&](int v) {
+    return output_index.empty() ? v : output_index[v];
   };
+  // Input vertices keep their order, so the new ones follow them.
+  int first_new = original.num_vertices;
+  if (!output_index.empty()) {
+    first_new = 1 + *std::max_element(output_index.begin(), output_index.end());
+  }
+  // The loop in the filled mesh's vertices: a welded point is one vertex
+  // that the loop visits twice, with the edges of both copies.
+  const std::vector<int>& input_loop = original.boundary_loops[loop];
+  const int n = static_cast<int>(input_loop.size());
+  std::unordered_map<int, std::vector<int>> inputs_of;  // loop vertices
+  std::unordered_set<std::uint64_t> loop_edges;
+  auto key = [](int a, int b) {
+    if (a > b) std::swap(a, b);
+    return (static_cast<std::uint64_t>(a) << 32) |
+           static_cast<std::uint32_t>(b);
+  };
+  for (int s = 0; s < n; ++s) {
+    inputs_of[output(input_loop[s])].push_back(input_loop[s]);
+    loop_edges.insert(
+        key(output(input_loop[s]), output(input_loop[(s + 1) % n])));
+  }
   // The dihedral angle of every edge of the filled mesh at a loop vertex,
   // split into loop edges and the others of the original surface.
-  std::vector<double> around_sum(n, 0.0);
-  std::vector<int> around_count(n, 0);
+  std::unordered_map<int, double> around_sum;
+  std::unordered_map<int, int> around_count;
   std::vector<std::pair<std::array<int, 2>, double>> border;
   const Eigen::Matrix3Xd& x = mesh.positions;
   for (const Diamond& d : filled.diamonds) {
     const int i = d.i(), j = d.j();
-    if (position_in_loop[i] < 0 && position_in_loop[j] < 0) continue;
+    const bool i_on = inputs_of.count(i) > 0, j_on = inputs_of.count(j) > 0;
+    if (!i_on && !j_on) continue;
     const double angle =
         DihedralAngle(x.col(i), x.col(j), x.col(d.l()), x.col(d.k()));
-    if (is_loop_edge(i, j)) {
+    if (loop_edges.count(key(i, j))) {
       border.push_back({{i, j}, angle});
       continue;
     }
     // Edges into the patch are not "the surface around it".
-    const int other_end = position_in_loop[i] >= 0 ? j : i;
-    if (other_end >= original.num_vertices) continue;
+    const int v = i_on ? i : j;
+    const int other_end = i_on ? j : i;
+    if (other_end >= first_new) continue;
     bool original_edge = false;
-    const int v = position_in_loop[i] >= 0 ? i : j;
-    for (int r = original.ring_offsets[v]; r < original.ring_offsets[v + 1];
-         ++r) {
-      original_edge |= original.ring_neighbors[r] == other_end;
+    for (int input : inputs_of[v]) {
+      for (int r = original.ring_offsets[input];
+           r < original.ring_offsets[input + 1]; ++r) {
+        original_edge |= output(original.ring_neighbors[r]) == other_end;
+      }
     }
     if (!original_edge) continue;
     for (int end : {i, j}) {
-      if (position_in_loop[end] >= 0) {
-        around_sum[position_in_loop[end]] += angle;
-        ++around_count[position_in_loop[end]];
+      if (inputs_of.count(end)) {
+        around_sum[end] += angle;
+        ++around_count[end];
       }
     }
   }
@@ -137,8 +161,8 @@ double LargestDihedralJump(const MeshTopology& original, int loop,
     double sum = 0;
     int count = 0;
     for (int end : edge) {
-      sum += around_sum[position_in_loop[end]];
-      count += around_count[position_in_loop[end]];
+      sum += around_sum[end];
+      count += around_count[end];
     }
     if (count == 0) continue;
     largest = std::max(largest, std::abs(angle - sum / count));

@@ -242,14 +242,169 @@ std::unordered_map<std::uint64_t, int> OppositeOfBoundaryEdges(
   return opposite_of_edge;
 }
 
-// TriangulateHole, with the map built once for all holes.
-std::vector<std::array<int, 3>> TriangulateHoleWith(
+// The loop's positions that hold the same point as an earlier one: a hole
+// cut through a vertex leaves two copies of it on its loop, as in
+// elephant-with-holes.off.  first_copy[s] is the first position with p(s)'s
+// coordinates (s itself for a point met once).
+std::vector<int> FirstCopies(const std::vector<Eigen::Vector3d>& points) {
+  const int n = static_cast<int>(points.size());
+  std::vector<int> first_copy(n);
+  std::unordered_map<std::uint64_t, std::vector<int>> by_position;
+  for (int s = 0; s < n; ++s) {
+    std::uint64_t hash = 1469598103934665603ull;
+    for (int c = 0; c < 3; ++c) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &points[s][c], sizeof(bits));
+      hash = (hash ^ bits) * 1099511628211ull;
+    }
+    std::vector<int>& group = by_position[hash];
+    first_copy[s] = s;
+    for (int t : group) {
+      if (points[t] == points[s]) {
+        first_copy[s] = t;
+        break;
+      }
+    }
+    if (first_copy[s] == s) group.push_back(s);
+  }
+  return first_copy;
+}
+
+// A loop that passes more than once through one point (its copies c_1, ...,
+// c_k), triangulated as the copies welded into one vertex: the closed walk
+// splits at every repeated point into simple cycles, each triangulated on
+// its own, so that no chord joins two copies (a zero-length edge) and no
+// triangle folds back over a pinch.  The triangles are in loop positions,
+// each copy replaced by first_copy.  Returns false, leaving the loop to the
+// unwelded triangulation, where the welded surface would not be a manifold:
+// a cycle that cannot be triangulated, an edge that would get other than two
+// triangles, or copies whose corners do not close into one fan.
+bool TriangulatePinchedLoop(const std::vector<Eigen::Vector3d>& points,
+                            const std::vector<Eigen::Vector3d>& outside_normal,
+                            const std::vector<int>& first_copy,
+                            const std::vector<std::array<int, 2>>& mesh_edges,
+                            std::vector<std::array<int, 3>>* triangles,
+                            double* largest_dihedral) {
+  const int n = static_cast<int>(points.size());
+  for (int s = 0; s < n; ++s) {
+    if (first_copy[s] == first_copy[(s + 1) % n]) return false;  // no length
+  }
+  // The walk as a stack of corners, popped into a cycle whenever it comes
+  // back to a point already on the stack.  A corner joins the edge into it
+  // (arriving at copy `in`) to the edge out of it (leaving copy `out`).
+  struct Corner {
+    int in, out;
+  };
+  std::vector<Corner> stack;
+  std::vector<int> depth(n, -1);  // by first copy: the point's stack index
+  std::vector<std::vector<Corner>> cycles;
+  for (int s = 0; s < n; ++s) {
+    const int point = first_copy[s];
+    if (depth[point] < 0) {
+      depth[point] = static_cast<int>(stack.size());
+      stack.push_back({s, s});
+      continue;
+    }
+    const int k = depth[point];
+    std::vector<Corner> cycle(stack.begin() + k, stack.end());
+    cycle[0].in = s;  // the cycle closes into this copy
+    for (size_t e = k + 1; e < stack.size(); ++e)
+      depth[first_copy[stack[e].in]] = -1;
+    stack.resize(k + 1);
+    stack[k].out = s;  // the walk goes on from this copy
+    cycles.push_back(std::move(cycle));
+  }
+  cycles.push_back(stack);
+  // Around each repeated point, the walk's corners and the mesh's fans at
+  // the copies (each from its out edge round to its in edge) must close into
+  // one disk: the map in-copy -> out-copy is one cycle over all the copies.
+  std::unordered_map<int, int> out_of_in;
+  std::unordered_map<int, int> copies;  // by first copy, of repeated points
+  {
+    std::vector<int> count(n, 0);
+    for (int s = 0; s < n; ++s) ++count[first_copy[s]];
+    for (int s = 0; s < n; ++s) {
+      if (count[s] > 1) copies[s] = count[s];
+    }
+  }
+  for (const auto& cycle : cycles) {
+    for (const Corner& corner : cycle) {
+      if (copies.count(first_copy[corner.in]))
+        out_of_in[corner.in] = corner.out;
+    }
+  }
+  for (const auto& [point, count] : copies) {
+    int copy = point, steps = 0;
+    do {
+      const auto it = out_of_in.find(copy);
+      if (it == out_of_in.end()) return false;
+      copy = it->second;
+      ++steps;
+    } while (copy != point && steps <= count);
+    if (copy != point || steps != count) return false;
+  }
+  // Edges by welded end points: the mesh's (loop edges among them) are
+  // taken, and each cycle's chords are taken for the cycles after it.
+  std::unordered_map<std::uint64_t, int> faces_at_edge;
+  std::unordered_set<std::uint64_t> taken;
+  for (const auto& [s, t] : mesh_edges)
+    taken.insert(UndirectedKey(first_copy[s], first_copy[t]));
+  for (int s = 0; s < n; ++s)
+    ++faces_at_edge[UndirectedKey(first_copy[s], first_copy[(s + 1) % n])];
+  triangles->clear();
+  *largest_dihedral = 0;
+  for (const auto& cycle : cycles) {
+    const int m = static_cast<int>(cycle.size());
+    if (m < 3) continue;  // two edges that weld into one: no triangle
+    std::vector<Eigen::Vector3d> cycle_points(m), cycle_outside(m);
+    std::vector<int> local(m);
+    for (int c = 0; c < m; ++c) {
+      cycle_points[c] = points[cycle[c].in];
+      cycle_outside[c] = outside_normal[cycle[c].out];
+      local[c] = c;
+    }
+    auto point_of = [&](int c) { return first_copy[cycle[c].in]; };
+    PolygonSolution solution = TriangulatePolygon(
+        cycle_points, local, cycle_outside, [&](int a, int b) {
+          return taken.count(UndirectedKey(point_of(a), point_of(b))) > 0;
+        });
+    if (!solution.ok) return false;
+    *largest_dihedral = std::max(*largest_dihedral, solution.largest_dihedral);
+    for (const auto& t : solution.triangles) {
+      triangles->push_back({point_of(t[0]), point_of(t[1]), point_of(t[2])});
+      for (int e = 0; e < 3; ++e) {
+        const int a = point_of(t[e]), b = point_of(t[(e + 1) % 3]);
+        ++faces_at_edge[UndirectedKey(a, b)];
+      }
+    }
+    for (const auto& t : solution.triangles) {
+      for (int e = 0; e < 3; ++e)
+        taken.insert(UndirectedKey(point_of(t[e]), point_of(t[(e + 1) % 3])));
+    }
+  }
+  for (const auto& [edge, count] : faces_at_edge) {
+    if (count != 2) return false;
+  }
+  return true;
+}
+
+struct LoopTriangulation {
+  std::vector<std::array<int, 3>> triangles;  // mesh vertices
+  std::vector<std::array<int, 2>> welded;     // (copy, kept)
+  double largest_dihedral = 0;
+};
+
+// TriangulateHole, with the map built once for all holes; with
+// `weld_pinches`, a loop through repeated points is triangulated with their
+// copies welded (TriangulatePinchedLoop) where that gives a manifold.
+LoopTriangulation TriangulateHoleWith(
     const TriangleMesh& mesh, const MeshTopology& topology, int loop,
     const std::unordered_map<std::uint64_t, int>& opposite_of_edge,
-    double* largest_dihedral) {
+    bool weld_pinches) {
   const std::vector<int>& v = topology.boundary_loops[loop];
   const int n = static_cast<int>(v.size());
-  auto p = [&](int s) -> Eigen::Vector3d { return mesh.positions.col(v[s]); };
+  std::vector<Eigen::Vector3d> points(n);
+  for (int s = 0; s < n; ++s) points[s] = mesh.positions.col(v[s]);
   std::vector<Eigen::Vector3d> outside_normal(n);
   for (int s = 0; s < n; ++s) {
     const int t = (s + 1) % n;
@@ -258,53 +413,57 @@ std::vector<std::array<int, 3>> TriangulateHoleWith(
       throw std::runtime_error("boundary loop " + std::to_string(loop) +
                                " does not follow its boundary edges");
     }
-    outside_normal[s] = UnitNormal(p(s), p(t), mesh.positions.col(it->second));
+    outside_normal[s] =
+        UnitNormal(points[s], points[t], mesh.positions.col(it->second));
   }
-  // Existing edges between loop vertices that are not loop edges: a chord
-  // along one would make that edge non-manifold.
+  // Existing edges between loop vertices, in loop positions.
   std::unordered_map<int, int> loop_index;
   for (int s = 0; s < n; ++s) loop_index[v[s]] = s;
-  std::unordered_set<std::uint64_t> forbidden;
+  std::vector<std::array<int, 2>> mesh_edges;
   for (int s = 0; s < n; ++s) {
     const int vertex = v[s];
     for (int r = topology.ring_offsets[vertex];
          r < topology.ring_offsets[vertex + 1]; ++r) {
       const auto it = loop_index.find(topology.ring_neighbors[r]);
-      if (it == loop_index.end()) continue;
-      const int t = it->second;
-      if (t == (s + 1) % n || s == (t + 1) % n) continue;
-      forbidden.insert(UndirectedKey(s, t));
+      if (it != loop_index.end() && s < it->second)
+        mesh_edges.push_back({s, it->second});
     }
   }
-  // Coincident loop vertices (a hole cut through a vertex leaves two copies
-  // of it, as in elephant-with-holes.off): a chord between them would be a
-  // zero-length edge.
+  const std::vector<int> first_copy = FirstCopies(points);
+  LoopTriangulation result;
+  bool repeated = false;
+  for (int s = 0; s < n; ++s) repeated |= first_copy[s] != s;
+  if (weld_pinches && repeated) {
+    std::vector<std::array<int, 3>> triangles;
+    if (TriangulatePinchedLoop(points, outside_normal, first_copy, mesh_edges,
+                               &triangles, &result.largest_dihedral)) {
+      for (const auto& t : triangles)
+        result.triangles.push_back({v[t[0]], v[t[1]], v[t[2]]});
+      for (int s = 0; s < n; ++s) {
+        if (first_copy[s] != s)
+          result.welded.push_back({v[s], v[first_copy[s]]});
+      }
+      return result;
+    }
+  }
+  // Unwelded: a chord along an existing edge would make that edge
+  // non-manifold, and one between two copies of a point would have no
+  // length.
+  std::unordered_set<std::uint64_t> forbidden;
+  for (const auto& [s, t] : mesh_edges) {
+    if (t == (s + 1) % n || s == (t + 1) % n) continue;
+    forbidden.insert(UndirectedKey(s, t));
+  }
   {
-    std::unordered_map<std::uint64_t, std::vector<int>> by_position;
+    std::unordered_map<int, std::vector<int>> copies_of;
     for (int s = 0; s < n; ++s) {
-      const Eigen::Vector3d q = p(s);
-      std::uint64_t hash = 1469598103934665603ull;
-      for (int c = 0; c < 3; ++c) {
-        std::uint64_t bits;
-        std::memcpy(&bits, &q[c], sizeof(bits));
-        hash = (hash ^ bits) * 1099511628211ull;
-      }
-      by_position[hash].push_back(s);
-    }
-    for (const auto& [hash, group] : by_position) {
-      for (size_t a = 0; a < group.size(); ++a) {
-        for (size_t b = a + 1; b < group.size(); ++b) {
-          if (p(group[a]) == p(group[b]))
-            forbidden.insert(UndirectedKey(group[a], group[b]));
-        }
-      }
+      if (first_copy[s] == s) continue;
+      std::vector<int>& earlier = copies_of[first_copy[s]];
+      if (earlier.empty()) earlier.push_back(first_copy[s]);
+      for (int u : earlier) forbidden.insert(UndirectedKey(u, s));
+      earlier.push_back(s);
     }
   }
-  const std::vector<Eigen::Vector3d> points = [&] {
-    std::vector<Eigen::Vector3d> q(n);
-    for (int s = 0; s < n; ++s) q[s] = p(s);
-    return q;
-  }();
   std::vector<int> all(n);
   for (int s = 0; s < n; ++s) all[s] = s;
   PolygonSolution solution = TriangulatePolygon(
@@ -316,12 +475,11 @@ std::vector<std::array<int, 3>> TriangulateHoleWith(
                              " edges) cannot be triangulated without "
                              "repeating an existing edge");
   }
-  if (largest_dihedral) *largest_dihedral = solution.largest_dihedral;
-  std::vector<std::array<int, 3>> triangles;
-  triangles.reserve(solution.triangles.size());
+  result.largest_dihedral = solution.largest_dihedral;
+  result.triangles.reserve(solution.triangles.size());
   for (const auto& t : solution.triangles)
-    triangles.push_back({v[t[0]], v[t[1]], v[t[2]]});
-  return triangles;
+    result.triangles.push_back({v[t[0]], v[t[1]], v[t[2]]});
+  return result;
 }
 
 }  // namespace
@@ -330,32 +488,48 @@ std::vector<std::array<int, 3>> TriangulateHole(const TriangleMesh& mesh,
                                                 const MeshTopology& topology,
                                                 int loop,
                                                 double* largest_dihedral) {
-  return TriangulateHoleWith(mesh, topology, loop,
-                             OppositeOfBoundaryEdges(topology),
-                             largest_dihedral);
+  LoopTriangulation triangulation = TriangulateHoleWith(
+      mesh, topology, loop, OppositeOfBoundaryEdges(topology), false);
+  if (largest_dihedral) *largest_dihedral = triangulation.largest_dihedral;
+  return std::move(triangulation.triangles);
 }
 
 std::vector<HolePatch> TriangulateHoles(const MeshTopology& topology,
                                         const std::vector<int>& loops,
-                                        TriangleMesh* mesh) {
+                                        TriangleMesh* mesh, bool weld_pinches) {
   std::vector<HolePatch> patches;
   std::vector<std::array<int, 3>> added;
   const std::unordered_map<std::uint64_t, int> opposite_of_edge =
       OppositeOfBoundaryEdges(topology);
+  std::unordered_map<int, int> kept_of_copy;
   for (int loop : loops) {
     HolePatch patch;
     patch.loop = loop;
     patch.boundary_edges =
         static_cast<int>(topology.boundary_loops[loop].size());
-    const std::vector<std::array<int, 3>> triangles = TriangulateHoleWith(
-        *mesh, topology, loop, opposite_of_edge, &patch.largest_dihedral);
+    LoopTriangulation triangulation = TriangulateHoleWith(
+        *mesh, topology, loop, opposite_of_edge, weld_pinches);
+    patch.largest_dihedral = triangulation.largest_dihedral;
+    patch.welded = std::move(triangulation.welded);
+    for (const auto& [copy, kept] : patch.welded) kept_of_copy[copy] = kept;
     patch.first_triangle =
         mesh->num_triangles() + static_cast<int>(added.size());
-    patch.num_triangles = static_cast<int>(triangles.size());
-    added.insert(added.end(), triangles.begin(), triangles.end());
-    patches.push_back(patch);
+    patch.num_triangles = static_cast<int>(triangulation.triangles.size());
+    added.insert(added.end(), triangulation.triangles.begin(),
+                 triangulation.triangles.end());
+    patches.push_back(std::move(patch));
   }
   const int old = mesh->num_triangles();
+  // The mesh's own triangles at a welded copy now use the kept vertex; the
+  // copy is left without a triangle (RemoveWeldedCopies drops it).
+  if (!kept_of_copy.empty()) {
+    for (int t = 0; t < old; ++t) {
+      for (int s = 0; s < 3; ++s) {
+        const auto it = kept_of_copy.find(mesh->triangles(s, t));
+        if (it != kept_of_copy.end()) mesh->triangles(s, t) = it->second;
+      }
+    }
+  }
   mesh->triangles.conservativeResize(3, old + static_cast<int>(added.size()));
   for (size_t t = 0; t < added.size(); ++t) {
     mesh->triangles.col(old + t) << added[t][0], added[t][1], added[t][2];
@@ -363,6 +537,51 @@ std::vector<HolePatch> TriangulateHoles(const MeshTopology& topology,
   if (!mesh->file_face.empty())
     mesh->file_face.resize(mesh->num_triangles(), -1);
   return patches;
+}
+
+std::vector<int> RemoveWeldedCopies(std::vector<HolePatch>* patches,
+                                    TriangleMesh* mesh) {
+  const int n = mesh->num_vertices();
+  std::vector<int> new_index(n, 0);
+  for (const HolePatch& patch : *patches) {
+    for (const auto& [copy, kept] : patch.welded) new_index[copy] = -1;
+  }
+  int next = 0;
+  for (int v = 0; v < n; ++v) {
+    if (new_index[v] == 0) new_index[v] = next++;
+  }
+  if (next == n) return new_index;
+  Eigen::Matrix3Xd positions(3, next);
+  for (int v = 0; v < n; ++v) {
+    if (new_index[v] >= 0) positions.col(new_index[v]) = mesh->positions.col(v);
+  }
+  mesh->positions = std::move(positions);
+  for (auto& [name, values] : mesh->vertex_properties) {
+    Eigen::VectorXd kept(next);
+    for (int v = 0; v < n; ++v) {
+      if (new_index[v] >= 0) kept[new_index[v]] = values[v];
+    }
+    values = std::move(kept);
+  }
+  if (!mesh->file_vertex.empty()) {
+    std::vector<int> kept(next);
+    for (int v = 0; v < n; ++v) {
+      if (new_index[v] >= 0) kept[new_index[v]] = mesh->file_vertex[v];
+    }
+    mesh->file_vertex = std::move(kept);
+  }
+  for (int t = 0; t < mesh->num_triangles(); ++t) {
+    for (int s = 0; s < 3; ++s)
+      mesh->triangles(s, t) = new_index[mesh->triangles(s, t)];
+  }
+  for (HolePatch& patch : *patches) {
+    for (int& v : patch.new_vertices) v = new_index[v];
+  }
+  for (const HolePatch& patch : *patches) {
+    for (const auto& [copy, kept] : patch.welded)
+      new_index[copy] = new_index[kept];
+  }
+  return new_index;
 }
 
 namespace {
@@ -509,6 +728,15 @@ void RefineHolePatches(const MeshTopology& topology,
       mesh_edges.insert(UndirectedKey(v, w));
     }
     if (end > begin) sigma[v] = sum / (end - begin);
+  }
+  // A welded copy's edges are now the kept vertex's.
+  for (const HolePatch& hole : *patches) {
+    for (const auto& [copy, kept] : hole.welded) {
+      for (int r = topology.ring_offsets[copy];
+           r < topology.ring_offsets[copy + 1]; ++r) {
+        mesh_edges.insert(UndirectedKey(kept, topology.ring_neighbors[r]));
+      }
+    }
   }
   std::vector<Eigen::Vector3d> new_points;
   auto position = [&](int v) -> Eigen::Vector3d {

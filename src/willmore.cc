@@ -255,6 +255,7 @@ FillMatrixResult Fill(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
   result.V = filled.mesh.positions.transpose();
   result.F = filled.mesh.triangles.transpose();
   result.patches = std::move(filled.patches);
+  result.output_index = std::move(filled.output_index);
   result.fairing = std::move(filled.fairing);
   return result;
 }

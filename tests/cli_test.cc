@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <tuple>
 
@@ -774,9 +775,12 @@ TEST_F(CliTest, FillStopsBeforeAnEdgeCollapses) {
       std::string(WILLMORE_DATA_DIR) + "/elephant-with-holes.off";
   const int num_input_vertices = ReadMesh(input).num_vertices();
   // Run to the iteration limit: this is about the guard, not about the
-  // progress rule that usually ends a fill first.
-  const std::string common =
-      "fill --input=" + input + " --num_threads=1 --progress_window=0 ";
+  // progress rule that usually ends a fill first.  Without the welds at the
+  // loops' pinches, whose folded patches are where an edge collapses (with
+  // them the fill runs its 200 iterations with no edge shrinking).
+  const std::string common = "fill --input=" + input +
+                             " --num_threads=1 --progress_window=0 "
+                             "--noweld_pinches ";
   // The shortest edge with an end at a new vertex, independently of the
   // tracker.
   auto shortest_free_edge = [num_input_vertices](const TriangleMesh& mesh) {
@@ -871,6 +875,57 @@ TEST_F(CliTest, FillClosesTheChosenHolesOnly) {
         "\"result_energy\"", "\"trace\"", "\"triangulation_time\""}) {
     EXPECT_NE(text.str().find(key), std::string::npos) << key;
   }
+}
+
+// elephant-with-holes.off's holes were cut through vertices: 65 points sit
+// twice on their loops.  The fill welds each pair, so that the output has one
+// vertex there as the uncut elephant does, and reports the welds per hole;
+// every other input vertex stays where it was, in its order.
+TEST_F(CliTest, FillWeldsThePointsAHoleLoopPassesTwice) {
+  const std::string input =
+      std::string(WILLMORE_DATA_DIR) + "/elephant-with-holes.off";
+  const TriangleMesh holed = ReadMesh(input);
+  const Result r =
+      RunWillmore("fill --input=" + input + " --output=" + folder_ +
+                      "/filled.off --report=" + folder_ + "/r.json",
+                  folder_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string report = testing::ReadText(folder_ + "/r.json");
+  int welded = 0, new_vertices = 0;
+  for (size_t at = report.find("\"welded_vertices\": ");
+       at != std::string::npos;
+       at = report.find("\"welded_vertices\": ", at + 1)) {
+    welded += std::stoi(report.substr(at + 19));
+  }
+  for (size_t at = report.find("\"new_vertices\": "); at != std::string::npos;
+       at = report.find("\"new_vertices\": ", at + 1)) {
+    new_vertices += std::stoi(report.substr(at + 16));
+  }
+  // Counted independently: input vertices at a position met before.
+  std::set<std::array<double, 3>> seen;
+  int repeated = 0;
+  for (int v = 0; v < holed.num_vertices(); ++v) {
+    const Eigen::Vector3d p = holed.positions.col(v);
+    repeated += !seen.insert({p.x(), p.y(), p.z()}).second;
+  }
+  EXPECT_EQ(repeated, 65);
+  EXPECT_EQ(welded, repeated);
+  const TriangleMesh filled = ReadMesh(folder_ + "/filled.off");
+  EXPECT_EQ(filled.num_vertices(),
+            holed.num_vertices() - welded + new_vertices);
+  // No two vertices of the output share a position.
+  seen.clear();
+  for (int v = 0; v < filled.num_vertices(); ++v) {
+    const Eigen::Vector3d p = filled.positions.col(v);
+    EXPECT_TRUE(seen.insert({p.x(), p.y(), p.z()}).second) << v;
+  }
+  // Without the welds the input's vertices are all kept.
+  const Result kept = RunWillmore("fill --noweld_pinches --input=" + input +
+                                      " --output=" + folder_ + "/kept.off",
+                                  folder_);
+  ASSERT_EQ(kept.status, 0) << kept.err;
+  EXPECT_GT(ReadMesh(folder_ + "/kept.off").num_vertices(),
+            holed.num_vertices());
 }
 
 // An open grid (a scan's outer border) with two inner holes: by default the

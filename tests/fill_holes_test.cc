@@ -156,6 +156,50 @@ TEST(FillHolesTest, FairingAlongTheNormalsConvergesCloseToTheSphere) {
   EXPECT_GT(smallest * 180 / M_PI, 15);
 }
 
+// A hole cut through a vertex (two disks of the unit sphere touching at
+// one point, whose copies the loop passes): welded, the fill is two disks
+// meeting at one vertex again, closer to the sphere than the patch that must
+// bridge the pinch without a chord between the copies (its farthest point
+// at least three times closer), with a third of its dihedral jump.
+TEST(FillHolesTest, HoleCutThroughAVertexIsFilledAsTheTwoDisksItBounds) {
+  int kept = -1, copy = -1;
+  const TriangleMesh cut = testing::SphereWithBowtieHole(4, 0.15, &kept, &copy);
+  const MeshTopology topology = BuildTopology(cut);
+  ASSERT_EQ(topology.num_boundary_loops(), 1);
+  ASSERT_GE(copy, 0);
+  FillOptions options = QuietOptions();
+  const FillResult welded = FillHoles(cut, topology, {0}, options);
+  options.weld_pinches = false;
+  const FillResult bridged = FillHoles(cut, topology, {0}, options);
+  ASSERT_EQ(welded.patches[0].welded.size(), 1u);
+  EXPECT_EQ(welded.output_index[copy], welded.output_index[kept]);
+  EXPECT_EQ(welded.mesh.num_vertices(),
+            cut.num_vertices() - 1 +
+                static_cast<int>(welded.patches[0].new_vertices.size()));
+  EXPECT_NO_THROW(Validate(welded.mesh));
+  EXPECT_NO_THROW(Validate(bridged.mesh));
+  auto sphere_distance = [](const Eigen::Vector3d& p) {
+    return std::abs(p.norm() - 1);
+  };
+  const DistanceStatistics welded_distance = TriangleDistances(
+      welded.mesh, AddedTriangles(welded.mesh, cut), sphere_distance);
+  const DistanceStatistics bridged_distance = TriangleDistances(
+      bridged.mesh, AddedTriangles(bridged.mesh, cut), sphere_distance);
+  // Measured: mean 2.8e-4 against 3.8e-4, largest 1.9e-3 against 9.2e-3.
+  EXPECT_LT(welded_distance.mean, bridged_distance.mean);
+  EXPECT_LT(welded_distance.max, bridged_distance.max / 3);
+  const double welded_jump =
+      LargestDihedralJump(topology, 0, welded.mesh, BuildTopology(welded.mesh),
+                          welded.output_index);
+  const double bridged_jump = LargestDihedralJump(topology, 0, bridged.mesh,
+                                                  BuildTopology(bridged.mesh));
+  EXPECT_LT(welded_jump, bridged_jump / 3);  // 0.020 against 0.14 rad
+  RecordProperty("welded_mean", std::to_string(welded_distance.mean));
+  RecordProperty("bridged_mean", std::to_string(bridged_distance.mean));
+  RecordProperty("welded_jump", std::to_string(welded_jump));
+  RecordProperty("bridged_jump", std::to_string(bridged_jump));
+}
+
 // The outer border of an open surface against a hole in a closed one.
 TEST(FindOuterBorderTest, BordersSpanTheSurfaceHolesDoNot) {
   // A spherical patch with a hole: its outer border spans almost all of it.

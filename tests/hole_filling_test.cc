@@ -48,6 +48,59 @@ TEST(TriangulateHoleTest, FlatHexagonalHoleGetsNMinus2FlatTriangles) {
               1e-9 * whole);
 }
 
+// A bowtie hole of two single triangles of an icosphere, touching at p: the
+// loop of six edges passes through both copies of p.  Welded, it splits into
+// two triangles, which are the two that were cut, and the copy goes.
+TEST(TriangulateHolesTest, PinchedLoopIsWeldedIntoTheTwoTrianglesThatWereCut) {
+  const TriangleMesh sphere = Icosphere(2);
+  int kept = -1, copy = -1;
+  // A lobe radius below a third of an edge takes one triangle a side.
+  const TriangleMesh cut = testing::SphereWithBowtieHole(2, 0.05, &kept, &copy);
+  ASSERT_EQ(cut.num_triangles(), sphere.num_triangles() - 2);
+  ASSERT_EQ(cut.num_vertices(), sphere.num_vertices() + 1);
+  ASSERT_GE(copy, 0);
+  const MeshTopology topology = BuildTopology(cut);
+  ASSERT_EQ(topology.num_boundary_loops(), 1);
+  ASSERT_EQ(topology.boundary_loops[0].size(), 6u);
+
+  TriangleMesh welded = cut;
+  std::vector<HolePatch> patches = TriangulateHoles(topology, {0}, &welded);
+  ASSERT_EQ(patches.size(), 1u);
+  EXPECT_EQ(patches[0].num_triangles, 2);
+  ASSERT_EQ(patches[0].welded.size(), 1u);
+  EXPECT_EQ(patches[0].welded[0][0], std::max(kept, copy));
+  EXPECT_EQ(patches[0].welded[0][1], std::min(kept, copy));
+  const std::vector<int> output_index = RemoveWeldedCopies(&patches, &welded);
+  EXPECT_EQ(output_index[copy], output_index[kept]);
+  ASSERT_EQ(welded.num_vertices(), sphere.num_vertices());
+  EXPECT_NO_THROW(Validate(welded));
+  const MeshTopology closed = BuildTopology(welded);
+  EXPECT_EQ(closed.num_boundary_loops(), 0);
+  EXPECT_EQ(closed.num_vertices - static_cast<int>(closed.diamonds.size()) +
+                welded.num_triangles(),
+            2);  // the sphere's Euler characteristic
+  // The surface is the sphere again: the same area.
+  EXPECT_NEAR(SurfaceArea(welded.positions, welded.triangles),
+              SurfaceArea(sphere.positions, sphere.triangles), 1e-12);
+
+  // Unwelded, the six-gon is bridged with four triangles and no chord
+  // between the copies; the copy stays.
+  TriangleMesh bridged = cut;
+  std::vector<HolePatch> unwelded =
+      TriangulateHoles(topology, {0}, &bridged, /*weld_pinches=*/false);
+  EXPECT_EQ(unwelded[0].num_triangles, 4);
+  EXPECT_TRUE(unwelded[0].welded.empty());
+  EXPECT_EQ(bridged.num_vertices(), cut.num_vertices());
+  for (int t = 0; t < bridged.num_triangles(); ++t) {
+    int copies = 0;
+    for (int s = 0; s < 3; ++s) {
+      const int v = bridged.triangles(s, t);
+      copies += v == kept || v == copy;
+    }
+    EXPECT_LE(copies, 1);
+  }
+}
+
 TEST(RefineHolePatchesTest, PatchGetsTheEdgeDensityAroundTheHole) {
   const TriangleMesh mesh = SphericalHexagon(12, 5, kSphereRadius);
   const MeshTopology topology = BuildTopology(mesh);

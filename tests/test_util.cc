@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "willmore/shapes.h"
 #include "willmore/topology.h"
 
 namespace willmore {
@@ -25,6 +26,75 @@ Eigen::VectorXd CentralDifferences(
     gradient[i] = (plus - minus) / (2 * h);
   }
   return gradient;
+}
+
+TriangleMesh SphereWithBowtieHole(int levels, double lobe_radius, int* kept,
+                                  int* copy) {
+  const TriangleMesh sphere = Icosphere(levels);
+  // p: the first vertex of valence six (the icosahedron's own twelve have
+  // five), and its fan in order around it.
+  std::vector<std::vector<int>> faces_at(sphere.num_vertices());
+  for (int t = 0; t < sphere.num_triangles(); ++t) {
+    for (int s = 0; s < 3; ++s) faces_at[sphere.triangles(s, t)].push_back(t);
+  }
+  int p = 0;
+  while (faces_at[p].size() != 6) ++p;
+  std::vector<int> fan = {faces_at[p][0]};
+  auto next_vertex = [&](int t) {  // the corner after p in triangle t
+    for (int s = 0; s < 3; ++s) {
+      if (sphere.triangles(s, t) == p) return sphere.triangles((s + 1) % 3, t);
+    }
+    return -1;
+  };
+  auto previous_vertex = [&](int t) {
+    for (int s = 0; s < 3; ++s) {
+      if (sphere.triangles(s, t) == p) return sphere.triangles((s + 2) % 3, t);
+    }
+    return -1;
+  };
+  while (fan.size() < 6) {
+    for (int t : faces_at[p]) {
+      if (previous_vertex(t) == next_vertex(fan.back())) {
+        fan.push_back(t);
+        break;
+      }
+    }
+  }
+  auto centroid = [&](int t) -> Eigen::Vector3d {
+    return (sphere.positions.col(sphere.triangles(0, t)) +
+            sphere.positions.col(sphere.triangles(1, t)) +
+            sphere.positions.col(sphere.triangles(2, t))) /
+           3;
+  };
+  // Each lobe: the triangles whose centroid lies within lobe_radius of a
+  // centre beyond fan[0] (fan[3]) from p, far enough out that the fan's
+  // neighbouring triangles stay.
+  const Eigen::Vector3d at_p = sphere.positions.col(p);
+  std::vector<char> remove(sphere.num_triangles(), 0);
+  for (int side : {0, 3}) {
+    const Eigen::Vector3d out = centroid(fan[side]) - at_p;
+    const Eigen::Vector3d centre =
+        at_p + (lobe_radius + 0.5 * out.norm()) * out.normalized();
+    for (int t = 0; t < sphere.num_triangles(); ++t)
+      remove[t] |= (centroid(t) - centre).norm() < lobe_radius;
+  }
+  // p's second wedge, fan[4] and fan[5], gets a copy of p.
+  TriangleMesh split = sphere;
+  split.positions.conservativeResize(3, sphere.num_vertices() + 1);
+  split.positions.col(sphere.num_vertices()) = at_p;
+  for (int t : {fan[4], fan[5]}) {
+    for (int s = 0; s < 3; ++s) {
+      if (split.triangles(s, t) == p)
+        split.triangles(s, t) = sphere.num_vertices();
+    }
+  }
+  TriangleMesh cut = RemoveTriangles(split, remove);
+  *kept = *copy = -1;
+  for (int v = 0; v < cut.num_vertices(); ++v) {
+    if (cut.positions.col(v) != at_p) continue;
+    (*kept < 0 ? *kept : *copy) = v;
+  }
+  return cut;
 }
 
 TriangleMesh CloseLoopsWithVertex(const TriangleMesh& mesh,

@@ -21,6 +21,15 @@ Eigen::VectorXd CentralDifferences(
 TriangleMesh CloseLoopsWithVertex(const TriangleMesh& mesh,
                                   const Eigen::Vector3d& apex);
 
+// A hole cut through a vertex, as in elephant-with-holes.off: the unit
+// icosphere of `levels` subdivisions without two disks of triangles (of
+// radius `lobe_radius`) that touch at one vertex p from opposite sides of
+// its fan.  The cut leaves p as two coincident copies, each with the
+// triangles on one side, and the hole as one loop through both; *copy is
+// the second copy's index, *kept the first's (p's own).
+TriangleMesh SphereWithBowtieHole(int levels, double lobe_radius, int* kept,
+                                  int* copy);
+
 // The first boundary loop with `edges` edges, or -1.
 int LoopWithEdges(const MeshTopology& topology, int edges);
 

@@ -24,6 +24,11 @@ struct FillOptions {
     rules.progress_tolerance = 1e-2;
   }
 
+  // Weld the copies of a point that a loop passes twice (TriangulateHoles):
+  // the elephant's 65 such copies brought it from 4.1e-4 to 5.1e-5 of the
+  // diagonal from the truth (docs/restoration.md).  The filled mesh then
+  // lacks the welded copies (FillResult::output_index).
+  bool weld_pinches = true;
   bool refine = true;
   RefinementOptions refinement;
   // Minimise W over the new vertices; otherwise stop at the bi-Laplace
@@ -41,6 +46,10 @@ struct FillResult {
   TriangleMesh mesh;
   std::vector<HolePatch> patches;
   std::vector<char> new_vertex;  // per vertex of `mesh`
+  // Each input vertex's index in `mesh`: the same, less the copies welded
+  // away before it (HolePatch::welded); a welded copy's is the kept
+  // vertex's.
+  std::vector<int> output_index;
   SolveSummary fairing;
   double triangulation_seconds = 0;  // triangulation and refinement
 };
@@ -66,10 +75,11 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
 // dihedral angle of the surrounding surface's edges at its two ends (the
 // loop's own edges excluded); returns the largest absolute difference, in
 // radians.  `original` is the topology before filling, `filled` the
-// topology of `mesh` after.
+// topology of `mesh` after, `output_index` FillResult's (empty: the input's
+// vertices kept their indices).
 double LargestDihedralJump(const MeshTopology& original, int loop,
-                           const TriangleMesh& mesh,
-                           const MeshTopology& filled);
+                           const TriangleMesh& mesh, const MeshTopology& filled,
+                           const std::vector<int>& output_index = {});
 
 }  // namespace willmore
 

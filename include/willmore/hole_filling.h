@@ -37,6 +37,11 @@ struct HolePatch {
   int num_triangles = 0;
   std::vector<int> new_vertices;
   double largest_dihedral = 0;  // of the triangulation, radians
+  // (copy, kept): where the loop passed twice through one point (a hole cut
+  // through a vertex leaves two copies of it), the copy was welded to the
+  // kept vertex, so that the filled surface has one vertex there, as before
+  // the cut.
+  std::vector<std::array<int, 2>> welded;
 };
 
 // The triangles (counter-clockwise, consistent with the mesh) of a
@@ -48,11 +53,26 @@ std::vector<std::array<int, 3>> TriangulateHole(const TriangleMesh& mesh,
                                                 int loop,
                                                 double* largest_dihedral);
 
-// Appends the triangulation of each listed loop to `mesh` (no new vertices);
-// returns one HolePatch per loop.
+// TriangulateHole's triangles for each listed loop, appended to `mesh` (no
+// new vertices); returns one HolePatch per loop.  A loop that passes twice
+// through one point is triangulated with the two copies welded into one
+// vertex, where that gives a manifold: the loop splits there into cycles,
+// each triangulated on its own (without the weld, no chord may join the
+// copies, and the patch folds over the pinch).  The mesh's triangles at a
+// welded copy are moved to the kept vertex, leaving the copy unused until
+// RemoveWeldedCopies.  With `weld_pinches` false every loop is triangulated
+// as TriangulateHole does.
 std::vector<HolePatch> TriangulateHoles(const MeshTopology& topology,
                                         const std::vector<int>& loops,
-                                        TriangleMesh* mesh);
+                                        TriangleMesh* mesh,
+                                        bool weld_pinches = true);
+
+// Drops the vertices that TriangulateHoles welded away, renumbering the
+// others (their order kept) in the mesh, its vertex properties and file
+// indices, and the patches' new vertices; returns the new index of every
+// old vertex, a dropped copy's being its kept vertex's.
+std::vector<int> RemoveWeldedCopies(std::vector<HolePatch>* patches,
+                                    TriangleMesh* mesh);
 
 struct RefinementOptions {
   // Liepa's density factor alpha: a triangle is split while

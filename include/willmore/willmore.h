@@ -116,8 +116,12 @@ Result Restore(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                const StoppingRules& rules = {});
 
 struct FillMatrixResult {
-  Eigen::MatrixXd V;  // the input's rows, then the new vertices
+  // The input's rows (less the copies welded at pinches, see
+  // FillOptions::weld_pinches), then the new vertices.
+  Eigen::MatrixXd V;
   Eigen::MatrixXi F;  // the input's rows, then the patches
+  // Each input row's row in V (a welded copy's is its kept vertex's).
+  std::vector<int> output_index;
   std::vector<HolePatch> patches;
   SolveSummary fairing;
   int border_loop = -1;  // the outer border left open, or -1

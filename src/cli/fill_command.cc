@@ -42,6 +42,13 @@ WILLMORE_FLAG(bool, fair_along_normals, false, kFillCommand,
               "bi-Laplace start (converges, no degenerate triangle) instead of "
               "over free positions with --solver (closer where the truth is "
               "known).");
+WILLMORE_FLAG(bool, weld_pinches, true, kFillCommand,
+              "Where a hole's loop passes twice through one point (a hole "
+              "cut through a vertex leaves two copies of it), weld the copies "
+              "into one vertex and fill the loop as the parts it bounds; the "
+              "output has one vertex fewer per weld (each hole's "
+              "welded_vertices in the report).  Otherwise no triangle may "
+              "join the copies and the patch folds over the pinch.");
 WILLMORE_FLAG(bool, fair, true, kFillCommand,
               "Willmore-fair the patches (otherwise only the bi-Laplace "
               "start is written).");
@@ -160,6 +167,7 @@ int RunFillCommand() {
   options.refine = FLAGS_refine;
   options.fair = FLAGS_fair;
   options.along_normals = FLAGS_fair_along_normals;
+  options.weld_pinches = FLAGS_weld_pinches;
   options.energy = energy_options;
   options.solver = solver;
   options.rules = rules;
@@ -179,10 +187,17 @@ int RunFillCommand() {
   }
   const std::vector<HolePatch>& patches = filled.patches;
   // One line in all; each hole's with -v=1 (and always in the report).
-  size_t num_triangles = 0, num_new_vertices = 0;
+  size_t num_triangles = 0, num_new_vertices = 0, num_welded = 0;
   for (const HolePatch& patch : patches) {
     num_triangles += patch.num_triangles;
     num_new_vertices += patch.new_vertices.size();
+    num_welded += patch.welded.size();
+  }
+  if (num_welded > 0) {
+    LOG(INFO) << "welded " << num_welded << " vertex cop"
+              << (num_welded == 1 ? "y" : "ies")
+              << " that a hole's loop met twice at one point (a hole cut "
+                 "through a vertex; --noweld_pinches keeps them)";
   }
   LOG(INFO) << "filled " << patches.size() << " hole"
             << (patches.size() == 1 ? "" : "s") << " with " << num_triangles
@@ -224,7 +239,9 @@ int RunFillCommand() {
           // G1: the dihedral angles across the loop against those around.
           json->Key("largest_dihedral_jump")
               .Number(LargestDihedralJump(input_topology, patch.loop, result,
-                                          topology));
+                                          topology, filled.output_index));
+          json->Key("welded_vertices")
+              .Integer(static_cast<long long>(patch.welded.size()));
           json->EndObject();
         }
         json->EndArray();

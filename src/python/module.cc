@@ -329,8 +329,9 @@ PYBIND11_MODULE(willmore, m) {
       "fill",
       [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
          const std::vector<int>& loops, bool refine, bool fair,
-         double border_area) {
+         double border_area, bool weld_pinches) {
         FillOptions options;
+        options.weld_pinches = weld_pinches;
         options.refine = refine;
         options.fair = fair;
         const FillMatrixResult result = Interruptible(&options.rules, [&] {
@@ -345,15 +346,20 @@ PYBIND11_MODULE(willmore, m) {
           hole["boundary_edges"] = patch.boundary_edges;
           hole["triangles"] = patch.num_triangles;
           hole["new_vertices"] = static_cast<int>(patch.new_vertices.size());
+          hole["welded_vertices"] = static_cast<int>(patch.welded.size());
           holes.append(hole);
         }
         report["holes"] = holes;
+        report["output_index"] = result.output_index;
         return py::make_tuple(RowMatrixXd(result.V), RowMatrixXi(result.F),
                               report);
       },
       py::arg("V"), py::arg("F"), py::arg("loops") = std::vector<int>(),
       py::arg("refine") = true, py::arg("fair") = true,
-      py::arg("border_area") = 0.4,
+      py::arg("border_area") = 0.4, py::arg("weld_pinches") = true,
       "Fills the holes (boundary loops; default every loop but an outer "
-      "border) with G1 Willmore patches.  Returns (V, F, report).");
+      "border) with G1 Willmore patches.  Returns (V, F, report); the "
+      "report's output_index gives each input row's row in V (with "
+      "weld_pinches, the copies of a point a loop passes twice are welded "
+      "into one vertex).");
 }

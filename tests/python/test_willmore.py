@@ -125,6 +125,23 @@ def test_fill_read_and_write_round_trip(tmp_path):
     assert willmore.energy(V3, F3)["boundary_loops"] == 0
 
 
+def test_fill_welds_the_points_a_hole_loop_passes_twice():
+    V, F = willmore.read_mesh(os.path.join(DATA, "elephant-with-holes.off"))
+    _, first = np.unique(V, axis=0, return_index=True)
+    repeated = V.shape[0] - first.size
+    V2, F2, report = willmore.fill(V, F)
+    assert sum(h["welded_vertices"] for h in report["holes"]) == repeated == 65
+    index = np.array(report["output_index"])
+    assert index.shape == (V.shape[0],)
+    # Each input row lands on a row at its own position; the copies on
+    # their kept vertex's.
+    assert (V2[index] == V).all()
+    assert np.unique(index).size == V.shape[0] - repeated
+    V3, _, kept = willmore.fill(V, F, weld_pinches=False)
+    assert kept["output_index"] == list(range(V.shape[0]))
+    assert (V3[:V.shape[0]] == V).all()
+
+
 def test_denoise_halves_the_noise_of_a_sphere_and_keeps_its_volume():
     V, F = willmore.read_mesh(os.path.join(DATA, "ico4.obj"))
     V = V / np.linalg.norm(V, axis=1, keepdims=True)
