@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -46,6 +47,7 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
     if (options.along_normals) {
       RestorationOptions along;
       along.bilaplacian_start = false;  // InitialFairing gave it
+      along.scale = std::numeric_limits<double>::infinity();  // W's minimum
       result.fairing =
           RestoreAlongNormals(result.mesh, energy, options.energy, fixed, along,
                               options.rules, &result.mesh.positions);

@@ -11,7 +11,9 @@ namespace willmore {
 
 bool ValidateRestorationOptions(const RestorationOptions& options,
                                 std::string* why) {
-  if (options.rounds <= 0) {
+  if (!(options.scale > 0)) {
+    *why = "the restoration scale must be > 0 (inf: the Willmore patch)";
+  } else if (options.rounds <= 0) {
     *why = "the number of restoration rounds must be > 0";
   } else if (options.max_iterations <= 0) {
     *why = "the iteration limit of a restoration round must be > 0";
@@ -37,11 +39,11 @@ SolveSummary RestoreAlongNormals(const TriangleMesh& mesh,
                  const std::vector<char>& f, const StoppingRules& r,
                  Eigen::Matrix3Xd* x) {
         if (options.bilaplacian_start)
-          BiLaplacianFair(triangles, f, LaplacianWeights::kUniform, x);
-        // A backward-Euler step of infinite time, along the normals, is
-        // the minimisation of W along them.
+          BiLaplacianFair(triangles, f, options.start_weights, x);
+        // Backward-Euler steps along the normals; of infinite time, the
+        // minimisation of W along them.
         DenoiseOptions along;
-        along.scale = std::numeric_limits<double>::infinity();
+        along.scale = options.scale;
         along.steps = options.rounds;
         along.flow = true;
         along.tangential_stiffness = std::numeric_limits<double>::infinity();

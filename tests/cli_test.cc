@@ -291,6 +291,18 @@ INSTANTIATE_TEST_SUITE_P(
                 "restore --input=$D/ico.obj --output=$D/out.ply "
                 "--free_sphere=0,0,1,0.5 --restore_rounds=0",
                 "--restore_rounds must be > 0"},
+        BadCall{"RestoreZeroScale",
+                "restore --input=$D/ico.obj --output=$D/out.ply "
+                "--free_sphere=0,0,1,0.5 --restore_scale=0",
+                "--restore_scale must be > 0 (inf: the Willmore patch)"},
+        BadCall{"RestoreNaNScale",
+                "restore --input=$D/ico.obj --output=$D/out.ply "
+                "--free_sphere=0,0,1,0.5 --restore_scale=nan",
+                "--restore_scale must be > 0 (inf: the Willmore patch)"},
+        BadCall{"RestoreUnknownStart",
+                "restore --input=$D/ico.obj --output=$D/out.ply "
+                "--free_sphere=0,0,1,0.5 --restore_start=harmonic",
+                "--restore_start must be cotan or uniform, not 'harmonic'"},
         BadCall{"RestoreSolverNeedsFreeMotion",
                 "restore --input=$D/ico.obj --output=$D/out.ply "
                 "--free_sphere=0,0,1,0.5 --solver=lm",
@@ -1200,15 +1212,19 @@ TEST_F(CliTest, MixedBoundaryWithTwoLoops) {
   }
   EXPECT_GT(loop0_moved, 0);
   EXPECT_LT(JsonNumber(m.out, "W"), JsonNumber(r.out, "W"));
-  // restore: the selection under the same mixed convention.
+  // restore: the selection under the same mixed convention, W minimised
+  // over its free positions (along the normals from the fair of the region,
+  // the default, W need not come below the input's).
   const Eigen::Vector3d near_loop0 = pipe.positions.col(loop[0]);
-  const Result restore = RunWillmore(
-      "restore --input=" + folder_ + "/pipe.obj --output=" + folder_ +
-          "/r.obj --free_loops=0 --free_sphere=" +
-          std::to_string(near_loop0.x()) + "," +
-          std::to_string(near_loop0.y()) + "," +
-          std::to_string(near_loop0.z()) + ",0.5",
-      folder_);
+  const Result restore =
+      RunWillmore("restore --along_normals=false --input=" + folder_ +
+                      "/pipe.obj "
+                      "--output=" +
+                      folder_ + "/r.obj --free_loops=0 --free_sphere=" +
+                      std::to_string(near_loop0.x()) + "," +
+                      std::to_string(near_loop0.y()) + "," +
+                      std::to_string(near_loop0.z()) + ",0.5",
+                  folder_);
   ASSERT_EQ(restore.status, 0) << restore.err;
   EXPECT_LT(JsonNumber(restore.out, "W"), JsonNumber(r.out, "W"));
 }

@@ -287,7 +287,7 @@ TEST(RestoreAlongNormalsTest, SphereCapComesBackToTheSphere) {
 
 // A noisy patch of Spot (0.1 h along the normals, 7% of the diagonal
 // around vertex 1000): the restoration is closer to the clean surface than
-// both bi-Laplacian fairs of the region (measured: 0.055 h against 0.061 h
+// both bi-Laplacian fairs of the region (measured: 0.034 h against 0.061 h
 // uniform and 0.093 h cotan), with no edge collapse and the smallest angle
 // at least half the input's.
 TEST(RestoreAlongNormalsTest, NoisyPatchCloserThanTheBiLaplacianFair) {

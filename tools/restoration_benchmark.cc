@@ -275,14 +275,27 @@ void RestorePatches(const std::string& name, const std::string& path,
            ToString(summary.termination) + " after " +
                std::to_string(summary.trace.size() - 1) + ", W " +
                std::to_string(energy.Evaluate(x)));
-    Eigen::Matrix3Xd y = damaged.positions;
-    const auto begin = std::chrono::steady_clock::now();
-    const SolveSummary along =
-        RestoreAlongNormals(damaged, energy, energy_options, fixed,
-                            RestorationOptions(), StoppingRules(), &y);
-    report(
-        "willmore restore (along the normals)", y, Seconds(begin),
-        ToString(along.termination) + ", W " + std::to_string(along.final_W));
+    // The default (from the cotangent fair), the former default (from the
+    // uniform one) and a finite flow from the cotangent fair.
+    RestorationOptions from_uniform, finite;
+    from_uniform.start_weights = LaplacianWeights::kUniform;
+    finite.scale = 3;
+    for (const auto& [name, options] :
+         {std::pair<const char*, RestorationOptions>{
+              "willmore restore (the default: Willmore patch from the cotan "
+              "fair)",
+              RestorationOptions()},
+          {"restore --restore_start=uniform (the former default)",
+           from_uniform},
+          {"restore --restore_scale=3", finite}}) {
+      Eigen::Matrix3Xd y = damaged.positions;
+      const auto begin = std::chrono::steady_clock::now();
+      const SolveSummary along = RestoreAlongNormals(
+          damaged, energy, energy_options, fixed, options, StoppingRules(), &y);
+      report(
+          name, y, Seconds(begin),
+          ToString(along.termination) + ", W " + std::to_string(along.final_W));
+    }
     // denoise with the same selection (the noise estimated in it).
     Eigen::Matrix3Xd z = damaged.positions;
     const auto denoise_start = std::chrono::steady_clock::now();

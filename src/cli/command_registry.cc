@@ -81,13 +81,16 @@ const std::vector<Command>& Commands() {
        "inside it are\n"
        "allowed.  Index files use the mesh file's 0-based numbers, one a "
        "line.  By default\n"
-       "the region starts from its uniform bi-Laplacian fair and W is "
-       "minimised with each\n"
-       "free vertex moving along its normal (--restore_rounds times, the "
-       "normals recomputed),\n"
-       "so the triangles stay sound; --along_normals=false minimises over "
-       "free positions\n"
-       "with --solver.  Either way only the region the free vertices touch "
+       "the region starts from its cotangent bi-Laplacian fair (as CGAL's "
+       "fair), then Willmore\n"
+       "flows for the time (--restore_scale h)^2 with each free vertex moving "
+       "along its normal\n"
+       "(--restore_rounds steps, the normals recomputed), so the triangles "
+       "stay sound;\n"
+       "--restore_scale=inf minimises W along the normals, and "
+       "--along_normals=false over\n"
+       "free positions with --solver.  Either way only the region the free "
+       "vertices touch\n"
        "is solved.",
        &RunRestoreCommand},
       {"denoise", kDenoiseCommand,

@@ -21,14 +21,23 @@
 #include "willmore/vertex_selection.h"
 
 WILLMORE_FLAG(bool, along_normals, true, kRestoreCommand,
-              "From the uniform bi-Laplacian fair of the region, "
-              "minimise W with each free vertex moving along its normal (the "
-              "triangles stay sound); false minimises W over free positions "
-              "with --solver (W sees circles, not lengths: vertices slide "
-              "until an edge collapses).");
+              "From the bi-Laplacian fair of the region (--restore_start), "
+              "Willmore flow for the time (--restore_scale h)^2 with each "
+              "free vertex moving along its normal (the triangles stay "
+              "sound); false minimises W over free positions with --solver "
+              "(W sees circles, not lengths: vertices slide until an edge "
+              "collapses).");
+WILLMORE_FLAG(string, restore_start, "cotan", kRestoreCommand,
+              "With --along_normals: the weights of the bi-Laplacian fair "
+              "the region starts from, cotan (as CGAL's fair) or uniform.");
+WILLMORE_FLAG(double, restore_scale, std::numeric_limits<double>::infinity(),
+              kRestoreCommand,
+              "With --along_normals: the flow's time is (S h)^2, h the median "
+              "edge length; inf minimises W along the normals (the region's "
+              "Willmore patch).");
 WILLMORE_FLAG(int32, restore_rounds, 3, kRestoreCommand,
-              "With --along_normals: how often the normals are recomputed "
-              "and W minimised along them again.");
+              "With --along_normals: the flow's steps, the normals "
+              "recomputed between them.");
 
 namespace willmore {
 namespace cli {
@@ -109,6 +118,10 @@ int RunMinimization(const std::string& command_name,
   } else if (command_name == "restore" && FLAGS_along_normals) {
     RestorationOptions restoration;
     restoration.rounds = FLAGS_restore_rounds;
+    restoration.scale = FLAGS_restore_scale;
+    restoration.start_weights = FLAGS_restore_start == "uniform"
+                                    ? LaplacianWeights::kUniform
+                                    : LaplacianWeights::kCotangent;
     if (WILLMORE_FLAG_GIVEN(max_iterations))
       restoration.max_iterations = FLAGS_max_iterations;
     summary = RestoreAlongNormals(input, energy, energy_options, fixed,
@@ -144,6 +157,12 @@ int RunRestoreCommand() {
   CheckSelectionFlags();
   if (FLAGS_restore_rounds <= 0)
     throw UsageError("--restore_rounds must be > 0");
+  if (!(FLAGS_restore_scale > 0))
+    throw UsageError("--restore_scale must be > 0 (inf: the Willmore patch)");
+  if (FLAGS_restore_start != "cotan" && FLAGS_restore_start != "uniform") {
+    throw UsageError("--restore_start must be cotan or uniform, not '" +
+                     FLAGS_restore_start + "'");
+  }
   if (FLAGS_along_normals && !FLAGS_solver.empty() && FLAGS_solver != "auto") {
     throw UsageError("--solver=" + FLAGS_solver +
                      " applies to restore with --along_normals=false");

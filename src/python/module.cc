@@ -309,9 +309,17 @@ PYBIND11_MODULE(willmore, m) {
   m.def(
       "restore",
       [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
-         const Eigen::VectorXi& free, int rounds, int max_iterations) {
+         const Eigen::VectorXi& free, int rounds, int max_iterations,
+         double scale, const std::string& start) {
         RestorationOptions options;
         options.rounds = rounds;
+        options.scale = scale;
+        if (start != "cotan" && start != "uniform")
+          throw OptionsError("start must be cotan or uniform, not '" + start +
+                             "'");
+        options.start_weights = start == "uniform"
+                                    ? LaplacianWeights::kUniform
+                                    : LaplacianWeights::kCotangent;
         options.max_iterations = max_iterations;
         StoppingRules rules;
         const VertexMask mask = MaskFrom(free);
@@ -323,8 +331,12 @@ PYBIND11_MODULE(willmore, m) {
       },
       py::arg("V"), py::arg("F"), py::arg("free"), py::arg("rounds") = 3,
       py::arg("max_iterations") = 100,
+      py::arg("scale") = std::numeric_limits<double>::infinity(),
+      py::arg("start") = "cotan",
       "Restores the free vertices (a boolean array) with everything else "
-      "held.  Returns (V, report).");
+      "held: from the region's bi-Laplacian fair (start: cotan or uniform), "
+      "Willmore flow along the normals for the time (scale h)^2 (inf: W's "
+      "minimum along them).  Returns (V, report).");
   m.def(
       "fill",
       [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,

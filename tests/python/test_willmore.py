@@ -165,6 +165,13 @@ def test_restore_moves_only_the_selection():
     before = np.abs(np.linalg.norm(damaged[free], axis=1) - 1).mean()
     after = np.abs(np.linalg.norm(V2[free], axis=1) - 1).mean()
     assert after < 0.2 * before
+    # A short flow from the cotangent fair stops short of the sphere (a
+    # Willmore surface), and the uniform fair's patch comes back onto it too.
+    V3, _ = willmore.restore(damaged, F, free, scale=0.5)
+    short = np.abs(np.linalg.norm(V3[free], axis=1) - 1).mean()
+    assert after < short < before
+    V4, _ = willmore.restore(damaged, F, free, start="uniform")
+    assert np.abs(np.linalg.norm(V4[free], axis=1) - 1).mean() < 0.2 * before
 
 
 def test_flow_lowers_W():
@@ -227,6 +234,10 @@ def test_bad_options_raise_value_error():
         willmore.restore(V, F, np.ones(3, bool))
     with pytest.raises(ValueError, match="no vertex is free"):
         willmore.restore(V, F, np.zeros(V.shape[0], bool))
+    with pytest.raises(ValueError, match="start must be cotan or uniform"):
+        willmore.restore(V, F, np.ones(V.shape[0], bool), start="harmonic")
+    with pytest.raises(ValueError, match="restoration scale must be > 0"):
+        willmore.restore(V, F, np.ones(V.shape[0], bool), scale=0)
     with pytest.raises(ValueError):
         willmore.read_mesh(os.path.join(HERE, "no-such-mesh.off"))
 
