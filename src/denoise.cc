@@ -5,6 +5,7 @@
 #include <ceres/iteration_callback.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -28,7 +29,10 @@ class DenoisingObjective : public ceres::FirstOrderFunction {
                      const Eigen::Matrix3Xd& base,
                      const Eigen::Matrix3Xd& normals,
                      const Eigen::VectorXd& weights, double tau, double unit,
-                     double tangential_stiffness)
+                     double tangential_stiffness,
+                     const Eigen::Matrix3Xi& triangles,
+                     const Eigen::Matrix3Xd& reference_normals,
+                     double orientation_weight, double orientation_floor)
       : energy_(energy),
         free_(std::move(free)),
         noisy_(noisy),
@@ -39,6 +43,28 @@ class DenoisingObjective : public ceres::FirstOrderFunction {
         tangential_stiffness_(tangential_stiffness),
         per_vertex_(std::isinf(tangential_stiffness) ? 1 : 3),
         scratch_(base) {
+    // The faces at a free vertex, each with its reference normal (the
+    // mean of its corners' vertex normals) and its double area at the base.
+    if (orientation_weight > 0) {
+      orientation_weight_ = orientation_weight;
+      orientation_floor_ = orientation_floor;
+      std::vector<char> is_free(base.cols(), 0);
+      for (int v : free_) is_free[v] = 1;
+      for (int t = 0; t < triangles.cols(); ++t) {
+        const int a = triangles(0, t), b = triangles(1, t), c = triangles(2, t);
+        if (!is_free[a] && !is_free[b] && !is_free[c]) continue;
+        const Eigen::Vector3d reference =
+            (reference_normals.col(a) + reference_normals.col(b) +
+             reference_normals.col(c))
+                .normalized();
+        const double area2 =
+            (base.col(b) - base.col(a)).cross(base.col(c) - base.col(a)).norm();
+        if (!(area2 > 0) || !reference.allFinite()) continue;
+        faces_.push_back({a, b, c});
+        references_.push_back(reference);
+        double_areas_.push_back(area2);
+      }
+    }
     frames_.resize(free_.size());
     for (size_t i = 0; i < free_.size(); ++i) {
       const Eigen::Vector3d n = normals.col(free_[i]);
@@ -75,6 +101,29 @@ class DenoisingObjective : public ceres::FirstOrderFunction {
     const double W =
         energy_.Evaluate(scratch_, gradient ? &gradient_ : nullptr);
     double data = 0, W_gradient_squared = 0;
+    // A face whose area vector has turned from its reference normal, so
+    // that its projected area is below orientation_floor_ of its base area,
+    // pays orientation_weight_ (floor - projected)^2: W sees circles, and
+    // a thin triangle's apex crossing its base is a smooth move for them.
+    double turned = 0;
+    if (!faces_.empty() && gradient)
+      penalty_gradient_.setZero(3, scratch_.cols());
+    for (size_t f = 0; f < faces_.size(); ++f) {
+      const auto& [a, b, c] = faces_[f];
+      const Eigen::Vector3d pa = scratch_.col(a), pb = scratch_.col(b),
+                            pc = scratch_.col(c);
+      const Eigen::Vector3d& r = references_[f];
+      const double projected =
+          (pb - pa).cross(pc - pa).dot(r) / double_areas_[f];
+      const double gap = orientation_floor_ - projected;
+      if (gap <= 0) continue;
+      turned += orientation_weight_ * gap * gap;
+      if (!gradient) continue;
+      const double d = -2 * orientation_weight_ * gap / double_areas_[f];
+      penalty_gradient_.col(a) += d * r.cross(pc - pb);
+      penalty_gradient_.col(b) += d * r.cross(pa - pc);
+      penalty_gradient_.col(c) += d * r.cross(pb - pa);
+    }
     for (size_t i = 0; i < free_.size(); ++i) {
       const int v = free_[i];
       Eigen::Vector3d d = scratch_.col(v) - noisy_.col(v);
@@ -92,11 +141,12 @@ class DenoisingObjective : public ceres::FirstOrderFunction {
       if (!gradient) continue;
       const Eigen::Vector3d g = gradient_.col(v);
       W_gradient_squared += g.squaredNorm();
-      const Eigen::Vector3d total = g + w * Pd;
+      Eigen::Vector3d total = g + w * Pd;
+      if (!faces_.empty()) total += penalty_gradient_.col(v);
       for (int k = 0; k < per_vertex_; ++k)
         gradient[per_vertex_ * i + k] = unit_ * frames_[i].col(k).dot(total);
     }
-    *cost = W + data;
+    *cost = W + data + turned;
     if (gradient) {
       // Kept for the trace: W and |grad W| where the solver last looked,
       // which is where it stands when it calls back after a line search.
@@ -131,6 +181,11 @@ class DenoisingObjective : public ceres::FirstOrderFunction {
   double tangential_stiffness_;
   int per_vertex_;
   std::vector<Eigen::Matrix3d> frames_;
+  double orientation_weight_ = 0, orientation_floor_ = 0;
+  std::vector<std::array<int, 3>> faces_;
+  std::vector<Eigen::Vector3d> references_;
+  std::vector<double> double_areas_;
+  mutable Eigen::Matrix3Xd penalty_gradient_;
   mutable Eigen::Matrix3Xd scratch_;
   mutable Eigen::Matrix3Xd gradient_;
   mutable std::vector<double> last_;
@@ -227,6 +282,14 @@ bool ValidateDenoiseOptions(const DenoiseOptions& options, std::string* why) {
     *why = "the function tolerance must be > 0";
   } else if (options.lbfgs_rank <= 0) {
     *why = "the LBFGS rank must be > 0";
+  } else if (!(options.orientation_weight >= 0) ||
+             !std::isfinite(options.orientation_weight)) {
+    *why = "the orientation weight must be >= 0";
+  } else if (!(options.orientation_floor >= 0 &&
+               options.orientation_floor < 1)) {
+    *why = "the orientation floor must be in [0, 1)";
+  } else if (options.reference_smoothing < 0) {
+    *why = "the reference normals' smoothing rounds must be >= 0";
   } else {
     return true;
   }
@@ -243,12 +306,14 @@ bool BackwardEulerStep(
     const std::vector<int>& free, const Eigen::VectorXd& weights,
     const DenoiseOptions& options, const StoppingRules& rules, double tau,
     const Eigen::Matrix3Xd& anchor, std::chrono::steady_clock::time_point start,
-    Eigen::Matrix3Xd* base, DenoiseSummary* result) {
+    const Eigen::Matrix3Xd& reference_normals, Eigen::Matrix3Xd* base,
+    DenoiseSummary* result) {
   SolveSummary& summary = result->solve;
   const Eigen::Matrix3Xd normals = VertexNormals(*base, triangles);
-  auto* objective =
-      new DenoisingObjective(energy, free, anchor, *base, normals, weights, tau,
-                             result->median_edge, options.tangential_stiffness);
+  auto* objective = new DenoisingObjective(
+      energy, free, anchor, *base, normals, weights, tau, result->median_edge,
+      options.tangential_stiffness, triangles, reference_normals,
+      options.orientation_weight, options.orientation_floor);
   std::vector<double> parameters(objective->NumParameters(), 0.0);
   ceres::GradientProblem problem(objective);  // takes ownership
   ceres::GradientProblemSolver::Options o;
@@ -376,13 +441,30 @@ DenoiseSummary Denoise(const WillmoreEnergy& energy,
   summary.termination = Termination::kConvergence;
 
   Eigen::Matrix3Xd base = noisy;
+  // The faces' reference orientation (DenoiseOptions::orientation_weight):
+  // the noisy input's vertex normals, each replaced by the mean over the
+  // triangles at it of their corners' normals, reference_smoothing times.
+  Eigen::Matrix3Xd reference_normals;
+  if (options.orientation_weight > 0) {
+    reference_normals = VertexNormals(noisy, triangles);
+    for (int round = 0; round < options.reference_smoothing; ++round) {
+      Eigen::Matrix3Xd next = Eigen::Matrix3Xd::Zero(3, noisy.cols());
+      for (int t = 0; t < triangles.cols(); ++t) {
+        const Eigen::Vector3d sum = reference_normals.col(triangles(0, t)) +
+                                    reference_normals.col(triangles(1, t)) +
+                                    reference_normals.col(triangles(2, t));
+        for (int k = 0; k < 3; ++k) next.col(triangles(k, t)) += sum;
+      }
+      reference_normals = next.colwise().normalized();
+    }
+  }
   if (options.scale > 0) {
     // A fixed flow time tau = (scale h)^2 in `steps` equal steps.
     const double tau = std::pow(options.scale * h, 2);
     for (int k = 0; k < options.steps; ++k) {
       if (!BackwardEulerStep(energy, triangles, free, weights, options, rules,
                              tau / options.steps, options.flow ? base : noisy,
-                             start, &base, &result)) {
+                             start, reference_normals, &base, &result)) {
         break;
       }
       result.tau += tau / options.steps;
@@ -406,7 +488,8 @@ DenoiseSummary Denoise(const WillmoreEnergy& energy,
     for (int k = 0; k < options.max_steps; ++k) {
       Eigen::Matrix3Xd next = base;
       if (!BackwardEulerStep(energy, triangles, free, weights, options, rules,
-                             tau, base, start, &next, &result)) {
+                             tau, base, start, reference_normals, &next,
+                             &result)) {
         base = next;
         break;
       }

@@ -48,6 +48,9 @@ SolveSummary RestoreAlongNormals(const TriangleMesh& mesh,
         along.flow = true;
         along.tangential_stiffness = std::numeric_limits<double>::infinity();
         along.keep_volume = false;
+        // The fair start has no turned faces to keep from turning
+        // (the benchmark's figures are without the orientation term).
+        along.orientation_weight = 0;
         along.max_iterations = options.max_iterations;
         along.function_tolerance = options.function_tolerance;
         return Denoise(e, triangles, f, along, r, x).solve;

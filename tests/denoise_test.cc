@@ -6,8 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <random>
 
+#include "willmore/mesh_distance.h"
+#include "willmore/mesh_io.h"
 #include "willmore/mesh_measures.h"
 #include "willmore/shapes.h"
 #include "willmore/topology.h"
@@ -170,6 +173,66 @@ TEST(DenoiseTest, InfiniteTangentialStiffnessMovesAlongTheNormals) {
   EXPECT_GT(largest, 0);
 }
 
+// Faces turned against the truth's normals: their normal at `x` has a
+// negative dot product with the same face's normal on `truth`.
+int FacesTurnedAgainst(const TriangleMesh& truth, const Eigen::Matrix3Xd& x) {
+  int turned = 0;
+  for (int t = 0; t < truth.num_triangles(); ++t) {
+    auto normal = [&](const Eigen::Matrix3Xd& p) -> Eigen::Vector3d {
+      const Eigen::Vector3d a = p.col(truth.triangles(0, t));
+      return (p.col(truth.triangles(1, t)) - a)
+          .cross(p.col(truth.triangles(2, t)) - a);
+    };
+    turned += normal(x).dot(normal(truth.positions)) < 0;
+  }
+  return turned;
+}
+
+// camel-head's thin triangles (angles down to a few degrees) under 0.2 h
+// of noise along the normals: W lets a thin triangle's apex cross its base,
+// so without the orientation term the flow turned several times more faces
+// against the truth than the noise had; with it, no more than the noise,
+// and no farther from the truth.
+TEST(DenoiseTest, ThinTrianglesDoNotTurnOver) {
+  const std::string path =
+      std::string(WILLMORE_SHARED_MESHES) + "/camel-head.off";
+  if (!std::ifstream(path)) GTEST_SKIP() << path << " is not here";
+  const TriangleMesh truth = ReadMesh(path);
+  const TriangleMesh noisy = WithNormalNoise(truth, 0.2, 3);
+  const MeshTopology topology = BuildTopology(noisy);
+  const WillmoreEnergy energy(topology, EnergyOptions());
+  // An open mesh: its loops and the ring next to them are held.
+  std::vector<char> fixed(noisy.num_vertices(), 0);
+  for (const BoundaryEdge& e : topology.boundary_edges) {
+    fixed[e.from] = fixed[e.to] = fixed[e.opposite] = 1;
+  }
+  auto denoised = [&](double orientation_weight) {
+    DenoiseOptions options;
+    options.orientation_weight = orientation_weight;
+    Eigen::Matrix3Xd x = noisy.positions;
+    Denoise(energy, noisy.triangles, fixed, options, StoppingRules(), &x);
+    return x;
+  };
+  const Eigen::Matrix3Xd kept = denoised(DenoiseOptions().orientation_weight);
+  const Eigen::Matrix3Xd free_to_turn = denoised(0);
+  const int noise_turned = FacesTurnedAgainst(truth, noisy.positions);
+  const int kept_turned = FacesTurnedAgainst(truth, kept);
+  const int free_turned = FacesTurnedAgainst(truth, free_to_turn);
+  EXPECT_LE(kept_turned, noise_turned);
+  EXPECT_GT(free_turned, 2 * noise_turned);
+  const SurfaceDistance distance(truth);
+  auto mean_distance = [&](const Eigen::Matrix3Xd& x) {
+    double sum = 0;
+    for (int v = 0; v < x.cols(); ++v) sum += distance(x.col(v));
+    return sum / x.cols();
+  };
+  EXPECT_LE(mean_distance(kept), 1.05 * mean_distance(free_to_turn));
+  EXPECT_LT(mean_distance(kept), 0.7 * mean_distance(noisy.positions));
+  RecordProperty("turned", std::to_string(kept_turned) + " (noise " +
+                               std::to_string(noise_turned) + ", without " +
+                               std::to_string(free_turned) + ")");
+}
+
 TEST(DenoiseTest, InvalidOptionsAreNamed) {
   std::string why;
   DenoiseOptions options;
@@ -190,6 +253,18 @@ TEST(DenoiseTest, InvalidOptionsAreNamed) {
   options.tangential_stiffness = 0;
   EXPECT_FALSE(ValidateDenoiseOptions(options, &why));
   EXPECT_NE(why.find("tangential"), std::string::npos);
+  options = DenoiseOptions();
+  options.orientation_weight = -1;
+  EXPECT_FALSE(ValidateDenoiseOptions(options, &why));
+  EXPECT_NE(why.find("orientation weight"), std::string::npos);
+  options = DenoiseOptions();
+  options.orientation_floor = 1;
+  EXPECT_FALSE(ValidateDenoiseOptions(options, &why));
+  EXPECT_NE(why.find("orientation floor"), std::string::npos);
+  options = DenoiseOptions();
+  options.reference_smoothing = -1;
+  EXPECT_FALSE(ValidateDenoiseOptions(options, &why));
+  EXPECT_NE(why.find("smoothing"), std::string::npos);
 }
 
 }  // namespace

@@ -85,6 +85,22 @@ struct DenoiseOptions {
   // 100k-vertex run at Ceres' default of 20; 6 was 30% faster, but left
   // spot's smallest angle at 0.02 degrees (1.79 at 20, 0.2 h noise).
   int lbfgs_rank = 20;
+  // Face orientation.  W sees circles, and a thin triangle whose apex
+  // crosses the line of its base is a smooth move for circles: camel-head
+  // (0.2 h noise) came out with 252 faces turned against the truth's
+  // normals, against 69 in the noisy input and 18 after Taubin.  So a face
+  // whose projected area on its reference normal (the mean of its corners'
+  // normals of the noisy input, smoothed by `reference_smoothing` rounds of
+  // averaging over the triangles) falls below orientation_floor of its
+  // area pays orientation_weight (floor - projected / area)^2.  Measured
+  // (tools/denoise_benchmark, 0.2 h): camel-head 20 such faces, its
+  // distance to the truth 0.097 h against 0.098 h; the smallest angle up on
+  // spot (5.7 against 1.8 degrees) and the elephant (4.7 against 2.4), down
+  // on the torus (6.9 against 8.0); a floor of 0.2 kept the torus (8.5) but
+  // left camel-head 40 and the elephant 2.3.  0 switches it off.
+  double orientation_weight = 100;
+  double orientation_floor = 0.3;
+  int reference_smoothing = 10;
 };
 
 struct DenoiseSummary {
