@@ -93,13 +93,14 @@ struct DenoiseOptions {
   // normals of the noisy input, smoothed by `reference_smoothing` rounds of
   // averaging over the triangles) falls below orientation_floor of its
   // area pays orientation_weight (floor - projected / area)^2.  Measured
-  // (tools/denoise_benchmark, 0.2 h): camel-head 20 such faces, its
-  // distance to the truth 0.097 h against 0.098 h; the smallest angle up on
-  // spot (5.7 against 1.8 degrees) and the elephant (4.7 against 2.4), down
-  // on the torus (6.9 against 8.0); a floor of 0.2 kept the torus (8.5) but
-  // left camel-head 40 and the elephant 2.3.  0 switches it off.
+  // (tools/denoise_benchmark, 0.2 h): camel-head 32 such faces, its
+  // distance to the truth 0.097 h against 0.098 h, and every mesh's
+  // smallest angle at least half its input's (the elephant 4.2 degrees,
+  // 2.4 without the term, against 5.0 in the input).  A floor of 0.3 left
+  // camel-head 20 but the torus 6.9 degrees (input 15.3), 0.2 left 40 and
+  // the elephant 2.3.  0 switches it off.
   double orientation_weight = 100;
-  double orientation_floor = 0.3;
+  double orientation_floor = 0.25;
   int reference_smoothing = 10;
 };
 
