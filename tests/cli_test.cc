@@ -14,6 +14,7 @@
 
 #include "bad_meshes.h"
 #include "test_util.h"
+#include "willmore/mesh_distance.h"
 #include "willmore/mesh_io.h"
 #include "willmore/mesh_measures.h"
 #include "willmore/shapes.h"
@@ -887,6 +888,25 @@ TEST_F(CliTest, FillClosesTheChosenHolesOnly) {
         "\"result_energy\"", "\"trace\"", "\"triangulation_time\""}) {
     EXPECT_NE(text.str().find(key), std::string::npos) << key;
   }
+  // The changed region is the patch: its triangles and their smallest
+  // angle, against the added triangles of the output, found independently.
+  const std::vector<int> added = AddedTriangles(filled, input);
+  const size_t region = text.str().find("\"changed_region\": {");
+  ASSERT_NE(region, std::string::npos);
+  const std::string changed = text.str().substr(region, 200);
+  EXPECT_EQ(JsonNumber(changed, "triangles"), added.size());
+  const size_t holes = text.str().find("\"holes\": [");
+  ASSERT_NE(holes, std::string::npos);
+  EXPECT_EQ(JsonNumber(changed, "triangles"),
+            JsonNumber(text.str().substr(holes), "triangles"));  // the hole's
+  Eigen::Matrix3Xi patch(3, added.size());
+  for (size_t k = 0; k < added.size(); ++k)
+    patch.col(k) = filled.triangles.col(added[k]);
+  EXPECT_NEAR(JsonNumber(changed, "smallest_angle"),
+              SmallestTriangleAngle(filled.positions, patch) * 180 / M_PI,
+              1e-9);
+  EXPECT_NE(changed.find("\"input_smallest_angle\": null"), std::string::npos)
+      << changed;
 }
 
 // elephant-with-holes.off's holes were cut through vertices: 65 points sit

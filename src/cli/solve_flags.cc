@@ -2,8 +2,15 @@
 
 #include <glog/logging.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
+#include <unordered_set>
+#include <vector>
 
 #include "command_registry.h"
 #include "common_flags.h"
@@ -241,6 +248,80 @@ void WarnOfCollapsedEdges(const TriangleMesh& input,
 
 }  // namespace
 
+namespace {
+
+std::uint64_t PositionHash(const Eigen::Vector3d& p) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (int c = 0; c < 3; ++c) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &p[c], sizeof(bits));
+    h = (h ^ bits) * 1099511628211ull;
+  }
+  return h;
+}
+
+// A triangle by its corners' positions, whatever their order or indices.
+std::array<std::uint64_t, 3> TriangleKey(const TriangleMesh& mesh, int t) {
+  std::array<std::uint64_t, 3> key;
+  for (int c = 0; c < 3; ++c)
+    key[c] = PositionHash(mesh.positions.col(mesh.triangles(c, t)));
+  std::sort(key.begin(), key.end());
+  return key;
+}
+
+struct TriangleKeyHash {
+  std::size_t operator()(const std::array<std::uint64_t, 3>& k) const {
+    return k[0] ^ (k[1] * 0x9e3779b97f4a7c15ull) ^
+           (k[2] * 0xc2b2ae3d27d4eb4full);
+  }
+};
+
+// The triangles of `mesh` whose corners (by position) are not a triangle of
+// `other`: what a command moved or added.
+Eigen::Matrix3Xi TrianglesNotIn(const TriangleMesh& mesh,
+                                const TriangleMesh& other) {
+  std::unordered_set<std::array<std::uint64_t, 3>, TriangleKeyHash> known;
+  for (int t = 0; t < other.num_triangles(); ++t)
+    known.insert(TriangleKey(other, t));
+  std::vector<int> changed;
+  for (int t = 0; t < mesh.num_triangles(); ++t) {
+    if (!known.count(TriangleKey(mesh, t))) changed.push_back(t);
+  }
+  Eigen::Matrix3Xi triangles(3, changed.size());
+  for (size_t k = 0; k < changed.size(); ++k)
+    triangles.col(k) = mesh.triangles.col(changed[k]);
+  return triangles;
+}
+
+// The report's `changed_region`: the result's triangles that the input
+// lacks (moved or added; compared by corner positions), their smallest
+// angle, and that of the input's triangles the result lacks, in degrees
+// (null where there are none), so that a user sees whether the region's
+// triangles stayed sound.
+void WriteChangedRegion(const TriangleMesh& input, const TriangleMesh& result,
+                        JsonWriter* json) {
+  const double degrees = 180 / M_PI;
+  const Eigen::Matrix3Xi after = TrianglesNotIn(result, input);
+  const Eigen::Matrix3Xi before = TrianglesNotIn(input, result);
+  json->Key("changed_region").BeginObject();
+  json->Key("triangles").Integer(after.cols());
+  json->Key("smallest_angle");
+  if (after.cols() > 0) {
+    json->Number(degrees * SmallestTriangleAngle(result.positions, after));
+  } else {
+    json->Null();
+  }
+  json->Key("input_smallest_angle");
+  if (before.cols() > 0) {
+    json->Number(degrees * SmallestTriangleAngle(input.positions, before));
+  } else {
+    json->Null();
+  }
+  json->EndObject();
+}
+
+}  // namespace
+
 void WriteResults(const Command& command, const TriangleMesh& input,
                   const MeshTopology& topology, const WillmoreEnergy& energy,
                   const TriangleMesh& result, const SolveSummary& summary) {
@@ -295,6 +376,7 @@ void WriteResults(const Command& command, const TriangleMesh& input,
     json.Key("result_energy").BeginObject();
     WriteEnergyKeys(FLAGS_output, result, topology, energy, &json);
     json.EndObject();
+    WriteChangedRegion(input, result, &json);
     if (extra_keys) extra_keys(&json);
     json.Key("termination").String(ToString(summary.termination));
     json.Key("message").String(summary.message);
