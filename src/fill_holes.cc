@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -44,17 +45,36 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
     for (size_t v = 0; v < fixed.size(); ++v) fixed[v] = !result.new_vertex[v];
     // Only the patches and the rings around them enter the solve: the
     // fairing's cost follows the holes, not the mesh (solve_region.h).
-    if (options.along_normals) {
+    auto fair_along_normals = [&]() {
       RestorationOptions along;
       along.bilaplacian_start = false;  // InitialFairing gave it
       along.scale = std::numeric_limits<double>::infinity();  // W's minimum
-      result.fairing =
-          RestoreAlongNormals(result.mesh, energy, options.energy, fixed, along,
-                              options.rules, &result.mesh.positions);
+      return RestoreAlongNormals(result.mesh, energy, options.energy, fixed,
+                                 along, options.rules, &result.mesh.positions);
+    };
+    if (options.along_normals) {
+      result.fairing = fair_along_normals();
     } else {
+      const Eigen::Matrix3Xd start = result.mesh.positions;
       result.fairing = MinimizeOverFreeRegion(
           result.mesh, energy, options.energy, fixed, options.solver,
           options.rules, &result.mesh.positions);
+      if (options.fall_back_along_normals &&
+          result.fairing.termination == Termination::kEdgeCollapse) {
+        // W was lowering itself by shrinking an edge: the patch is faired
+        // again from the bi-Laplace start, along the normals, where no
+        // triangle degenerates.
+        const std::string why = result.fairing.message;
+        result.mesh.positions = start;
+        result.fairing = fair_along_normals();
+        result.fell_back_along_normals = true;
+        result.fairing.message =
+            "faired along the normals after the fairing "
+            "over free positions " +
+            why +
+            (result.fairing.message.empty() ? ""
+                                            : "; " + result.fairing.message);
+      }
     }
   } else {
     result.fairing.termination = Termination::kConvergence;

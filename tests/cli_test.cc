@@ -793,7 +793,7 @@ TEST_F(CliTest, FillStopsBeforeAnEdgeCollapses) {
   // them the fill runs its 200 iterations with no edge shrinking).
   const std::string common = "fill --input=" + input +
                              " --num_threads=1 --progress_window=0 "
-                             "--noweld_pinches ";
+                             "--noweld_pinches --nofair_fallback ";
   // The shortest edge with an end at a new vertex, independently of the
   // tracker.
   auto shortest_free_edge = [num_input_vertices](const TriangleMesh& mesh) {
@@ -849,6 +849,29 @@ TEST_F(CliTest, FillStopsBeforeAnEdgeCollapses) {
   EXPECT_GT(energy.Evaluate(kept.positions),
             energy.Evaluate(collapsed.positions));
   EXPECT_LT(energy.Evaluate(kept.positions), energy.Evaluate(start.positions));
+
+  // By default a fairing stopped at the guard is redone along the normals
+  // from the bi-Laplace start: it ends on its tolerance, with no edge
+  // shorter than the start's shortest.
+  const std::string fallback_common = "fill --input=" + input +
+                                      " --num_threads=1 --progress_window=0 "
+                                      "--noweld_pinches ";
+  const Result fallback =
+      RunWillmore(fallback_common + "--output=" + folder_ +
+                      "/fallback.obj --report=" + folder_ + "/fallback.json",
+                  folder_);
+  ASSERT_EQ(fallback.status, 0) << fallback.err;
+  EXPECT_NE(fallback.out.find("\"termination\":\"CONVERGENCE\""),
+            std::string::npos)
+      << fallback.out;
+  EXPECT_NE(fallback.err.find("faired along the normals instead"),
+            std::string::npos)
+      << fallback.err;
+  EXPECT_NE(testing::ReadText(folder_ + "/fallback.json")
+                .find("\"fell_back_along_normals\": true"),
+            std::string::npos);
+  EXPECT_GE(shortest_free_edge(ReadMesh(folder_ + "/fallback.obj")),
+            0.5 * start_edge);
 
   const Result bad = RunWillmore(
       common + "--min_edge_ratio=1 --output=" + folder_ + "/bad.obj", folder_);

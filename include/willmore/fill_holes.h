@@ -37,6 +37,11 @@ struct FillOptions {
   // Fair by minimising W along the normals from the bi-Laplace start
   // (restoration.h) instead of over free positions with `solver`.
   bool along_normals = false;
+  // When the fairing over free positions ends at the collapse guard
+  // (EDGE_COLLAPSE: W was shrinking an edge of a patch), fair again from
+  // the bi-Laplace start along the normals.  The bunny scan's five holes:
+  // smallest patch angle 0.22 degrees at the guard, 13.0 after the fallback.
+  bool fall_back_along_normals = true;
   EnergyOptions energy;
   SolverOptions solver;
   StoppingRules rules;
@@ -51,6 +56,9 @@ struct FillResult {
   // vertex's.
   std::vector<int> output_index;
   SolveSummary fairing;
+  // The fairing over free positions ended EDGE_COLLAPSE, and the patches
+  // were faired along the normals instead (FillOptions).
+  bool fell_back_along_normals = false;
   double triangulation_seconds = 0;  // triangulation and refinement
 };
 

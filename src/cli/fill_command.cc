@@ -49,6 +49,12 @@ WILLMORE_FLAG(bool, weld_pinches, true, kFillCommand,
               "output has one vertex fewer per weld (each hole's "
               "welded_vertices in the report).  Otherwise no triangle may "
               "join the copies and the patch folds over the pinch.");
+WILLMORE_FLAG(bool, fair_fallback, true, kFillCommand,
+              "When the fairing over free positions stops at the collapse "
+              "guard (EDGE_COLLAPSE), fair the patches again from the "
+              "bi-Laplace start along the normals, where no triangle "
+              "degenerates (said on stderr and as fell_back_along_normals in "
+              "the report).");
 WILLMORE_FLAG(bool, fair, true, kFillCommand,
               "Willmore-fair the patches (otherwise only the bi-Laplace "
               "start is written).");
@@ -168,6 +174,7 @@ int RunFillCommand() {
   options.fair = FLAGS_fair;
   options.along_normals = FLAGS_fair_along_normals;
   options.weld_pinches = FLAGS_weld_pinches;
+  options.fall_back_along_normals = FLAGS_fair_fallback;
   options.energy = energy_options;
   options.solver = solver;
   options.rules = rules;
@@ -216,10 +223,17 @@ int RunFillCommand() {
   const WillmoreEnergy energy(topology, energy_options);
   const SolveSummary& summary = filled.fairing;
   const double triangulation_time = filled.triangulation_seconds;
+  const bool fell_back = filled.fell_back_along_normals;
+  if (fell_back) {
+    LOG(INFO) << "the fairing over free positions stopped at the collapse "
+                 "guard; faired along the normals instead (--nofair_fallback "
+                 "keeps the guarded result)";
+  }
   WriteResults(
       *FindCommand("fill"), input, input_topology, input_energy, result,
       topology, energy, summary, [&](JsonWriter* json) {
         json->Key("triangulation_time").Number(triangulation_time);
+        json->Key("fell_back_along_normals").Bool(fell_back);
         json->Key("border_loop");
         if (border >= 0) {
           json->Integer(border);
