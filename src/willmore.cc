@@ -256,6 +256,7 @@ FillMatrixResult Fill(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
   result.F = filled.mesh.triangles.transpose();
   result.patches = std::move(filled.patches);
   result.output_index = std::move(filled.output_index);
+  result.fell_back_along_normals = filled.fell_back_along_normals;
   result.fairing = std::move(filled.fairing);
   return result;
 }

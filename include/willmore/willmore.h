@@ -125,6 +125,9 @@ struct FillMatrixResult {
   std::vector<HolePatch> patches;
   SolveSummary fairing;
   int border_loop = -1;  // the outer border left open, or -1
+  // The fairing over free positions stopped at the collapse guard and the
+  // patches were faired along the normals (FillOptions).
+  bool fell_back_along_normals = false;
 };
 
 // Fills `loops` (boundary loop indices as BuildTopology numbers them), or

@@ -363,6 +363,7 @@ PYBIND11_MODULE(willmore, m) {
         }
         report["holes"] = holes;
         report["output_index"] = result.output_index;
+        report["fell_back_along_normals"] = result.fell_back_along_normals;
         return py::make_tuple(RowMatrixXd(result.V), RowMatrixXi(result.F),
                               report);
       },

@@ -140,6 +140,29 @@ def test_fill_welds_the_points_a_hole_loop_passes_twice():
     V3, _, kept = willmore.fill(V, F, weld_pinches=False)
     assert kept["output_index"] == list(range(V.shape[0]))
     assert (V3[:V.shape[0]] == V).all()
+    # The welded fill's fairing ends on its tolerance; the unwelded one's
+    # (left to its progress rule) does too, so neither falls back.
+    assert report["fell_back_along_normals"] is False
+    assert kept["fell_back_along_normals"] is False
+
+
+def test_fill_falls_back_along_the_normals_where_the_fairing_collapses():
+    # The bunny scan's five holes: the fairing over free positions stops at
+    # the collapse guard, and the patches are faired along the normals.
+    V, F = willmore.read_mesh(shared("stanford-bunny-zipper.obj"))
+    V2, F2, report = willmore.fill(V, F)
+    assert report["fell_back_along_normals"] is True
+    assert report["termination"] == "CONVERGENCE"
+    patch = F2[F.shape[0]:]
+    a, b, c = V2[patch[:, 0]], V2[patch[:, 1]], V2[patch[:, 2]]
+
+    def angle(p, q, r):
+        u, v = q - p, r - p
+        return np.degrees(np.arctan2(np.linalg.norm(np.cross(u, v), axis=1),
+                                     (u * v).sum(axis=1)))
+    smallest = np.minimum(np.minimum(angle(a, b, c), angle(b, c, a)),
+                          angle(c, a, b)).min()
+    assert smallest > 5
 
 
 def test_denoise_halves_the_noise_of_a_sphere_and_keeps_its_volume():
