@@ -132,6 +132,17 @@ void BilateralNormalFilter(const Eigen::Matrix3Xi& t, double sigma_s,
   }
 }
 
+bool ParseLaplacianWeights(const std::string& text, LaplacianWeights* weights) {
+  if (text == "cotan") {
+    *weights = LaplacianWeights::kCotangent;
+  } else if (text == "uniform") {
+    *weights = LaplacianWeights::kUniform;
+  } else {
+    return false;
+  }
+  return true;
+}
+
 bool BiLaplacianFair(const Eigen::Matrix3Xi& t, const std::vector<char>& fixed,
                      LaplacianWeights weights, Eigen::Matrix3Xd* positions) {
   const Eigen::Matrix3Xd& x = *positions;

@@ -370,16 +370,16 @@ bool TriangulatePinchedLoop(const std::vector<Eigen::Vector3d>& points,
         });
     if (!solution.ok) return false;
     *largest_dihedral = std::max(*largest_dihedral, solution.largest_dihedral);
+    // This cycle's edges are taken for the cycles after it (its own
+    // programme is done with the set).
     for (const auto& t : solution.triangles) {
       triangles->push_back({point_of(t[0]), point_of(t[1]), point_of(t[2])});
       for (int e = 0; e < 3; ++e) {
-        const int a = point_of(t[e]), b = point_of(t[(e + 1) % 3]);
-        ++faces_at_edge[UndirectedKey(a, b)];
+        const std::uint64_t edge =
+            UndirectedKey(point_of(t[e]), point_of(t[(e + 1) % 3]));
+        ++faces_at_edge[edge];
+        taken.insert(edge);
       }
-    }
-    for (const auto& t : solution.triangles) {
-      for (int e = 0; e < 3; ++e)
-        taken.insert(UndirectedKey(point_of(t[e]), point_of(t[(e + 1) % 3])));
     }
   }
   for (const auto& [edge, count] : faces_at_edge) {

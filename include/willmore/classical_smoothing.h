@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <string>
 #include <vector>
 
 namespace willmore {
@@ -44,6 +45,8 @@ void BilateralNormalFilter(const Eigen::Matrix3Xi& triangles, double sigma_s,
 //   uniform: L(x)_v = (1 / deg v) sum_w (x_w - x_v).
 // Returns false (positions unchanged) if the system is singular.
 enum class LaplacianWeights { kCotangent, kUniform };
+// Parses "cotan" or "uniform"; false otherwise.
+bool ParseLaplacianWeights(const std::string& text, LaplacianWeights* weights);
 bool BiLaplacianFair(const Eigen::Matrix3Xi& triangles,
                      const std::vector<char>& fixed, LaplacianWeights weights,
                      Eigen::Matrix3Xd* positions);

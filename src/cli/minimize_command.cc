@@ -119,9 +119,7 @@ int RunMinimization(const std::string& command_name,
     RestorationOptions restoration;
     restoration.rounds = FLAGS_restore_rounds;
     restoration.scale = FLAGS_restore_scale;
-    restoration.start_weights = FLAGS_restore_start == "uniform"
-                                    ? LaplacianWeights::kUniform
-                                    : LaplacianWeights::kCotangent;
+    ParseLaplacianWeights(FLAGS_restore_start, &restoration.start_weights);
     if (WILLMORE_FLAG_GIVEN(max_iterations))
       restoration.max_iterations = FLAGS_max_iterations;
     summary = RestoreAlongNormals(input, energy, energy_options, fixed,
@@ -159,7 +157,8 @@ int RunRestoreCommand() {
     throw UsageError("--restore_rounds must be > 0");
   if (!(FLAGS_restore_scale > 0))
     throw UsageError("--restore_scale must be > 0 (inf: the Willmore patch)");
-  if (FLAGS_restore_start != "cotan" && FLAGS_restore_start != "uniform") {
+  LaplacianWeights start_weights;
+  if (!ParseLaplacianWeights(FLAGS_restore_start, &start_weights)) {
     throw UsageError("--restore_start must be cotan or uniform, not '" +
                      FLAGS_restore_start + "'");
   }

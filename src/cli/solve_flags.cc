@@ -2,14 +2,9 @@
 
 #include <glog/logging.h>
 
-#include <algorithm>
-#include <array>
 #include <cmath>
 #include <csignal>
-#include <cstdint>
 #include <cstdio>
-#include <cstring>
-#include <unordered_set>
 #include <vector>
 
 #include "command_registry.h"
@@ -20,6 +15,7 @@
 #include "progress_display.h"
 #include "python_plots.h"
 #include "willmore/atomic_file.h"
+#include "willmore/mesh_distance.h"
 #include "willmore/mesh_io.h"
 #include "willmore/mesh_measures.h"
 
@@ -250,46 +246,12 @@ void WarnOfCollapsedEdges(const TriangleMesh& input,
 
 namespace {
 
-std::uint64_t PositionHash(const Eigen::Vector3d& p) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (int c = 0; c < 3; ++c) {
-    std::uint64_t bits;
-    std::memcpy(&bits, &p[c], sizeof(bits));
-    h = (h ^ bits) * 1099511628211ull;
-  }
-  return h;
-}
-
-// A triangle by its corners' positions, whatever their order or indices.
-std::array<std::uint64_t, 3> TriangleKey(const TriangleMesh& mesh, int t) {
-  std::array<std::uint64_t, 3> key;
-  for (int c = 0; c < 3; ++c)
-    key[c] = PositionHash(mesh.positions.col(mesh.triangles(c, t)));
-  std::sort(key.begin(), key.end());
-  return key;
-}
-
-struct TriangleKeyHash {
-  std::size_t operator()(const std::array<std::uint64_t, 3>& k) const {
-    return k[0] ^ (k[1] * 0x9e3779b97f4a7c15ull) ^
-           (k[2] * 0xc2b2ae3d27d4eb4full);
-  }
-};
-
-// The triangles of `mesh` whose corners (by position) are not a triangle of
-// `other`: what a command moved or added.
-Eigen::Matrix3Xi TrianglesNotIn(const TriangleMesh& mesh,
-                                const TriangleMesh& other) {
-  std::unordered_set<std::array<std::uint64_t, 3>, TriangleKeyHash> known;
-  for (int t = 0; t < other.num_triangles(); ++t)
-    known.insert(TriangleKey(other, t));
-  std::vector<int> changed;
-  for (int t = 0; t < mesh.num_triangles(); ++t) {
-    if (!known.count(TriangleKey(mesh, t))) changed.push_back(t);
-  }
-  Eigen::Matrix3Xi triangles(3, changed.size());
-  for (size_t k = 0; k < changed.size(); ++k)
-    triangles.col(k) = mesh.triangles.col(changed[k]);
+// The listed triangles of `mesh`, as their own matrix.
+Eigen::Matrix3Xi TrianglesOf(const TriangleMesh& mesh,
+                             const std::vector<int>& which) {
+  Eigen::Matrix3Xi triangles(3, which.size());
+  for (size_t k = 0; k < which.size(); ++k)
+    triangles.col(k) = mesh.triangles.col(which[k]);
   return triangles;
 }
 
@@ -301,8 +263,12 @@ Eigen::Matrix3Xi TrianglesNotIn(const TriangleMesh& mesh,
 void WriteChangedRegion(const TriangleMesh& input, const TriangleMesh& result,
                         JsonWriter* json) {
   const double degrees = 180 / M_PI;
-  const Eigen::Matrix3Xi after = TrianglesNotIn(result, input);
-  const Eigen::Matrix3Xi before = TrianglesNotIn(input, result);
+  // AddedTriangles compares by corner positions: a fill's patches and a
+  // restore's moved triangles alike.
+  const Eigen::Matrix3Xi after =
+      TrianglesOf(result, AddedTriangles(result, input));
+  const Eigen::Matrix3Xi before =
+      TrianglesOf(input, AddedTriangles(input, result));
   json->Key("changed_region").BeginObject();
   json->Key("triangles").Integer(after.cols());
   json->Key("smallest_angle");

@@ -314,12 +314,9 @@ PYBIND11_MODULE(willmore, m) {
         RestorationOptions options;
         options.rounds = rounds;
         options.scale = scale;
-        if (start != "cotan" && start != "uniform")
+        if (!ParseLaplacianWeights(start, &options.start_weights))
           throw OptionsError("start must be cotan or uniform, not '" + start +
                              "'");
-        options.start_weights = start == "uniform"
-                                    ? LaplacianWeights::kUniform
-                                    : LaplacianWeights::kCotangent;
         options.max_iterations = max_iterations;
         StoppingRules rules;
         const VertexMask mask = MaskFrom(free);
