@@ -104,6 +104,7 @@ add_library(willmore_core
   src/solver_options.cc
   src/ceres_driver.cc
   src/minimizer.cc
+  src/cone_point_continuation.cc
   src/trust_region_newton.cc
   src/nested_dissection.cc
   src/flow.cc

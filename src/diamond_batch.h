@@ -25,8 +25,13 @@ struct DiamondBatch {
   double gradient[4][3][kDiamondBatch];
 };
 
+// With kSmoothed, lanes within kink_radius of a cone point give h_r (the
+// kink smoothing of diamond_angle.h) and its gradient instead.  A template
+// flag, not a test on the radius: the smoothing's series in every lane
+// cost the plain kernel 37% of its speed.
+template <bool kSmoothed>
 inline void EvaluateDiamondBatch(double singular_sin_threshold,
-                                 DiamondBatch* batch) {
+                                 double kink_radius, DiamondBatch* batch) {
   for (int l = 0; l < kDiamondBatch; ++l) {
     double e[4][3], u[4][3], inverse_length[4];
 #pragma GCC unroll 4
@@ -67,13 +72,19 @@ inline void EvaluateDiamondBatch(double singular_sin_threshold,
     const double sin_beta = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
 
     const double beta = Atan2NonNegative(sin_beta, cos_beta);
-    batch->beta[l] = beta;
+    const bool smoothed = kSmoothed && beta < kink_radius;
+    batch->beta[l] = smoothed ? SmoothedKinkAngle(beta, kink_radius) : beta;
 
     // Equation (1) for the cycle shifted by s = 0, 1, 2; the fourth
-    // gradient is minus the sum of the others.  Singular lanes get zero.
+    // gradient is minus the sum of the others.  Singular lanes get zero;
+    // smoothed ones the factor h_r'(beta) / sin beta.
     const bool regular = sin_beta >= singular_sin_threshold;
     const double inverse_sin = 1.0 / (regular ? sin_beta : 1.0);
-    const double minus_inverse_sin = regular ? -inverse_sin : 0.0;
+    double minus_inverse_sin = regular ? -inverse_sin : 0.0;
+    if constexpr (kSmoothed) {
+      if (smoothed)
+        minus_inverse_sin = -SmoothedKinkFactor(1.0 - cos_beta, kink_radius);
+    }
     double last[3] = {0, 0, 0};
 #pragma GCC unroll 4
     for (int s = 0; s < 3; ++s) {

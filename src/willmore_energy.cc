@@ -38,6 +38,7 @@ WillmoreEnergy::WillmoreEnergy(const MeshTopology& topology,
                                const EnergyOptions& options)
     : num_vertices_(topology.num_vertices),
       singular_sin_threshold_(options.singular_sin_threshold),
+      kink_radius_(options.kink_radius),
       num_threads_(
           options.num_threads > 0
               ? options.num_threads
@@ -114,8 +115,8 @@ namespace {
 // with copies of its first diamond whose results are dropped.
 void AccumulateDiamonds(const std::vector<DiamondTerm>& diamonds, int begin,
                         int end, const Eigen::Matrix3Xd& x,
-                        double singular_sin_threshold, double* sums,
-                        double* gradient) {
+                        double singular_sin_threshold, double kink_radius,
+                        double* sums, double* gradient) {
   internal::DiamondBatch batch;
   constexpr int kBatch = internal::kDiamondBatch;
   for (int first = begin; first < end; first += kBatch) {
@@ -130,7 +131,12 @@ void AccumulateDiamonds(const std::vector<DiamondTerm>& diamonds, int begin,
         batch.point[m][2][l] = p[2];
       }
     }
-    internal::EvaluateDiamondBatch(singular_sin_threshold, &batch);
+    if (kink_radius > 0) {
+      internal::EvaluateDiamondBatch<true>(singular_sin_threshold, kink_radius,
+                                           &batch);
+    } else {
+      internal::EvaluateDiamondBatch<false>(singular_sin_threshold, 0, &batch);
+    }
     for (int l = 0; l < count; ++l) {
       const DiamondTerm& term = diamonds[first + l];
       if (term.slots[0] >= 0) sums[term.slots[0]] += batch.beta[l];
@@ -169,7 +175,7 @@ const std::vector<double>& WillmoreEnergy::SlotSums(
   double* gradient_data = gradient != nullptr ? gradient->data() : nullptr;
   if (threads == 1) {
     AccumulateDiamonds(diamonds_, 0, num_diamonds, x, singular_sin_threshold_,
-                       sums.data(), gradient_data);
+                       kink_radius_, sums.data(), gradient_data);
   } else {
     std::vector<std::vector<double>> thread_sums(threads - 1);
     std::vector<Eigen::Matrix3Xd> thread_gradients(threads - 1);
@@ -184,12 +190,12 @@ const std::vector<double>& WillmoreEnergy::SlotSums(
       workers.emplace_back([&, t] {
         AccumulateDiamonds(
             diamonds_, share(t), share(t + 1), x, singular_sin_threshold_,
-            thread_sums[t - 1].data(),
+            kink_radius_, thread_sums[t - 1].data(),
             gradient != nullptr ? thread_gradients[t - 1].data() : nullptr);
       });
     }
     AccumulateDiamonds(diamonds_, 0, share(1), x, singular_sin_threshold_,
-                       sums.data(), gradient_data);
+                       kink_radius_, sums.data(), gradient_data);
     for (std::thread& worker : workers) worker.join();
     for (int t = 1; t < threads; ++t) {
       for (size_t s = 0; s < sums.size(); ++s) sums[s] += thread_sums[t - 1][s];

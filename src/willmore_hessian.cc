@@ -16,9 +16,11 @@ using Dual6 = internal::ForwardDual<6>;
 
 // The gradient of beta at p0, p1, p2 by Equation (1), written with the
 // arithmetic of internal::DiamondFrame (the quaternion Q = A B C D for
-// cos beta and sin beta) on any scalar T; returns sin beta.
+// cos beta and sin beta) on any scalar T; returns sin beta.  With
+// kink_radius r > 0, the gradient of the smoothed h_r(beta) instead
+// (diamond_angle.h), which never divides by sin beta.
 template <typename T>
-T DiamondGradient(const T p[4][3], T gradient[3][3]) {
+T DiamondGradient(const T p[4][3], T gradient[3][3], double kink_radius = 0) {
   T e[4][3], u[4][3], inverse_length[4];
   for (int m = 0; m < 4; ++m) {
     for (int c = 0; c < 3; ++c) e[m][c] = p[(m + 1) & 3][c] - p[m][c];
@@ -46,7 +48,10 @@ T DiamondGradient(const T p[4][3], T gradient[3][3]) {
           u[m][0] * u[n][0] + u[m][1] * u[n][1] + u[m][2] * u[n][2];
     }
   }
-  const T minus_inverse_sin = -1.0 / sin_beta;
+  const T minus_inverse_sin =
+      kink_radius > 0
+          ? -internal::SmoothedKinkFactor(T(1.0) - cos_beta, kink_radius)
+          : -1.0 / sin_beta;
   for (int s = 0; s < 3; ++s) {
     T k[4];
     internal::F1Coefficients(s, dot, inverse_length, cos_beta,
@@ -102,11 +107,14 @@ void CompleteByTranslationInvariance(Eigen::Matrix<double, Size, Size>* h) {
 
 bool DiamondAngleHessian(const Eigen::Vector3d* const p[4],
                          double singular_sin_threshold,
-                         Eigen::Matrix<double, 12, 12>* hessian) {
+                         Eigen::Matrix<double, 12, 12>* hessian,
+                         double kink_radius) {
   hessian->setZero();
-  // The singular rule on the very sin beta of the energy's frame.
-  if (!(internal::DiamondFrame(p).sin_beta >= singular_sin_threshold))
-    return false;
+  // The kink smoothing and the singular rule, decided on the very beta and
+  // sin beta of the energy's frame.
+  const internal::DiamondFrame frame(p);
+  const bool smoothed = frame.beta() < kink_radius;
+  if (!smoothed && !(frame.sin_beta >= singular_sin_threshold)) return false;
   // Slots: the coordinates of p0, p1, p2, relative to p3 (beta is
   // translation-invariant, and small differences keep the digits).
   Dual9 x[4][3];
@@ -117,7 +125,7 @@ bool DiamondAngleHessian(const Eigen::Vector3d* const p[4],
     }
   }
   Dual9 gradient[3][3];
-  DiamondGradient(x, gradient);
+  DiamondGradient(x, gradient, smoothed ? kink_radius : 0);
   for (int s = 0; s < 3; ++s) {
     for (int c = 0; c < 3; ++c)
       hessian->block<1, 9>(3 * s + c, 0) =
@@ -313,6 +321,7 @@ void WillmoreHessian::Evaluate(const Eigen::Matrix3Xd& x, int num_threads) {
   const std::vector<DiamondTerm>& diamonds = energy_.diamond_terms();
   const std::vector<CornerTerm>& corners = energy_.corner_terms();
   const double threshold = energy_.singular_sin_threshold();
+  const double kink_radius = energy_.kink_radius();
   const int num_diamonds = static_cast<int>(diamonds.size());
   // Adds the diamonds [begin, end) (and the corner terms, for the first
   // part) into `blocks`.
@@ -329,7 +338,7 @@ void WillmoreHessian::Evaluate(const Eigen::Matrix3Xd& x, int num_threads) {
       const Eigen::Vector3d p[4] = {x.col(c[0]), x.col(c[1]), x.col(c[2]),
                                     x.col(c[3])};
       const Eigen::Vector3d* points[4] = {&p[0], &p[1], &p[2], &p[3]};
-      if (!DiamondAngleHessian(points, threshold, &h)) continue;
+      if (!DiamondAngleHessian(points, threshold, &h, kink_radius)) continue;
       for (int s = 0; s < 4; ++s) {
         for (int t = 0; t < 4; ++t) {
           const int b = index[4 * s + t];

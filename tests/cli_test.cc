@@ -207,6 +207,14 @@ INSTANTIATE_TEST_SUITE_P(
             "MinimizeBadSolver",
             "minimize --input=$D/ico.obj --output=$D/out.ply --solver=magic",
             "--solver must be one of"},
+        BadCall{"KinkRadiusOutOfRange",
+                "minimize --input=$D/ico.obj --output=$D/out.ply "
+                "--kink_radius=0.7",
+                "--kink_radius must lie in [0, 0.5]"},
+        BadCall{"KinkRadiusWithACeresTrustRegion",
+                "minimize --input=$D/ico.obj --output=$D/out.ply "
+                "--kink_radius=0.01 --solver=dogleg",
+                "--kink_radius takes newton"},
         BadCall{
             "MinimizeBadResidual",
             "minimize --input=$D/ico.obj --output=$D/out.ply --residual=cube",

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "willmore/cone_point_continuation.h"
 #include "willmore/errors.h"
 #include "willmore/flow.h"
 #include "willmore/minimizer.h"
@@ -193,6 +194,78 @@ TEST(ConstrainedSolveTest, TrustRegionsAreRefused) {
                OptionsError);
   EXPECT_FALSE(SolverTakesConstraints(SolverKind::kLevenbergMarquardt));
   EXPECT_TRUE(SolverTakesConstraints(SolverKind::kSemiImplicit));
+}
+
+}  // namespace
+}  // namespace willmore
+
+namespace willmore {
+namespace {
+
+TEST(ConePointContinuationTest, RadiiShrinkBySqrtTenToTheFloorThenZero) {
+  const std::vector<double> radii = ConePointContinuationRadii(0.01);
+  ASSERT_EQ(radii.size(), 6u);  // 1e-2 .. 1e-4 by sqrt(10), then W itself
+  for (size_t k = 0; k + 1 < radii.size(); ++k)
+    EXPECT_NEAR(radii[k], 0.01 * std::pow(10.0, -0.5 * k), 1e-15);
+  EXPECT_EQ(radii.back(), 0);
+}
+
+// newton stops at a cone point of the red blood cell (ico3, v = 0.62, area
+// and volume held); the continuation through the smoothed cones goes below
+// it, holds the constraints, reports W itself, and numbers its trace on.
+TEST(ConePointContinuationTest, NewtonGoesPastTheConePointsItStopsAt) {
+  const TriangleMesh mesh = Spheroid(3, 0.62, /*oblate=*/true);
+  const MeshTopology topology = BuildTopology(mesh);
+  const std::vector<char> fixed(mesh.num_vertices(), 0);
+  const SurfaceConstraints targets = HoldBoth(mesh);
+  const ConstraintProjector projector(mesh.triangles, fixed, targets);
+  SolverOptions options;
+  options.solver = SolverKind::kNewton;
+  StoppingRules rules;
+  rules.max_iterations = 60;
+  Eigen::Matrix3Xd plain = mesh.positions;
+  const WillmoreEnergy energy(topology, EnergyOptions());
+  const SolveSummary alone =
+      Minimize(energy, fixed, options, rules, &plain, &projector);
+  Eigen::Matrix3Xd through = mesh.positions;
+  const SolveSummary continued =
+      MinimizeThroughConePoints(topology, EnergyOptions(), 0.03, fixed, options,
+                                rules, &through, &projector);
+  const double W = energy.Evaluate(through);
+  EXPECT_EQ(continued.final_W, W);
+  EXPECT_EQ(continued.initial_W, energy.Evaluate(mesh.positions));
+  EXPECT_LT(W, alone.final_W - 0.05) << alone.final_W;
+  const Measures m = Measure(through, mesh.triangles);
+  EXPECT_NEAR(m.area / *targets.area, 1, 1e-8);
+  EXPECT_NEAR(m.volume / *targets.volume, 1, 1e-8);
+  for (size_t k = 1; k < continued.trace.size(); ++k)
+    EXPECT_GT(continued.trace[k].iteration, continued.trace[k - 1].iteration);
+  double axis, largest;
+  Thicknesses(through, &axis, &largest);
+  EXPECT_LT(axis, 0.75 * largest);
+}
+
+TEST(ConePointContinuationTest, SolversThatBuildTheirOwnCostsAreRefused) {
+  const TriangleMesh mesh = Icosphere(1);
+  const std::vector<char> fixed(mesh.num_vertices(), 0);
+  Eigen::Matrix3Xd x = mesh.positions;
+  for (SolverKind kind :
+       {SolverKind::kDogleg, SolverKind::kLbfgs, SolverKind::kSemiImplicit}) {
+    SolverOptions options;
+    options.solver = kind;
+    EXPECT_THROW(
+        MinimizeThroughConePoints(BuildTopology(mesh), EnergyOptions(), 0.01,
+                                  fixed, options, StoppingRules(), &x),
+        OptionsError);
+  }
+  SolverOptions newton;
+  newton.solver = SolverKind::kNewton;
+  for (double radius : {0.0, -1.0, 0.6}) {
+    EXPECT_THROW(
+        MinimizeThroughConePoints(BuildTopology(mesh), EnergyOptions(), radius,
+                                  fixed, newton, StoppingRules(), &x),
+        OptionsError);
+  }
 }
 
 }  // namespace

@@ -374,3 +374,101 @@ TEST(WillmoreEnergyTest, ThreadedEvaluationMatchesAndIsDeterministic) {
 
 }  // namespace
 }  // namespace willmore
+
+namespace willmore {
+namespace {
+
+// h_r(beta) of diamond_angle.h, written out independently.
+double SmoothedAngle(double beta, double r) {
+  return beta < r ? 3 * r / 8 + 3 * beta * beta / (4 * r) -
+                        std::pow(beta, 4) / (8 * std::pow(r, 3))
+                  : beta;
+}
+
+TEST(KinkSmoothingTest, BetaOverSinBetaSeriesMatchesTheQuotient) {
+  for (double beta : {1e-8, 1e-4, 1e-2, 0.1, 0.3, kMaxKinkRadius}) {
+    const double exact = beta / std::sin(beta);
+    EXPECT_NEAR(internal::BetaOverSinBeta(1 - std::cos(beta)), exact,
+                4e-16 * exact)
+        << beta;
+  }
+}
+
+// The curvature-line torus: every quad an isosceles trapezoid, so every
+// diagonal's diamond is exactly cocircular (beta = 0, a cone point).
+TriangleMesh CocircularTorus() { return TorusOfRevolution(3, 1, 8, 12); }
+
+TEST(KinkSmoothingTest, EnergyIsTheSumOfSmoothedAngles) {
+  for (double noise : {0.0, 0.02}) {
+    TriangleMesh mesh = CocircularTorus();
+    if (noise > 0) PerturbVertices(noise, 5, &mesh);
+    const MeshTopology topology = BuildTopology(mesh);
+    EnergyOptions options;
+    options.kink_radius = 0.2;
+    const WillmoreEnergy energy(topology, options);
+    double sum = 0;
+    int smoothed = 0;
+    for (const Diamond& d : topology.diamonds) {
+      const Eigen::Matrix3Xd& x = mesh.positions;
+      const double beta = DiamondAngle(x.col(d.cycle[0]), x.col(d.cycle[1]),
+                                       x.col(d.cycle[2]), x.col(d.cycle[3]));
+      sum += SmoothedAngle(beta, options.kink_radius);
+      smoothed += beta < options.kink_radius;
+    }
+    EXPECT_GT(smoothed, 0);
+    EXPECT_LT(smoothed, static_cast<int>(topology.diamonds.size()));
+    EXPECT_NEAR(energy.Evaluate(mesh.positions),
+                2 * sum - 2 * M_PI * mesh.num_vertices(), 1e-10)
+        << noise;
+  }
+}
+
+TEST(KinkSmoothingTest, GradientMatchesCentralDifferences) {
+  TriangleMesh mesh = CocircularTorus();
+  PerturbVertices(0.02, 5, &mesh);
+  EnergyOptions options;
+  options.kink_radius = 0.2;
+  const WillmoreEnergy energy(BuildTopology(mesh), options);
+  Eigen::Matrix3Xd gradient;
+  energy.Evaluate(mesh.positions, &gradient);
+  const double step = 1e-6;
+  double largest_error = 0;
+  for (int v = 0; v < mesh.num_vertices(); v += 7) {
+    for (int c = 0; c < 3; ++c) {
+      Eigen::Matrix3Xd plus = mesh.positions, minus = mesh.positions;
+      plus(c, v) += step;
+      minus(c, v) -= step;
+      const double differenced =
+          (energy.Evaluate(plus) - energy.Evaluate(minus)) / (2 * step);
+      largest_error =
+          std::max(largest_error, std::abs(differenced - gradient(c, v)));
+    }
+  }
+  EXPECT_LT(largest_error, 1e-7 * gradient.cwiseAbs().maxCoeff());
+}
+
+// At an exact cone point h_r has zero slope, as the singular rule gives
+// beta: the two gradients agree, while the smoothed energy exceeds W by
+// 3 r / 8 for each cocircular diamond, counted at its two ends.
+TEST(KinkSmoothingTest, AtConePointsTheGradientIsTheSingularRules) {
+  const TriangleMesh mesh = CocircularTorus();
+  const MeshTopology topology = BuildTopology(mesh);
+  EnergyOptions smoothed_options;
+  smoothed_options.kink_radius = 0.1;
+  const WillmoreEnergy plain(topology, EnergyOptions());
+  const WillmoreEnergy smoothed(topology, smoothed_options);
+  Eigen::Matrix3Xd plain_gradient, smoothed_gradient;
+  const double W = plain.Evaluate(mesh.positions, &plain_gradient);
+  const double W_smoothed =
+      smoothed.Evaluate(mesh.positions, &smoothed_gradient);
+  const int cocircular = plain.Statistics(mesh.positions).cocircular_edges;
+  EXPECT_EQ(cocircular, 8 * 12);
+  EXPECT_NEAR(W_smoothed - W,
+              2 * cocircular * 3 * smoothed_options.kink_radius / 8, 1e-10);
+  EXPECT_LT((smoothed_gradient - plain_gradient).norm(),
+            1e-6 * plain_gradient.norm());
+  EXPECT_GT(plain_gradient.norm(), 1e-3);
+}
+
+}  // namespace
+}  // namespace willmore

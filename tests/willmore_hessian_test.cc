@@ -334,3 +334,22 @@ TEST(WillmoreHessianTest, SimilarityIdentitiesAwayFromACriticalPoint) {
 
 }  // namespace
 }  // namespace willmore
+
+namespace willmore {
+namespace {
+
+// The Hessian of the kink-smoothed energy (diamond_angle.h) near and at
+// cone points, where the Hessian of beta itself does not exist.
+TEST(WillmoreHessianTest, KinkSmoothedEnergyNearAndAtConePoints) {
+  EnergyOptions options;
+  options.kink_radius = 0.2;
+  for (double noise : {0.0, 0.02}) {
+    TriangleMesh mesh = TorusOfRevolution(3, 1, 6, 8);
+    if (noise > 0) PerturbVertices(noise, 5, &mesh);
+    ExpectHessianMatchesDifferences(mesh, options,
+                                    std::vector<char>(mesh.num_vertices(), 0));
+  }
+}
+
+}  // namespace
+}  // namespace willmore

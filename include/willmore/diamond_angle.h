@@ -32,6 +32,26 @@
 //
 // Where |sin beta| is below a threshold the circles (nearly) touch, beta has
 // a cone point there, and the gradient of that diamond is taken as zero.
+//
+// Kink smoothing.  Four points are cocircular on a set of codimension two,
+// and beta grows like the distance from it: a cone, not a crease.  Where
+// the minimiser keeps diamonds cocircular (the curvature-line grid of a
+// torus of revolution, whose quads are isosceles trapezoids), every
+// gradient solver stalls at the cone points: the steepest direction twists
+// the quads, which costs beta to first order.  Within a radius r > 0 the
+// smoothed term
+//
+//   h_r(beta) = beta                                     for beta >= r,
+//               3 r / 8 + 3 beta^2 / (4 r) - beta^4 / (8 r^3)   below,
+//
+// replaces beta.  It matches beta's value, slope and (zero) curvature at r,
+// and is a polynomial in beta^2, which is smooth in the points (2 (1 - cos
+// beta) to leading order): h_r is twice continuously differentiable, so
+// Newton's quadratic model holds across r.  Its gradient is h_r'(beta)
+// grad beta = -(h_r'(beta) / sin beta) grad cos beta with
+// h_r'(beta) / sin beta = (beta / sin beta) (3 - beta^2 / r^2) / (2 r),
+// where beta / sin beta is the series of BetaOverSinBeta in 1 - cos beta:
+// no division by sin beta, so no singular rule is needed inside r.
 #ifndef WILLMORE_DIAMOND_ANGLE_H_
 #define WILLMORE_DIAMOND_ANGLE_H_
 
@@ -44,6 +64,10 @@ namespace willmore {
 // The default threshold on |sin beta| below which a diamond's gradient is
 // taken as zero.
 constexpr double kDefaultSingularSinBeta = 1e-6;
+
+// The largest kink radius (radians, the kink smoothing above) for which
+// internal::BetaOverSinBeta is exact.
+constexpr double kMaxKinkRadius = 0.5;
 
 struct DiamondAngleDerivative {
   double beta = 0;
@@ -132,6 +156,36 @@ inline void F1Coefficients(int s, const T dot[4][4], const T inverse_length[4],
   coefficient[1] = minus_inverse_sin * beta;
   coefficient[2] = -minus_inverse_sin * gamma;
   coefficient[3] = -minus_inverse_sin * delta;
+}
+
+// beta / sin beta as a power series in t = 1 - cos beta, for any scalar T
+// (the Hessian runs it on dual numbers): g(c) = acos(c) / sqrt(1 - c^2)
+// solves (1 - c^2) g' - c g = -1, so g = sum a_n t^n with a_0 = 1 and
+// a_n = n / (2 n + 1) a_{n - 1}.  The ratio of terms is below t / 2, so
+// for beta <= 0.5 (t <= 0.123) the 14 terms are exact to 1e-17.
+template <typename T>
+inline T BetaOverSinBeta(const T& t) {
+  constexpr int kTerms = 14;
+  double a[kTerms];
+  a[0] = 1;
+  for (int n = 1; n < kTerms; ++n) a[n] = a[n - 1] * n / (2.0 * n + 1);
+  T sum = T(a[kTerms - 1]);
+  for (int n = kTerms - 2; n >= 0; --n) sum = sum * t + T(a[n]);
+  return sum;
+}
+
+// The kink smoothing's h_r(beta) below r, and its factor
+// h_r'(beta) / sin beta from t = 1 - cos beta (beta^2 = t (2 - t)
+// (beta / sin beta)^2), for any scalar T.
+inline double SmoothedKinkAngle(double beta, double r) {
+  const double s = beta * beta / (r * r);
+  return r * (0.375 + s * (0.75 - 0.125 * s));
+}
+template <typename T>
+inline T SmoothedKinkFactor(const T& t, double r) {
+  const T ratio = BetaOverSinBeta(t);
+  const T s = t * (T(2.0) - t) * ratio * ratio * T(1 / (r * r));
+  return ratio * (T(3.0) - s) * T(0.5 / r);
 }
 
 // What every evaluation of a diamond needs: its edge vectors, their lengths

@@ -54,6 +54,12 @@ struct EnergyOptions {
   std::vector<bool> free_loops;
   // |sin beta| below this makes a diamond's gradient zero.
   double singular_sin_threshold = kDefaultSingularSinBeta;
+  // Radians; > 0 replaces each diamond's beta within this radius of a cone
+  // point by the smoothed h_r(beta) of diamond_angle.h, so that gradient
+  // solvers and Newton can move through cocircular diamonds.  At most
+  // kMaxKinkRadius; 0 (the default) is the energy itself.  The free
+  // boundary's corner angles are not smoothed.
+  double kink_radius = 0;
   // Threads for the fused loop on large meshes (0: the hardware's).  The
   // result is bit-identical for a given count.
   int num_threads = 1;
@@ -102,6 +108,7 @@ class WillmoreEnergy {
   BoundaryMode boundary() const { return boundary_; }
   int num_vertices() const { return num_vertices_; }
   double singular_sin_threshold() const { return singular_sin_threshold_; }
+  double kink_radius() const { return kink_radius_; }
   const std::vector<DiamondTerm>& diamond_terms() const { return diamonds_; }
   const std::vector<CornerTerm>& corner_terms() const { return corners_; }
   // Number of counted vertices, infinite ones included: W = sum of the
@@ -119,6 +126,7 @@ class WillmoreEnergy {
   BoundaryMode boundary_;
   int num_vertices_;
   double singular_sin_threshold_;
+  double kink_radius_;
   int num_threads_;
   std::vector<char> counted_;
   int num_counted_slots_ = 0;

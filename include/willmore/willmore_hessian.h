@@ -44,10 +44,12 @@ namespace willmore {
 
 // The Hessian of beta for the diamond cycle p0 p1 p2 p3 = (k, j, l, i), in
 // the order (p0 x y z, p1 x y z, p2 ..., p3 ...); false, with a zero matrix,
-// for a singular diamond.
+// for a singular diamond.  Within kink_radius > 0 of a cone point, the
+// Hessian of the smoothed h_r(beta) (diamond_angle.h), never singular.
 bool DiamondAngleHessian(const Eigen::Vector3d* const p[4],
                          double singular_sin_threshold,
-                         Eigen::Matrix<double, 12, 12>* hessian);
+                         Eigen::Matrix<double, 12, 12>* hessian,
+                         double kink_radius = 0);
 
 // The Hessian of a corner term pi - theta (corner_angle.h) in the order
 // (apex, a, b); false, with a zero matrix, where sin theta is below the

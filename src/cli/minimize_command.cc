@@ -13,6 +13,7 @@
 #include "json_writer.h"
 #include "selection_flags.h"
 #include "solve_flags.h"
+#include "willmore/cone_point_continuation.h"
 #include "willmore/minimizer.h"
 #include "willmore/restoration.h"
 #include "willmore/solve_region.h"
@@ -38,6 +39,15 @@ WILLMORE_FLAG(double, restore_scale, std::numeric_limits<double>::infinity(),
 WILLMORE_FLAG(int32, restore_rounds, 3, kRestoreCommand,
               "With --along_normals: the flow's steps, the normals "
               "recomputed between them.");
+
+WILLMORE_FLAG(double, kink_radius, 0, kMinimizeCommand,
+              "Radians, at most 0.5: minimise through cone points (cocircular "
+              "diamonds, where gradient solvers and newton stall) by "
+              "continuation: each diamond's beta smoothed within this radius "
+              "(a polynomial in beta^2), the radius shrunk by sqrt(10) a "
+              "stage down to 1e-4, then W itself; --max_iterations applies "
+              "to each stage.  For newton (auto) and the gradient-problem "
+              "solvers; 0: W itself from the start.");
 
 namespace willmore {
 namespace cli {
@@ -66,11 +76,22 @@ int RunMinimization(const std::string& command_name,
                         const EnergyOptions&)>& choose_fixed) {
   EnergyOptions energy_options = EnergyOptionsFromFlags();
   energy_options.num_threads = FLAGS_num_threads;
+  if (!(FLAGS_kink_radius >= 0 && FLAGS_kink_radius <= kMaxKinkRadius)) {
+    throw UsageError("--kink_radius must lie in [0, 0.5] radians");
+  }
   const bool automatic = FLAGS_solver.empty() || FLAGS_solver == "auto";
   SolverOptions solver =
       SolverOptionsFromFlags(automatic ? "semi-implicit" : FLAGS_solver);
   if (!(FLAGS_relative_dt > 0)) throw UsageError("--relative_dt must be > 0");
   solver.relative_initial_dt = FLAGS_relative_dt;
+  if (FLAGS_kink_radius > 0 && !automatic &&
+      !SolverTakesKinkSmoothing(solver.solver)) {
+    throw UsageError(
+        "--kink_radius takes newton, gradient-lbfgs, "
+        "gradient-ncg, preconditioned-lbfgs or "
+        "preconditioned-ncg, not --solver=" +
+        FLAGS_solver);
+  }
   const StoppingRules rules = StoppingRulesFromFlags(FLAGS_max_iterations);
   CheckOutputFlags();
   MeshRepairReport repair;
@@ -101,7 +122,10 @@ int RunMinimization(const std::string& command_name,
         "dense); use auto, semi-implicit, gradient-lbfgs, "
         "gradient-ncg, preconditioned-lbfgs, preconditioned-ncg or newton");
   }
-  if (automatic && !(command_name == "restore" && FLAGS_along_normals)) {
+  if (automatic && FLAGS_kink_radius > 0) {
+    solver.solver = SolverKind::kNewton;
+    LOG(INFO) << "--solver=auto chose newton for --kink_radius";
+  } else if (automatic && !(command_name == "restore" && FLAGS_along_normals)) {
     solver.solver = targets.empty()
                         ? AutomaticSolver(energy, fixed, input.positions)
                         : SolverKind::kPreconditionedLbfgs;
@@ -113,8 +137,12 @@ int RunMinimization(const std::string& command_name,
   if (!targets.empty()) {
     // The volume and area are global: the whole mesh is solved.
     const ConstraintProjector projector(input.triangles, fixed, targets);
-    summary =
-        Minimize(energy, fixed, solver, rules, &result.positions, &projector);
+    summary = FLAGS_kink_radius > 0
+                  ? MinimizeThroughConePoints(
+                        topology, energy_options, FLAGS_kink_radius, fixed,
+                        solver, rules, &result.positions, &projector)
+                  : Minimize(energy, fixed, solver, rules, &result.positions,
+                             &projector);
   } else if (command_name == "restore" && FLAGS_along_normals) {
     RestorationOptions restoration;
     restoration.rounds = FLAGS_restore_rounds;
@@ -124,6 +152,10 @@ int RunMinimization(const std::string& command_name,
       restoration.max_iterations = FLAGS_max_iterations;
     summary = RestoreAlongNormals(input, energy, energy_options, fixed,
                                   restoration, rules, &result.positions);
+  } else if (FLAGS_kink_radius > 0) {
+    summary =
+        MinimizeThroughConePoints(topology, energy_options, FLAGS_kink_radius,
+                                  fixed, solver, rules, &result.positions);
   } else {
     // On the region the free vertices touch, when that is exact and
     // smaller (solve_region.h): a restoration costs what its region costs.
