@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "willmore/cone_point_continuation.h"
 #include "willmore/mesh_validation.h"
 #include "willmore/solve_region.h"
 #include "willmore/topology.h"
@@ -126,13 +127,21 @@ Result Minimize(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
       TargetsFor(options.constraints, checked.mesh, options.energy);
   SolverOptions solver = options.solver;
   if (options.automatic_solver) {
-    solver.solver = targets.empty()
+    solver.solver = options.kink_radius > 0 ? SolverKind::kNewton
+                    : targets.empty()
                         ? AutomaticSolver(energy, fixed, checked.mesh.positions)
                         : SolverKind::kPreconditionedLbfgs;
   }
   Eigen::Matrix3Xd x = checked.mesh.positions;
   Result result;
-  if (targets.empty()) {
+  if (options.kink_radius != 0) {
+    std::optional<ConstraintProjector> projector;
+    if (!targets.empty())
+      projector.emplace(checked.mesh.triangles, fixed, targets);
+    result.summary = MinimizeThroughConePoints(
+        checked.topology, options.energy, options.kink_radius, fixed, solver,
+        options.rules, &x, projector ? &*projector : nullptr);
+  } else if (targets.empty()) {
     result.summary = MinimizeOverFreeRegion(
         checked.mesh, energy, options.energy, fixed, solver, options.rules, &x);
   } else {

@@ -72,6 +72,10 @@ struct MinimizeOptions {
   // the automatic solver is preconditioned-lbfgs, and the summary's
   // `constraints` reports the values and the multipliers.
   ConstraintRequest constraints;
+  // > 0: through cone points by continuation from this kink radius
+  // (cone_point_continuation.h); the automatic solver is then newton, and
+  // rules apply to each stage.
+  double kink_radius = 0;
 };
 
 // A Willmore surface: W minimised over the free vertices (over the region

@@ -214,10 +214,12 @@ PYBIND11_MODULE(willmore, m) {
          const std::optional<Eigen::VectorXi>& free,
          const std::string& boundary, int num_threads, bool keep_area,
          bool keep_volume, std::optional<double> area,
-         std::optional<double> volume, std::optional<double> reduced_volume) {
+         std::optional<double> volume, std::optional<double> reduced_volume,
+         double kink_radius) {
         MinimizeOptions options;
         options.constraints = {keep_area, keep_volume, area, volume,
                                reduced_volume};
+        options.kink_radius = kink_radius;
         options.energy = EnergyOptionsFor(boundary, {}, num_threads);
         options.solver.num_threads = num_threads;
         options.automatic_solver = solver == "auto";
@@ -238,11 +240,13 @@ PYBIND11_MODULE(willmore, m) {
       py::arg("num_threads") = 0, py::arg("keep_area") = false,
       py::arg("keep_volume") = false, py::arg("area") = py::none(),
       py::arg("volume") = py::none(), py::arg("reduced_volume") = py::none(),
+      py::arg("kink_radius") = 0.0,
       "A Willmore surface: W minimised over the free vertices (a boolean "
       "array; default: the boundary convention), optionally at fixed area "
       "and volume (keep_area, keep_volume, area, volume, reduced_volume; "
       "the report's 'constraints' gives the values, the pressure and the "
-      "tension).  Returns (V, report).");
+      "tension), and through cone points from kink_radius > 0 (radians; "
+      "auto is then newton).  Returns (V, report).");
   m.def(
       "flow",
       [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,

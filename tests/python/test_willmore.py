@@ -220,6 +220,21 @@ def test_minimize_at_fixed_area_and_volume_holds_them():
         willmore.minimize(V, F, reduced_volume=1.5)
 
 
+def test_minimize_through_cone_points_reports_W_itself():
+    V, F = willmore.read_mesh(os.path.join(DATA, "prolate-080.off"))
+    V2, report = willmore.minimize(V, F, keep_area=True, keep_volume=True,
+                                   kink_radius=0.03, max_iterations=10)
+    assert report["final_W"] == pytest.approx(willmore.energy(V2, F)["W"],
+                                              rel=1e-12)
+    assert report["final_W"] < report["initial_W"]
+    c = report["constraints"]
+    assert c["volume"] == pytest.approx(c["target_volume"], rel=1e-10)
+    with pytest.raises(ValueError, match="kink"):
+        willmore.minimize(V, F, kink_radius=0.03, solver="dogleg")
+    with pytest.raises(ValueError, match="kink radius"):
+        willmore.minimize(V, F, kink_radius=0.7)
+
+
 def test_non_orientable_meshes_are_taken_where_no_orientation_is_needed():
     path = os.path.join(DATA, "klein-bottle.off")
     V, F = willmore.read_mesh(path)
