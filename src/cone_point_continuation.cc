@@ -49,13 +49,23 @@ SolveSummary MinimizeThroughConePoints(
   for (double radius : ConePointContinuationRadii(kink_radius)) {
     stage_options.kink_radius = radius;
     const WillmoreEnergy energy(topology, stage_options);
-    StoppingRules stage_rules = rules;
-    stage_rules.max_time_seconds = rules.max_time_seconds - total.total_time;
-    SolveSummary stage =
-        Minimize(energy, fixed, options, stage_rules, positions, constraints);
     const int offset =
         total.trace.empty() ? 0 : total.trace.back().iteration + 1;
     const double elapsed = total.total_time;
+    StoppingRules stage_rules = rules;
+    stage_rules.max_time_seconds = rules.max_time_seconds - elapsed;
+    if (rules.on_progress) {
+      // The caller hears the iterations and times numbered on.
+      stage_rules.on_progress = [&rules, offset,
+                                 elapsed](const ProgressUpdate& update) {
+        ProgressUpdate shifted = update;
+        shifted.record.iteration += offset;
+        shifted.record.wall_time += elapsed;
+        rules.on_progress(shifted);
+      };
+    }
+    SolveSummary stage =
+        Minimize(energy, fixed, options, stage_rules, positions, constraints);
     for (IterationRecord record : stage.trace) {
       record.iteration += offset;
       record.wall_time += elapsed;
