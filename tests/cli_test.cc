@@ -1425,8 +1425,8 @@ TEST_F(CliTest, EveryShippedConfigParses) {
        {"sphere", "sphere-newton", "cathead-fixed", "cathead-free", "torus",
         "pipe", "shark-fill", "elephant-fill", "hexagon-hole-fill",
         "sphere-hole-fill", "spot-restore", "bunny-restore", "bunny-denoise",
-        "angel-denoise", "elephant-denoise", "compare-ico4", "rbc",
-        "rbc-through-cones"}) {
+        "angel-denoise", "elephant-denoise", "compare-ico4", "klein-bottle",
+        "rbc", "rbc-through-cones"}) {
     const std::string path =
         std::string(WILLMORE_DATA_DIR) + "/../configs/" + config + ".flags";
     std::ifstream in(path);
