@@ -185,7 +185,8 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
     const double candidate_W = ok ? energy.Evaluate(candidate)
                                   : std::numeric_limits<double>::infinity();
     ok = ok && std::isfinite(candidate_W) && candidate.allFinite();
-    const bool accepted = ok && (!options.adaptive_dt || candidate_W < W);
+    const bool controlled = options.adaptive_dt || options.step_control;
+    const bool accepted = ok && (!controlled || candidate_W < W);
     double decrease = 0;
     if (accepted) {
       *positions = candidate;
@@ -193,10 +194,14 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
       W = candidate_W;
       consecutive_rejections = 0;
       ++accepted_steps;
-      if (options.adaptive_dt) dt *= 2;
+      if (options.adaptive_dt) {
+        dt *= 2;
+      } else if (options.step_control) {
+        dt = std::min(2 * dt, options.dt);
+      }
     } else {
       ++consecutive_rejections;
-      if (options.adaptive_dt) dt /= 4;
+      if (controlled) dt /= 4;
     }
     state = FlowState{step, accepted_steps, consecutive_rejections, dt,
                       tracker.reference_edge()};
@@ -205,7 +210,7 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
       options.checkpoint(state, *positions);
     }
     if (!tracker.Record(step, *positions, step_dt, accepted)) break;
-    if (!ok && !options.adaptive_dt) {
+    if (!ok && !controlled) {
       summary.termination = Termination::kFailure;
       summary.message =
           "the step failed (non-finite result or failed linear solve)";

@@ -434,6 +434,43 @@ TEST(FlowTest, CoarseTorusFattens) {
   EXPECT_GT(AspectRatio(x), std::sqrt(2.0));
 }
 
+// The semi-implicit step's K is frozen at the step's start; at flow's
+// default dt = 0.01 on Spot (h = 0.048) its first step raises W from 571
+// to about 8200.  Taking every step, the flow climbs; with the step
+// control (the default) the steps that raise W are cut back, W falls at
+// every step, and no step exceeds dt.
+TEST(FlowTest, FixedStepsThatWouldRaiseWAreCutBack) {
+  const TriangleMesh spot =
+      ReadMesh(std::string(WILLMORE_DATA_DIR) + "/spot.obj");
+  const WillmoreEnergy energy(BuildTopology(spot), EnergyOptions());
+  const std::vector<char> fixed(spot.num_vertices(), 0);
+  StoppingRules rules;
+  rules.max_iterations = 10;
+  for (bool control : {false, true}) {
+    FlowOptions flow;
+    flow.dt = 0.01;
+    flow.step_control = control;
+    Eigen::Matrix3Xd x = spot.positions;
+    const SolveSummary summary = Flow(energy, fixed, flow, rules, &x);
+    double highest = 0;
+    int rejected = 0;
+    for (const IterationRecord& r : summary.trace) {
+      highest = std::max(highest, r.W);
+      rejected += !r.accepted;
+      EXPECT_LE(r.step, flow.dt);
+    }
+    if (!control) {
+      EXPECT_GT(highest, 2 * summary.initial_W);
+      EXPECT_EQ(rejected, 0);
+    } else {
+      ExpectNeverRises(summary, "the controlled semi-implicit flow");
+      EXPECT_GT(rejected, 0);
+      EXPECT_LT(summary.final_W, 0.8 * summary.initial_W);
+      EXPECT_EQ(summary.final_W, energy.Evaluate(x));
+    }
+  }
+}
+
 // Half of that torus between two fixed circular boundaries (G1).
 TEST(FlowTest, PipeBetweenFixedCircles) {
   const TriangleMesh pipe = SubdivideMidpoint(TorusPipe(1, 0.25, 8, 8, M_PI));

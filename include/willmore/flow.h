@@ -10,7 +10,8 @@
 //   step costs one energy evaluation and two sparse triangular solves with a
 //   factor computed once, and the noise's stiff modes no longer limit dt.
 // Adaptive dt: double dt after a step that lowered W; otherwise reject the
-// step, quarter dt and retry.  With a fixed dt every step is taken.
+// step, quarter dt and retry.  With a fixed dt the same control keeps every
+// step below it (FlowOptions::step_control), or every step is taken.
 #ifndef WILLMORE_FLOW_H_
 #define WILLMORE_FLOW_H_
 
@@ -43,6 +44,14 @@ struct FlowOptions {
   Integrator integrator = Integrator::kSemiImplicit;
   double dt = 1e-2;
   bool adaptive_dt = false;
+  // With a fixed dt: a step that does not lower W is rejected and retried
+  // at a quarter of its dt, which then doubles after each accepted step, up
+  // to dt again.  Willmore flow is a gradient flow, and a step that raises
+  // W has outrun the scheme: the semi-implicit step's frozen K took
+  // data/spot.obj from W 570.6 to 8204 in its first step at dt = 0.01, and
+  // the ten steps of `flow`'s defaults ended at 11964, so the flow returned
+  // its input unchanged.  false: every step is taken.
+  bool step_control = true;
   // Backward Euler's inner solver (a Ceres trust-region or line-search
   // kind) and the semi-implicit linear solver.
   SolverOptions solver;

@@ -33,6 +33,12 @@ WILLMORE_FLAG(int32, steps, 10, kFlowCommand,
 WILLMORE_FLAG(bool, adaptive_dt, false, kFlowCommand,
               "Double dt after a step that lowers W; otherwise reject the step "
               "and quarter dt.");
+WILLMORE_FLAG(bool, step_control, true, kFlowCommand,
+              "Without --adaptive_dt: a step that does not lower W is "
+              "rejected and retried at dt / 4, which doubles back up to --dt "
+              "after each accepted step (Willmore flow is a gradient flow: a "
+              "step that raises W has outrun the scheme).  false: every step "
+              "is taken.");
 WILLMORE_FLAG(int32, inner_iterations, 50, kFlowCommand,
               "backward-euler: Ceres iterations per step.");
 WILLMORE_FLAG(int32, snapshot_every, 0, kFlowCommand,
@@ -89,6 +95,7 @@ int RunFlowCommand() {
     throw UsageError("--snapshot_every must be >= 0");
   flow.dt = FLAGS_dt;
   flow.adaptive_dt = FLAGS_adaptive_dt;
+  flow.step_control = FLAGS_step_control;
   flow.inner_iterations = FLAGS_inner_iterations;
   if (!(FLAGS_metric_strength > 0))
     throw UsageError("--metric_strength must be > 0");

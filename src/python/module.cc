@@ -254,7 +254,7 @@ PYBIND11_MODULE(willmore, m) {
          const std::optional<Eigen::VectorXi>& free,
          const std::string& boundary, bool keep_area, bool keep_volume,
          std::optional<double> area, std::optional<double> volume,
-         std::optional<double> reduced_volume) {
+         std::optional<double> reduced_volume, bool step_control) {
         FlowCallOptions options;
         options.constraints = {keep_area, keep_volume, area, volume,
                                reduced_volume};
@@ -263,6 +263,7 @@ PYBIND11_MODULE(willmore, m) {
           throw OptionsError("unknown integrator '" + integrator + "'");
         options.flow.dt = dt;
         options.flow.adaptive_dt = adaptive_dt;
+        options.flow.step_control = step_control;
         if (options.flow.integrator == Integrator::kBackwardEuler)
           options.flow.solver.solver = SolverKind::kLevenbergMarquardt;
         options.rules = RulesFor(steps, 0);
@@ -278,8 +279,11 @@ PYBIND11_MODULE(willmore, m) {
       py::arg("boundary") = "fixed", py::arg("keep_area") = false,
       py::arg("keep_volume") = false, py::arg("area") = py::none(),
       py::arg("volume") = py::none(), py::arg("reduced_volume") = py::none(),
+      py::arg("step_control") = true,
       "Willmore flow for `steps` steps of dt, optionally at fixed area and "
-      "volume (as minimize).  Returns (V, report).");
+      "volume (as minimize); with step_control (and a fixed dt) a step "
+      "that does not lower W is retried at dt / 4, growing back to dt.  "
+      "Returns (V, report).");
   m.def(
       "denoise",
       [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, double scale,

@@ -204,6 +204,17 @@ def test_flow_lowers_W():
     assert willmore.energy(V2, F)["W"] == pytest.approx(report["final_W"])
 
 
+def test_flow_cuts_back_steps_that_would_raise_W():
+    V, F = willmore.read_mesh(os.path.join(DATA, "spot.obj"))
+    _, controlled = willmore.flow(V, F, steps=10, dt=1e-2)
+    # A rejected step records the state it started from, so W never rises.
+    trace = controlled["trace_W"]
+    assert all(b <= a for a, b in zip(trace, trace[1:]))
+    assert controlled["final_W"] < 0.8 * controlled["initial_W"]
+    _, every = willmore.flow(V, F, steps=10, dt=1e-2, step_control=False)
+    assert max(every["trace_W"]) > 2 * every["initial_W"]
+
+
 def test_minimize_at_fixed_area_and_volume_holds_them():
     V, F = willmore.read_mesh(os.path.join(DATA, "prolate-080.off"))
     V2, report = willmore.minimize(V, F, keep_area=True, keep_volume=True,
