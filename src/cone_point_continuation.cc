@@ -49,36 +49,10 @@ SolveSummary MinimizeThroughConePoints(
   for (double radius : ConePointContinuationRadii(kink_radius)) {
     stage_options.kink_radius = radius;
     const WillmoreEnergy energy(topology, stage_options);
-    const int offset =
-        total.trace.empty() ? 0 : total.trace.back().iteration + 1;
-    const double elapsed = total.total_time;
-    StoppingRules stage_rules = rules;
-    stage_rules.max_time_seconds = rules.max_time_seconds - elapsed;
-    if (rules.on_progress) {
-      // The caller hears the iterations and times numbered on.
-      stage_rules.on_progress = [&rules, offset,
-                                 elapsed](const ProgressUpdate& update) {
-        ProgressUpdate shifted = update;
-        shifted.record.iteration += offset;
-        shifted.record.wall_time += elapsed;
-        rules.on_progress(shifted);
-      };
-    }
-    SolveSummary stage =
+    const StoppingRules stage_rules = NextStageRules(rules, total);
+    const SolveSummary stage =
         Minimize(energy, fixed, options, stage_rules, positions, constraints);
-    for (IterationRecord record : stage.trace) {
-      record.iteration += offset;
-      record.wall_time += elapsed;
-      total.trace.push_back(record);
-    }
-    total.termination = stage.termination;
-    total.message = stage.message;
-    total.residual_evaluations += stage.residual_evaluations;
-    total.jacobian_evaluations += stage.jacobian_evaluations;
-    total.evaluation_time += stage.evaluation_time;
-    total.linear_solver_time += stage.linear_solver_time;
-    total.total_time += stage.total_time;
-    total.constraints = stage.constraints;
+    AppendStage(stage, &total);
     // What ends the whole run: the caller, the clock, a failure, the
     // target, or the collapse guard (each stage's guard measures from its
     // own start, so going on would let the edge shrink further).

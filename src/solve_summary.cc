@@ -175,4 +175,42 @@ void ProgressTracker::Finish(Eigen::Matrix3Xd* positions) {
   summary_->total_time = Elapsed();
 }
 
+void AppendStage(const SolveSummary& stage, SolveSummary* total) {
+  const int offset =
+      total->trace.empty() ? 0 : total->trace.back().iteration + 1;
+  const double elapsed = total->total_time;
+  for (IterationRecord record : stage.trace) {
+    record.iteration += offset;
+    record.wall_time += elapsed;
+    total->trace.push_back(record);
+  }
+  total->termination = stage.termination;
+  total->message = stage.message;
+  total->residual_evaluations += stage.residual_evaluations;
+  total->jacobian_evaluations += stage.jacobian_evaluations;
+  total->evaluation_time += stage.evaluation_time;
+  total->linear_solver_time += stage.linear_solver_time;
+  total->total_time += stage.total_time;
+  total->constraints = stage.constraints;
+}
+
+StoppingRules NextStageRules(const StoppingRules& rules,
+                             const SolveSummary& total) {
+  StoppingRules next = rules;
+  next.max_time_seconds = rules.max_time_seconds - total.total_time;
+  if (rules.on_progress) {
+    const int offset =
+        total.trace.empty() ? 0 : total.trace.back().iteration + 1;
+    next.on_progress = [on_progress = rules.on_progress, offset,
+                        elapsed =
+                            total.total_time](const ProgressUpdate& update) {
+      ProgressUpdate shifted = update;
+      shifted.record.iteration += offset;
+      shifted.record.wall_time += elapsed;
+      on_progress(shifted);
+    };
+  }
+  return next;
+}
+
 }  // namespace willmore

@@ -65,6 +65,13 @@ struct SolveSummary {
   std::optional<ConstraintReport> constraints;
 };
 
+// Appends a later stage of a staged solve (continuations, relaxation
+// rounds) to `total`: its records numbered on after total's last and timed
+// from total's elapsed time, its counts and times added, and its
+// termination, message and constraint report taken.  initial_W and final_W
+// are left to the caller.
+void AppendStage(const SolveSummary& stage, SolveSummary* total);
+
 // What StoppingRules::on_progress hears after each record.
 struct ProgressUpdate {
   IterationRecord record;  // the iteration, W, |grad W|, step and time
@@ -102,6 +109,12 @@ struct StoppingRules {
   // terminal and a line a second in a log).
   std::function<void(const ProgressUpdate&)> on_progress;
 };
+
+// The rules for the next stage of a staged solve after `total`: the time
+// left of rules.max_time_seconds, and on_progress hearing the iterations
+// and times numbered on (as AppendStage records them).
+StoppingRules NextStageRules(const StoppingRules& rules,
+                             const SolveSummary& total);
 
 class ProgressTracker {
  public:
