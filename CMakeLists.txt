@@ -105,6 +105,7 @@ add_library(willmore_core
   src/ceres_driver.cc
   src/minimizer.cc
   src/cone_point_continuation.cc
+  src/tangential_relaxation.cc
   src/trust_region_newton.cc
   src/nested_dissection.cc
   src/flow.cc

@@ -7,6 +7,7 @@
 #include "willmore/cone_point_continuation.h"
 #include "willmore/mesh_validation.h"
 #include "willmore/solve_region.h"
+#include "willmore/tangential_relaxation.h"
 #include "willmore/topology.h"
 #include "willmore/vertex_constraints.h"
 
@@ -142,8 +143,11 @@ Result Minimize(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
         checked.topology, options.energy, options.kink_radius, fixed, solver,
         options.rules, &x, projector ? &*projector : nullptr);
   } else if (targets.empty()) {
-    result.summary = MinimizeOverFreeRegion(
-        checked.mesh, energy, options.energy, fixed, solver, options.rules, &x);
+    if (options.relax_rounds < 0)
+      throw OptionsError("the relaxation rounds must be >= 0");
+    result.summary = MinimizeRelaxingOnCollapse(
+        checked.mesh, energy, options.energy, fixed, solver, options.rules,
+        options.relax_rounds, &x);
   } else {
     // The area and volume are global: the whole mesh is solved.
     const ConstraintProjector projector(checked.mesh.triangles, fixed, targets);

@@ -207,6 +207,10 @@ INSTANTIATE_TEST_SUITE_P(
             "MinimizeBadSolver",
             "minimize --input=$D/ico.obj --output=$D/out.ply --solver=magic",
             "--solver must be one of"},
+        BadCall{"NegativeRelaxRounds",
+                "minimize --input=$D/ico.obj --output=$D/out.ply "
+                "--relax_rounds=-1",
+                "--relax_rounds must be >= 0"},
         BadCall{"KinkRadiusOutOfRange",
                 "minimize --input=$D/ico.obj --output=$D/out.ply "
                 "--kink_radius=0.7",

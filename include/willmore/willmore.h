@@ -76,6 +76,10 @@ struct MinimizeOptions {
   // (cone_point_continuation.h); the automatic solver is then newton, and
   // rules apply to each stage.
   double kink_radius = 0;
+  // Without constraints or kink_radius: where the solve stops at the
+  // collapse guard, relax the mesh tangentially and go on, at most this
+  // many times (tangential_relaxation.h); 0 stops at the guard.
+  int relax_rounds = 3;
 };
 
 // A Willmore surface: W minimised over the free vertices (over the region

@@ -17,6 +17,7 @@
 #include "willmore/minimizer.h"
 #include "willmore/restoration.h"
 #include "willmore/solve_region.h"
+#include "willmore/tangential_relaxation.h"
 #include "willmore/topology.h"
 #include "willmore/vertex_constraints.h"
 #include "willmore/vertex_selection.h"
@@ -49,6 +50,12 @@ WILLMORE_FLAG(double, kink_radius, 0, kMinimizeCommand,
               "to each stage.  For newton (auto) and the gradient-problem "
               "solvers; 0: W itself from the start.");
 
+WILLMORE_FLAG(int32, relax_rounds, 3, kMinimizeCommand | kRestoreCommand,
+              "Over free positions: each time the solve stops at the collapse "
+              "guard (EDGE_COLLAPSE), relax the mesh tangentially (each free "
+              "vertex toward its neighbours' centroid in its tangent plane) "
+              "and go on, at most this many times; 0 stops at the guard.");
+
 namespace willmore {
 namespace cli {
 
@@ -76,6 +83,7 @@ int RunMinimization(const std::string& command_name,
                         const EnergyOptions&)>& choose_fixed) {
   EnergyOptions energy_options = EnergyOptionsFromFlags();
   energy_options.num_threads = FLAGS_num_threads;
+  if (FLAGS_relax_rounds < 0) throw UsageError("--relax_rounds must be >= 0");
   if (!(FLAGS_kink_radius >= 0 && FLAGS_kink_radius <= kMaxKinkRadius)) {
     throw UsageError("--kink_radius must lie in [0, 0.5] radians");
   }
@@ -159,11 +167,9 @@ int RunMinimization(const std::string& command_name,
   } else {
     // On the region the free vertices touch, when that is exact and
     // smaller (solve_region.h): a restoration costs what its region costs.
-    bool restricted = false;
-    summary =
-        MinimizeOverFreeRegion(input, energy, energy_options, fixed, solver,
-                               rules, &result.positions, &restricted);
-    if (restricted) LOG(INFO) << "solved over the free vertices' region alone";
+    summary = MinimizeRelaxingOnCollapse(input, energy, energy_options, fixed,
+                                         solver, rules, FLAGS_relax_rounds,
+                                         &result.positions);
   }
   WriteResults(*FindCommand(command_name), input, topology, energy, result,
                summary);

@@ -215,8 +215,9 @@ PYBIND11_MODULE(willmore, m) {
          const std::string& boundary, int num_threads, bool keep_area,
          bool keep_volume, std::optional<double> area,
          std::optional<double> volume, std::optional<double> reduced_volume,
-         double kink_radius) {
+         double kink_radius, int relax_rounds) {
         MinimizeOptions options;
+        options.relax_rounds = relax_rounds;
         options.constraints = {keep_area, keep_volume, area, volume,
                                reduced_volume};
         options.kink_radius = kink_radius;
@@ -240,13 +241,15 @@ PYBIND11_MODULE(willmore, m) {
       py::arg("num_threads") = 0, py::arg("keep_area") = false,
       py::arg("keep_volume") = false, py::arg("area") = py::none(),
       py::arg("volume") = py::none(), py::arg("reduced_volume") = py::none(),
-      py::arg("kink_radius") = 0.0,
+      py::arg("kink_radius") = 0.0, py::arg("relax_rounds") = 3,
       "A Willmore surface: W minimised over the free vertices (a boolean "
       "array; default: the boundary convention), optionally at fixed area "
       "and volume (keep_area, keep_volume, area, volume, reduced_volume; "
       "the report's 'constraints' gives the values, the pressure and the "
       "tension), and through cone points from kink_radius > 0 (radians; "
-      "auto is then newton).  Returns (V, report).");
+      "auto is then newton); where the collapse guard stops it, the mesh "
+      "is relaxed tangentially and the solve goes on, at most relax_rounds "
+      "times.  Returns (V, report).");
   m.def(
       "flow",
       [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,

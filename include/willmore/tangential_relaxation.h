@@ -1,0 +1,50 @@
+// Tangential relaxation: sound triangles for a minimisation that W would
+// otherwise degenerate.
+//
+// W sees circles, not lengths, and lowers itself on many meshes by
+// shrinking an edge to nothing; the collapse guard (StoppingRules::
+// min_edge_ratio) stops the solve there.  Measured with `willmore minimize`
+// on the defaults (preconditioned-lbfgs): bob_small stopped at W 43.8 with
+// its smallest angle 0.11 degrees (6.6 in the input), the elephant at W 214.8
+// with 0.16 degrees (30.0).  Relaxing the mesh within the surface (each free
+// vertex moved toward its neighbours' centroid in its tangent plane, a few
+// times) and going on lets the solver continue where the degenerate
+// triangles stopped it: bob_small 43.5 with 2.75 degrees, the elephant
+// 174.9 with 1.6 degrees (docs/solvers.md).
+#ifndef WILLMORE_TANGENTIAL_RELAXATION_H_
+#define WILLMORE_TANGENTIAL_RELAXATION_H_
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "willmore/mesh.h"
+#include "willmore/solve_summary.h"
+#include "willmore/solver_options.h"
+#include "willmore/willmore_energy.h"
+
+namespace willmore {
+
+// `iterations` rounds of moving every vertex not held (fixed[v] == 0) by
+// `step` times the offset to its neighbours' centroid, less that offset's
+// part along the vertex's area-weighted normal.  The surface moves only at
+// second order in the edge length (its curvature); the triangles even out.
+void RelaxTangentially(const Eigen::Matrix3Xi& triangles,
+                       const std::vector<char>& fixed, int iterations,
+                       double step, Eigen::Matrix3Xd* positions);
+
+// MinimizeOverFreeRegion (solve_region.h); each time it ends at the collapse
+// guard (EDGE_COLLAPSE), RelaxTangentially(5 rounds, step 0.5) and go on from
+// there, at most `rounds` times, each solve under `rules`.  The trace holds
+// the solves in turn, numbered on (W rises where a relaxation came in
+// between); initial_W and final_W are the first start's and the result's.
+SolveSummary MinimizeRelaxingOnCollapse(const TriangleMesh& mesh,
+                                        const WillmoreEnergy& energy,
+                                        const EnergyOptions& energy_options,
+                                        const std::vector<char>& fixed,
+                                        const SolverOptions& options,
+                                        const StoppingRules& rules, int rounds,
+                                        Eigen::Matrix3Xd* positions);
+
+}  // namespace willmore
+
+#endif  // WILLMORE_TANGENTIAL_RELAXATION_H_

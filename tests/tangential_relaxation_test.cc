@@ -1,0 +1,95 @@
+// Tangential relaxation and the minimisation that relaxes where the
+// collapse guard stops it.
+#include "willmore/tangential_relaxation.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <random>
+
+#include "test_util.h"
+#include "willmore/mesh_io.h"
+#include "willmore/mesh_measures.h"
+#include "willmore/shapes.h"
+#include "willmore/topology.h"
+
+namespace willmore {
+namespace {
+
+// A flat patch with its interior vertices shaken within the plane: the
+// relaxation keeps it in the plane (the normal is the plane's), holds the
+// boundary, and evens the triangles out.
+TEST(RelaxTangentiallyTest, KeepsAFlatPatchFlatAndEvensItsTriangles) {
+  TriangleMesh patch = RegularPolygonFan(6);
+  for (int k = 0; k < 2; ++k) patch = SubdivideMidpoint(patch);
+  const MeshTopology topology = BuildTopology(patch);
+  std::vector<char> fixed(patch.num_vertices(), 0);
+  std::mt19937 random(4);
+  std::uniform_real_distribution<double> shake(-0.04, 0.04);
+  for (int v = 0; v < patch.num_vertices(); ++v) {
+    fixed[v] = topology.is_boundary_vertex(v);
+    if (fixed[v]) continue;
+    patch.positions(0, v) += shake(random);
+    patch.positions(1, v) += shake(random);
+  }
+  Eigen::Matrix3Xd x = patch.positions;
+  RelaxTangentially(patch.triangles, fixed, 10, 0.5, &x);
+  EXPECT_LT(x.row(2).cwiseAbs().maxCoeff(), 1e-15);
+  for (int v = 0; v < patch.num_vertices(); ++v) {
+    if (fixed[v]) {
+      EXPECT_EQ(x.col(v), patch.positions.col(v));
+    }
+  }
+  EXPECT_GT(SmallestTriangleAngle(x, patch.triangles),
+            1.5 * SmallestTriangleAngle(patch.positions, patch.triangles));
+}
+
+// On the unit sphere the vertices leave it only at second order in the
+// edge length.
+TEST(RelaxTangentiallyTest, StaysNearACurvedSurface) {
+  const TriangleMesh sphere = Icosphere(3);
+  const double h =
+      SummarizeEdgeLengths(sphere.positions, sphere.triangles).median;
+  Eigen::Matrix3Xd x = sphere.positions;
+  RelaxTangentially(sphere.triangles,
+                    std::vector<char>(sphere.num_vertices(), 0), 5, 0.5, &x);
+  double largest = 0;
+  for (int v = 0; v < x.cols(); ++v)
+    largest = std::max(largest, std::abs(x.col(v).norm() - 1));
+  EXPECT_LT(largest, h * h);
+  EXPECT_GT((x - sphere.positions).norm(), 0);
+}
+
+// bob_small under the default solver stops at the collapse guard; relaxing
+// and going on ends lower, with its smallest angle larger.
+TEST(MinimizeRelaxingOnCollapseTest, GoesOnWhereTheGuardStopped) {
+  const std::string path =
+      std::string(WILLMORE_SHARED_MESHES) + "/bob_small.off";
+  if (!std::ifstream(path)) GTEST_SKIP() << path << " is not here";
+  const TriangleMesh bob = ReadMesh(path);
+  const EnergyOptions energy_options;
+  const WillmoreEnergy energy(BuildTopology(bob), energy_options);
+  const std::vector<char> fixed(bob.num_vertices(), 0);
+  SolverOptions options;
+  options.solver = SolverKind::kPreconditionedLbfgs;
+  Eigen::Matrix3Xd stopped = bob.positions, relaxed = bob.positions;
+  const SolveSummary guard =
+      MinimizeRelaxingOnCollapse(bob, energy, energy_options, fixed, options,
+                                 StoppingRules(), 0, &stopped);
+  const SolveSummary on =
+      MinimizeRelaxingOnCollapse(bob, energy, energy_options, fixed, options,
+                                 StoppingRules(), 3, &relaxed);
+  ASSERT_EQ(guard.termination, Termination::kEdgeCollapse);
+  EXPECT_NE(on.termination, Termination::kEdgeCollapse);
+  EXPECT_EQ(on.final_W, energy.Evaluate(relaxed));
+  EXPECT_EQ(on.initial_W, energy.Evaluate(bob.positions));
+  EXPECT_LT(on.final_W, guard.final_W);
+  EXPECT_GT(SmallestTriangleAngle(relaxed, bob.triangles),
+            SmallestTriangleAngle(stopped, bob.triangles));
+  EXPECT_GT(on.trace.size(), guard.trace.size());
+  for (size_t k = 1; k < on.trace.size(); ++k)
+    EXPECT_GT(on.trace[k].iteration, on.trace[k - 1].iteration);
+}
+
+}  // namespace
+}  // namespace willmore
