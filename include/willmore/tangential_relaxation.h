@@ -1,4 +1,4 @@
-// Tangential relaxation: sound triangles for a minimisation that W would
+// Tangential relaxation: sounder triangles for a minimisation that W would
 // otherwise degenerate.
 //
 // W sees circles, not lengths, and lowers itself on many meshes by
@@ -9,8 +9,10 @@
 // with 0.16 degrees (30.0).  Relaxing the mesh within the surface (each free
 // vertex moved toward its neighbours' centroid in its tangent plane, a few
 // times) and going on lets the solver continue where the degenerate
-// triangles stopped it: bob_small 43.5 with 2.75 degrees, the elephant
-// 174.9 with 1.6 degrees (docs/solvers.md).
+// triangles stopped it: with three rounds bob_small ends at W 42.59 with
+// 0.30 degrees, the elephant at 171.93 with 0.43 degrees (docs/usage.md).
+// The minimiser still degenerates.  A relaxation raises W (bob_small from
+// 42.7 to 72.5: W sees the sampling), so it is never the last step.
 #ifndef WILLMORE_TANGENTIAL_RELAXATION_H_
 #define WILLMORE_TANGENTIAL_RELAXATION_H_
 
