@@ -106,6 +106,7 @@ add_library(willmore_core
   src/minimizer.cc
   src/cone_point_continuation.cc
   src/tangential_relaxation.cc
+  src/surface_minimization.cc
   src/trust_region_newton.cc
   src/nested_dissection.cc
   src/flow.cc

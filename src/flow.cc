@@ -123,6 +123,8 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
   Eigen::Matrix3Xd candidate;
   FlowState state{first_step - 1, accepted_steps, consecutive_rejections, dt,
                   tracker.reference_edge()};
+  // Whether a step that does not lower W is rejected and retried smaller.
+  const bool controlled = options.adaptive_dt || options.step_control;
   for (int step = first_step; step <= rules.max_iterations; ++step) {
     const double step_dt = dt;
     bool ok = true;
@@ -185,7 +187,6 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
     const double candidate_W = ok ? energy.Evaluate(candidate)
                                   : std::numeric_limits<double>::infinity();
     ok = ok && std::isfinite(candidate_W) && candidate.allFinite();
-    const bool controlled = options.adaptive_dt || options.step_control;
     const bool accepted = ok && (!controlled || candidate_W < W);
     double decrease = 0;
     if (accepted) {

@@ -39,10 +39,10 @@ SolveSummary MinimizeRelaxingOnCollapse(const TriangleMesh& mesh,
   SolveSummary total;
   total.initial_W = energy.Evaluate(*positions);
   for (int round = 0;; ++round) {
-    TriangleMesh start = mesh;
-    start.positions = *positions;
+    // MinimizeOverFreeRegion reads the mesh's triangles, the solve's
+    // positions from `positions`.
     const SolveSummary solve =
-        MinimizeOverFreeRegion(start, energy, energy_options, fixed, options,
+        MinimizeOverFreeRegion(mesh, energy, energy_options, fixed, options,
                                NextStageRules(rules, total), positions);
     AppendStage(solve, &total);
     if (solve.termination != Termination::kEdgeCollapse || round == rounds)

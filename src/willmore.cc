@@ -4,10 +4,9 @@
 #include <optional>
 #include <string>
 
-#include "willmore/cone_point_continuation.h"
 #include "willmore/mesh_validation.h"
 #include "willmore/solve_region.h"
-#include "willmore/tangential_relaxation.h"
+#include "willmore/surface_minimization.h"
 #include "willmore/topology.h"
 #include "willmore/vertex_constraints.h"
 
@@ -126,34 +125,20 @@ Result Minimize(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
       FixedFrom(free, checked, options.energy, options.fixed_rings);
   const SurfaceConstraints targets =
       TargetsFor(options.constraints, checked.mesh, options.energy);
+  SurfaceMinimization how;
+  how.targets = targets;
+  how.kink_radius = options.kink_radius;
+  how.relax_rounds = options.relax_rounds;
   SolverOptions solver = options.solver;
   if (options.automatic_solver) {
-    solver.solver = options.kink_radius > 0 ? SolverKind::kNewton
-                    : targets.empty()
-                        ? AutomaticSolver(energy, fixed, checked.mesh.positions)
-                        : SolverKind::kPreconditionedLbfgs;
+    solver.solver =
+        AutomaticSolverFor(how, energy, fixed, checked.mesh.positions);
   }
   Eigen::Matrix3Xd x = checked.mesh.positions;
   Result result;
-  if (options.kink_radius != 0) {
-    std::optional<ConstraintProjector> projector;
-    if (!targets.empty())
-      projector.emplace(checked.mesh.triangles, fixed, targets);
-    result.summary = MinimizeThroughConePoints(
-        checked.topology, options.energy, options.kink_radius, fixed, solver,
-        options.rules, &x, projector ? &*projector : nullptr);
-  } else if (targets.empty()) {
-    if (options.relax_rounds < 0)
-      throw OptionsError("the relaxation rounds must be >= 0");
-    result.summary = MinimizeRelaxingOnCollapse(
-        checked.mesh, energy, options.energy, fixed, solver, options.rules,
-        options.relax_rounds, &x);
-  } else {
-    // The area and volume are global: the whole mesh is solved.
-    const ConstraintProjector projector(checked.mesh.triangles, fixed, targets);
-    result.summary =
-        Minimize(energy, fixed, solver, options.rules, &x, &projector);
-  }
+  result.summary =
+      MinimizeSurface(checked.mesh, checked.topology, energy, options.energy,
+                      fixed, solver, options.rules, how, &x);
   result.V = x.transpose();
   return result;
 }

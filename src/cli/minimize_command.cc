@@ -16,8 +16,7 @@
 #include "willmore/cone_point_continuation.h"
 #include "willmore/minimizer.h"
 #include "willmore/restoration.h"
-#include "willmore/solve_region.h"
-#include "willmore/tangential_relaxation.h"
+#include "willmore/surface_minimization.h"
 #include "willmore/topology.h"
 #include "willmore/vertex_constraints.h"
 #include "willmore/vertex_selection.h"
@@ -130,28 +129,19 @@ int RunMinimization(const std::string& command_name,
         "dense); use auto, semi-implicit, gradient-lbfgs, "
         "gradient-ncg, preconditioned-lbfgs, preconditioned-ncg or newton");
   }
-  if (automatic && FLAGS_kink_radius > 0) {
-    solver.solver = SolverKind::kNewton;
-    LOG(INFO) << "--solver=auto chose newton for --kink_radius";
-  } else if (automatic && !(command_name == "restore" && FLAGS_along_normals)) {
-    solver.solver = targets.empty()
-                        ? AutomaticSolver(energy, fixed, input.positions)
-                        : SolverKind::kPreconditionedLbfgs;
+  SurfaceMinimization how;
+  how.targets = targets;
+  how.kink_radius = FLAGS_kink_radius;
+  how.relax_rounds = FLAGS_relax_rounds;
+  const bool along_normals = command_name == "restore" && FLAGS_along_normals;
+  if (automatic && !along_normals) {
+    solver.solver = AutomaticSolverFor(how, energy, fixed, input.positions);
     LOG(INFO) << "--solver=auto chose " << SolverName(solver.solver);
   }
   InstallInterruptHandlers();
   TriangleMesh result = input;
   SolveSummary summary;
-  if (!targets.empty()) {
-    // The volume and area are global: the whole mesh is solved.
-    const ConstraintProjector projector(input.triangles, fixed, targets);
-    summary = FLAGS_kink_radius > 0
-                  ? MinimizeThroughConePoints(
-                        topology, energy_options, FLAGS_kink_radius, fixed,
-                        solver, rules, &result.positions, &projector)
-                  : Minimize(energy, fixed, solver, rules, &result.positions,
-                             &projector);
-  } else if (command_name == "restore" && FLAGS_along_normals) {
+  if (along_normals) {
     RestorationOptions restoration;
     restoration.rounds = FLAGS_restore_rounds;
     restoration.scale = FLAGS_restore_scale;
@@ -160,16 +150,9 @@ int RunMinimization(const std::string& command_name,
       restoration.max_iterations = FLAGS_max_iterations;
     summary = RestoreAlongNormals(input, energy, energy_options, fixed,
                                   restoration, rules, &result.positions);
-  } else if (FLAGS_kink_radius > 0) {
-    summary =
-        MinimizeThroughConePoints(topology, energy_options, FLAGS_kink_radius,
-                                  fixed, solver, rules, &result.positions);
   } else {
-    // On the region the free vertices touch, when that is exact and
-    // smaller (solve_region.h): a restoration costs what its region costs.
-    summary = MinimizeRelaxingOnCollapse(input, energy, energy_options, fixed,
-                                         solver, rules, FLAGS_relax_rounds,
-                                         &result.positions);
+    summary = MinimizeSurface(input, topology, energy, energy_options, fixed,
+                              solver, rules, how, &result.positions);
   }
   WriteResults(*FindCommand(command_name), input, topology, energy, result,
                summary);
