@@ -320,6 +320,103 @@ void ReportConstraints(const WillmoreEnergy& energy,
 
 }  // namespace
 
+bool ProgressTurnedLinear(const std::vector<IterationRecord>& trace) {
+  double decreases[2] = {0, 0};
+  int found = 0;
+  double later_W = 0;
+  bool have_later = false;
+  for (auto r = trace.rbegin(); r != trace.rend() && found < 2; ++r) {
+    if (!r->accepted) continue;
+    if (have_later) decreases[found++] = r->W - later_W;
+    later_W = r->W;
+    have_later = true;
+  }
+  // decreases[0] is the last, decreases[1] the one before.
+  return found == 2 && decreases[1] > 0 && decreases[0] > 0.25 * decreases[1];
+}
+
+namespace {
+
+// Below this beta a diamond is near its cone point, where newton (like
+// every gradient-driven solver) stalls and the chord residual does not.
+constexpr double kHandOverMinBeta = 1e-3;
+// Newton's rejected steps in a row that hand the solve back to the trust
+// region (ico4's Newton stage rejects at most two in a row).
+constexpr int kRejectionsToHandBack = 4;
+
+// Minimize with lm or dogleg on the chord residual, handing over to newton
+// (SolverOptions::newton_hand_over).  Measured on ico4 (2562 vertices,
+// docs/solvers.md): lm alone reaches W 15.4 in 8 iterations (3 s), newton
+// from where lm's progress turned linear reaches 1e-12 in about as many.
+SolveSummary MinimizeHandingOverToNewton(const WillmoreEnergy& energy,
+                                         const std::vector<char>& fixed,
+                                         const SolverOptions& options,
+                                         const StoppingRules& rules,
+                                         Eigen::Matrix3Xd* positions) {
+  SolverOptions trust_region = options;
+  trust_region.newton_hand_over = false;
+  const std::string trust_region_name = SolverName(options.solver) + " (chord)";
+  StoppingRules first = rules;
+  first.hand_over = [&energy](const std::vector<IterationRecord>& trace,
+                              const Eigen::Matrix3Xd& x) {
+    return ProgressTurnedLinear(trace) &&
+           energy.Statistics(x).min_beta > kHandOverMinBeta;
+  };
+  SolveSummary total = Minimize(energy, fixed, trust_region, first, positions);
+  total.stages.push_back({trust_region_name, 0});
+  if (total.termination != Termination::kHandOver) return total;
+  const int handed_over_at = total.trace.back().iteration;
+  // Each later stage starts from the last one's result, its first record
+  // being that state again, and has the iterations left.
+  auto next_rules = [&] {
+    StoppingRules next = NextStageRules(rules, total);
+    next.max_iterations =
+        std::max(1, rules.max_iterations - total.trace.back().iteration);
+    return next;
+  };
+  SolverOptions newton = options;
+  newton.solver = SolverKind::kNewton;
+  total.stages.push_back({"newton", handed_over_at + 1});
+  // Newton near a kink rejects step after step while its trust region
+  // shrinks (the spot's horn: 180 iterations before it called the stall):
+  // kRejectionsToHandBack rejected steps in a row hand back at once.
+  StoppingRules polish_rules = next_rules();
+  polish_rules.hand_over = [](const std::vector<IterationRecord>& trace,
+                              const Eigen::Matrix3Xd&) {
+    if (trace.size() < static_cast<size_t>(kRejectionsToHandBack)) return false;
+    return std::all_of(trace.end() - kRejectionsToHandBack, trace.end(),
+                       [](const IterationRecord& r) { return !r.accepted; });
+  };
+  const SolveSummary polish =
+      Minimize(energy, fixed, newton, polish_rules, positions);
+  AppendStage(polish, &total);
+  std::string message = trust_region_name + " for " +
+                        std::to_string(handed_over_at) +
+                        " iterations, then newton (the trust region's "
+                        "progress had turned linear)";
+  if (polish.termination == Termination::kStalled ||
+      polish.termination == Termination::kFailure ||
+      polish.termination == Termination::kHandOver) {
+    // On a cone point: the trust region goes past it.
+    total.stages.push_back(
+        {trust_region_name, total.trace.back().iteration + 1});
+    const SolveSummary rest =
+        Minimize(energy, fixed, trust_region, next_rules(), positions);
+    AppendStage(rest, &total);
+    message += ", then " + trust_region_name + " again (newton " +
+               (polish.termination == Termination::kHandOver
+                    ? std::to_string(kRejectionsToHandBack) +
+                          " rejected steps in a row"
+                    : "stalled: " + polish.message) +
+               ")";
+  }
+  total.message = message + "; " + total.message;
+  total.final_W = energy.Evaluate(*positions);
+  return total;
+}
+
+}  // namespace
+
 SolveSummary Minimize(const WillmoreEnergy& energy,
                       const std::vector<char>& fixed,
                       const SolverOptions& options, const StoppingRules& rules,
@@ -327,6 +424,17 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
                       const ConstraintProjector* constraints) {
   SolveSummary summary;
   if (constraints && constraints->targets().empty()) constraints = nullptr;
+  // Only on closed meshes with nothing held: restorations and free
+  // boundaries come to cone points, which newton cannot pass (the spot's
+  // horn: newton crawled for 180 iterations before it stalled, and the
+  // 200 iterations ended at W 560.47 against the trust region's 559.24).
+  if (IsTrustRegionSolver(options.solver) && options.newton_hand_over &&
+      options.residual == ResidualForm::kChord && !constraints &&
+      energy.boundary() == BoundaryMode::kNone &&
+      std::count(fixed.begin(), fixed.end(), 1) == 0) {
+    return MinimizeHandingOverToNewton(energy, fixed, options, rules,
+                                       positions);
+  }
   if (constraints) {
     if (!SolverTakesConstraints(options.solver)) {
       throw OptionsError(

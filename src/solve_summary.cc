@@ -23,6 +23,8 @@ std::string ToString(Termination termination) {
       return "TIME_LIMIT";
     case Termination::kEdgeCollapse:
       return "EDGE_COLLAPSE";
+    case Termination::kHandOver:
+      return "HAND_OVER";
     case Termination::kStalled:
       return "STALLED";
     case Termination::kInterrupted:
@@ -151,6 +153,11 @@ bool ProgressTracker::Record(int iteration, const Eigen::Matrix3Xd& positions,
     summary_->message = "W reached the target";
     return false;
   }
+  if (rules_.hand_over && rules_.hand_over(summary_->trace, positions)) {
+    summary_->termination = Termination::kHandOver;
+    summary_->message = "handed over to the next stage";
+    return false;
+  }
   if (rules_.interrupt != nullptr && rules_.interrupt->load()) {
     summary_->termination = Termination::kInterrupted;
     summary_->message = "stopped by a signal";
@@ -183,6 +190,10 @@ void AppendStage(const SolveSummary& stage, SolveSummary* total) {
     record.iteration += offset;
     record.wall_time += elapsed;
     total->trace.push_back(record);
+  }
+  for (SolveStage inner : stage.stages) {
+    inner.first_iteration += offset;
+    total->stages.push_back(inner);
   }
   total->termination = stage.termination;
   total->message = stage.message;

@@ -556,6 +556,39 @@ TEST_F(CliTest, OutputEqualToInputNeedsOverwrite) {
   EXPECT_EQ(allowed.status, 0) << allowed.err;
 }
 
+// lm on its defaults hands over to newton and says so in the report;
+// --nonewton_hand_over keeps the trust region alone, which is still far
+// from the sphere in the same iterations.
+TEST_F(CliTest, MinimizeReportsTheHandOverToNewton) {
+  WriteMesh(folder_ + "/ico3.obj", SubdividedIcosahedron(3));
+  const std::string common = "minimize --input=" + folder_ +
+                             "/ico3.obj --solver=lm --max_iterations=40 ";
+  const Result r = RunWillmore(
+      common + "--output=" + folder_ + "/a.obj --report=" + folder_ + "/a.json",
+      folder_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_LT(JsonNumber(r.out, "W"), 1e-7);
+  std::ifstream report(folder_ + "/a.json");
+  std::stringstream text;
+  text << report.rdbuf();
+  EXPECT_NE(text.str().find("\"stages\""), std::string::npos);
+  EXPECT_NE(text.str().find("\"solver\": \"lm (chord)\""), std::string::npos)
+      << text.str().substr(0, 2000);
+  EXPECT_NE(text.str().find("\"solver\": \"newton\""), std::string::npos);
+  const Result alone = RunWillmore(
+      "minimize --input=" + folder_ +
+          "/ico3.obj --solver=lm --max_iterations=8 --nonewton_hand_over "
+          "--output=" +
+          folder_ + "/b.obj --report=" + folder_ + "/b.json",
+      folder_);
+  ASSERT_EQ(alone.status, 0) << alone.err;
+  EXPECT_GT(JsonNumber(alone.out, "W"), 1.0);
+  std::ifstream alone_report(folder_ + "/b.json");
+  std::stringstream alone_text;
+  alone_text << alone_report.rdbuf();
+  EXPECT_EQ(alone_text.str().find("\"stages\""), std::string::npos);
+}
+
 TEST_F(CliTest, MinimizeWritesMeshReportAndTrace) {
   TriangleMesh noisy = Icosphere(2);
   PerturbVertices(0.03, 1, &noisy);

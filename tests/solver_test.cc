@@ -42,11 +42,14 @@ double AspectRatio(const Eigen::Matrix3Xd& x) {
   return (hi + lo) / (hi - lo);
 }
 
+// Up to W's roundoff: near W = 0 newton accepts steps that lower |grad W|
+// while W, a sum of 2 beta over every edge less 2 pi |V|, moves within the
+// roundoff of that sum (1e-13 on these meshes).
 void ExpectNeverRises(const SolveSummary& summary, const std::string& what) {
   double previous = summary.trace.front().W;
   for (const IterationRecord& r : summary.trace) {
     if (!r.accepted) continue;
-    EXPECT_LE(r.W, previous + 1e-9 * std::abs(previous))
+    EXPECT_LE(r.W, previous + 1e-9 * std::abs(previous) + 1e-12)
         << what << " at iteration " << r.iteration;
     previous = r.W;
   }
@@ -87,6 +90,90 @@ TEST(SolverTest, Ico4ReachesTheTargetWithACeresSolver) {
       Minimize(energy, fixed, options, rules, &mesh.positions);
   EXPECT_EQ(summary.termination, Termination::kTargetReached);
   EXPECT_LT(energy.Evaluate(mesh.positions), 1e-7);
+}
+
+// lm and dogleg with nothing but the solver named: the chord residual
+// alone converges linearly (the second half of the check), so they hand
+// over to newton, whose quadratic tail reaches W < 1e-7 (an inscribed
+// convex polyhedron with a Delaunay triangulation has W = 0, Bobenko and
+// Schroeder), and the summary names both stages.
+TEST(SolverTest, TrustRegionsOnTheirDefaultsReachTheRoundSphere) {
+  const TriangleMesh start = SubdividedIcosahedron(3);
+  const WillmoreEnergy energy(BuildTopology(start), EnergyOptions());
+  const std::vector<char> fixed(start.num_vertices(), 0);
+  for (SolverKind kind :
+       {SolverKind::kLevenbergMarquardt, SolverKind::kDogleg}) {
+    const std::string name = SolverName(kind);
+    SolverOptions options;
+    options.solver = kind;
+    StoppingRules rules;
+    rules.max_iterations = 40;
+    Eigen::Matrix3Xd x = start.positions;
+    const SolveSummary summary = Minimize(energy, fixed, options, rules, &x);
+    EXPECT_LT(energy.Evaluate(x), 1e-7) << name;
+    EXPECT_EQ(summary.final_W, energy.Evaluate(x)) << name;
+    EXPECT_EQ(summary.termination, Termination::kConvergence) << name;
+    ASSERT_EQ(summary.stages.size(), 2u) << name;
+    EXPECT_EQ(summary.stages[0].solver, name + " (chord)");
+    EXPECT_EQ(summary.stages[0].first_iteration, 0);
+    EXPECT_EQ(summary.stages[1].solver, "newton");
+    EXPECT_GE(summary.stages[1].first_iteration, 3) << name;
+    EXPECT_NE(summary.message.find("then newton"), std::string::npos)
+        << summary.message;
+    ExpectNeverRises(summary, name);
+
+    options.newton_hand_over = false;
+    Eigen::Matrix3Xd alone = start.positions;
+    const SolveSummary trust_region_only =
+        Minimize(energy, fixed, options, rules, &alone);
+    EXPECT_TRUE(trust_region_only.stages.empty()) << name;
+    EXPECT_GT(energy.Evaluate(alone), 1e-4) << name;
+  }
+}
+
+// With vertices held the trust region runs alone: restorations come to
+// cone points, which it passes and newton does not.
+TEST(SolverTest, TrustRegionsKeepTheChordResidualWhereVerticesAreHeld) {
+  TriangleMesh mesh = SubdividedIcosahedron(2);
+  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
+  std::vector<char> fixed(mesh.num_vertices(), 0);
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+    fixed[v] = mesh.positions(2, v) < 0;
+  SolverOptions options;
+  options.solver = SolverKind::kDogleg;
+  StoppingRules rules;
+  rules.max_iterations = 20;
+  const SolveSummary summary =
+      Minimize(energy, fixed, options, rules, &mesh.positions);
+  EXPECT_TRUE(summary.stages.empty());
+  EXPECT_LT(summary.final_W, summary.initial_W);
+}
+
+TEST(SolverTest, ProgressTurnsLinearWhenDecreasesStopShrinkingFast) {
+  auto trace = [](std::vector<std::pair<double, bool>> records) {
+    std::vector<IterationRecord> out;
+    for (const auto& [W, accepted] : records) {
+      IterationRecord r;
+      r.iteration = static_cast<int>(out.size());
+      r.W = W;
+      r.accepted = accepted;
+      out.push_back(r);
+    }
+    return out;
+  };
+  // lm's first steps on ico4: decreases 86.4 then 38.7.
+  EXPECT_TRUE(ProgressTurnedLinear(
+      trace({{188.5, true}, {102.1, true}, {63.4, true}})));
+  // Quadratic: each decrease a small fraction of the one before.
+  EXPECT_FALSE(
+      ProgressTurnedLinear(trace({{10, true}, {1, true}, {0.99, true}})));
+  // Rejected steps (W unchanged) are skipped, not counted as no progress.
+  EXPECT_TRUE(ProgressTurnedLinear(
+      trace({{188.5, true}, {102.1, true}, {102.1, false}, {63.4, true}})));
+  // Two records are one decrease: too few to tell.
+  EXPECT_FALSE(ProgressTurnedLinear(trace({{188.5, true}, {102.1, true}})));
+  // No decrease: nothing to hand over on.
+  EXPECT_FALSE(ProgressTurnedLinear(trace({{5, true}, {5, true}, {5, true}})));
 }
 
 // The nonzeros of the Cholesky factor of `pattern` (symmetric, any values)

@@ -9,6 +9,10 @@
 //   the paper's semi-implicit scheme, flowing to a steady state with an
 //     adaptive dt (flow.h).
 //
+// lm and dogleg on the chord residual hand over to newton where their
+// progress turns linear (SolverOptions::newton_hand_over; the summary's
+// stages say where).
+//
 // Constrained vertices are held constant.  W in the summary is recomputed
 // from the positions, and the best iterate is kept whatever the solver's
 // ending.
@@ -51,6 +55,12 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
                       const SolverOptions& options, const StoppingRules& rules,
                       Eigen::Matrix3Xd* positions,
                       const ConstraintProjector* constraints = nullptr);
+
+// True when the accepted records of `trace` show linear convergence: the
+// last two decreases of W, the later more than a quarter of the earlier
+// (superlinear convergence drives that ratio to zero).  lm on ico4 lowers
+// W by 86.4, then 38.7: the hand-over comes after the second iteration.
+bool ProgressTurnedLinear(const std::vector<IterationRecord>& trace);
 
 // Whether Minimize holds area and volume constraints with `kind`.
 bool SolverTakesConstraints(SolverKind kind);

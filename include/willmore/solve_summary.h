@@ -43,13 +43,26 @@ enum class Termination {
   kEdgeCollapse,   // EDGE_COLLAPSE: the collapse guard (the best iterate)
   kStalled,        // STALLED: at rest on singular diamonds (minimizer.h)
   kInterrupted,    // INTERRUPTED: a signal or the caller's flag
+  // HAND_OVER: StoppingRules::hand_over ended a stage of a staged solve for
+  // the next one to go on; never the ending of a whole solve.
+  kHandOver,
 };
 
 std::string ToString(Termination termination);
 std::ostream& operator<<(std::ostream& out, Termination termination);
 
+// One stage of a staged solve: the solver that ran it and the first record
+// of the trace it wrote (its start state).
+struct SolveStage {
+  std::string solver;
+  int first_iteration = 0;
+};
+
 struct SolveSummary {
   std::vector<IterationRecord> trace;
+  // The solvers in turn, for a staged solve that changes solver on the way
+  // (lm and dogleg handing over to newton, minimizer.h); empty otherwise.
+  std::vector<SolveStage> stages;
   Termination termination = Termination::kNone;
   std::string message;
   double initial_W = 0;
@@ -67,9 +80,9 @@ struct SolveSummary {
 
 // Appends a later stage of a staged solve (continuations, relaxation
 // rounds) to `total`: its records numbered on after total's last and timed
-// from total's elapsed time, its counts and times added, and its
-// termination, message and constraint report taken.  initial_W and final_W
-// are left to the caller.
+// from total's elapsed time, its stages numbered on likewise, its counts and
+// times added, and its termination, message and constraint report taken.
+// initial_W and final_W are left to the caller.
 void AppendStage(const SolveSummary& stage, SolveSummary* total);
 
 // What StoppingRules::on_progress hears after each record.
@@ -108,6 +121,12 @@ struct StoppingRules {
   // how often and where (the command line shows a line in place on a
   // terminal and a line a second in a log).
   std::function<void(const ProgressUpdate&)> on_progress;
+  // Called after every record with the trace so far and the iterate; true
+  // ends the solve there with HAND_OVER (empty: never), so that a staged
+  // solve's next stage goes on from it.
+  std::function<bool(const std::vector<IterationRecord>& trace,
+                     const Eigen::Matrix3Xd& positions)>
+      hand_over;
 };
 
 // The rules for the next stage of a staged solve after `total`: the time

@@ -46,6 +46,15 @@ enum class SparseBackend { kSuiteSparse, kEigen };
 struct SolverOptions {
   SolverKind solver = SolverKind::kSemiImplicit;
   ResidualForm residual = ResidualForm::kChord;
+  // lm and dogleg on the chord residual (minimizer.h's Minimize), on a
+  // closed mesh with nothing held: hand over to newton on the exact Hessian
+  // where the chord residual's progress turns linear, and back to the trust
+  // region if newton stalls on a cone point.  The chord residual is robust
+  // far from a solution and goes past kinks, but converges linearly: on
+  // ico4, 200 lm iterations left W at 2.4e-3.  Restorations and free
+  // boundaries, where the trust region's passing of kinks is what wins,
+  // keep it throughout.  false: the trust region alone.
+  bool newton_hand_over = true;
   TrustRegionLinearSolver linear_solver =
       TrustRegionLinearSolver::kSparseNormalCholesky;
   SparseBackend sparse_backend = SparseBackend::kSuiteSparse;

@@ -34,6 +34,12 @@ WILLMORE_FLAG(string, residual, "chord", kSolvingCommands,
               "angle loss, smooth at beta = 0), 'scalar' (sqrt(2 beta)), or "
               "'gradient' (grad W with Jacobian K: Gauss-Newton on the "
               "gradient equations, for lm and dogleg in minimize).");
+WILLMORE_FLAG(bool, newton_hand_over, true, kSolvingCommands | kCompareCommand,
+              "lm and dogleg on the chord residual (minimize, restore, "
+              "fill, compare): hand over to newton where the trust "
+              "region's progress turns linear, and back if newton stalls "
+              "on a cone point; the report's stages say where.  false: "
+              "the trust region alone.");
 WILLMORE_FLAG(string, linear_solver, "cholesky",
               kSolvingCommands | kCompareCommand,
               "Trust-region linear solver: 'cholesky' (SPARSE_NORMAL_CHOLESKY) "
@@ -163,6 +169,7 @@ SolverOptions SolverOptionsFromFlags(const std::string& default_solver) {
   }
   if (FLAGS_num_threads < 0) throw UsageError("--num_threads must be >= 0");
   options.num_threads = FLAGS_num_threads;
+  options.newton_hand_over = FLAGS_newton_hand_over;
   return options;
 }
 
@@ -350,6 +357,17 @@ void WriteResults(const Command& command, const TriangleMesh& input,
     json.Key("residual_evaluations").Integer(summary.residual_evaluations);
     json.Key("jacobian_evaluations").Integer(summary.jacobian_evaluations);
     if (summary.constraints) WriteConstraintReport(*summary.constraints, &json);
+    if (!summary.stages.empty()) {
+      // The solvers in turn: where lm or dogleg handed over to newton.
+      json.Key("stages").BeginArray();
+      for (const SolveStage& stage : summary.stages) {
+        json.BeginObject();
+        json.Key("solver").String(stage.solver);
+        json.Key("first_iteration").Integer(stage.first_iteration);
+        json.EndObject();
+      }
+      json.EndArray();
+    }
     json.Key("timings").BeginObject();
     json.Key("evaluation").Number(summary.evaluation_time);
     json.Key("linear_solve").Number(summary.linear_solver_time);

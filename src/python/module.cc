@@ -95,6 +95,16 @@ py::dict SummaryDict(const SolveSummary& summary) {
   report["final_W"] = summary.final_W;
   report["iterations"] = static_cast<int>(summary.trace.size()) - 1;
   report["total_time"] = summary.total_time;
+  if (!summary.stages.empty()) {
+    py::list stages;
+    for (const SolveStage& stage : summary.stages) {
+      py::dict entry;
+      entry["solver"] = stage.solver;
+      entry["first_iteration"] = stage.first_iteration;
+      stages.append(entry);
+    }
+    report["stages"] = stages;
+  }
   if (summary.constraints) {
     const ConstraintReport& c = *summary.constraints;
     py::dict constraints;
@@ -215,9 +225,10 @@ PYBIND11_MODULE(willmore, m) {
          const std::string& boundary, int num_threads, bool keep_area,
          bool keep_volume, std::optional<double> area,
          std::optional<double> volume, std::optional<double> reduced_volume,
-         double kink_radius, int relax_rounds) {
+         double kink_radius, int relax_rounds, bool newton_hand_over) {
         MinimizeOptions options;
         options.relax_rounds = relax_rounds;
+        options.solver.newton_hand_over = newton_hand_over;
         options.constraints = {keep_area, keep_volume, area, volume,
                                reduced_volume};
         options.kink_radius = kink_radius;
@@ -242,6 +253,7 @@ PYBIND11_MODULE(willmore, m) {
       py::arg("keep_volume") = false, py::arg("area") = py::none(),
       py::arg("volume") = py::none(), py::arg("reduced_volume") = py::none(),
       py::arg("kink_radius") = 0.0, py::arg("relax_rounds") = 3,
+      py::arg("newton_hand_over") = true,
       "A Willmore surface: W minimised over the free vertices (a boolean "
       "array; default: the boundary convention), optionally at fixed area "
       "and volume (keep_area, keep_volume, area, volume, reduced_volume; "
@@ -249,7 +261,9 @@ PYBIND11_MODULE(willmore, m) {
       "tension), and through cone points from kink_radius > 0 (radians; "
       "auto is then newton); where the collapse guard stops it, the mesh "
       "is relaxed tangentially and the solve goes on, at most relax_rounds "
-      "times.  Returns (V, report).");
+      "times.  lm and dogleg hand over to newton where their progress "
+      "turns linear on a closed mesh with nothing held (newton_hand_over; "
+      "the report's 'stages' say where).  Returns (V, report).");
   m.def(
       "flow",
       [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,

@@ -108,6 +108,19 @@ def test_newton_reaches_a_critical_point_to_machine_precision():
     assert np.linalg.norm(willmore.gradient(V2, F)) < 1e-10 * g0
 
 
+def test_lm_hands_over_to_newton_and_reaches_the_round_sphere():
+    V, F = willmore.read_mesh(os.path.join(DATA, "ico4.obj"))
+    V2, report = willmore.minimize(V, F, solver="lm", max_iterations=40)
+    assert willmore.energy(V2, F)["W"] < 1e-7
+    assert [s["solver"] for s in report["stages"]] == ["lm (chord)", "newton"]
+    assert report["stages"][1]["first_iteration"] > 0
+    # The trust region alone, in the same iterations, is still far off.
+    V3, alone = willmore.minimize(V, F, solver="lm", max_iterations=8,
+                                  newton_hand_over=False)
+    assert "stages" not in alone
+    assert willmore.energy(V3, F)["W"] > 1.0
+
+
 def test_fill_read_and_write_round_trip(tmp_path):
     V, F = willmore.read_mesh(os.path.join(DATA, "sphere-hole.off"))
     assert willmore.energy(V, F)["boundary_loops"] == 1
