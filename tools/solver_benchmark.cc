@@ -56,6 +56,9 @@ DEFINE_string(sparse, "suitesparse", "suitesparse or eigen (trust region)");
 DEFINE_string(ncg, "fletcher-reeves",
               "fletcher-reeves, polak-ribiere or hestenes-stiefel");
 DEFINE_string(linear_solver, "cholesky", "cholesky or cgnr (trust region)");
+DEFINE_bool(newton_hand_over, true,
+            "lm and dogleg on the chord residual hand over to newton "
+            "(SolverOptions::newton_hand_over)");
 DEFINE_double(preconditioner_shift, 1e-4,
               "mu of the bi-Laplace preconditioner (preconditioned-*)");
 
@@ -95,6 +98,7 @@ void RunCase(const std::string& name, const TriangleMesh& mesh, double target_W,
       continue;
     }
     options.num_threads = FLAGS_num_threads;
+    options.newton_hand_over = FLAGS_newton_hand_over;
     options.preconditioner_shift = FLAGS_preconditioner_shift;
     ParseSemiImplicitLinearSolver(FLAGS_semi_implicit_solver,
                                   &options.semi_implicit_solver);
