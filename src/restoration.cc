@@ -5,7 +5,9 @@
 
 #include "willmore/classical_smoothing.h"
 #include "willmore/denoise.h"
+#include "willmore/errors.h"
 #include "willmore/solve_region.h"
+#include "willmore/vertex_constraints.h"
 
 namespace willmore {
 
@@ -32,6 +34,17 @@ SolveSummary RestoreAlongNormals(const TriangleMesh& mesh,
                                  const RestorationOptions& options,
                                  const StoppingRules& rules,
                                  Eigen::Matrix3Xd* positions) {
+  if (options.bilaplacian_start) {
+    const int unheld =
+        FreeVerticesWithoutHeldSurroundings(mesh.triangles, fixed);
+    if (unheld > 0) {
+      throw OptionsError(
+          "the selection frees " + std::to_string(unheld) +
+          " vertices with no held vertex around their part of the mesh; a "
+          "restoration rebuilds a region from the surface around it (for a "
+          "whole closed part, minimize or denoise)");
+    }
+  }
   const double start_W = energy.Evaluate(*positions);
   SolveSummary summary = SolveOverFreeRegion(
       mesh, energy, energy_options, fixed, rules,

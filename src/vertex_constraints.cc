@@ -44,4 +44,35 @@ std::vector<char> FixedVerticesFor(const MeshTopology& topology,
   return FixedBoundaryVertices(topology, rings, free);
 }
 
+int FreeVerticesWithoutHeldSurroundings(const Eigen::Matrix3Xi& triangles,
+                                        const std::vector<char>& fixed) {
+  const int n = static_cast<int>(fixed.size());
+  const std::vector<std::vector<int>> neighbours =
+      VertexNeighbours(triangles, n);
+  // Spread from the free vertices next to a held one through free ones.
+  std::vector<char> reached(n, 0);
+  std::vector<int> queue;
+  for (int v = 0; v < n; ++v) {
+    if (fixed[v]) continue;
+    for (int w : neighbours[v]) {
+      if (fixed[w]) {
+        reached[v] = 1;
+        queue.push_back(v);
+        break;
+      }
+    }
+  }
+  for (size_t next = 0; next < queue.size(); ++next) {
+    for (int w : neighbours[queue[next]]) {
+      if (!fixed[w] && !reached[w]) {
+        reached[w] = 1;
+        queue.push_back(w);
+      }
+    }
+  }
+  int unreached = 0;
+  for (int v = 0; v < n; ++v) unreached += !fixed[v] && !reached[v];
+  return unreached;
+}
+
 }  // namespace willmore

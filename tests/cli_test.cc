@@ -251,6 +251,15 @@ INSTANTIATE_TEST_SUITE_P(
             "FlowSnapshotsWithoutFolder",
             "flow --input=$D/ico.obj --output=$D/out.ply --snapshot_every=2",
             "--snapshot_dir"},
+        BadCall{"RestoreOfAWholeClosedMesh",
+                "restore --input=$D/ico.obj --output=$D/out.ply "
+                "--free_sphere=0,0,0,10",
+                "ico.obj: the selection frees 12 vertices with no held "
+                "vertex"},
+        BadCall{"NewtonHandOverTakesABool",
+                "minimize --input=$D/ico.obj --output=$D/out.ply "
+                "--newton_hand_over=maybe",
+                "newton_hand_over"},
         BadCall{"RestoreWithoutSelection",
                 "restore --input=$D/ico.obj --output=$D/out.ply",
                 "exactly one of --free_vertices"},

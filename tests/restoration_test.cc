@@ -10,6 +10,7 @@
 
 #include "test_util.h"
 #include "willmore/classical_smoothing.h"
+#include "willmore/errors.h"
 #include "willmore/flow.h"
 #include "willmore/mean_curvature_flow.h"
 #include "willmore/mesh_distance.h"
@@ -18,6 +19,7 @@
 #include "willmore/minimizer.h"
 #include "willmore/shapes.h"
 #include "willmore/topology.h"
+#include "willmore/vertex_constraints.h"
 #include "willmore/vertex_selection.h"
 
 namespace willmore {
@@ -254,6 +256,40 @@ double SmallestFreeAngle(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xi& t,
 // the sphere (the round sphere is a Willmore surface): every free vertex
 // ends within 2% of an edge of it, the triangles stay sound, and the
 // solve converges over the cap's region alone.
+// A part of the free region with no held vertex around it: counted, and
+// refused by the restoration, whose fair would put it at the origin.
+TEST(RestoreAlongNormalsTest, RegionsWithoutHeldSurroundingsAreRefused) {
+  const TriangleMesh sphere = Icosphere(2);
+  const int n = sphere.num_vertices();
+  std::vector<char> fixed(n, 0);
+  EXPECT_EQ(FreeVerticesWithoutHeldSurroundings(sphere.triangles, fixed), n);
+  fixed[0] = 1;
+  EXPECT_EQ(FreeVerticesWithoutHeldSurroundings(sphere.triangles, fixed), 0);
+  // A held band |z| < 0.3 splits the free vertices into two caps, each
+  // next to it.
+  std::fill(fixed.begin(), fixed.end(), 0);
+  for (int v = 0; v < n; ++v) fixed[v] = std::abs(sphere.positions(2, v)) < 0.3;
+  EXPECT_EQ(FreeVerticesWithoutHeldSurroundings(sphere.triangles, fixed), 0);
+  // Two meshes side by side, the second with nothing held.
+  TriangleMesh both = sphere;
+  both.positions.conservativeResize(3, 2 * n);
+  both.positions.rightCols(n) =
+      sphere.positions.colwise() + Eigen::Vector3d(5, 0, 0);
+  both.triangles.conservativeResize(3, 2 * sphere.num_triangles());
+  both.triangles.rightCols(sphere.num_triangles()) =
+      sphere.triangles.array() + n;
+  std::vector<char> first_held(2 * n, 0);
+  first_held[0] = 1;
+  EXPECT_EQ(FreeVerticesWithoutHeldSurroundings(both.triangles, first_held), n);
+  const MeshTopology topology = BuildTopology(both);
+  const WillmoreEnergy energy(topology, EnergyOptions());
+  Eigen::Matrix3Xd x = both.positions;
+  EXPECT_THROW(RestoreAlongNormals(both, energy, EnergyOptions(), first_held,
+                                   RestorationOptions(), StoppingRules(), &x),
+               OptionsError);
+  EXPECT_EQ(x, both.positions);
+}
+
 TEST(RestoreAlongNormalsTest, SphereCapComesBackToTheSphere) {
   TriangleMesh sphere = Icosphere(4);
   const double h =

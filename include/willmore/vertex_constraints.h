@@ -7,6 +7,7 @@
 #ifndef WILLMORE_VERTEX_CONSTRAINTS_H_
 #define WILLMORE_VERTEX_CONSTRAINTS_H_
 
+#include <Eigen/Core>
 #include <vector>
 
 #include "willmore/topology.h"
@@ -24,6 +25,14 @@ std::vector<char> FixedBoundaryVertices(
 // around every fixed loop, nothing for free loops and closed meshes.
 std::vector<char> FixedVerticesFor(const MeshTopology& topology,
                                    const EnergyOptions& options, int rings);
+
+// The free vertices (fixed[v] == 0) whose part of the free region (free
+// vertices joined by edges) has no held vertex next to it.  A restoration
+// rebuilds the region from the surface around it: the bi-Laplacian fair of
+// such a part is singular (any affine map of it solves L L x = 0), and
+// solving it puts every vertex at the origin.
+int FreeVerticesWithoutHeldSurroundings(const Eigen::Matrix3Xi& triangles,
+                                        const std::vector<char>& fixed);
 
 }  // namespace willmore
 

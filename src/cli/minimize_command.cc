@@ -114,6 +114,18 @@ int RunMinimization(const std::string& command_name,
   if (std::count(fixed.begin(), fixed.end(), 0) == 0) {
     throw UsageError(FLAGS_input + ": no vertex is free to move");
   }
+  if (command_name == "restore" && FLAGS_along_normals) {
+    const int unheld =
+        FreeVerticesWithoutHeldSurroundings(input.triangles, fixed);
+    if (unheld > 0) {
+      throw UsageError(
+          FLAGS_input + ": the selection frees " + std::to_string(unheld) +
+          " vertices with no held vertex around their part of the mesh; "
+          "restore rebuilds a region from the surface around it (for a "
+          "whole closed part, use minimize, or denoise with the same "
+          "selection)");
+    }
+  }
   // Area and volume constraints (minimize only): the gradient-problem
   // solvers and the semi-implicit flow hold them; auto picks
   // preconditioned-lbfgs.

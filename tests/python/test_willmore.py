@@ -296,6 +296,10 @@ def test_bad_options_raise_value_error():
         willmore.restore(V, F, np.ones(3, bool))
     with pytest.raises(ValueError, match="no vertex is free"):
         willmore.restore(V, F, np.zeros(V.shape[0], bool))
+    # Every vertex of a closed mesh free: nothing to rebuild the region
+    # from (the fair would put every vertex at the origin).
+    with pytest.raises(ValueError, match="2562 vertices with no held vertex"):
+        willmore.restore(V, F, np.ones(V.shape[0], bool))
     with pytest.raises(ValueError, match="start must be cotan or uniform"):
         willmore.restore(V, F, np.ones(V.shape[0], bool), start="harmonic")
     with pytest.raises(ValueError, match="restoration scale must be > 0"):
