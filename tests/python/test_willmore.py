@@ -114,11 +114,12 @@ def test_lm_hands_over_to_newton_and_reaches_the_round_sphere():
     assert willmore.energy(V2, F)["W"] < 1e-7
     assert [s["solver"] for s in report["stages"]] == ["lm (chord)", "newton"]
     assert report["stages"][1]["first_iteration"] > 0
-    # The trust region alone, in the same iterations, is still far off.
-    V3, alone = willmore.minimize(V, F, solver="lm", max_iterations=8,
+    # The trust region alone is far off after the iterations lm spent on
+    # the chord residual before newton took over (it hands over after 2).
+    V3, alone = willmore.minimize(V, F, solver="lm", max_iterations=3,
                                   newton_hand_over=False)
     assert "stages" not in alone
-    assert willmore.energy(V3, F)["W"] > 1.0
+    assert willmore.energy(V3, F)["W"] > 10.0
 
 
 def test_fill_read_and_write_round_trip(tmp_path):
