@@ -12,6 +12,7 @@
 #include "ceres_driver.h"
 #include "willmore/errors.h"
 #include "willmore/mesh_measures.h"
+#include "willmore/tangential_relaxation.h"
 
 namespace willmore {
 
@@ -82,6 +83,19 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
 
   // Backward Euler: one Problem for the whole flow; the proximal terms read
   // `target` and `dt` through pointers.
+  if (options.relax_iterations < 0)
+    throw OptionsError("the relaxation rounds must be >= 0");
+  if (!(options.relax_below >= 0))
+    throw OptionsError("the relaxation's angle fraction must be >= 0");
+  if (options.relax_triangles != nullptr &&
+      options.relax_triangles->maxCoeff() >= positions->cols())
+    throw OptionsError(
+        "the relaxation's triangles name vertices past the mesh");
+  // The relaxation's yardstick: the input's smallest angle at a free vertex.
+  const double input_angle =
+      options.relax_triangles != nullptr
+          ? SmallestTriangleAngle(*positions, *options.relax_triangles, fixed)
+          : 0;
   Eigen::Matrix3Xd target = *positions;
   std::unique_ptr<WillmoreProblem> problem;
   // The fill-reducing order, computed once for the whole flow.
@@ -193,6 +207,14 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
       *positions = candidate;
       decrease = W - candidate_W;
       W = candidate_W;
+      if (options.relax_triangles != nullptr && options.relax_iterations > 0 &&
+          SmallestTriangleAngle(*positions, *options.relax_triangles, fixed) <
+              options.relax_below * input_angle) {
+        RelaxTangentially(*options.relax_triangles, fixed,
+                          options.relax_iterations, /*step=*/0.5, positions);
+        if (options.constraints) options.constraints->Project(positions);
+        W = energy.Evaluate(*positions);
+      }
       consecutive_rejections = 0;
       ++accepted_steps;
       if (options.adaptive_dt) {

@@ -235,6 +235,10 @@ INSTANTIATE_TEST_SUITE_P(
                 "minimize --input=$D/hexagon.off --output=$D/out.ply "
                 "--fixed_rings=1",
                 "no vertex is free"},
+        BadCall{"FlowNegativeRelaxation",
+                "flow --input=$D/ico.obj --output=$D/out.ply "
+                "--relax_iterations=-1",
+                "--relax_iterations must be >= 0"},
         BadCall{"FlowZeroDt",
                 "flow --input=$D/ico.obj --output=$D/out.ply --dt=0",
                 "--dt must be > 0"},

@@ -252,10 +252,6 @@ double SmallestFreeAngle(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xi& t,
   return SmallestTriangleAngle(x, t, fixed) * 180 / M_PI;
 }
 
-// A cap z > 0.6 of the unit icosphere, pushed out by a bump, is restored to
-// the sphere (the round sphere is a Willmore surface): every free vertex
-// ends within 2% of an edge of it, the triangles stay sound, and the
-// solve converges over the cap's region alone.
 // A part of the free region with no held vertex around it: counted, and
 // refused by the restoration, whose fair would put it at the origin.
 TEST(RestoreAlongNormalsTest, RegionsWithoutHeldSurroundingsAreRefused) {
@@ -290,6 +286,10 @@ TEST(RestoreAlongNormalsTest, RegionsWithoutHeldSurroundingsAreRefused) {
   EXPECT_EQ(x, both.positions);
 }
 
+// A cap z > 0.6 of the unit icosphere, pushed out by a bump, is restored to
+// the sphere (the round sphere is a Willmore surface): every free vertex
+// ends within 2% of an edge of it, the triangles stay sound, and the
+// solve converges over the cap's region alone.
 TEST(RestoreAlongNormalsTest, SphereCapComesBackToTheSphere) {
   TriangleMesh sphere = Icosphere(4);
   const double h =

@@ -559,6 +559,67 @@ TEST(FlowTest, FixedStepsThatWouldRaiseWAreCutBack) {
 }
 
 // Half of that torus between two fixed circular boundaries (G1).
+// The default flow (10 semi-implicit steps at dt 0.01) with and without
+// the tangential relaxation.  The elephant's smallest angle falls from 30
+// to 6.7 degrees without it; with it the triangles stay above half the
+// input's, and W ends lower (measured: 515.1 against 696.7).  On spot the
+// angle never falls below half, and the relaxation never comes in: the
+// same result to the bit.  The held vertices of a pipe between two circles
+// stay where they were.
+TEST(FlowTest, TangentialRelaxationKeepsTrianglesSound) {
+  StoppingRules rules;
+  rules.max_iterations = 10;
+  auto flow_both_ways = [&rules](const TriangleMesh& mesh,
+                                 Eigen::Matrix3Xd* plain,
+                                 Eigen::Matrix3Xd* relaxed) {
+    const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
+    const std::vector<char> fixed(mesh.num_vertices(), 0);
+    for (bool relax : {false, true}) {
+      FlowOptions flow;
+      if (relax) flow.relax_triangles = &mesh.triangles;
+      Eigen::Matrix3Xd* x = relax ? relaxed : plain;
+      *x = mesh.positions;
+      const SolveSummary summary = Flow(energy, fixed, flow, rules, x);
+      EXPECT_EQ(summary.final_W, energy.Evaluate(*x));
+      EXPECT_LT(summary.final_W, 0.7 * summary.initial_W) << relax;
+    }
+  };
+  const TriangleMesh elephant =
+      ReadMesh(std::string(WILLMORE_DATA_DIR) + "/elephant.off");
+  Eigen::Matrix3Xd plain, relaxed;
+  flow_both_ways(elephant, &plain, &relaxed);
+  const WillmoreEnergy energy(BuildTopology(elephant), EnergyOptions());
+  const double input_angle =
+      SmallestTriangleAngle(elephant.positions, elephant.triangles);
+  EXPECT_LT(SmallestTriangleAngle(plain, elephant.triangles),
+            0.5 * input_angle);
+  EXPECT_GT(SmallestTriangleAngle(relaxed, elephant.triangles),
+            0.5 * input_angle);
+  EXPECT_LT(energy.Evaluate(relaxed), energy.Evaluate(plain));
+
+  const TriangleMesh spot =
+      ReadMesh(std::string(WILLMORE_DATA_DIR) + "/spot.obj");
+  flow_both_ways(spot, &plain, &relaxed);
+  EXPECT_EQ(plain, relaxed);
+
+  const TriangleMesh pipe =
+      ReadMesh(std::string(WILLMORE_DATA_DIR) + "/pipe.obj");
+  const MeshTopology topology = BuildTopology(pipe);
+  const WillmoreEnergy pipe_energy(topology, EnergyOptions());
+  const std::vector<char> held = FixedVerticesFor(topology, EnergyOptions(), 1);
+  FlowOptions flow;
+  flow.relax_triangles = &pipe.triangles;
+  flow.relax_below = 2;  // relax every step: the held vertices are tested
+  Eigen::Matrix3Xd x = pipe.positions;
+  Flow(pipe_energy, held, flow, rules, &x);
+  for (int v = 0; v < pipe.num_vertices(); ++v) {
+    if (held[v]) {
+      EXPECT_EQ(x.col(v), pipe.positions.col(v)) << v;
+    }
+  }
+  EXPECT_NE(x, pipe.positions);
+}
+
 TEST(FlowTest, PipeBetweenFixedCircles) {
   const TriangleMesh pipe = SubdivideMidpoint(TorusPipe(1, 0.25, 8, 8, M_PI));
   const MeshTopology topology = BuildTopology(pipe);

@@ -81,6 +81,23 @@ struct FlowOptions {
   // forward Euler and preconditioned steps) and its result is projected
   // back onto them (every integrator), so every iterate meets them.
   const ConstraintProjector* constraints = nullptr;
+  // Once the smallest angle of the triangles at a free vertex has fallen
+  // below relax_below times the input's, each accepted step is followed by
+  // relax_iterations rounds of RelaxTangentially (tangential_relaxation.h,
+  // step 0.5) on the mesh with these triangles, then the projection back
+  // onto the constraints; null or 0 rounds: none.  The triangles must be
+  // consistently oriented (the tangent planes come from their normals).
+  // W sees circles, not lengths, and the flow lowers it by sliding vertices
+  // along the surface until triangles degenerate: `flow`'s defaults (10
+  // semi-implicit steps at dt 0.01) took the elephant's smallest angle from
+  // 30.0 to 6.7 degrees (W 1064.3 -> 696.7); relaxed from where it fell
+  // below 15, it ends at 18.7 degrees and W 515.1, and configs/pipe.flags at
+  // 11.7 degrees and W 33.04 against 0.89 and 34.65 (docs/usage.md).
+  // Relaxing every step from the start evens the triangles out more but
+  // raises the sampling part of W (the pipe's W 59.5), so it waits.
+  const Eigen::Matrix3Xi* relax_triangles = nullptr;
+  int relax_iterations = 3;
+  double relax_below = 0.5;
 };
 
 // rules.max_iterations is the number of steps (accepted or rejected).

@@ -39,6 +39,13 @@ WILLMORE_FLAG(bool, step_control, true, kFlowCommand,
               "after each accepted step (Willmore flow is a gradient flow: a "
               "step that raises W has outrun the scheme).  false: every step "
               "is taken.");
+WILLMORE_FLAG(int32, relax_iterations, 3, kFlowCommand,
+              "Once the smallest angle at a free vertex has fallen below "
+              "half the input's, after each accepted step move every free "
+              "vertex halfway to its neighbours' centroid in its tangent "
+              "plane this many times (W sees circles, not lengths, and the "
+              "flow otherwise slides vertices until triangles degenerate); "
+              "0: never.  Not on a mesh that cannot be oriented.");
 WILLMORE_FLAG(int32, inner_iterations, 50, kFlowCommand,
               "backward-euler: Ceres iterations per step.");
 WILLMORE_FLAG(int32, snapshot_every, 0, kFlowCommand,
@@ -96,6 +103,9 @@ int RunFlowCommand() {
   flow.dt = FLAGS_dt;
   flow.adaptive_dt = FLAGS_adaptive_dt;
   flow.step_control = FLAGS_step_control;
+  if (FLAGS_relax_iterations < 0)
+    throw UsageError("--relax_iterations must be >= 0");
+  flow.relax_iterations = FLAGS_relax_iterations;
   flow.inner_iterations = FLAGS_inner_iterations;
   if (!(FLAGS_metric_strength > 0))
     throw UsageError("--metric_strength must be > 0");
@@ -152,6 +162,8 @@ int RunFlowCommand() {
     WriteMesh(FLAGS_snapshot_dir + name, snapshot);
   };
   InstallInterruptHandlers();
+  // The relaxation's normals need one orientation.
+  if (topology.consistently_oriented) flow.relax_triangles = &input.triangles;
   const SolveSummary summary =
       Flow(energy, fixed, flow, rules, &result.positions);
   WriteResults(*FindCommand("flow"), input, topology, energy, result, summary);

@@ -271,8 +271,10 @@ PYBIND11_MODULE(willmore, m) {
          const std::optional<Eigen::VectorXi>& free,
          const std::string& boundary, bool keep_area, bool keep_volume,
          std::optional<double> area, std::optional<double> volume,
-         std::optional<double> reduced_volume, bool step_control) {
+         std::optional<double> reduced_volume, bool step_control,
+         int relax_iterations) {
         FlowCallOptions options;
+        options.flow.relax_iterations = relax_iterations;
         options.constraints = {keep_area, keep_volume, area, volume,
                                reduced_volume};
         options.energy = EnergyOptionsFor(boundary, {}, 0);
@@ -296,11 +298,13 @@ PYBIND11_MODULE(willmore, m) {
       py::arg("boundary") = "fixed", py::arg("keep_area") = false,
       py::arg("keep_volume") = false, py::arg("area") = py::none(),
       py::arg("volume") = py::none(), py::arg("reduced_volume") = py::none(),
-      py::arg("step_control") = true,
+      py::arg("step_control") = true, py::arg("relax_iterations") = 3,
       "Willmore flow for `steps` steps of dt, optionally at fixed area and "
       "volume (as minimize); with step_control (and a fixed dt) a step "
       "that does not lower W is retried at dt / 4, growing back to dt.  "
-      "Returns (V, report).");
+      "Once the smallest angle has fallen below half the input's, each "
+      "step is followed by relax_iterations rounds of tangential "
+      "relaxation (0: never).  Returns (V, report).");
   m.def(
       "denoise",
       [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, double scale,

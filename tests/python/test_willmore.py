@@ -229,6 +229,27 @@ def test_flow_cuts_back_steps_that_would_raise_W():
     assert max(every["trace_W"]) > 2 * every["initial_W"]
 
 
+def smallest_angle_degrees(V, F):
+    angles = []
+    for c in range(3):
+        a, b, d = V[F[:, c]], V[F[:, (c + 1) % 3]], V[F[:, (c + 2) % 3]]
+        u, w = b - a, d - a
+        cos = np.sum(u * w, 1) / (np.linalg.norm(u, axis=1) *
+                                  np.linalg.norm(w, axis=1))
+        angles.append(np.degrees(np.arccos(np.clip(cos, -1, 1))))
+    return float(np.min(angles))
+
+
+def test_flow_relaxes_the_mesh_once_its_triangles_degrade():
+    V, F = willmore.read_mesh(os.path.join(DATA, "elephant.off"))
+    start = smallest_angle_degrees(V, F)  # 30.0
+    plain, _ = willmore.flow(V, F, steps=10, dt=1e-2, relax_iterations=0)
+    relaxed, report = willmore.flow(V, F, steps=10, dt=1e-2)
+    assert smallest_angle_degrees(plain, F) < 0.5 * start
+    assert smallest_angle_degrees(relaxed, F) > 0.5 * start
+    assert report["final_W"] < willmore.energy(plain, F)["W"]
+
+
 def test_minimize_at_fixed_area_and_volume_holds_them():
     V, F = willmore.read_mesh(os.path.join(DATA, "prolate-080.off"))
     V2, report = willmore.minimize(V, F, keep_area=True, keep_volume=True,
