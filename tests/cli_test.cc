@@ -600,6 +600,16 @@ TEST_F(CliTest, MinimizeReportsTheHandOverToNewton) {
   std::stringstream alone_text;
   alone_text << alone_report.rdbuf();
   EXPECT_EQ(alone_text.str().find("\"stages\""), std::string::npos);
+  // compare names the stages of each run as well.
+  const Result compared =
+      RunWillmore("compare --input=" + folder_ +
+                      "/ico3.obj --solvers=lm --out_dir=" + folder_ +
+                      " --max_iterations=40",
+                  folder_);
+  ASSERT_EQ(compared.status, 0) << compared.err;
+  EXPECT_NE(testing::ReadText(folder_ + "/compare.json")
+                .find("\"solver\": \"newton\""),
+            std::string::npos);
 }
 
 TEST_F(CliTest, MinimizeWritesMeshReportAndTrace) {
@@ -1533,9 +1543,11 @@ TEST_F(CliTest, CompareRunsEverySolverFromTheSameStart) {
   std::ifstream json(out + "/compare.json");
   std::stringstream text;
   text << json.rdbuf();
+  // One "residual" key a run ("solver" also names the stages of a run
+  // that handed over to newton).
   size_t runs = 0;
   for (size_t at = 0;
-       (at = text.str().find("\"solver\":", at)) != std::string::npos; ++at) {
+       (at = text.str().find("\"residual\":", at)) != std::string::npos; ++at) {
     ++runs;
   }
   EXPECT_EQ(runs, 6u);

@@ -126,6 +126,7 @@ void WriteJson(const std::string& path, const TriangleMesh& mesh,
     json.Key("termination").String(ToString(s.termination));
     json.Key("message").String(s.message);
     json.Key("restored_best_iterate").Bool(s.restored_best_iterate);
+    WriteStages(s.stages, &json);
     json.Key("trace");
     WriteTrace(s.trace, &json);
     json.EndObject();

@@ -213,6 +213,18 @@ void CheckOutputFlags() {
   }
 }
 
+void WriteStages(const std::vector<SolveStage>& stages, JsonWriter* json) {
+  if (stages.empty()) return;
+  json->Key("stages").BeginArray();
+  for (const SolveStage& stage : stages) {
+    json->BeginObject();
+    json->Key("solver").String(stage.solver);
+    json->Key("first_iteration").Integer(stage.first_iteration);
+    json->EndObject();
+  }
+  json->EndArray();
+}
+
 void WriteTrace(const std::vector<IterationRecord>& trace, JsonWriter* json) {
   json->BeginArray();
   for (const IterationRecord& r : trace) {
@@ -357,17 +369,7 @@ void WriteResults(const Command& command, const TriangleMesh& input,
     json.Key("residual_evaluations").Integer(summary.residual_evaluations);
     json.Key("jacobian_evaluations").Integer(summary.jacobian_evaluations);
     if (summary.constraints) WriteConstraintReport(*summary.constraints, &json);
-    if (!summary.stages.empty()) {
-      // The solvers in turn: where lm or dogleg handed over to newton.
-      json.Key("stages").BeginArray();
-      for (const SolveStage& stage : summary.stages) {
-        json.BeginObject();
-        json.Key("solver").String(stage.solver);
-        json.Key("first_iteration").Integer(stage.first_iteration);
-        json.EndObject();
-      }
-      json.EndArray();
-    }
+    WriteStages(summary.stages, &json);
     json.Key("timings").BeginObject();
     json.Key("evaluation").Number(summary.evaluation_time);
     json.Key("linear_solve").Number(summary.linear_solver_time);

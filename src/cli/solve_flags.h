@@ -51,6 +51,9 @@ void CheckOutputFlags();
 // The per-iteration trace as a JSON array (iteration, W, gradient_norm,
 // step, accepted, wall_time), the value of the key just written.
 void WriteTrace(const std::vector<IterationRecord>& trace, JsonWriter* json);
+// "stages": the solvers of a staged solve in turn, each with its first
+// iteration (lm and dogleg handing over to newton); nothing if empty.
+void WriteStages(const std::vector<SolveStage>& stages, JsonWriter* json);
 
 // Writes the mesh, the report (--report) and the trace (--trace).
 void WriteResults(const Command& command, const TriangleMesh& input,
