@@ -27,6 +27,19 @@ bool ValidateRestorationOptions(const RestorationOptions& options,
   return false;
 }
 
+void CheckRestorationSelection(const Eigen::Matrix3Xi& triangles,
+                               const std::vector<char>& fixed) {
+  const int unheld = FreeVerticesWithoutHeldSurroundings(triangles, fixed);
+  if (unheld > 0) {
+    throw OptionsError(
+        "the selection frees " + std::to_string(unheld) +
+        " vertices with no held vertex around their part of the mesh; a "
+        "restoration rebuilds a region from the surface around it (for a "
+        "whole closed part, use minimize, or denoise with the same "
+        "selection)");
+  }
+}
+
 SolveSummary RestoreAlongNormals(const TriangleMesh& mesh,
                                  const WillmoreEnergy& energy,
                                  const EnergyOptions& energy_options,
@@ -34,17 +47,8 @@ SolveSummary RestoreAlongNormals(const TriangleMesh& mesh,
                                  const RestorationOptions& options,
                                  const StoppingRules& rules,
                                  Eigen::Matrix3Xd* positions) {
-  if (options.bilaplacian_start) {
-    const int unheld =
-        FreeVerticesWithoutHeldSurroundings(mesh.triangles, fixed);
-    if (unheld > 0) {
-      throw OptionsError(
-          "the selection frees " + std::to_string(unheld) +
-          " vertices with no held vertex around their part of the mesh; a "
-          "restoration rebuilds a region from the surface around it (for a "
-          "whole closed part, minimize or denoise)");
-    }
-  }
+  if (options.bilaplacian_start)
+    CheckRestorationSelection(mesh.triangles, fixed);
   const double start_W = energy.Evaluate(*positions);
   SolveSummary summary = SolveOverFreeRegion(
       mesh, energy, energy_options, fixed, rules,

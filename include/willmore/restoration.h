@@ -54,6 +54,12 @@ struct RestorationOptions {
 bool ValidateRestorationOptions(const RestorationOptions& options,
                                 std::string* why);
 
+// Throws OptionsError when a part of the free region (fixed[v] == 0) has
+// no held vertex around it (FreeVerticesWithoutHeldSurroundings): the
+// restoration's bi-Laplacian start is singular there.
+void CheckRestorationSelection(const Eigen::Matrix3Xi& triangles,
+                               const std::vector<char>& fixed);
+
 // Restores the free vertices (fixed[v] == 0) of `mesh` at `positions`, over
 // their solve region when that is exact (solve_region.h).  W in the
 // summary is the whole mesh's.

@@ -14,6 +14,7 @@
 #include "selection_flags.h"
 #include "solve_flags.h"
 #include "willmore/cone_point_continuation.h"
+#include "willmore/errors.h"
 #include "willmore/minimizer.h"
 #include "willmore/restoration.h"
 #include "willmore/surface_minimization.h"
@@ -114,16 +115,12 @@ int RunMinimization(const std::string& command_name,
   if (std::count(fixed.begin(), fixed.end(), 0) == 0) {
     throw UsageError(FLAGS_input + ": no vertex is free to move");
   }
+  // Before any work, and naming the file.
   if (command_name == "restore" && FLAGS_along_normals) {
-    const int unheld =
-        FreeVerticesWithoutHeldSurroundings(input.triangles, fixed);
-    if (unheld > 0) {
-      throw UsageError(
-          FLAGS_input + ": the selection frees " + std::to_string(unheld) +
-          " vertices with no held vertex around their part of the mesh; "
-          "restore rebuilds a region from the surface around it (for a "
-          "whole closed part, use minimize, or denoise with the same "
-          "selection)");
+    try {
+      CheckRestorationSelection(input.triangles, fixed);
+    } catch (const OptionsError& error) {
+      throw UsageError(FLAGS_input + ": " + error.what());
     }
   }
   // Area and volume constraints (minimize only): the gradient-problem
