@@ -45,6 +45,22 @@ bool ParseIntegrator(const std::string& text, Integrator* integrator) {
 SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
                   const FlowOptions& options, const StoppingRules& rules,
                   Eigen::Matrix3Xd* positions) {
+  // The options' checks before any work.
+  if (options.relax_iterations < 0)
+    throw OptionsError("the relaxation rounds must be >= 0");
+  if (!(options.relax_below >= 0))
+    throw OptionsError("the relaxation's angle fraction must be >= 0");
+  const bool relaxing =
+      options.relax_triangles != nullptr && options.relax_iterations > 0;
+  if (relaxing && options.relax_triangles->size() > 0 &&
+      options.relax_triangles->maxCoeff() >= positions->cols())
+    throw OptionsError(
+        "the relaxation's triangles name vertices past the mesh");
+  // The relaxation's yardstick: the input's smallest angle at a free vertex.
+  const double input_angle =
+      relaxing
+          ? SmallestTriangleAngle(*positions, *options.relax_triangles, fixed)
+          : 0;
   SolveSummary summary;
   ProgressTracker tracker(energy, fixed, rules, &summary);
   double dt = options.dt;
@@ -83,19 +99,6 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
 
   // Backward Euler: one Problem for the whole flow; the proximal terms read
   // `target` and `dt` through pointers.
-  if (options.relax_iterations < 0)
-    throw OptionsError("the relaxation rounds must be >= 0");
-  if (!(options.relax_below >= 0))
-    throw OptionsError("the relaxation's angle fraction must be >= 0");
-  if (options.relax_triangles != nullptr &&
-      options.relax_triangles->maxCoeff() >= positions->cols())
-    throw OptionsError(
-        "the relaxation's triangles name vertices past the mesh");
-  // The relaxation's yardstick: the input's smallest angle at a free vertex.
-  const double input_angle =
-      options.relax_triangles != nullptr
-          ? SmallestTriangleAngle(*positions, *options.relax_triangles, fixed)
-          : 0;
   Eigen::Matrix3Xd target = *positions;
   std::unique_ptr<WillmoreProblem> problem;
   // The fill-reducing order, computed once for the whole flow.
@@ -207,7 +210,7 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
       *positions = candidate;
       decrease = W - candidate_W;
       W = candidate_W;
-      if (options.relax_triangles != nullptr && options.relax_iterations > 0 &&
+      if (relaxing &&
           SmallestTriangleAngle(*positions, *options.relax_triangles, fixed) <
               options.relax_below * input_angle) {
         RelaxTangentially(*options.relax_triangles, fixed,
