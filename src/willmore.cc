@@ -159,8 +159,8 @@ Result Flow(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
     projector.emplace(checked.mesh.triangles, fixed, targets);
     flow.constraints = &*projector;
   }
-  // Tangential relaxation after each step over F's triangles, which need
-  // one orientation.
+  // Tangential relaxation, once the triangles degrade, over F's triangles,
+  // which need one orientation.
   if (flow.relax_triangles == nullptr && checked.topology.consistently_oriented)
     flow.relax_triangles = &checked.mesh.triangles;
   Eigen::Matrix3Xd x = checked.mesh.positions;

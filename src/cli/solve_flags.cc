@@ -35,11 +35,11 @@ WILLMORE_FLAG(string, residual, "chord", kSolvingCommands,
               "'gradient' (grad W with Jacobian K: Gauss-Newton on the "
               "gradient equations, for lm and dogleg in minimize).");
 WILLMORE_FLAG(bool, newton_hand_over, true, kSolvingCommands | kCompareCommand,
-              "lm and dogleg on the chord residual (minimize, restore, "
-              "fill, compare): hand over to newton where the trust "
-              "region's progress turns linear, and back if newton stalls "
-              "on a cone point; the report's stages say where.  false: "
-              "the trust region alone.");
+              "lm and dogleg on the chord residual, on a closed mesh with "
+              "nothing held: hand over to newton where the trust region's "
+              "progress turns linear, and back if newton stalls on a cone "
+              "point; the report's stages say where.  false: the trust "
+              "region alone.");
 WILLMORE_FLAG(string, linear_solver, "cholesky",
               kSolvingCommands | kCompareCommand,
               "Trust-region linear solver: 'cholesky' (SPARSE_NORMAL_CHOLESKY) "
