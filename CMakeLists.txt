@@ -29,6 +29,26 @@ find_package(Ceres REQUIRED)
 find_package(glog REQUIRED)
 find_package(gflags REQUIRED)
 find_package(OpenMesh REQUIRED)
+# OpenBLAS ahead of Ceres on the link line.  Debian's Ceres names ATLAS's
+# libf77blas in its interface, and a library listed before the libblas
+# alternative wins every dgemm_ and dsyrk_ in the process, CHOLMOD's
+# supernodal factorisation's included.  Linked first, OpenBLAS takes them:
+# one sparse-Cholesky LM iteration on the noisy 41k sphere, 18.9 s of linear
+# solver under ATLAS, takes 4.4 s (docs/solvers.md).  Without it (no
+# libopenblas0 installed) the build goes on with ATLAS.
+find_library(WILLMORE_OPENBLAS NAMES libopenblas.so.0 openblas)
+if(WILLMORE_OPENBLAS)
+  message(STATUS "BLAS for CHOLMOD and Ceres: ${WILLMORE_OPENBLAS}")
+  # Nothing of ours calls it, so the default --as-needed would drop it.
+  set(CMAKE_LINK_LIBRARY_USING_no_as_needed
+      "LINKER:--push-state,--no-as-needed" "<LINK_ITEM>" "LINKER:--pop-state")
+  set(CMAKE_LINK_LIBRARY_USING_no_as_needed_SUPPORTED TRUE)
+  set(WILLMORE_OPENBLAS
+      "$<BUILD_INTERFACE:$<LINK_LIBRARY:no_as_needed,${WILLMORE_OPENBLAS}>>")
+else()
+  set(WILLMORE_OPENBLAS "")
+  message(STATUS "OpenBLAS not found: CHOLMOD uses ATLAS (slower sparse Cholesky)")
+endif()
 
 set(WILLMORE_WARNINGS -Wall -Wextra)
 # Neither flag changes a computed value: sqrt need not set errno, and no
@@ -132,7 +152,8 @@ target_include_directories(willmore_core
 set_target_properties(willmore_core PROPERTIES EXPORT_NAME willmore
   POSITION_INDEPENDENT_CODE ON)
 add_library(willmore::willmore ALIAS willmore_core)
-target_link_libraries(willmore_core PUBLIC willmore_energy Ceres::ceres glog::glog)
+target_link_libraries(willmore_core PUBLIC willmore_energy ${WILLMORE_OPENBLAS}
+                      Ceres::ceres glog::glog)
 target_compile_options(willmore_core PRIVATE ${WILLMORE_WARNINGS})
 
 # ---------------------------------------------------------------------------

@@ -9,7 +9,7 @@ packages=(cmake g++ ninja-build pkg-config libeigen3-dev libceres-dev
           libgoogle-glog-dev libgflags-dev libopenmesh-dev libgtest-dev
           libgmock-dev libbenchmark-dev clang libclang-rt-14-dev cppcheck
           python3 python3-matplotlib python3-numpy python3-dev python3-pytest
-          pybind11-dev python3-pybind11)
+          pybind11-dev python3-pybind11 libopenblas0-serial)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" ||
