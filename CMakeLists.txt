@@ -152,8 +152,13 @@ target_include_directories(willmore_core
 set_target_properties(willmore_core PROPERTIES EXPORT_NAME willmore
   POSITION_INDEPENDENT_CODE ON)
 add_library(willmore::willmore ALIAS willmore_core)
+# CHOLMOD (SuiteSparse, which Ceres needs too) factorises the bi-Laplace
+# preconditioner (src/bilaplace_preconditioner.cc).
+find_library(WILLMORE_CHOLMOD NAMES cholmod REQUIRED)
+find_path(WILLMORE_CHOLMOD_INCLUDE suitesparse/cholmod.h REQUIRED)
+target_include_directories(willmore_core SYSTEM PRIVATE ${WILLMORE_CHOLMOD_INCLUDE})
 target_link_libraries(willmore_core PUBLIC willmore_energy ${WILLMORE_OPENBLAS}
-                      Ceres::ceres glog::glog)
+                      Ceres::ceres glog::glog PRIVATE ${WILLMORE_CHOLMOD})
 target_compile_options(willmore_core PRIVATE ${WILLMORE_WARNINGS})
 
 # ---------------------------------------------------------------------------

@@ -29,7 +29,6 @@
 #define WILLMORE_BILAPLACE_PRECONDITIONER_H_
 
 #include <Eigen/Core>
-#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <memory>
 #include <utility>
@@ -67,11 +66,11 @@ class BiLaplacePreconditioner {
 
  private:
   Eigen::MatrixXd Solve(const Eigen::MatrixXd& b) const;
+  void Factorize();  // sets factor_, permutation_ and ok_ from a_
 
   int size_ = 0;
   bool ok_ = false;
   Eigen::SparseMatrix<double> a_;
-  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt_;
   // The factor: P A P^T = L L^T, with L lower triangular (by columns) and
   // (P b)[permutation_[i]] = b[i].
   Eigen::SparseMatrix<double> factor_;

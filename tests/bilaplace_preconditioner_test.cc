@@ -79,6 +79,39 @@ TEST(BiLaplacePreconditionerTest, RoundTripAndChainRule) {
   }
 }
 
+// Both factorisations (Eigen's below 20,000 variables, CHOLMOD's
+// supernodal one from there) solve A x = b: the residual of A times the
+// solution, A applied as its own sparse product, for 1, 3 and 5 columns
+// (the last block of 5 is padded), with a third of the vertices held.
+TEST(BiLaplacePreconditionerTest, BothFactorisationsSolveTheSystem) {
+  for (int levels : {4, 6}) {  // 2,562 and 40,962 vertices
+    TriangleMesh mesh = Icosphere(levels);
+    PerturbVertices(0.01, 7, &mesh);
+    const MeshTopology topology = BuildTopology(mesh);
+    std::vector<int> free_vertices;
+    for (int v = 0; v < mesh.num_vertices(); ++v) {
+      if (v % 3) free_vertices.push_back(v);
+    }
+    const int n = static_cast<int>(free_vertices.size());
+    SCOPED_TRACE(n);
+    const BiLaplacePreconditioner p(mesh.num_vertices(), Edges(topology),
+                                    free_vertices, 0, 7.0, 1e-4);
+    ASSERT_TRUE(p.ok());
+    for (int columns : {1, 3, 5}) {
+      const Eigen::MatrixXd b = Eigen::MatrixXd::Random(n, columns);
+      const Eigen::MatrixXd x = p.FromPreconditioned(b);
+      EXPECT_LT((p.ToPreconditioned(x) - b).norm(), 1e-10 * b.norm());
+    }
+    // The vertex-major solve agrees with the column one.
+    Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> rows =
+        Eigen::MatrixXd::Random(n, 3);
+    const Eigen::MatrixXd by_columns = p.FromPreconditioned(rows);
+    p.SolveVertexMajor(rows.data());
+    EXPECT_LT((Eigen::MatrixXd(rows) - by_columns).norm(),
+              1e-14 * by_columns.norm());
+  }
+}
+
 TEST(BiLaplacePreconditionerTest, PreconditionedLbfgsReachesTheSphereFast) {
   // ico4 to W < 1e-7: preconditioned LBFGS needs tens of iterations where
   // plain LBFGS stalls short of the target after thousands.
