@@ -137,6 +137,7 @@ add_library(willmore_core
   src/solver_comparison.cc
   src/evolver_format.cc
   src/bilaplace_preconditioner.cc
+  src/supernodal_cholesky.cc
   src/denoise.cc
   src/solve_region.cc
   src/restoration.cc
@@ -152,8 +153,8 @@ target_include_directories(willmore_core
 set_target_properties(willmore_core PROPERTIES EXPORT_NAME willmore
   POSITION_INDEPENDENT_CODE ON)
 add_library(willmore::willmore ALIAS willmore_core)
-# CHOLMOD (SuiteSparse, which Ceres needs too) factorises the bi-Laplace
-# preconditioner (src/bilaplace_preconditioner.cc).
+# CHOLMOD (SuiteSparse, which Ceres needs too): the large sparse Cholesky
+# factorisations (src/supernodal_cholesky.h).
 find_library(WILLMORE_CHOLMOD NAMES cholmod REQUIRED)
 find_path(WILLMORE_CHOLMOD_INCLUDE suitesparse/cholmod.h REQUIRED)
 target_include_directories(willmore_core SYSTEM PRIVATE ${WILLMORE_CHOLMOD_INCLUDE})

@@ -1,11 +1,10 @@
 #include "bilaplace_preconditioner.h"
 
-#include <suitesparse/cholmod.h>
-
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
 
+#include "supernodal_cholesky.h"
 #include "willmore/errors.h"
 #include "willmore/solver_options.h"
 
@@ -50,21 +49,16 @@ BiLaplacePreconditioner::BiLaplacePreconditioner(
   Factorize();
 }
 
-// From 20,000 variables, CHOLMOD's supernodal factorisation, then its
-// simplicial columns for the vertex-major solves; below, Eigen's
-// SimplicialLLT under AMD.  Measured (build/tools/scaling_benchmark,
-// docs/solvers.md): the supernodal factorisation runs on BLAS-3 kernels,
-// and CHOLMOD's default order tries METIS where AMD fills in much (38.9 M
-// nonzeros in the factor against Eigen's 61.3 M at 655k vertices), so the
-// set-up grows about linearly with the mesh instead of as n^1.6-1.9: the
-// factorisation 0.37 s against 0.54-0.74 s at 41k, 2.0 s against 9.4 s at
-// 164k, 15-17 s against 82.5 s at 655k.  Below 20,000 both take
-// milliseconds, and Eigen's keeps the small meshes' results to the bit:
-// a minimisation that degenerates its triangles (bob_small, the elephant)
-// ends where its roundoff takes it, and CHOLMOD's took `minimize` on
-// bob_small to W 43.69 at the collapse guard instead of 42.59.
+// From kSupernodalFromUnknowns variables, CHOLMOD's supernodal
+// factorisation, converted to simplicial columns for the vertex-major solves
+// (supernodal_cholesky.h: the set-up at 655k vertices 22 s against 83 s);
+// below, Eigen's SimplicialLLT under AMD.  Both take milliseconds there, and
+// Eigen's keeps the small meshes' results to the bit: a minimisation that
+// degenerates its triangles (bob_small, the elephant) ends where its
+// roundoff takes it, and CHOLMOD's took `minimize` on bob_small to W 43.69 at
+// the collapse guard instead of 42.59 (docs/solvers.md).
 void BiLaplacePreconditioner::Factorize() {
-  if (size_ < 20000) {
+  if (size_ < kSupernodalFromUnknowns) {
     Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt(a_);
     ok_ = llt.info() == Eigen::Success;
     if (!ok_) return;
@@ -72,64 +66,10 @@ void BiLaplacePreconditioner::Factorize() {
     permutation_ = llt.permutationP().indices();
     return;
   }
-  cholmod_common common;
-  cholmod_start(&common);
-  common.supernodal = CHOLMOD_SUPERNODAL;
-  common.print = 0;
-  common.error_handler = nullptr;
-  // The upper triangle, as CHOLMOD reads a symmetric matrix (stype 1).
-  Eigen::SparseMatrix<double> upper = a_.triangularView<Eigen::Upper>();
-  upper.makeCompressed();
-  cholmod_sparse view{};
-  view.nrow = view.ncol = static_cast<size_t>(size_);
-  view.nzmax = static_cast<size_t>(upper.nonZeros());
-  view.p = upper.outerIndexPtr();
-  view.i = upper.innerIndexPtr();
-  view.x = upper.valuePtr();
-  view.stype = 1;
-  view.itype = CHOLMOD_INT;
-  view.xtype = CHOLMOD_REAL;
-  view.dtype = CHOLMOD_DOUBLE;
-  view.sorted = 1;
-  view.packed = 1;
-  cholmod_factor* factor = cholmod_analyze(&view, &common);
-  ok_ = factor != nullptr && cholmod_factorize(&view, factor, &common) &&
-        common.status == CHOLMOD_OK && factor->minor == factor->n;
-  // Simplicial, LL^T, packed, columns in order: each column's diagonal
-  // first, then its rows below.
-  ok_ = ok_ && cholmod_change_factor(CHOLMOD_REAL, /*to_ll=*/1,
-                                     /*to_super=*/0, /*to_packed=*/1,
-                                     /*to_monotonic=*/1, factor, &common);
-  if (ok_) {
-    const int* start = static_cast<const int*>(factor->p);
-    const int* row = static_cast<const int*>(factor->i);
-    const double* value = static_cast<const double*>(factor->x);
-    const int* order = static_cast<const int*>(factor->Perm);
-    // The supernodes' explicit zeros are dropped: the solves touch every
-    // stored entry.
-    std::vector<int> outer(size_ + 1, 0);
-    std::vector<int> inner;
-    std::vector<double> values;
-    inner.reserve(start[size_]);
-    values.reserve(start[size_]);
-    for (int j = 0; j < size_; ++j) {
-      for (int p = start[j]; p < start[j + 1]; ++p) {
-        if (value[p] == 0 && p != start[j]) continue;
-        inner.push_back(row[p]);
-        values.push_back(value[p]);
-      }
-      outer[j + 1] = static_cast<int>(inner.size());
-    }
-    factor_ = Eigen::Map<const Eigen::SparseMatrix<double>>(
-        size_, size_, static_cast<int>(inner.size()), outer.data(),
-        inner.data(), values.data());
-    // CHOLMOD's P A P^T = L L^T takes pivot k from row order[k]; ours
-    // stores the inverse, (P b)[permutation_[i]] = b[i].
-    permutation_.resize(size_);
-    for (int k = 0; k < size_; ++k) permutation_[order[k]] = k;
-  }
-  cholmod_free_factor(&factor, &common);
-  cholmod_finish(&common);
+  SupernodalCholesky cholesky;
+  cholesky.Analyze(a_);
+  ok_ = cholesky.Factorize(a_);
+  if (ok_) cholesky.ExtractFactor(&factor_, &permutation_);
 }
 
 void BiLaplacePreconditioner::SolveVertexMajor(double* b) const {

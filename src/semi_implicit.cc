@@ -6,6 +6,7 @@
 #include <thread>
 #include <vector>
 
+#include "supernodal_cholesky.h"
 #include "willmore/linearized_operator.h"
 
 namespace willmore {
@@ -95,11 +96,18 @@ SemiImplicitStepper::SemiImplicitStepper(const WillmoreEnergy& energy,
     lu_ = std::make_unique<Eigen::SparseLU<Eigen::SparseMatrix<double>>>();
     lu_->analyzePattern(system_);
   } else if (solver_ == SemiImplicitLinearSolver::kLdlt) {
-    ldlt_ =
-        std::make_unique<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>();
-    ldlt_->analyzePattern(system_);
+    if (num_free_ >= kSupernodalFromUnknowns) {
+      supernodal_ = std::make_unique<SupernodalCholesky>();
+      supernodal_->Analyze(system_);
+    } else {
+      ldlt_ = std::make_unique<
+          Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>();
+      ldlt_->analyzePattern(system_);
+    }
   }
 }
+
+SemiImplicitStepper::~SemiImplicitStepper() = default;
 
 void SemiImplicitStepper::Assemble(const Eigen::Matrix3Xd& x, double dt) {
   double* values = system_.valuePtr();
@@ -290,14 +298,34 @@ bool SemiImplicitStepper::Step(const Eigen::Matrix3Xd& x, double dt,
       ok = ThreeColumnConjugateGradient(A, rhs, 1e-10, 500, &dx);
       if (ok) break;
       // Not positive definite at this dt, or too slow: factorise instead.
+      [[fallthrough]];
+    }
+    case SemiImplicitLinearSolver::kLdlt: {
+      // A large system that is positive definite (1/dt dominating K's
+      // negative part) is CHOLMOD's supernodal LL^T: 41k vertices, a step
+      // in 0.51 s against 4.30 s (build/tools/scaling_benchmark).
+      // Otherwise, and below kSupernodalFromUnknowns, Eigen's LDL^T.
+      // A refusal costs up to a factorisation: after one, the next
+      // kSolvesAfterRefusal solves go to LDL^T directly.  (The noisy 41k
+      // sphere's default flow is indefinite down to dt = 4.9e-6.)
+      if (num_free_ >= kSupernodalFromUnknowns && supernodal_skips_-- <= 0) {
+        if (!supernodal_) {
+          supernodal_ = std::make_unique<SupernodalCholesky>();
+          supernodal_->Analyze(A);
+        }
+        ok = supernodal_->Factorize(A);
+        if (ok) {
+          dx = supernodal_->Solve(rhs);
+          ok = dx.allFinite();
+        }
+        if (ok) break;
+        supernodal_skips_ = kSolvesAfterRefusal;
+      }
       if (!ldlt_) {
         ldlt_ = std::make_unique<
             Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>();
         ldlt_->analyzePattern(A);
       }
-      [[fallthrough]];
-    }
-    case SemiImplicitLinearSolver::kLdlt: {
       ldlt_->factorize(A);
       ok = ldlt_->info() == Eigen::Success;
       if (ok) dx = ldlt_->solve(rhs);

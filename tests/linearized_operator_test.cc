@@ -65,6 +65,38 @@ TEST(LinearizedOperatorTest, CocircularDiamondsDropOut) {
   }
 }
 
+// From 20,000 free vertices kLdlt factorises a positive definite system
+// with CHOLMOD's supernodal LL^T (supernodal_cholesky.h): the step agrees
+// with the conjugate gradients' (small dt).  At a large dt I/dt + K is
+// indefinite, the supernodal factorisation refuses it, and Eigen's LDL^T
+// takes over: the step solves (I/dt + K) dX = -grad W, with K assembled on
+// its own by LinearizedOperator.
+TEST(SemiImplicitStepperTest, LargeSystemsFactoriseWithEitherCholesky) {
+  TriangleMesh mesh = Icosphere(6);  // 40,962 vertices
+  PerturbVertices(0.002, 3, &mesh);
+  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
+  const std::vector<char> fixed(mesh.num_vertices(), 0);
+  SemiImplicitStepper ldlt(energy, fixed, SemiImplicitLinearSolver::kLdlt);
+  double seconds = 0;
+  SemiImplicitStepper cg(energy, fixed,
+                         SemiImplicitLinearSolver::kConjugateGradient);
+  Eigen::Matrix3Xd a, b;
+  ASSERT_TRUE(cg.Step(mesh.positions, 1e-5, &a, &seconds));
+  ASSERT_TRUE(ldlt.Step(mesh.positions, 1e-5, &b, &seconds));
+  EXPECT_LT((a - b).norm(), 1e-7 * (b - mesh.positions).norm());
+
+  const double dt = 10;
+  ASSERT_TRUE(ldlt.Step(mesh.positions, dt, &b, &seconds));
+  const Eigen::MatrixXd dx = (b - mesh.positions).transpose();
+  Eigen::Matrix3Xd gradient;
+  energy.Evaluate(mesh.positions, &gradient);
+  const Eigen::SparseMatrix<double> K =
+      LinearizedOperator(energy, mesh.positions);
+  const Eigen::MatrixXd residual =
+      dx / dt + K * dx + Eigen::MatrixXd(gradient.transpose());
+  EXPECT_LT(residual.norm(), 1e-8 * gradient.norm());
+}
+
 }  // namespace
 }  // namespace willmore
 

@@ -24,9 +24,14 @@
 
 namespace willmore {
 
+class SupernodalCholesky;
+
 enum class SemiImplicitLinearSolver {
   kSparseLu,  // Eigen::SparseLU
-  kLdlt,  // Eigen::SimplicialLDLT (K is symmetric; see linearized_operator.h)
+  // Eigen::SimplicialLDLT (K is symmetric; see linearized_operator.h); from
+  // 20,000 free vertices CHOLMOD's supernodal LL^T where I/dt + K is
+  // positive definite.
+  kLdlt,
   kBiCgStab,  // Eigen::BiCGSTAB with an incomplete LUT preconditioner
   // Conjugate gradients with a Jacobi preconditioner, the three
   // coordinates at once (I/dt + K is symmetric, and positive definite while
@@ -53,6 +58,7 @@ class SemiImplicitStepper {
   SemiImplicitStepper(const WillmoreEnergy& energy,
                       const std::vector<char>& fixed,
                       SemiImplicitLinearSolver solver);
+  ~SemiImplicitStepper();
 
   // One semi-implicit step of size dt from `x` into `out`; false if the
   // linear solve failed.  Adds its linear-solve time to *linear_time.
@@ -90,6 +96,11 @@ class SemiImplicitStepper {
   // Factorisations whose symbolic analysis is done once.
   std::unique_ptr<Eigen::SparseLU<Eigen::SparseMatrix<double>>> lu_;
   std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> ldlt_;
+  // kLdlt's factorisation of large positive definite systems (CHOLMOD's, in
+  // src/supernodal_cholesky.h).
+  std::unique_ptr<SupernodalCholesky> supernodal_;
+  static constexpr int kSolvesAfterRefusal = 8;
+  int supernodal_skips_ = 0;
 };
 
 }  // namespace willmore
