@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/SparseCholesky>
+#include <cmath>
 #include <random>
 
 #include "willmore/semi_implicit.h"
@@ -66,35 +67,54 @@ TEST(LinearizedOperatorTest, CocircularDiamondsDropOut) {
 }
 
 // From 20,000 free vertices kLdlt factorises a positive definite system
-// with CHOLMOD's supernodal LL^T (supernodal_cholesky.h): the step agrees
-// with the conjugate gradients' (small dt).  At a large dt I/dt + K is
-// indefinite, the supernodal factorisation refuses it, and Eigen's LDL^T
-// takes over: the step solves (I/dt + K) dX = -grad W, with K assembled on
-// its own by LinearizedOperator.
+// with CHOLMOD's supernodal LL^T (supernodal_cholesky.h): on a sphere with
+// little noise and a small dt the step agrees with the conjugate
+// gradients'.  With much noise I/dt + K is indefinite, the supernodal
+// factorisation refuses it, and Eigen's LDL^T takes over: the step solves
+// (I/dt + K) dX = -grad W on the free rows, with K assembled on its own by
+// LinearizedOperator.  The last 20,481 vertices of the 40,962 are free
+// (level 6's midpoints): just above the threshold, so that the LDL^T stays
+// cheap.
 TEST(SemiImplicitStepperTest, LargeSystemsFactoriseWithEitherCholesky) {
-  TriangleMesh mesh = Icosphere(6);  // 40,962 vertices
-  PerturbVertices(0.002, 3, &mesh);
-  const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
-  const std::vector<char> fixed(mesh.num_vertices(), 0);
-  SemiImplicitStepper ldlt(energy, fixed, SemiImplicitLinearSolver::kLdlt);
-  double seconds = 0;
-  SemiImplicitStepper cg(energy, fixed,
-                         SemiImplicitLinearSolver::kConjugateGradient);
-  Eigen::Matrix3Xd a, b;
-  ASSERT_TRUE(cg.Step(mesh.positions, 1e-5, &a, &seconds));
-  ASSERT_TRUE(ldlt.Step(mesh.positions, 1e-5, &b, &seconds));
-  EXPECT_LT((a - b).norm(), 1e-7 * (b - mesh.positions).norm());
-
-  const double dt = 10;
-  ASSERT_TRUE(ldlt.Step(mesh.positions, dt, &b, &seconds));
-  const Eigen::MatrixXd dx = (b - mesh.positions).transpose();
-  Eigen::Matrix3Xd gradient;
-  energy.Evaluate(mesh.positions, &gradient);
-  const Eigen::SparseMatrix<double> K =
-      LinearizedOperator(energy, mesh.positions);
-  const Eigen::MatrixXd residual =
-      dx / dt + K * dx + Eigen::MatrixXd(gradient.transpose());
-  EXPECT_LT(residual.norm(), 1e-8 * gradient.norm());
+  for (const double noise : {0.002, 0.05}) {
+    SCOPED_TRACE(noise);
+    TriangleMesh mesh = Icosphere(6);
+    PerturbVertices(noise, 3, &mesh);
+    const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
+    std::vector<char> fixed(mesh.num_vertices(), 0);
+    for (int v = 0; v < mesh.num_vertices() - 20481; ++v) fixed[v] = 1;
+    SemiImplicitStepper ldlt(energy, fixed, SemiImplicitLinearSolver::kLdlt);
+    const double dt = noise < 0.01 ? 1e-5 : 10;
+    Eigen::Matrix3Xd stepped;
+    double seconds = 0;
+    ASSERT_TRUE(ldlt.Step(mesh.positions, dt, &stepped, &seconds));
+    if (noise < 0.01) {
+      SemiImplicitStepper cg(energy, fixed,
+                             SemiImplicitLinearSolver::kConjugateGradient);
+      Eigen::Matrix3Xd expected;
+      ASSERT_TRUE(cg.Step(mesh.positions, dt, &expected, &seconds));
+      EXPECT_LT((stepped - expected).norm(),
+                1e-7 * (expected - mesh.positions).norm());
+      continue;
+    }
+    const Eigen::MatrixXd dx = (stepped - mesh.positions).transpose();
+    Eigen::Matrix3Xd gradient;
+    energy.Evaluate(mesh.positions, &gradient);
+    const Eigen::SparseMatrix<double> K =
+        LinearizedOperator(energy, mesh.positions);
+    const Eigen::MatrixXd residual =
+        dx / dt + K * dx + Eigen::MatrixXd(gradient.transpose());
+    double free_residual = 0, free_gradient = 0;
+    for (int v = 0; v < mesh.num_vertices(); ++v) {
+      if (fixed[v]) {
+        EXPECT_EQ(dx.row(v).norm(), 0);
+        continue;
+      }
+      free_residual += residual.row(v).squaredNorm();
+      free_gradient += gradient.col(v).squaredNorm();
+    }
+    EXPECT_LT(std::sqrt(free_residual), 1e-8 * std::sqrt(free_gradient));
+  }
 }
 
 }  // namespace
