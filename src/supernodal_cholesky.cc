@@ -74,32 +74,50 @@ Eigen::MatrixXd SupernodalCholesky::Solve(const Eigen::MatrixXd& b) const {
 
 void SupernodalCholesky::ExtractFactor(Eigen::SparseMatrix<double>* lower,
                                        Eigen::VectorXi* permutation) {
-  // Simplicial, LL^T, packed, columns in order.
-  cholmod_change_factor(CHOLMOD_REAL, /*to_ll=*/1, /*to_super=*/0,
-                        /*to_packed=*/1, /*to_monotonic=*/1, factor_, common_);
   const int n = static_cast<int>(factor_->n);
-  const int* start = static_cast<const int*>(factor_->p);
-  const int* row = static_cast<const int*>(factor_->i);
-  const double* value = static_cast<const double*>(factor_->x);
-  const int* order = static_cast<const int*>(factor_->Perm);
-  // The solves touch every stored entry, so the supernodes' zeros go.
-  std::vector<int> outer(n + 1, 0);
-  std::vector<int> inner;
-  std::vector<double> values;
-  inner.reserve(start[n]);
-  values.reserve(start[n]);
-  for (int j = 0; j < n; ++j) {
-    for (int p = start[j]; p < start[j + 1]; ++p) {
-      if (value[p] == 0 && p != start[j]) continue;
-      inner.push_back(row[p]);
-      values.push_back(value[p]);
+  // Read from the supernodes themselves: CHOLMOD's own conversion to
+  // simplicial columns holds both forms at once (at 655k vertices each is
+  // 0.5 GB).  Supernode s spans columns super[s] .. super[s + 1] - 1, its
+  // rows are s[pi[s]] .., and its values a column-major block at px[s] of
+  // as many rows; column j = super[s] + c holds rows c .. of the block, the
+  // diagonal first.  The solves touch every stored entry, so the blocks'
+  // zeros above the rows of each column's own pattern go.
+  const int* super = static_cast<const int*>(factor_->super);
+  const int* first_row = static_cast<const int*>(factor_->pi);
+  const int* first_value = static_cast<const int*>(factor_->px);
+  const int* rows = static_cast<const int*>(factor_->s);
+  const double* values = static_cast<const double*>(factor_->x);
+  const int num_supernodes = static_cast<int>(factor_->nsuper);
+  auto for_each_entry = [&](auto&& visit) {
+    for (int node = 0; node < num_supernodes; ++node) {
+      const int height = first_row[node + 1] - first_row[node];
+      const int* node_rows = rows + first_row[node];
+      for (int c = 0; c < super[node + 1] - super[node]; ++c) {
+        const double* column = values + first_value[node] + c * height;
+        for (int r = c; r < height; ++r) {
+          if (column[r] != 0 || r == c)
+            visit(super[node] + c, node_rows[r], column[r]);
+        }
+      }
     }
-    outer[j + 1] = static_cast<int>(inner.size());
-  }
-  *lower = Eigen::Map<const Eigen::SparseMatrix<double>>(
-      n, n, static_cast<int>(inner.size()), outer.data(), inner.data(),
-      values.data());
+  };
+  std::vector<int> counts(n + 1, 0);
+  for_each_entry([&](int j, int, double) { ++counts[j + 1]; });
+  lower->resize(n, n);
+  int* outer = lower->outerIndexPtr();
+  outer[0] = 0;
+  for (int j = 0; j < n; ++j) outer[j + 1] = outer[j] + counts[j + 1];
+  lower->resizeNonZeros(outer[n]);
+  int* inner = lower->innerIndexPtr();
+  double* stored = lower->valuePtr();
+  int position = 0;
+  for_each_entry([&](int, int row, double value) {
+    inner[position] = row;
+    stored[position] = value;
+    ++position;
+  });
   // CHOLMOD's pivot k is row order[k]; ours is the inverse.
+  const int* order = static_cast<const int*>(factor_->Perm);
   permutation->resize(n);
   for (int k = 0; k < n; ++k) (*permutation)[order[k]] = k;
   cholmod_free_factor(&factor_, common_);
