@@ -34,7 +34,7 @@ find_package(OpenMesh REQUIRED)
 # alternative wins every dgemm_ and dsyrk_ in the process, CHOLMOD's
 # supernodal factorisation's included.  Linked first, OpenBLAS takes them:
 # one sparse-Cholesky LM iteration on the noisy 41k sphere, 18.9 s of linear
-# solver under ATLAS, takes 4.4 s (docs/solvers.md).  Without it (no
+# solver under ATLAS, takes 5.0 s (docs/solvers.md).  Without it (no
 # libopenblas0 installed) the build goes on with ATLAS.
 find_library(WILLMORE_OPENBLAS NAMES libopenblas.so.0 openblas)
 if(WILLMORE_OPENBLAS)

@@ -308,7 +308,9 @@ bool SemiImplicitStepper::Step(const Eigen::Matrix3Xd& x, double dt,
       // A refusal costs up to a factorisation: after one, the next
       // kSolvesAfterRefusal solves go to LDL^T directly.  (The noisy 41k
       // sphere's default flow is indefinite down to dt = 4.9e-6.)
-      if (num_free_ >= kSupernodalFromUnknowns && supernodal_skips_-- <= 0) {
+      if (supernodal_skips_ > 0) {
+        --supernodal_skips_;
+      } else if (num_free_ >= kSupernodalFromUnknowns) {
         if (!supernodal_) {
           supernodal_ = std::make_unique<SupernodalCholesky>();
           supernodal_->Analyze(A);

@@ -2,6 +2,7 @@
 
 #include <suitesparse/cholmod.h>
 
+#include <limits>
 #include <vector>
 
 namespace willmore {
@@ -66,6 +67,10 @@ Eigen::MatrixXd SupernodalCholesky::Solve(const Eigen::MatrixXd& b) const {
   rhs.xtype = CHOLMOD_REAL;
   rhs.dtype = CHOLMOD_DOUBLE;
   cholmod_dense* solution = cholmod_solve(CHOLMOD_A, factor_, &rhs, common_);
+  if (solution == nullptr) {  // out of memory: callers test allFinite()
+    return Eigen::MatrixXd::Constant(b.rows(), b.cols(),
+                                     std::numeric_limits<double>::quiet_NaN());
+  }
   Eigen::MatrixXd x = Eigen::Map<const Eigen::MatrixXd>(
       static_cast<const double*>(solution->x), b.rows(), b.cols());
   cholmod_free_dense(&solution, common_);

@@ -38,7 +38,7 @@ class SupernodalCholesky {
   // The numeric factorisation P A P^T = L L^T of a matrix with the analysed
   // pattern; false if it is not positive definite.
   bool Factorize(const Eigen::SparseMatrix<double>& matrix);
-  // A^{-1} b after a successful Factorize.
+  // A^{-1} b after a successful Factorize (NaN where CHOLMOD cannot solve).
   Eigen::MatrixXd Solve(const Eigen::MatrixXd& b) const;
   // The factor as simplicial columns (each column's diagonal first, the
   // supernodes' explicit zeros dropped) and `permutation` with
