@@ -138,6 +138,7 @@ add_library(willmore_core
   src/evolver_format.cc
   src/bilaplace_preconditioner.cc
   src/supernodal_cholesky.cc
+  src/smoothed_aggregation.cc
   src/denoise.cc
   src/solve_region.cc
   src/restoration.cc

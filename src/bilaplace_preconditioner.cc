@@ -1,53 +1,71 @@
 #include "bilaplace_preconditioner.h"
 
+#include <glog/logging.h>
+
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
 
+#include "smoothed_aggregation.h"
 #include "supernodal_cholesky.h"
 #include "willmore/errors.h"
 #include "willmore/solver_options.h"
 
 namespace willmore {
 
+namespace {
+
+// L_ff + shift I: the free rows and columns of the graph Laplacian (degree
+// minus adjacency) of `edges`, plus the shift, so that it is symmetric
+// positive definite.  Built in a function of its own so that its triplets
+// are gone before the factorisation: at 655k vertices the former assembly's
+// temporaries (0.36 GB) lived through it, the set-up's peak of memory.
+Eigen::SparseMatrix<double> ShiftedFreeLaplacian(
+    int num_vertices, const std::vector<std::pair<int, int>>& edges,
+    const std::vector<int>& free_vertices, double shift) {
+  const int size = static_cast<int>(free_vertices.size());
+  std::vector<int> column(num_vertices, -1);
+  for (int i = 0; i < size; ++i) column[free_vertices[i]] = i;
+  // Each edge with a free end adds its degree and adjacency entries.
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(4 * edges.size() + size);
+  for (const auto& [a, b] : edges) {
+    for (const auto& [row, other] : {std::pair{a, b}, std::pair{b, a}}) {
+      if (column[row] < 0) continue;
+      entries.emplace_back(column[row], column[row], 1.0);
+      if (column[other] >= 0)
+        entries.emplace_back(column[row], column[other], -1.0);
+    }
+  }
+  for (int i = 0; i < size; ++i) entries.emplace_back(i, i, shift);
+  Eigen::SparseMatrix<double> a(size, size);
+  a.setFromTriplets(entries.begin(), entries.end());
+  return a;
+}
+
+}  // namespace
+
 BiLaplacePreconditioner::BiLaplacePreconditioner(
     int num_vertices, const std::vector<std::pair<int, int>>& edges,
     const std::vector<int>& free_vertices, double identity, double weight,
-    double shift)
-    : size_(static_cast<int>(free_vertices.size())) {
-  std::vector<int> column(num_vertices, -1);
-  for (int i = 0; i < size_; ++i) column[free_vertices[i]] = i;
-  // L_f: the graph Laplacian, free columns only.
-  std::vector<Eigen::Triplet<double>> entries;
-  for (const auto& [a, b] : edges) {
-    for (const auto& [row, other] : {std::pair{a, b}, std::pair{b, a}}) {
-      if (column[row] >= 0) entries.emplace_back(row, column[row], 1.0);
-      if (column[other] >= 0) entries.emplace_back(row, column[other], -1.0);
-    }
-  }
-  // The free rows and columns of L, plus the shift: A = L_ff + mu I is
-  // symmetric positive definite, and A^2 ~ L^T L on the free vertices.
-  Eigen::SparseMatrix<double> L(num_vertices, size_);
-  L.setFromTriplets(entries.begin(), entries.end());
-  std::vector<Eigen::Triplet<double>> square;
-  for (int k = 0; k < L.outerSize(); ++k) {
-    for (Eigen::SparseMatrix<double>::InnerIterator it(L, k); it; ++it) {
-      const int row = column[it.row()];
-      if (row >= 0)
-        square.emplace_back(row, static_cast<int>(it.col()), it.value());
-    }
-  }
-  for (int i = 0; i < size_; ++i) square.emplace_back(i, i, shift);
-  a_.resize(size_, size_);
-  a_.setFromTriplets(square.begin(), square.end());
+    double shift, int multigrid_from_unknowns)
+    : size_(static_cast<int>(free_vertices.size())),
+      a_(ShiftedFreeLaplacian(num_vertices, edges, free_vertices, shift)) {
   a_ *= weight;
   if (identity != 0) {
     Eigen::SparseMatrix<double> eye(size_, size_);
     eye.setIdentity();
     a_ += identity * eye;
   }
+  if (size_ >= multigrid_from_unknowns) {
+    multigrid_ = std::make_unique<SmoothedAggregationMultigrid>(a_);
+    ok_ = multigrid_->ok();
+    return;
+  }
   Factorize();
 }
+
+BiLaplacePreconditioner::~BiLaplacePreconditioner() = default;
 
 // From kSupernodalFromUnknowns variables, CHOLMOD's supernodal
 // factorisation, converted to simplicial columns for the vertex-major solves
@@ -73,6 +91,10 @@ void BiLaplacePreconditioner::Factorize() {
 }
 
 void BiLaplacePreconditioner::SolveVertexMajor(double* b) const {
+  if (multigrid_) {
+    multigrid_->ApplyVertexMajor(b);
+    return;
+  }
   const int n = size_;
   std::vector<double> permuted(3 * static_cast<size_t>(n));
   double* c = permuted.data();
@@ -134,6 +156,9 @@ void BiLaplacePreconditioner::MultiplyVertexMajor(const double* x,
 // flat across the spectrum.
 Eigen::MatrixXd BiLaplacePreconditioner::ToPreconditioned(
     const Eigen::MatrixXd& x) const {
+  // y = B^{-1} x has no cheap form: the minimisation starts from y = 0 at
+  // an origin instead (bilaplace_preconditioner.h).
+  CHECK(!multigrid_) << "ToPreconditioned needs the exact factor";
   return a_ * x;
 }
 
@@ -163,13 +188,14 @@ Eigen::MatrixXd BiLaplacePreconditioner::Solve(const Eigen::MatrixXd& b) const {
 
 std::unique_ptr<BiLaplacePreconditioner> MinimisationPreconditioner(
     const WillmoreEnergy& energy, const Eigen::Matrix3Xd& positions,
-    const std::vector<int>& free_vertices, double shift) {
+    const std::vector<int>& free_vertices, double shift,
+    int multigrid_from_unknowns) {
   auto preconditioner = std::make_unique<BiLaplacePreconditioner>(
       static_cast<int>(positions.cols()), DiamondEdges(energy), free_vertices,
       /*identity=*/0,
       /*weight=*/1 /
           std::sqrt(MeanInteriorEdgeLengthSquared(energy, positions)),
-      shift);
+      shift, multigrid_from_unknowns);
   if (!preconditioner->ok())
     throw SolverError("the bi-Laplace preconditioner is singular");
   return preconditioner;

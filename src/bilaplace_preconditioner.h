@@ -30,6 +30,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <limits>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -38,16 +39,37 @@
 
 namespace willmore {
 
+class SmoothedAggregationMultigrid;
+
+// From this many free vertices the preconditioned minimisation's A^{-1} is a
+// multigrid V-cycle instead of the exact factor.  Measured (2026-12-18,
+// docs/solvers.md): the noisy 41k sphere to its target in 2.2 s against
+// 3.1 s; at 655k vertices the set-up in a few seconds against 22 s and the
+// peak resident set 1.15 GB against 1.63 GB.  Below, the factor, which keeps
+// the small meshes' results to the bit.
+inline constexpr int kMultigridFromUnknowns = 20000;
+
 class BiLaplacePreconditioner {
  public:
   // The graph is given by its undirected `edges` (each once); the
   // variables are the vertices of `free_vertices`, in order.
+  // From `multigrid_from_unknowns` free vertices on, A^{-1} is
+  // replaced by one smoothed-aggregation V-cycle B (smoothed_aggregation.h),
+  // a fixed symmetric positive definite approximation.  B^{-1} has no cheap
+  // form, so the variables are then y with x = x_0 + B y, from y = 0 at
+  // the start x_0: ToPreconditioned is refused, FromPreconditioned gives
+  // B y, and A b (MultiplyVertexMajor) is not the inverse of
+  // SolveVertexMajor (Newton's metric keeps the factor).
   BiLaplacePreconditioner(int num_vertices,
                           const std::vector<std::pair<int, int>>& edges,
                           const std::vector<int>& free_vertices,
-                          double identity, double weight, double shift);
+                          double identity, double weight, double shift,
+                          int multigrid_from_unknowns = kNever);
+  static constexpr int kNever = std::numeric_limits<int>::max();
+  ~BiLaplacePreconditioner();
 
   bool ok() const { return ok_; }
+  bool uses_multigrid() const { return multigrid_ != nullptr; }
   int size() const { return size_; }
   // y = A x and back, column by column (one column per coordinate).
   Eigen::MatrixXd ToPreconditioned(const Eigen::MatrixXd& x) const;
@@ -75,6 +97,7 @@ class BiLaplacePreconditioner {
   // (P b)[permutation_[i]] = b[i].
   Eigen::SparseMatrix<double> factor_;
   Eigen::VectorXi permutation_;
+  std::unique_ptr<SmoothedAggregationMultigrid> multigrid_;
 };
 
 // The minimisation setting over `free_vertices` (identity 0, weight 1 / h
@@ -83,7 +106,8 @@ class BiLaplacePreconditioner {
 // (errors.h) if it is singular.
 std::unique_ptr<BiLaplacePreconditioner> MinimisationPreconditioner(
     const WillmoreEnergy& energy, const Eigen::Matrix3Xd& positions,
-    const std::vector<int>& free_vertices, double shift);
+    const std::vector<int>& free_vertices, double shift,
+    int multigrid_from_unknowns = BiLaplacePreconditioner::kNever);
 
 }  // namespace willmore
 

@@ -254,6 +254,13 @@ class PreconditionedEnergy : public ceres::FirstOrderFunction {
     const int n = static_cast<int>(free_.size());
     Eigen::MatrixXd x(n, 3);
     for (int i = 0; i < n; ++i) x.row(i) = positions.col(free_[i]).transpose();
+    if (preconditioner_->uses_multigrid()) {
+      // x = origin + B y, from y = 0 (bilaplace_preconditioner.h).
+      origin_ = x;
+      std::fill(parameters, parameters + 3 * n, 0.0);
+      scattered_parameters_.clear();
+      return;
+    }
     Eigen::Map<Eigen::MatrixXd>(parameters, n, 3) =
         preconditioner_->ToPreconditioned(x);
   }
@@ -267,6 +274,7 @@ class PreconditionedEnergy : public ceres::FirstOrderFunction {
                     parameters)) {
       scattered_x_ = preconditioner_->FromPreconditioned(
           Eigen::Map<const Eigen::MatrixXd>(parameters, n, 3));
+      if (origin_.size() > 0) scattered_x_ += origin_;
       scattered_parameters_.assign(parameters, parameters + 3 * n);
     }
     for (int i = 0; i < n; ++i)
@@ -284,6 +292,8 @@ class PreconditionedEnergy : public ceres::FirstOrderFunction {
   mutable Eigen::Matrix3Xd gradient_;
   mutable std::vector<double> scattered_parameters_, known_parameters_;
   mutable Eigen::MatrixXd scattered_x_;
+  // The start, with a multigrid preconditioner (empty otherwise).
+  mutable Eigen::MatrixXd origin_;
   mutable double known_W_ = 0, known_gradient_norm_ = 0;
 };
 
@@ -475,6 +485,9 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
   } else if (IsCeresProblemSolver(options.solver)) {
     ceres::Solver::Options ceres_options =
         CeresSolverOptions(options, rules.max_iterations);
+    ceres_options.max_lbfgs_rank = LbfgsRank(
+        options,
+        3 * static_cast<int>(std::count(fixed.begin(), fixed.end(), 0)));
     SetFillReducingOrdering(energy, fixed, options.residual, positions,
                             &ceres_options);
     if (options.residual == ResidualForm::kGradient) {
@@ -511,7 +524,8 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
     std::unique_ptr<BiLaplacePreconditioner> preconditioner;
     if (preconditioned) {
       preconditioner = MinimisationPreconditioner(
-          energy, *positions, free_vertices, options.preconditioner_shift);
+          energy, *positions, free_vertices, options.preconditioner_shift,
+          kMultigridFromUnknowns);
     }
     std::vector<double> parameters(3 * free_vertices.size());
     ceres::FirstOrderFunction* function = nullptr;
@@ -565,6 +579,7 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
             ? ceres::NONLINEAR_CONJUGATE_GRADIENT
             : ceres::LBFGS;
     o.max_num_iterations = rules.max_iterations;
+    o.max_lbfgs_rank = LbfgsRank(options, function->NumParameters());
     o.function_tolerance = options.function_tolerance;
     o.gradient_tolerance = options.gradient_tolerance;
     o.parameter_tolerance = 1e-14;

@@ -23,6 +23,13 @@ const std::pair<SolverKind, const char*> kSolverNames[] = {
 }  // namespace
 
 // The squared mean length of the edges of the energy's diamonds.
+int LbfgsRank(const SolverOptions& options, int num_variables) {
+  if (options.lbfgs_rank > 0) return options.lbfgs_rank;
+  const bool large = options.solver == SolverKind::kPreconditionedLbfgs &&
+                     num_variables >= kSmallerLbfgsFromUnknowns;
+  return large ? 10 : 20;
+}
+
 double MeanInteriorEdgeLengthSquared(const WillmoreEnergy& energy,
                                      const Eigen::Matrix3Xd& x) {
   double sum = 0;

@@ -63,6 +63,7 @@ willmore_tests(willmore_tests LIBRARIES willmore_core willmore_cli SOURCES
   evolver_format_test.cc
   fill_holes_test.cc
   bilaplace_preconditioner_test.cc
+  smoothed_aggregation_test.cc
   cli_test.cc
   cli_front_end_test.cc
   constrained_solve_test.cc

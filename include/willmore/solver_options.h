@@ -73,9 +73,26 @@ struct SolverOptions {
   double gradient_tolerance = 1e-12;
   // mu of the bi-Laplace preconditioner, in units of 1 / h^2.
   double preconditioner_shift = 1e-4;
+  // The pairs of vectors LBFGS keeps (lbfgs, gradient-lbfgs,
+  // preconditioned-lbfgs), 16 bytes a variable each; 0: LbfgsRank's choice.
+  int lbfgs_rank = 0;
   // Nonlinear CG update (ncg, gradient-ncg).
   ceres::NonlinearConjugateGradientType ncg_type = ceres::FLETCHER_REEVES;
 };
+
+// From this many variables (20,000 free vertices, where the bi-Laplace
+// preconditioner turns to multigrid) LbfgsRank gives preconditioned-lbfgs 10
+// pairs instead of Ceres' 20.  Their memory is 16 x rank bytes a variable:
+// at rank 20 it was the second part of the default minimize's peak resident
+// set at 655k vertices (0.63 GB of 1.93 GB, 25 iterations).  And each pair
+// costs LBFGS's inverse-Hessian product time: with the multigrid V-cycle
+// the noisy 41k sphere reaches its target in 56 iterations and 2.2 s at
+// rank 10, 55 and 2.6 s at 20, 76 and 2.7 s at 5 (tools/solver_benchmark).
+inline constexpr int kSmallerLbfgsFromUnknowns = 60000;
+
+// options.lbfgs_rank if > 0; else 10 for preconditioned-lbfgs from
+// kSmallerLbfgsFromUnknowns variables, and 20 (Ceres' default) otherwise.
+int LbfgsRank(const SolverOptions& options, int num_variables);
 
 // The squared mean length of the interior edges (the unit of
 // SolverOptions::relative_initial_dt).

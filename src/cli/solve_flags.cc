@@ -34,6 +34,11 @@ WILLMORE_FLAG(string, residual, "chord", kSolvingCommands,
               "angle loss, smooth at beta = 0), 'scalar' (sqrt(2 beta)), or "
               "'gradient' (grad W with Jacobian K: Gauss-Newton on the "
               "gradient equations, for lm and dogleg in minimize).");
+WILLMORE_FLAG(int32, lbfgs_rank, 0, kSolvingCommands | kCompareCommand,
+              "Pairs of vectors LBFGS keeps (lbfgs, gradient-lbfgs, "
+              "preconditioned-lbfgs), 48 bytes a vertex each; 0: 20, and 10 "
+              "for preconditioned-lbfgs from 20,000 free vertices, where "
+              "they cost memory and time.");
 WILLMORE_FLAG(bool, newton_hand_over, true, kSolvingCommands | kCompareCommand,
               "lm and dogleg on the chord residual, on a closed mesh with "
               "nothing held: hand over to newton where the trust region's "
@@ -168,6 +173,8 @@ SolverOptions SolverOptionsFromFlags(const std::string& default_solver) {
         "--semi_implicit_solver must be 'ldlt', 'lu' or 'bicgstab'");
   }
   if (FLAGS_num_threads < 0) throw UsageError("--num_threads must be >= 0");
+  if (FLAGS_lbfgs_rank < 0) throw UsageError("--lbfgs_rank must be >= 0");
+  options.lbfgs_rank = FLAGS_lbfgs_rank;
   options.num_threads = FLAGS_num_threads;
   options.newton_hand_over = FLAGS_newton_hand_over;
   return options;
