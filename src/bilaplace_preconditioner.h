@@ -43,10 +43,10 @@ class SmoothedAggregationMultigrid;
 
 // From this many free vertices the preconditioned minimisation's A^{-1} is a
 // multigrid V-cycle instead of the exact factor.  Measured (2026-12-18,
-// docs/solvers.md): the noisy 41k sphere to its target in 2.2 s against
-// 3.1 s; at 655k vertices the set-up in a few seconds against 22 s and the
-// peak resident set 1.15 GB against 1.63 GB.  Below, the factor, which keeps
-// the small meshes' results to the bit.
+// docs/solvers.md): the noisy 41k sphere to its target in 4.1 s where the
+// factor took 4.4-4.7 s; at 655k vertices the set-up in 5.5 s against 22 s
+// and the peak resident set 1.15 GB against 1.63 GB.  Below, the factor, which
+// keeps the small meshes' results to the bit.
 inline constexpr int kMultigridFromUnknowns = 20000;
 
 class BiLaplacePreconditioner {

@@ -258,7 +258,9 @@ class PreconditionedEnergy : public ceres::FirstOrderFunction {
       // x = origin + B y, from y = 0 (bilaplace_preconditioner.h).
       origin_ = x;
       std::fill(parameters, parameters + 3 * n, 0.0);
+      // y = 0 again names another point: forget the last round's.
       scattered_parameters_.clear();
+      known_parameters_.clear();
       return;
     }
     Eigen::Map<Eigen::MatrixXd>(parameters, n, 3) =

@@ -15,10 +15,14 @@ constexpr int kCoarsestSize = 400;
 constexpr int kMaxLevels = 20;
 // Gauss-Seidel sweeps before and after each coarse correction.  On the noisy
 // 41k sphere (preconditioned-lbfgs to its target, LBFGS rank 10,
-// tools/solver_benchmark) one sweep took 116 iterations, two 62, three 56
-// in 2.2 s, five 50 in 2.3 s (the exact factor: 44 in 3.1 s); a second
-// smoothing step of the prolongation gained nothing.
-constexpr int kSweeps = 3;
+// tools/solver_benchmark) one sweep took 116 iterations, two 62, three 56,
+// five 50, in about the same time from three on (the exact factor: 45, 1.3
+// times as long); a second smoothing step of the prolongation gained
+// nothing.  Under constraints the approximation shows more: with area and
+// volume held, three sweeps let the same sphere's minimisation end at an
+// edge collapse after 13 iterations (W 16844), where five reached W 142
+// after 40, eight 127 and the exact factor 259.
+constexpr int kSweeps = 5;
 
 // Vanek, Mandel and Brezina's aggregation: j is strongly connected to i when
 // |a_ij| >= theta sqrt(a_ii a_jj).  First the nodes whose strong

@@ -86,8 +86,9 @@ struct SolverOptions {
 // at rank 20 it was the second part of the default minimize's peak resident
 // set at 655k vertices (0.63 GB of 1.93 GB, 25 iterations).  And each pair
 // costs LBFGS's inverse-Hessian product time: with the multigrid V-cycle
-// the noisy 41k sphere reaches its target in 56 iterations and 2.2 s at
-// rank 10, 55 and 2.6 s at 20, 76 and 2.7 s at 5 (tools/solver_benchmark).
+// (three sweeps) the noisy 41k sphere reaches its target in 56 iterations
+// and 2.2 s at rank 10, 55 and 2.6 s at 20, 76 and 2.7 s at 5
+// (tools/solver_benchmark).
 inline constexpr int kSmallerLbfgsFromUnknowns = 60000;
 
 // options.lbfgs_rank if > 0; else 10 for preconditioned-lbfgs from
