@@ -119,6 +119,8 @@ SurfaceConstraints TargetsFor(const ConstraintRequest& request,
 Result Minimize(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                 const MinimizeOptions& options, const VertexMask& free) {
   CheckRules(options.rules);
+  if (options.solver.lbfgs_rank < 0)
+    throw OptionsError("the LBFGS rank must be >= 0 (0: the default)");
   const CheckedMesh checked = Check(V, F, options.energy);
   const WillmoreEnergy energy(checked.topology, options.energy);
   const std::vector<char> fixed =

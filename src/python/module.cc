@@ -225,10 +225,12 @@ PYBIND11_MODULE(willmore, m) {
          const std::string& boundary, int num_threads, bool keep_area,
          bool keep_volume, std::optional<double> area,
          std::optional<double> volume, std::optional<double> reduced_volume,
-         double kink_radius, int relax_rounds, bool newton_hand_over) {
+         double kink_radius, int relax_rounds, bool newton_hand_over,
+         int lbfgs_rank) {
         MinimizeOptions options;
         options.relax_rounds = relax_rounds;
         options.solver.newton_hand_over = newton_hand_over;
+        options.solver.lbfgs_rank = lbfgs_rank;
         options.constraints = {keep_area, keep_volume, area, volume,
                                reduced_volume};
         options.kink_radius = kink_radius;
@@ -253,7 +255,7 @@ PYBIND11_MODULE(willmore, m) {
       py::arg("keep_volume") = false, py::arg("area") = py::none(),
       py::arg("volume") = py::none(), py::arg("reduced_volume") = py::none(),
       py::arg("kink_radius") = 0.0, py::arg("relax_rounds") = 3,
-      py::arg("newton_hand_over") = true,
+      py::arg("newton_hand_over") = true, py::arg("lbfgs_rank") = 0,
       "A Willmore surface: W minimised over the free vertices (a boolean "
       "array; default: the boundary convention), optionally at fixed area "
       "and volume (keep_area, keep_volume, area, volume, reduced_volume; "
@@ -263,7 +265,9 @@ PYBIND11_MODULE(willmore, m) {
       "is relaxed tangentially and the solve goes on, at most relax_rounds "
       "times.  lm and dogleg hand over to newton where their progress "
       "turns linear on a closed mesh with nothing held (newton_hand_over; "
-      "the report's 'stages' say where).  Returns (V, report).");
+      "the report's 'stages' say where).  lbfgs_rank: the pairs LBFGS "
+      "keeps (0: 20, and 10 for preconditioned-lbfgs from 20,000 free "
+      "vertices).  Returns (V, report).");
   m.def(
       "flow",
       [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,

@@ -122,6 +122,20 @@ def test_lm_hands_over_to_newton_and_reaches_the_round_sphere():
     assert willmore.energy(V3, F)["W"] > 10.0
 
 
+def test_lbfgs_rank_is_passed_and_checked():
+    V, F = willmore.read_mesh(os.path.join(DATA, "ico4.obj"))
+    # Two pairs instead of 20: still to the round sphere, in more iterations
+    # than the default's 30.
+    V2, report = willmore.minimize(V, F, solver="preconditioned-lbfgs",
+                                   lbfgs_rank=2, max_iterations=400)
+    assert willmore.energy(V2, F)["W"] < 1e-6
+    _, default = willmore.minimize(V, F, solver="preconditioned-lbfgs",
+                                   max_iterations=400)
+    assert report["iterations"] > default["iterations"]
+    with pytest.raises(ValueError, match="LBFGS rank"):
+        willmore.minimize(V, F, lbfgs_rank=-1)
+
+
 def test_fill_read_and_write_round_trip(tmp_path):
     V, F = willmore.read_mesh(os.path.join(DATA, "sphere-hole.off"))
     assert willmore.energy(V, F)["boundary_loops"] == 1
