@@ -60,6 +60,8 @@ BiLaplacePreconditioner::BiLaplacePreconditioner(
   if (size_ >= multigrid_from_unknowns) {
     multigrid_ = std::make_unique<SmoothedAggregationMultigrid>(a_);
     ok_ = multigrid_->ok();
+    // The hierarchy's finest level holds A; nothing here needs it again.
+    a_ = Eigen::SparseMatrix<double>();
     return;
   }
   Factorize();
@@ -138,6 +140,7 @@ void BiLaplacePreconditioner::SolveVertexMajor(double* b) const {
 
 void BiLaplacePreconditioner::MultiplyVertexMajor(const double* x,
                                                   double* y) const {
+  CHECK(!multigrid_) << "MultiplyVertexMajor needs the exact factor";
   // a_ is symmetric: row i's entries are column i's.
   for (int i = 0; i < size_; ++i) {
     double sum[3] = {0, 0, 0};

@@ -57,9 +57,9 @@ class BiLaplacePreconditioner {
   // replaced by one smoothed-aggregation V-cycle B (smoothed_aggregation.h),
   // a fixed symmetric positive definite approximation.  B^{-1} has no cheap
   // form, so the variables are then y with x = x_0 + B y, from y = 0 at
-  // the start x_0: ToPreconditioned is refused, FromPreconditioned gives
-  // B y, and A b (MultiplyVertexMajor) is not the inverse of
-  // SolveVertexMajor (Newton's metric keeps the factor).
+  // the start x_0: ToPreconditioned and MultiplyVertexMajor are refused
+  // (A would not be the inverse of SolveVertexMajor's B; Newton's metric
+  // keeps the factor), and FromPreconditioned gives B y.
   BiLaplacePreconditioner(int num_vertices,
                           const std::vector<std::pair<int, int>>& edges,
                           const std::vector<int>& free_vertices,

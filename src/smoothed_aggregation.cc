@@ -178,6 +178,7 @@ SmoothedAggregationMultigrid::SmoothedAggregationMultigrid(
   residual_.resize(levels_.size());
   coarse_rhs_.resize(levels_.size() + 1);
   correction_.resize(levels_.size() + 1);
+  correction_[0].resize(3 * static_cast<size_t>(size_));
   for (size_t l = 0; l < levels_.size(); ++l) {
     residual_[l].resize(3 * levels_[l].a.rows());
     coarse_rhs_[l + 1].resize(3 * levels_[l].prolongation.cols());
@@ -243,7 +244,7 @@ void SmoothedAggregationMultigrid::Cycle(size_t l, const double* b,
 }
 
 void SmoothedAggregationMultigrid::ApplyVertexMajor(double* b) const {
-  std::vector<double> x(3 * static_cast<size_t>(size_));
+  std::vector<double>& x = correction_[0];
   Cycle(0, b, x.data());
   std::copy(x.begin(), x.end(), b);
 }

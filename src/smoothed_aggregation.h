@@ -66,7 +66,8 @@ class SmoothedAggregationMultigrid {
   std::vector<Level> levels_;
   Eigen::SparseMatrix<double> coarsest_;
   Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> coarsest_factor_;
-  // Work vectors of each level (the residual and the coarse correction).
+  // Work vectors of each level: the residual, and the right-hand side and
+  // the solution it hands the next level (correction_[0]: the cycle's own).
   mutable std::vector<std::vector<double>> residual_, coarse_rhs_, correction_;
 };
 
