@@ -1,14 +1,14 @@
 #include "willmore/atomic_file.h"
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -80,16 +80,60 @@ std::string ReadWholeFile(const std::string& path) {
   if (S_ISDIR(info.st_mode)) {
     throw InputError(path + ": cannot open: it is a folder");
   }
-  std::ifstream stream(path, std::ios::binary);
-  if (!stream) {
-    throw InputError(path + ": cannot open: " + std::strerror(errno));
+  const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw InputError(path + ": cannot open: " + std::strerror(errno));
+  // Read straight into a string of the file's size: a stream copied
+  // through an ostringstream took 0.56-0.79 s for an 84 MB OBJ (its buffer
+  // grows by doubling, then str() copies it again).  A pipe or a file that
+  // grows while it is read is read on to its end.
+  // One byte more than a regular file's size, so that the read that finds
+  // its end needs no room of its own.
+  std::string contents;
+  if (S_ISREG(info.st_mode))
+    contents.resize(static_cast<size_t>(info.st_size) + 1);
+  size_t size = 0;
+  for (;;) {
+    if (size == contents.size())
+      contents.resize(std::max<size_t>(size * 2, 1 << 16));
+    const ssize_t got =
+        read(fd, contents.data() + size, contents.size() - size);
+    if (got < 0) {
+      if (errno == EINTR) continue;
+      const std::string why = std::strerror(errno);
+      close(fd);
+      throw InputError(path + ": cannot read: " + why);
+    }
+    if (got == 0) break;
+    size += static_cast<size_t>(got);
   }
-  std::ostringstream contents;
-  contents << stream.rdbuf();
-  if (stream.bad()) {
-    throw InputError(path + ": cannot read: " + std::strerror(errno));
+  close(fd);
+  contents.resize(size);
+  return contents;
+}
+
+MappedFile::MappedFile(const std::string& path) {
+  struct stat info;
+  if (stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode) &&
+      info.st_size > 0) {
+    const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd >= 0) {
+      void* address = mmap(nullptr, static_cast<size_t>(info.st_size),
+                           PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+      close(fd);
+      if (address != MAP_FAILED) {
+        mapped_ = static_cast<const char*>(address);
+        size_ = static_cast<size_t>(info.st_size);
+        return;
+      }
+    }
   }
-  return contents.str();
+  // Not a regular file (a pipe), empty, or not mappable: read it, which
+  // also names whatever makes it unreadable.
+  read_ = ReadWholeFile(path);
+}
+
+MappedFile::~MappedFile() {
+  if (mapped_ != nullptr) munmap(const_cast<char*>(mapped_), size_);
 }
 
 }  // namespace willmore

@@ -136,7 +136,8 @@ TriangleMesh ReadMesh(const std::string& path, const MeshRepairOptions& options,
     ReadWholeFile(path);  // names a missing or unreadable file clearly
     soup = ReadStl(path);
   } else if (extension == "obj" || extension == "off" || extension == "ply") {
-    const std::string contents = ReadWholeFile(path);
+    const MappedFile file(path);
+    const std::string_view contents = file.contents();
     if (contents.empty()) throw InputError(path + ": empty file");
     if (extension == "obj") soup = ReadObj(path, contents);
     if (extension == "off") soup = ReadOff(path, contents);

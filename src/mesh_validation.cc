@@ -15,12 +15,16 @@ namespace {
 
 using Triangle = std::array<int, 3>;
 
-// One directed edge of a triangle: triangle t runs from `from` to `to`.
+// One directed edge of a triangle: triangle t runs from `from` to to().
+// 16 bytes: a million-vertex mesh has 6 million of them.
 struct Halfedge {
   uint64_t key;  // (min vertex, max vertex), packed
   int triangle;
   int from;
-  int to;
+  int to() const {
+    return static_cast<int>(static_cast<int64_t>(key >> 32) +
+                            static_cast<int64_t>(key & 0xffffffffu) - from);
+  }
 };
 
 uint64_t EdgeKey(int a, int b) {
@@ -29,25 +33,41 @@ uint64_t EdgeKey(int a, int b) {
   return (lo << 32) | hi;
 }
 
-// Sorts `items` by `less`, a strict total order that `bucket` (an index in
-// [0, num_buckets)) refines: items in a lower bucket come first.  A counting
-// sort into the buckets, then a comparison sort within each: linear in the
-// items when the buckets are small, as a vertex's are (a comparison sort of
-// the whole took a third of loading a 655k-vertex mesh).
-template <typename T, typename Bucket, typename Less>
-void BucketSort(int num_buckets, Bucket bucket, Less less,
-                std::vector<T>* items) {
+// The items that for_each(emit) emits, sorted by `less`, a strict total
+// order that `bucket` (an index in [0, num_buckets)) refines: items in a
+// lower bucket come first.  for_each is called twice, to count each
+// bucket's items and to place them, so that they are stored once (at a
+// million vertices they take up to 96 MB, and a second copy cost more in
+// page faults than the sorting); then each bucket, a vertex's few items,
+// is sorted.  Linear in the items when the buckets are small (a comparison
+// sort of the whole took a third of loading a 655k-vertex mesh).
+template <typename T, typename ForEach, typename Bucket, typename Less>
+std::vector<T> BucketSorted(int num_buckets, ForEach for_each, Bucket bucket,
+                            Less less) {
   std::vector<int> start(num_buckets + 1, 0);
-  for (const T& item : *items) ++start[bucket(item) + 1];
+  for_each([&](const T& item) { ++start[bucket(item) + 1]; });
   for (int b = 0; b < num_buckets; ++b) start[b + 1] += start[b];
-  std::vector<T> sorted(items->size());
-  std::vector<int> next(start.begin(), start.end() - 1);
-  for (const T& item : *items) sorted[next[bucket(item)]++] = item;
-  for (int b = 0; b < num_buckets; ++b) {
-    if (start[b + 1] - start[b] > 1)
-      std::sort(sorted.begin() + start[b], sorted.begin() + start[b + 1], less);
+  std::vector<T> sorted(start[num_buckets]);
+  {
+    std::vector<int> next(start.begin(), start.end() - 1);
+    for_each([&](const T& item) { sorted[next[bucket(item)]++] = item; });
   }
-  items->swap(sorted);
+  for (int b = 0; b < num_buckets; ++b) {
+    if (start[b + 1] - start[b] <= 1) continue;
+    const auto begin = sorted.begin() + start[b];
+    const auto end = sorted.begin() + start[b + 1];
+    if (end - begin > 32) {
+      std::sort(begin, end, less);
+      continue;
+    }
+    for (auto i = begin + 1; i < end; ++i) {  // insertion sort
+      const T item = *i;
+      auto j = i;
+      for (; j > begin && less(item, *(j - 1)); --j) *j = *(j - 1);
+      *j = item;
+    }
+  }
+  return sorted;
 }
 
 // Halfedges of the live triangles, grouped by undirected edge, each group
@@ -55,23 +75,21 @@ void BucketSort(int num_buckets, Bucket bucket, Less less,
 std::vector<Halfedge> SortedHalfedges(const std::vector<Triangle>& triangles,
                                       const std::vector<char>& alive,
                                       int num_vertices) {
-  std::vector<Halfedge> halfedges;
-  halfedges.reserve(3 * triangles.size());
-  for (int t = 0; t < static_cast<int>(triangles.size()); ++t) {
-    if (!alive[t]) continue;
-    for (int c = 0; c < 3; ++c) {
-      const int a = triangles[t][c], b = triangles[t][(c + 1) % 3];
-      halfedges.push_back({EdgeKey(a, b), t, a, b});
-    }
-  }
-  BucketSort(
+  return BucketSorted<Halfedge>(
       num_vertices,
+      [&](auto emit) {
+        for (int t = 0; t < static_cast<int>(triangles.size()); ++t) {
+          if (!alive[t]) continue;
+          for (int c = 0; c < 3; ++c) {
+            const int a = triangles[t][c], b = triangles[t][(c + 1) % 3];
+            emit(Halfedge{EdgeKey(a, b), t, a});
+          }
+        }
+      },
       [](const Halfedge& h) { return static_cast<int>(h.key >> 32); },
       [](const Halfedge& x, const Halfedge& y) {
         return x.key != y.key ? x.key < y.key : x.triangle < y.triangle;
-      },
-      &halfedges);
-  return halfedges;
+      });
 }
 
 // Calls visit(begin, end) for each group of halfedges on one edge.
@@ -123,7 +141,7 @@ class Validator {
       : soup_(soup), path_(path), repair_(options.repair), report_(*report) {}
 
   TriangleMesh Run() {
-    if (soup_.polygons.empty()) {
+    if (soup_.num_polygons() == 0) {
       throw InputError(path_ + ": empty mesh: the file has no faces");
     }
     CheckPolygonsAndTriangulate();
@@ -185,10 +203,16 @@ class Validator {
         finite[v] = 0;
       }
     }
-    for (size_t p = 0; p < soup_.polygons.size(); ++p) {
-      const std::vector<long long>& polygon = soup_.polygons[p];
+    const size_t num_polygons = soup_.num_polygons();
+    triangles_.reserve(soup_.corners.size() - 2 * num_polygons);
+    source_.reserve(soup_.corners.size() - 2 * num_polygons);
+    std::vector<long long> sorted;  // reused from polygon to polygon
+    for (size_t p = 0; p < num_polygons; ++p) {
+      const long long* polygon = soup_.polygon(p);
+      const size_t size = soup_.polygon_size(p);
       bool usable = true;
-      for (long long index : polygon) {
+      for (size_t c = 0; c < size; ++c) {
+        const long long index = polygon[c];
         if (index < 0 || index >= num_points) {
           if (!repair_) {
             throw InputError(
@@ -205,7 +229,7 @@ class Validator {
         ++report_.faces_with_bad_vertices;
         continue;
       }
-      std::vector<long long> sorted = polygon;
+      sorted.assign(polygon, polygon + size);
       std::sort(sorted.begin(), sorted.end());
       const auto repeated = std::adjacent_find(sorted.begin(), sorted.end());
       if (repeated != sorted.end()) {
@@ -216,7 +240,7 @@ class Validator {
         ++report_.degenerate_faces;
         continue;
       }
-      for (size_t i = 1; i + 1 < polygon.size(); ++i) {
+      for (size_t i = 1; i + 1 < size; ++i) {
         triangles_.push_back({static_cast<int>(polygon[0]),
                               static_cast<int>(polygon[i]),
                               static_cast<int>(polygon[i + 1])});
@@ -264,21 +288,21 @@ class Validator {
       Triangle sorted;
       int triangle;
     };
-    std::vector<Key> keys;
-    keys.reserve(triangles_.size());
-    for (int t = 0; t < static_cast<int>(triangles_.size()); ++t) {
-      if (!alive_[t]) continue;
-      Triangle sorted = triangles_[t];
-      std::sort(sorted.begin(), sorted.end());
-      keys.push_back({sorted, t});
-    }
-    BucketSort(
-        num_points(), [](const Key& key) { return key.sorted[0]; },
+    const std::vector<Key> keys = BucketSorted<Key>(
+        num_points(),
+        [&](auto emit) {
+          for (int t = 0; t < static_cast<int>(triangles_.size()); ++t) {
+            if (!alive_[t]) continue;
+            Triangle sorted = triangles_[t];
+            std::sort(sorted.begin(), sorted.end());
+            emit(Key{sorted, t});
+          }
+        },
+        [](const Key& key) { return key.sorted[0]; },
         [](const Key& a, const Key& b) {
           return a.sorted != b.sorted ? a.sorted < b.sorted
                                       : a.triangle < b.triangle;
-        },
-        &keys);
+        });
     // Strict mode names the duplicate that comes first in the file.
     int first_duplicate = -1, original = -1;
     for (size_t i = 1; i < keys.size(); ++i) {
@@ -319,7 +343,7 @@ class Validator {
         } else {
           offend_first(halfedges[i].triangle,
                        "non-manifold edge (" + std::to_string(h.from) + ", " +
-                           std::to_string(h.to) + "): it is shared by " +
+                           std::to_string(h.to()) + "): it is shared by " +
                            std::to_string(end - begin) + " faces");
         }
       }
@@ -341,15 +365,23 @@ class Validator {
   void OrientComponents() {
     const std::vector<Halfedge>& halfedges = Halfedges();
     const int n = static_cast<int>(triangles_.size());
-    // Neighbours across manifold edges, and whether they agree.
-    std::vector<std::vector<std::pair<int, bool>>> neighbours(n);
+    // Neighbours across manifold edges, and whether they agree: at most
+    // three a triangle, kept in place as 2 t + agree, -1 for none (a
+    // vector for each triangle cost more than the rest of this pass at a
+    // million vertices).
+    std::vector<std::array<int, 3>> neighbours(n, {-1, -1, -1});
+    auto add = [&](int t, int u, bool agree) {
+      int* slot = neighbours[t].data();
+      while (*slot >= 0) ++slot;
+      *slot = 2 * u + agree;
+    };
     ForEachEdge(halfedges, [&](size_t begin, size_t end) {
       if (end - begin != 2) return;
       const int a = halfedges[begin].triangle,
                 b = halfedges[begin + 1].triangle;
       const bool agree = OrientationsAgree(triangles_[a], triangles_[b]);
-      neighbours[a].push_back({b, agree});
-      neighbours[b].push_back({a, agree});
+      add(a, b, agree);
+      add(b, a, agree);
     });
     std::vector<signed char> flip(n, -1);  // -1: not reached yet
     std::vector<int> component;
@@ -361,7 +393,10 @@ class Validator {
       bool orientable = true;
       for (size_t q = 0; q < component.size(); ++q) {
         const int t = component[q];
-        for (const auto& [u, agree] : neighbours[t]) {
+        for (const int neighbour : neighbours[t]) {
+          if (neighbour < 0) break;
+          const int u = neighbour / 2;
+          const bool agree = neighbour % 2;
           if (!alive_[u]) continue;
           const signed char wanted = agree ? flip[t] : !flip[t];
           if (flip[u] < 0) {
@@ -411,53 +446,54 @@ class Validator {
       if (end - begin != 2) return;
       const int t0 = halfedges[begin].triangle,
                 t1 = halfedges[begin + 1].triangle;
-      for (int vertex : {halfedges[begin].from, halfedges[begin].to}) {
+      for (int vertex : {halfedges[begin].from, halfedges[begin].to()}) {
         corners.Union(3 * t0 + CornerOf(triangles_[t0], vertex),
                       3 * t1 + CornerOf(triangles_[t1], vertex));
       }
     });
-    // (vertex, fan root, triangle) for every live corner.
-    std::vector<std::array<int, 3>> fans;
-    fans.reserve(3 * n);
+    // Every fan at a vertex has one root corner, so a vertex's fans are
+    // its root corners: counted without sorting the corners (sorting 3
+    // million of them was a sixth of loading a million-vertex mesh).
+    std::vector<int> num_fans(num_points(), 0);
+    for (int t = 0; t < n; ++t) {
+      if (!alive_[t]) continue;
+      for (int c = 0; c < 3; ++c)
+        num_fans[triangles_[t][c]] += corners.Find(3 * t + c) == 3 * t + c;
+    }
+    const int first_pinched =
+        static_cast<int>(std::find_if(num_fans.begin(), num_fans.end(),
+                                      [](int fans) { return fans > 1; }) -
+                         num_fans.begin());
+    if (first_pinched == num_points()) return;
+    if (!repair_) {
+      throw InputError(path_ + ": " + DescribeVertex(soup_, first_pinched) +
+                       ": non-manifold vertex: its faces form " +
+                       std::to_string(num_fans[first_pinched]) +
+                       " separate fans");
+    }
+    // Repair: at each such vertex keep the fan with the most corners (the
+    // first in corner order among equals) and drop the others' faces.
+    std::vector<int> fan_size(3 * n, 0);
     for (int t = 0; t < n; ++t) {
       if (!alive_[t]) continue;
       for (int c = 0; c < 3; ++c) {
-        fans.push_back({triangles_[t][c], corners.Find(3 * t + c), t});
+        if (num_fans[triangles_[t][c]] > 1) ++fan_size[corners.Find(3 * t + c)];
       }
     }
-    BucketSort(
-        num_points(), [](const std::array<int, 3>& fan) { return fan[0]; },
-        [](const std::array<int, 3>& a, const std::array<int, 3>& b) {
-          return a < b;
-        },
-        &fans);
-    size_t begin = 0;
-    while (begin < fans.size()) {
-      size_t end = begin;
-      while (end < fans.size() && fans[end][0] == fans[begin][0]) ++end;
-      // Count corners per fan at this vertex.
-      std::vector<std::pair<int, int>> sizes;  // (corners, root)
-      for (size_t i = begin; i < end;) {
-        size_t j = i;
-        while (j < end && fans[j][1] == fans[i][1]) ++j;
-        sizes.push_back({static_cast<int>(j - i), fans[i][1]});
-        i = j;
+    std::vector<int> kept(num_points(), -1);  // the kept fan's root
+    for (int corner = 0; corner < 3 * n; ++corner) {
+      if (fan_size[corner] == 0) continue;  // not a root of such a fan
+      const int vertex = triangles_[corner / 3][corner % 3];
+      if (kept[vertex] < 0 || fan_size[corner] > fan_size[kept[vertex]])
+        kept[vertex] = corner;
+    }
+    for (int t = 0; t < n; ++t) {
+      if (!alive_[t]) continue;
+      for (int c = 0; c < 3; ++c) {
+        const int vertex = triangles_[t][c];
+        if (num_fans[vertex] > 1 && corners.Find(3 * t + c) != kept[vertex])
+          Offend(t, &report_.non_manifold_vertex_faces, "");
       }
-      if (sizes.size() > 1) {
-        const int vertex = fans[begin][0];
-        if (!repair_) {
-          throw InputError(path_ + ": " + DescribeVertex(soup_, vertex) +
-                           ": non-manifold vertex: its faces form " +
-                           std::to_string(sizes.size()) + " separate fans");
-        }
-        const int keep = std::max_element(sizes.begin(), sizes.end())->second;
-        for (size_t i = begin; i < end; ++i) {
-          if (fans[i][1] != keep) {
-            Offend(fans[i][2], &report_.non_manifold_vertex_faces, "");
-          }
-        }
-      }
-      begin = end;
     }
   }
 
@@ -601,8 +637,8 @@ TriangleMesh CheckTriangleMesh(const TriangleMesh& mesh,
   for (int v = 0; v < mesh.num_vertices(); ++v)
     soup.AddPoint(mesh.positions.col(v), 0);
   for (int t = 0; t < mesh.num_triangles(); ++t) {
-    soup.AddPolygon(
-        {mesh.triangles(0, t), mesh.triangles(1, t), mesh.triangles(2, t)}, 0);
+    for (int c = 0; c < 3; ++c) soup.AddCorner(mesh.triangles(c, t));
+    soup.EndPolygon(0);
   }
   return BuildTriangleMesh(soup, name, {}, report);
 }

@@ -19,6 +19,7 @@ using internal::ParseDouble;
 using internal::ParseInteger;
 using internal::Quote;
 using internal::Tokenize;
+using internal::TokenizeInto;
 
 namespace {
 
@@ -26,7 +27,7 @@ namespace {
 bool NextRecord(LineReader* lines, std::vector<std::string_view>* tokens) {
   std::string_view line;
   while (lines->Next(&line)) {
-    *tokens = Tokenize(line);
+    TokenizeInto(line, tokens);
     if (!tokens->empty()) return true;
   }
   return false;
@@ -34,7 +35,7 @@ bool NextRecord(LineReader* lines, std::vector<std::string_view>* tokens) {
 
 }  // namespace
 
-PolygonSoup ReadOff(const std::string& path, const std::string& contents) {
+PolygonSoup ReadOff(const std::string& path, std::string_view contents) {
   LineReader lines(contents);
   std::vector<std::string_view> tokens;
   auto where = [&]() {
@@ -96,7 +97,8 @@ PolygonSoup ReadOff(const std::string& path, const std::string& contents) {
     }
     soup.AddPoint(p, lines.line_number());
   }
-  soup.polygons.reserve(num_faces);
+  soup.polygon_start.reserve(num_faces + 1);
+  soup.corners.reserve(3 * num_faces);
   for (long long f = 0; f < num_faces; ++f) {
     if (!NextRecord(&lines, &tokens)) {
       throw InputError(path + ": truncated: expected " +
@@ -111,15 +113,16 @@ PolygonSoup ReadOff(const std::string& path, const std::string& contents) {
                        " must list at least three vertex indices after its "
                        "corner count");
     }
-    std::vector<long long> polygon(corners);
     for (long long c = 0; c < corners; ++c) {
-      if (!ParseInteger(tokens[1 + c], &polygon[c])) {
+      long long index = 0;
+      if (!ParseInteger(tokens[1 + c], &index)) {
         throw InputError(where() + "cannot read vertex index " +
                          Quote(tokens[1 + c]) + " of face " +
                          std::to_string(f));
       }
+      soup.AddCorner(index);
     }
-    soup.AddPolygon(std::move(polygon), lines.line_number());
+    soup.EndPolygon(lines.line_number());
   }
   return soup;
 }

@@ -211,7 +211,7 @@ class PlyBodyReader {
 
 }  // namespace
 
-PolygonSoup ReadPly(const std::string& path, const std::string& contents) {
+PolygonSoup ReadPly(const std::string& path, std::string_view contents) {
   LineReader lines(contents);
   std::string_view line;
   auto where = [&]() {
@@ -318,9 +318,10 @@ PolygonSoup ReadPly(const std::string& path, const std::string& contents) {
     if (is_face && face_list < 0) {
       throw InputError(path + ": the face element has no vertex_indices list");
     }
+    std::vector<long long> polygon;  // reused from face to face
     for (long long r = 0; r < element.count; ++r) {
       Eigen::Vector3d point = Eigen::Vector3d::Zero();
-      std::vector<long long> polygon;
+      polygon.clear();
       int record_line = 0;
       for (int p = 0; p < static_cast<int>(element.properties.size()); ++p) {
         const PlyProperty& property = element.properties[p];
@@ -362,7 +363,7 @@ PolygonSoup ReadPly(const std::string& path, const std::string& contents) {
           throw InputError(path + ": face " + std::to_string(r) +
                            " has fewer than three corners");
         }
-        soup.AddPolygon(std::move(polygon), record_line);
+        soup.AddPolygon(polygon, record_line);
       }
     }
   }

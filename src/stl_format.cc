@@ -42,16 +42,15 @@ class SoupImporter : public OpenMesh::IO::BaseImporter {
   }
   VertexHandle add_vertex() override { return add_vertex(Vec3d(0, 0, 0)); }
   FaceHandle add_face(const VHandles& indices) override {
-    std::vector<long long> polygon;
-    for (const VertexHandle& v : indices) polygon.push_back(v.idx());
-    soup_->AddPolygon(std::move(polygon), 0);
-    return FaceHandle(static_cast<int>(soup_->polygons.size()) - 1);
+    for (const VertexHandle& v : indices) soup_->AddCorner(v.idx());
+    soup_->EndPolygon(0);
+    return FaceHandle(static_cast<int>(soup_->num_polygons()) - 1);
   }
   void set_point(VertexHandle v, const Vec3f& p) override {
     soup_->points[v.idx()] = Eigen::Vector3d(p[0], p[1], p[2]);
   }
   size_t n_vertices() const override { return soup_->points.size(); }
-  size_t n_faces() const override { return soup_->polygons.size(); }
+  size_t n_faces() const override { return soup_->num_polygons(); }
   size_t n_edges() const override { return 0; }
 
   // Everything else a reader may hand over is of no use here.
@@ -105,7 +104,7 @@ PolygonSoup ReadStl(const std::string& path) {
   SoupImporter importer(&soup);
   OpenMesh::IO::Options options;
   if (!OpenMesh::IO::IOManager().read(path, importer, options) ||
-      soup.polygons.empty()) {
+      soup.num_polygons() == 0) {
     throw InputError(path + ": not a readable STL file");
   }
   return soup;

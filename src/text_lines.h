@@ -44,18 +44,26 @@ inline bool IsSpace(char c) {
          c == '\n';
 }
 
-// Splits on white space, dropping everything from `comment` on.
-inline std::vector<std::string_view> Tokenize(std::string_view line,
-                                              char comment = '#') {
-  std::vector<std::string_view> tokens;
+// Splits on white space, dropping everything from `comment` on, into
+// `tokens` (cleared first; its storage is reused from line to line).
+inline void TokenizeInto(std::string_view line,
+                         std::vector<std::string_view>* tokens,
+                         char comment = '#') {
+  tokens->clear();
   size_t i = 0;
   while (i < line.size()) {
     while (i < line.size() && IsSpace(line[i])) ++i;
     if (i >= line.size() || line[i] == comment) break;
     size_t start = i;
     while (i < line.size() && !IsSpace(line[i]) && line[i] != comment) ++i;
-    tokens.push_back(line.substr(start, i - start));
+    tokens->push_back(line.substr(start, i - start));
   }
+}
+
+inline std::vector<std::string_view> Tokenize(std::string_view line,
+                                              char comment = '#') {
+  std::vector<std::string_view> tokens;
+  TokenizeInto(line, &tokens, comment);
   return tokens;
 }
 

@@ -58,6 +58,7 @@ MeshTopology BuildTopology(const TriangleMesh& mesh) {
   // edge is (third(o), to(h), third(h), from(h)) whichever way o runs.
   std::vector<int> boundary_count(n, 0);
   std::vector<int> boundary_out(n, -1);
+  topology.diamonds.reserve(num_halfedges / 2);
   for (int h = 0; h < num_halfedges; ++h) {
     const int o = topology.opposite[h];
     if (o < 0) {

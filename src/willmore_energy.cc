@@ -81,6 +81,7 @@ WillmoreEnergy::WillmoreEnergy(const MeshTopology& topology,
   auto weight = [](const std::array<int, 2>& slots) {
     return static_cast<double>((slots[0] >= 0) + (slots[1] >= 0));
   };
+  diamonds_.reserve(topology.diamonds.size());
   for (const Diamond& d : topology.diamonds) {
     const std::array<int, 2> slots = make_slots(d.i(), d.j());
     if (slots[0] < 0 && slots[1] < 0) continue;
@@ -255,17 +256,34 @@ Eigen::VectorXd WillmoreEnergy::InfiniteVertexEnergies(
 EnergyStatistics WillmoreEnergy::Statistics(const Eigen::Matrix3Xd& x) const {
   EnergyStatistics statistics;
   statistics.W = Evaluate(x);
-  statistics.min_beta = M_PI;
-  DiamondAngleDerivative d;
-  for (const DiamondTerm& term : diamonds_) {
-    const std::array<int, 4>& c = term.diamond.cycle;
-    const Eigen::Vector3d p[4] = {x.col(c[0]), x.col(c[1]), x.col(c[2]),
-                                  x.col(c[3])};
-    const Eigen::Vector3d* points[4] = {&p[0], &p[1], &p[2], &p[3]};
-    DiamondAngleAndDerivative(points, singular_sin_threshold_, &d);
-    statistics.min_beta = std::min(statistics.min_beta, d.beta);
-    if (d.singular) ++statistics.cocircular_edges;
-  }
+  // The smallest beta and the cocircular diamonds, each thread over its
+  // own contiguous share (the minimum and the count do not depend on the
+  // order).
+  const int num_diamonds = static_cast<int>(diamonds_.size());
+  const int threads =
+      std::max(1, std::min(num_threads_, num_diamonds / kMinDiamondsPerThread));
+  std::vector<double> min_beta(threads, M_PI);
+  std::vector<int> cocircular(threads, 0);
+  auto scan = [&](int t) {
+    const int begin = static_cast<int>(int64_t(num_diamonds) * t / threads);
+    const int end = static_cast<int>(int64_t(num_diamonds) * (t + 1) / threads);
+    DiamondAngleDerivative d;
+    for (int k = begin; k < end; ++k) {
+      const std::array<int, 4>& c = diamonds_[k].diamond.cycle;
+      const Eigen::Vector3d p[4] = {x.col(c[0]), x.col(c[1]), x.col(c[2]),
+                                    x.col(c[3])};
+      const Eigen::Vector3d* points[4] = {&p[0], &p[1], &p[2], &p[3]};
+      DiamondAngleAndDerivative(points, singular_sin_threshold_, &d);
+      min_beta[t] = std::min(min_beta[t], d.beta);
+      if (d.singular) ++cocircular[t];
+    }
+  };
+  std::vector<std::thread> workers;
+  for (int t = 1; t < threads; ++t) workers.emplace_back(scan, t);
+  scan(0);
+  for (std::thread& worker : workers) worker.join();
+  statistics.min_beta = *std::min_element(min_beta.begin(), min_beta.end());
+  for (int count : cocircular) statistics.cocircular_edges += count;
   return statistics;
 }
 

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <thread>
 
 #include "bad_meshes.h"
 #include "test_util.h"
@@ -258,6 +259,41 @@ TEST_F(MeshIoTest, RepairDropsOffendersAndReports) {
   EXPECT_EQ(report.removed_faces(), 2);
   EXPECT_NE(report.Summary().find("removed 2 faces"), std::string::npos);
   BuildTopology(mesh);
+}
+
+// Three fans pinched at vertex 0, of one, two and one triangles: strict
+// loading counts them, and repair keeps the two-triangle fan (the largest)
+// and drops the faces of the other two.
+TEST_F(MeshIoTest, PinchedVertexWithThreeFans) {
+  const std::string contents =
+      Off("0 0 0\n1 0 0\n1 1 0\n-1 0 0\n-1 -1 0\n-1 -2 0\n0 -1 0\n1 -1 "
+          "0\n",
+          {"3 0 1 2", "3 0 3 4", "3 0 4 5", "3 0 6 7"});
+  EXPECT_NE(Refusal("fans.off", contents)
+                .find("vertex 0 (line 3): non-manifold vertex: its faces form "
+                      "3 separate fans"),
+            std::string::npos);
+  MeshRepairOptions options;
+  options.repair = true;
+  MeshRepairReport report;
+  const TriangleMesh mesh = ReadMesh(Path("fans.off"), options, &report);
+  EXPECT_EQ(report.non_manifold_vertex_faces, 2);
+  ASSERT_EQ(mesh.num_triangles(), 2);
+  // The kept faces are the file's faces 1 and 2, over file vertices 0, 3,
+  // 4 and 5.
+  EXPECT_EQ(mesh.file_face, (std::vector<int>{1, 2}));
+  EXPECT_EQ(mesh.file_vertex, (std::vector<int>{0, 3, 4, 5}));
+}
+
+// A file that cannot be mapped (a pipe) is read all the same.
+TEST_F(MeshIoTest, ReadsFromAPipe) {
+  const std::string fifo = Path("pipe.off");
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  std::thread writer([&] { WriteText(fifo, kTetrahedronOff); });
+  const TriangleMesh mesh = ReadMesh(fifo);
+  writer.join();
+  EXPECT_EQ(mesh.num_vertices(), 4);
+  EXPECT_EQ(mesh.num_triangles(), 4);
 }
 
 // The real meshes: every manifold one loads with the counts the shared

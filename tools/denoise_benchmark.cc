@@ -465,6 +465,7 @@ void WriteJson(const std::vector<Row>& rows) {
 }  // namespace willmore
 
 int main(int argc, char** argv) {
+  willmore::RestartWithHugePages(argv);  // before gflags removes the flags
   gflags::SetUsageMessage(
       "denoising against the truth, beside Taubin, "
       "mean-curvature flow and bilateral normal filtering");

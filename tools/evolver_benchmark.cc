@@ -143,6 +143,7 @@ void RunCase(const std::string& name, const TriangleMesh& mesh,
 }  // namespace willmore
 
 int main(int argc, char** argv) {
+  willmore::RestartWithHugePages(argv);  // before gflags removes the flags
   gflags::ParseCommandLineFlags(&argc, &argv, true);
   using namespace willmore;
   KeepLargeAllocationsOnTheHeap();

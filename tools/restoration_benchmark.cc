@@ -384,6 +384,7 @@ void FillScaling() {
 }  // namespace willmore
 
 int main(int argc, char** argv) {
+  willmore::RestartWithHugePages(argv);  // before gflags removes the flags
   gflags::ParseCommandLineFlags(&argc, &argv, true);
   willmore::KeepLargeAllocationsOnTheHeap();
   std::printf(

@@ -196,6 +196,7 @@ void RunLevel(int level) {
 }  // namespace willmore
 
 int main(int argc, char** argv) {
+  willmore::RestartWithHugePages(argv);  // before gflags removes the flags
   gflags::ParseCommandLineFlags(&argc, &argv, true);
   willmore::KeepLargeAllocationsOnTheHeap();
   std::printf(

@@ -155,6 +155,7 @@ void RunCase(const std::string& name, const TriangleMesh& mesh, double target_W,
 }  // namespace willmore
 
 int main(int argc, char** argv) {
+  willmore::RestartWithHugePages(argv);  // before gflags removes the flags
   gflags::ParseCommandLineFlags(&argc, &argv, true);
   using namespace willmore;
   KeepLargeAllocationsOnTheHeap();

@@ -10,6 +10,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "willmore/errors.h"
@@ -22,8 +23,12 @@ namespace willmore {
 
 struct PolygonSoup {
   std::vector<Eigen::Vector3d> points;
-  // Vertex indices, 0-based, in the file's order; may still be out of range.
-  std::vector<std::vector<long long>> polygons;
+  // Vertex indices, 0-based, in the file's order; may still be out of
+  // range.  Polygon p's corners are corners[polygon_start[p]] up to
+  // corners[polygon_start[p + 1]]: one flat array, so that reading a
+  // million faces does not allocate a million vectors.
+  std::vector<long long> corners;
+  std::vector<size_t> polygon_start{0};
   // Line of the file each point and polygon came from (1-based), or 0 where
   // the format has no lines (binary files).
   std::vector<int> point_lines;
@@ -31,13 +36,27 @@ struct PolygonSoup {
   // Scalar per-vertex properties besides the position (PLY only).
   std::map<std::string, std::vector<double>> vertex_properties;
 
+  size_t num_polygons() const { return polygon_start.size() - 1; }
+  size_t polygon_size(size_t p) const {
+    return polygon_start[p + 1] - polygon_start[p];
+  }
+  const long long* polygon(size_t p) const {
+    return corners.data() + polygon_start[p];
+  }
+
   void AddPoint(const Eigen::Vector3d& p, int line) {
     points.push_back(p);
     point_lines.push_back(line);
   }
-  void AddPolygon(std::vector<long long> polygon, int line) {
-    polygons.push_back(std::move(polygon));
+  // A polygon corner by corner: AddCorner for each, then EndPolygon.
+  void AddCorner(long long index) { corners.push_back(index); }
+  void EndPolygon(int line) {
+    polygon_start.push_back(corners.size());
     polygon_lines.push_back(line);
+  }
+  void AddPolygon(const std::vector<long long>& polygon, int line) {
+    corners.insert(corners.end(), polygon.begin(), polygon.end());
+    EndPolygon(line);
   }
 };
 
@@ -47,9 +66,9 @@ std::string DescribeFace(const PolygonSoup& soup, long long index);
 
 // The format readers.  Each throws InputError naming `path` on malformed
 // content; none of them checks geometry or topology.
-PolygonSoup ReadObj(const std::string& path, const std::string& contents);
-PolygonSoup ReadOff(const std::string& path, const std::string& contents);
-PolygonSoup ReadPly(const std::string& path, const std::string& contents);
+PolygonSoup ReadObj(const std::string& path, std::string_view contents);
+PolygonSoup ReadOff(const std::string& path, std::string_view contents);
+PolygonSoup ReadPly(const std::string& path, std::string_view contents);
 PolygonSoup ReadStl(const std::string& path);
 
 }  // namespace willmore

@@ -17,6 +17,7 @@
 
 int main(int argc, char** argv) {
   using willmore::cli::Command;
+  willmore::RestartWithHugePages(argv);
   willmore::KeepLargeAllocationsOnTheHeap();
   auto is_help = [](const char* arg) {
     return !std::strcmp(arg, "--help") || !std::strcmp(arg, "-h") ||

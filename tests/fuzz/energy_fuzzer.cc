@@ -31,10 +31,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }
     soup.AddPoint(p, 0);
   }
-  while (at + 3 <= size && soup.polygons.size() < 32) {
+  while (at + 3 <= size && soup.num_polygons() < 32) {
     soup.AddPolygon({next() % n, next() % n, next() % n}, 0);
   }
-  if (soup.polygons.empty()) return 0;
+  if (soup.num_polygons() == 0) return 0;
   TriangleMesh mesh;
   try {
     mesh = BuildTriangleMesh(soup, "fuzz");
