@@ -68,7 +68,8 @@ willmore_tests(willmore_tests LIBRARIES willmore_core willmore_cli SOURCES
   cli_front_end_test.cc
   constrained_solve_test.cc
   non_orientable_solve_test.cc
-  tangential_relaxation_test.cc)
+  tangential_relaxation_test.cc
+  surface_of_revolution_test.cc)
 add_dependencies(willmore_tests willmore)
 
 # The Python module's pytest suite (tests/python), with the interpreter the

@@ -215,6 +215,18 @@ INSTANTIATE_TEST_SUITE_P(
                 "minimize --input=$D/ico.obj --output=$D/out.ply "
                 "--kink_radius=0.7",
                 "--kink_radius must lie in [0, 0.5]"},
+        BadCall{"UnknownSymmetry",
+                "minimize --input=$D/ico.obj --output=$D/out.ply "
+                "--symmetry=mirror",
+                "--symmetry must be revolution or empty"},
+        BadCall{"RevolutionOfAMeshNotOfRevolution",
+                "minimize --input=$D/ico.obj --output=$D/out.ply "
+                "--symmetry=revolution",
+                "ico.obj: not a mesh of revolution"},
+        BadCall{"RevolutionWithASolver",
+                "minimize --input=$D/ico.obj --output=$D/out.ply "
+                "--symmetry=revolution --solver=newton",
+                "--symmetry=revolution takes no --solver"},
         BadCall{"KinkRadiusWithACeresTrustRegion",
                 "minimize --input=$D/ico.obj --output=$D/out.ply "
                 "--kink_radius=0.01 --solver=dogleg",
@@ -1481,12 +1493,26 @@ TEST_F(CliTest, FlagfilePathsResolveAgainstTheProjectRoot) {
 TEST_F(CliTest, EveryShippedConfigParses) {
   // Each config's flags exist and apply to its command (the command is on
   // the config's usage line); --help stops before any work.
-  for (const char* config :
-       {"sphere", "sphere-newton", "cathead-fixed", "cathead-free", "torus",
-        "pipe", "shark-fill", "elephant-fill", "hexagon-hole-fill",
-        "sphere-hole-fill", "spot-restore", "bunny-restore", "bunny-denoise",
-        "angel-denoise", "elephant-denoise", "compare-ico4", "klein-bottle",
-        "rbc", "rbc-through-cones"}) {
+  for (const char* config : {"sphere",
+                             "sphere-newton",
+                             "cathead-fixed",
+                             "cathead-free",
+                             "torus",
+                             "pipe",
+                             "shark-fill",
+                             "elephant-fill",
+                             "hexagon-hole-fill",
+                             "sphere-hole-fill",
+                             "spot-restore",
+                             "bunny-restore",
+                             "bunny-denoise",
+                             "angel-denoise",
+                             "elephant-denoise",
+                             "compare-ico4",
+                             "klein-bottle",
+                             "rbc",
+                             "rbc-through-cones",
+                             "clifford"}) {
     const std::string path =
         std::string(WILLMORE_DATA_DIR) + "/../configs/" + config + ".flags";
     std::ifstream in(path);

@@ -19,6 +19,9 @@
 // prolate-080.off    Icosphere(3) stretched along z to the reduced volume 0.8
 // moebius.off        a Moebius strip (48 x 6 quads, half-width 0.3)
 // klein-bottle.off   the figure-8 Klein bottle, r = 3, on 48 x 24 quads
+// torus-60x180.obj   torus of revolution R = 3, r = 1 on its 60 x 180 grid
+//                    of curvature lines (the Clifford torus's start,
+//                    configs/clifford.flags)
 // sphere41k.obj      the noisy 40,962-vertex sphere of solver_benchmark
 //                    (6 projected levels, radial noise 0.0095, seed 1)
 #include <cstdio>
@@ -41,6 +44,7 @@ int main(int argc, char** argv) {
     WriteMesh(folder + "/torus-coarse.obj",
               SubdivideMidpoint(
                   SubdivideMidpoint(TorusOfRevolution(1, 0.25, 6, 12))));
+    WriteMesh(folder + "/torus-60x180.obj", TorusOfRevolution(3, 1, 60, 180));
     WriteMesh(folder + "/pipe.obj",
               SubdivideMidpoint(TorusPipe(1, 0.25, 8, 8, M_PI)));
     WriteMesh(folder + "/hexagon-hole.obj", SphericalHexagon(12, 5, 1.2));

@@ -18,6 +18,7 @@
 #include "willmore/minimizer.h"
 #include "willmore/restoration.h"
 #include "willmore/surface_minimization.h"
+#include "willmore/surface_of_revolution.h"
 #include "willmore/topology.h"
 #include "willmore/vertex_constraints.h"
 #include "willmore/vertex_selection.h"
@@ -49,6 +50,15 @@ WILLMORE_FLAG(double, kink_radius, 0, kMinimizeCommand,
               "stage down to 1e-4, then W itself; --max_iterations applies "
               "to each stage.  For newton (auto) and the gradient-problem "
               "solvers; 0: W itself from the start.");
+
+WILLMORE_FLAG(string, symmetry, "", kMinimizeCommand,
+              "revolution: minimise among the surfaces of revolution about "
+              "the vertical axis through the vertices' centroid, each ring "
+              "of vertices (one height, one distance from the axis) moving "
+              "as a whole along the profile's normal, in rounds of 100 "
+              "LBFGS iterations; for a closed mesh of revolution such as a "
+              "torus on its grid of curvature lines, whose cone points stop "
+              "every other solver (configs/clifford.flags).  Empty: none.");
 
 WILLMORE_FLAG(int32, relax_rounds, 3, kMinimizeCommand | kRestoreCommand,
               "Over free positions: each time the solve stops at the collapse "
@@ -138,12 +148,36 @@ int RunMinimization(const std::string& command_name,
         "dense); use auto, semi-implicit, gradient-lbfgs, "
         "gradient-ncg, preconditioned-lbfgs, preconditioned-ncg or newton");
   }
+  // Among the surfaces of revolution: a problem of its own, refused with
+  // what it does not hold.
+  RevolutionRings rings;
+  const bool revolution = !FLAGS_symmetry.empty();
+  if (revolution) {
+    if (FLAGS_symmetry != "revolution") {
+      throw UsageError("--symmetry must be revolution or empty, not '" +
+                       FLAGS_symmetry + "'");
+    }
+    if (!automatic || !targets.empty() || FLAGS_kink_radius > 0 ||
+        std::count(fixed.begin(), fixed.end(), 1) > 0) {
+      throw UsageError(
+          "--symmetry=revolution takes no --solver, constraints, "
+          "--kink_radius or held vertices (it runs its own LBFGS rounds on "
+          "a closed mesh)");
+    }
+    std::string why;
+    if (!FindRevolutionRings(input, 1e-9, &rings, &why)) {
+      throw InputError(FLAGS_input +
+                       ": not a mesh of revolution about the "
+                       "vertical axis through its centroid: " +
+                       why);
+    }
+  }
   SurfaceMinimization how;
   how.targets = targets;
   how.kink_radius = FLAGS_kink_radius;
   how.relax_rounds = FLAGS_relax_rounds;
   const bool along_normals = command_name == "restore" && FLAGS_along_normals;
-  if (automatic && !along_normals) {
+  if (automatic && !along_normals && !revolution) {
     solver.solver = AutomaticSolverFor(how, energy, fixed, input.positions);
     LOG(INFO) << "--solver=auto chose " << SolverName(solver.solver);
   }
@@ -159,6 +193,9 @@ int RunMinimization(const std::string& command_name,
       restoration.max_iterations = FLAGS_max_iterations;
     summary = RestoreAlongNormals(input, energy, energy_options, fixed,
                                   restoration, rules, &result.positions);
+  } else if (revolution) {
+    summary = MinimizeAmongSurfacesOfRevolution(
+        energy, rings, RevolutionOptions{}, rules, &result.positions);
   } else {
     summary = MinimizeSurface(input, topology, energy, energy_options, fixed,
                               solver, rules, how, &result.positions);

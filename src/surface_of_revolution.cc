@@ -1,0 +1,278 @@
+#include "willmore/surface_of_revolution.h"
+
+#include <ceres/gradient_problem.h>
+#include <ceres/gradient_problem_solver.h>
+#include <ceres/iteration_callback.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace willmore {
+namespace {
+
+// Groups the items of `order` (already sorted by key) into runs whose
+// consecutive keys differ by at most `tolerance`.
+template <typename Key>
+std::vector<std::vector<int>> Runs(const std::vector<int>& order, Key key,
+                                   double tolerance) {
+  std::vector<std::vector<int>> runs;
+  for (size_t i = 0; i < order.size(); ++i) {
+    if (i == 0 || key(order[i]) - key(order[i - 1]) > tolerance)
+      runs.emplace_back();
+    runs.back().push_back(order[i]);
+  }
+  return runs;
+}
+
+}  // namespace
+
+bool FindRevolutionRings(const TriangleMesh& mesh, double tolerance,
+                         RevolutionRings* rings, std::string* why) {
+  const Eigen::Matrix3Xd& x = mesh.positions;
+  const int n = mesh.num_vertices();
+  const double diagonal =
+      (x.rowwise().maxCoeff() - x.rowwise().minCoeff()).norm();
+  const double tol = tolerance * diagonal;
+  rings->axis = x.topRows<2>().rowwise().mean();
+  std::vector<double> rho(n), height(n);
+  rings->angle.resize(n);
+  for (int v = 0; v < n; ++v) {
+    const Eigen::Vector2d d = x.col(v).head<2>() - rings->axis;
+    rho[v] = d.norm();
+    height[v] = x(2, v);
+    rings->angle[v] = std::atan2(d.y(), d.x());
+  }
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return height[a] < height[b]; });
+  rings->ring_of_vertex.assign(n, -1);
+  std::vector<Eigen::Vector2d> profile;
+  for (std::vector<int> level : Runs(
+           order, [&](int v) { return height[v]; }, tol)) {
+    std::sort(level.begin(), level.end(),
+              [&](int a, int b) { return rho[a] < rho[b]; });
+    for (const std::vector<int>& ring : Runs(
+             level, [&](int v) { return rho[v]; }, tol)) {
+      double mean_rho = 0, mean_height = 0;
+      for (int v : ring) {
+        rings->ring_of_vertex[v] = static_cast<int>(profile.size());
+        mean_rho += rho[v];
+        mean_height += height[v];
+      }
+      const double count = static_cast<double>(ring.size());
+      profile.emplace_back(mean_rho / count, mean_height / count);
+    }
+  }
+  const int num_rings = static_cast<int>(profile.size());
+  rings->profile.resize(2, num_rings);
+  for (int r = 0; r < num_rings; ++r) rings->profile.col(r) = profile[r];
+  if (num_rings == n) {
+    *why = "no two vertices share a height and a distance from the axis";
+    return false;
+  }
+  rings->neighbours.assign(num_rings, {-1, -1});
+  for (int t = 0; t < mesh.num_triangles(); ++t) {
+    for (int c = 0; c < 3; ++c) {
+      const int a = rings->ring_of_vertex[mesh.triangles(c, t)];
+      const int b = rings->ring_of_vertex[mesh.triangles((c + 1) % 3, t)];
+      if (a == b) continue;
+      for (const auto& [from, to] : {std::pair{a, b}, std::pair{b, a}}) {
+        std::array<int, 2>& next = rings->neighbours[from];
+        if (next[0] == to || next[1] == to) continue;
+        if (next[0] >= 0 && next[1] >= 0) {
+          *why = "the ring at distance " + std::to_string(profile[from].x()) +
+                 ", height " + std::to_string(profile[from].y()) +
+                 " meets more than two others (not a grid of revolution)";
+          return false;
+        }
+        next[next[0] < 0 ? 0 : 1] = to;
+      }
+    }
+  }
+  for (int r = 0; r < num_rings; ++r) {
+    const bool on_axis = profile[r].x() <= tol;
+    if (!on_axis && rings->neighbours[r][1] < 0) {
+      *why = "the ring at distance " + std::to_string(profile[r].x()) +
+             ", height " + std::to_string(profile[r].y()) +
+             " ends the profile off the axis (the mesh is open)";
+      return false;
+    }
+  }
+  return true;
+}
+
+void PlaceRings(const RevolutionRings& rings, const Eigen::Matrix2Xd& profile,
+                Eigen::Matrix3Xd* positions) {
+  for (int v = 0; v < static_cast<int>(rings.ring_of_vertex.size()); ++v) {
+    const Eigen::Vector2d p = profile.col(rings.ring_of_vertex[v]);
+    positions->col(v) << rings.axis.x() + p.x() * std::cos(rings.angle[v]),
+        rings.axis.y() + p.x() * std::sin(rings.angle[v]), p.y();
+  }
+}
+
+namespace {
+
+// W of the rings moved along their normals n_r in the meridian half-plane:
+// profile_r = base_r + s_r n_r, one parameter a ring.
+class ProfileObjective : public ceres::FirstOrderFunction {
+ public:
+  ProfileObjective(const WillmoreEnergy& energy, const RevolutionRings& rings,
+                   Eigen::Matrix2Xd base, Eigen::Matrix2Xd normals,
+                   Eigen::Matrix3Xd* scratch)
+      : energy_(energy),
+        rings_(rings),
+        base_(std::move(base)),
+        normals_(std::move(normals)),
+        scratch_(*scratch),
+        gradient_(3, scratch->cols()) {}
+
+  int NumParameters() const override { return rings_.num_rings(); }
+
+  Eigen::Matrix2Xd Profile(const double* s) const {
+    Eigen::Matrix2Xd profile = base_;
+    for (int r = 0; r < rings_.num_rings(); ++r)
+      profile.col(r) += s[r] * normals_.col(r);
+    return profile;
+  }
+
+  bool Evaluate(const double* s, double* cost,
+                double* gradient) const override {
+    PlaceRings(rings_, Profile(s), &scratch_);
+    *cost = energy_.Evaluate(scratch_, gradient ? &gradient_ : nullptr);
+    if (gradient == nullptr) return std::isfinite(*cost);
+    // The chain rule through x_v = axis + (rho cos phi_v, rho sin phi_v, z).
+    std::fill(gradient, gradient + NumParameters(), 0.0);
+    for (int v = 0; v < static_cast<int>(rings_.ring_of_vertex.size()); ++v) {
+      const int r = rings_.ring_of_vertex[v];
+      const double along_rho = gradient_(0, v) * std::cos(rings_.angle[v]) +
+                               gradient_(1, v) * std::sin(rings_.angle[v]);
+      gradient[r] +=
+          along_rho * normals_(0, r) + gradient_(2, v) * normals_(1, r);
+    }
+    return std::isfinite(*cost);
+  }
+
+ private:
+  const WillmoreEnergy& energy_;
+  const RevolutionRings& rings_;
+  const Eigen::Matrix2Xd base_, normals_;
+  Eigen::Matrix3Xd& scratch_;
+  mutable Eigen::Matrix3Xd gradient_;
+};
+
+// Each ring's unit normal to the profile: across the chord of its two
+// neighbours, or along the axis for a ring on it.
+Eigen::Matrix2Xd ProfileNormals(const RevolutionRings& rings,
+                                const Eigen::Matrix2Xd& profile) {
+  Eigen::Matrix2Xd normals(2, rings.num_rings());
+  for (int r = 0; r < rings.num_rings(); ++r) {
+    const auto& [a, b] = rings.neighbours[r];
+    if (b < 0) {
+      normals.col(r) << 0, 1;
+      continue;
+    }
+    const Eigen::Vector2d chord = profile.col(b) - profile.col(a);
+    normals.col(r) = Eigen::Vector2d(chord.y(), -chord.x()).normalized();
+  }
+  return normals;
+}
+
+class RecordingCallback : public ceres::IterationCallback {
+ public:
+  RecordingCallback(const ProfileObjective& objective, const double* s,
+                    const RevolutionRings& rings, ProgressTracker* tracker,
+                    int first_iteration, Eigen::Matrix3Xd* positions)
+      : objective_(objective),
+        s_(s),
+        rings_(rings),
+        tracker_(*tracker),
+        first_iteration_(first_iteration),
+        positions_(*positions) {}
+
+  ceres::CallbackReturnType operator()(
+      const ceres::IterationSummary& summary) override {
+    if (summary.iteration == 0) return ceres::SOLVER_CONTINUE;
+    PlaceRings(rings_, objective_.Profile(s_), &positions_);
+    last_ = first_iteration_ + summary.iteration;
+    return tracker_.Record(last_, positions_, summary.step_size,
+                           summary.step_is_successful)
+               ? ceres::SOLVER_CONTINUE
+               : ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+  }
+  int last() const { return last_; }
+
+ private:
+  const ProfileObjective& objective_;
+  const double* s_;
+  const RevolutionRings& rings_;
+  ProgressTracker& tracker_;
+  const int first_iteration_;
+  Eigen::Matrix3Xd& positions_;
+  int last_ = 0;
+};
+
+}  // namespace
+
+SolveSummary MinimizeAmongSurfacesOfRevolution(const WillmoreEnergy& energy,
+                                               const RevolutionRings& rings,
+                                               const RevolutionOptions& options,
+                                               const StoppingRules& rules,
+                                               Eigen::Matrix3Xd* positions) {
+  SolveSummary summary;
+  const std::vector<char> fixed(positions->cols(), 0);
+  ProgressTracker tracker(energy, fixed, rules, &summary);
+  tracker.Record(0, *positions, 0, true);
+  Eigen::Matrix2Xd profile = rings.profile;
+  Eigen::Matrix3Xd scratch = *positions;
+  int iteration = 0;
+  double W = summary.initial_W;
+  summary.termination = Termination::kNoConvergence;
+  while (iteration < rules.max_iterations) {
+    const int budget = std::min(options.iterations_per_round,
+                                rules.max_iterations - iteration);
+    auto* objective = new ProfileObjective(
+        energy, rings, profile, ProfileNormals(rings, profile), &scratch);
+    ceres::GradientProblem problem(objective);  // takes ownership
+    std::vector<double> s(rings.num_rings(), 0.0);
+    ceres::GradientProblemSolver::Options o;
+    o.line_search_direction_type = ceres::LBFGS;
+    o.max_num_iterations = budget;
+    o.function_tolerance = 1e-15;
+    o.gradient_tolerance = 1e-14;
+    o.parameter_tolerance = 1e-16;
+    o.logging_type = ceres::SILENT;
+    o.update_state_every_iteration = true;
+    RecordingCallback callback(*objective, s.data(), rings, &tracker, iteration,
+                               positions);
+    o.callbacks.push_back(&callback);
+    ceres::GradientProblemSolver::Summary round;
+    ceres::Solve(o, problem, s.data(), &round);
+    summary.residual_evaluations += round.num_cost_evaluations;
+    summary.jacobian_evaluations += round.num_gradient_evaluations;
+    summary.evaluation_time += round.cost_evaluation_time_in_seconds +
+                               round.gradient_evaluation_time_in_seconds;
+    profile = objective->Profile(s.data());
+    PlaceRings(rings, profile, positions);
+    const int done = static_cast<int>(round.iterations.size()) - 1;
+    iteration += std::max(done, 1);
+    if (summary.termination != Termination::kNoConvergence) break;  // a rule
+    const double next_W = energy.Evaluate(*positions);
+    if (!(next_W < W - options.function_tolerance * std::abs(W))) {
+      summary.termination = Termination::kConvergence;
+      summary.message =
+          "a round along the profile's normals lowered W by "
+          "less than the function tolerance";
+      W = next_W;
+      break;
+    }
+    W = next_W;
+  }
+  if (summary.termination == Termination::kNoConvergence)
+    summary.message = "the iteration limit was reached";
+  tracker.Finish(positions);
+  return summary;
+}
+
+}  // namespace willmore
