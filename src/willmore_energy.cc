@@ -267,15 +267,16 @@ EnergyStatistics WillmoreEnergy::Statistics(const Eigen::Matrix3Xd& x) const {
   auto scan = [&](int t) {
     const int begin = static_cast<int>(int64_t(num_diamonds) * t / threads);
     const int end = static_cast<int>(int64_t(num_diamonds) * (t + 1) / threads);
-    DiamondAngleDerivative d;
     for (int k = begin; k < end; ++k) {
       const std::array<int, 4>& c = diamonds_[k].diamond.cycle;
       const Eigen::Vector3d p[4] = {x.col(c[0]), x.col(c[1]), x.col(c[2]),
                                     x.col(c[3])};
       const Eigen::Vector3d* points[4] = {&p[0], &p[1], &p[2], &p[3]};
-      DiamondAngleAndDerivative(points, singular_sin_threshold_, &d);
-      min_beta[t] = std::min(min_beta[t], d.beta);
-      if (d.singular) ++cocircular[t];
+      // beta and the singular rule as DiamondAngleAndDerivative has them,
+      // without the derivative's coefficients.
+      const internal::DiamondFrame frame(points);
+      min_beta[t] = std::min(min_beta[t], frame.beta());
+      if (!(frame.sin_beta >= singular_sin_threshold_)) ++cocircular[t];
     }
   };
   std::vector<std::thread> workers;
