@@ -232,6 +232,35 @@ TriangleMesh TorusOfRevolution(double R, double r, int num_minor,
   return TorusGrid(R, r, num_minor, num_major, 2 * M_PI, true);
 }
 
+TriangleMesh LatitudeLongitudeSphere(int num_bands, int num_around) {
+  std::vector<Eigen::Vector3d> points = {Eigen::Vector3d::UnitZ()};
+  for (int i = 1; i < num_bands; ++i) {
+    const double theta = M_PI * i / num_bands;
+    for (int j = 0; j < num_around; ++j) {
+      const double phi = 2 * M_PI * j / num_around;
+      points.emplace_back(std::sin(theta) * std::cos(phi),
+                          std::sin(theta) * std::sin(phi), std::cos(theta));
+    }
+  }
+  points.push_back(-Eigen::Vector3d::UnitZ());
+  const int south = static_cast<int>(points.size()) - 1;
+  auto at = [&](int ring, int j) {
+    return 1 + (ring - 1) * num_around + (j % num_around);
+  };
+  // Outward: from a corner, the next one to the south, then the one to the
+  // east.
+  std::vector<Eigen::Vector3i> faces;
+  for (int j = 0; j < num_around; ++j) {
+    faces.emplace_back(0, at(1, j), at(1, j + 1));
+    for (int i = 1; i + 1 < num_bands; ++i) {
+      faces.emplace_back(at(i, j), at(i + 1, j), at(i, j + 1));
+      faces.emplace_back(at(i, j + 1), at(i + 1, j), at(i + 1, j + 1));
+    }
+    faces.emplace_back(at(num_bands - 1, j), south, at(num_bands - 1, j + 1));
+  }
+  return FromLists(points, faces);
+}
+
 TriangleMesh TorusPipe(double R, double r, int num_minor, int num_major,
                        double major_angle) {
   return TorusGrid(R, r, num_minor, num_major, major_angle, false);

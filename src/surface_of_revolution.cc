@@ -8,6 +8,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "willmore/surface_constraints.h"
+
 namespace willmore {
 namespace {
 
@@ -115,16 +117,24 @@ void PlaceRings(const RevolutionRings& rings, const Eigen::Matrix2Xd& profile,
 namespace {
 
 // W of the rings moved along their normals n_r in the meridian half-plane:
-// profile_r = base_r + s_r n_r, one parameter a ring.
+// profile_r = base_r + s_r n_r, one parameter a ring.  With a reduced volume
+// v0 to hold (area and volume held: W and v are both scale-invariant), the
+// augmented Lagrangian W + lambda (v - v0) + (k / 2) (v - v0)^2 instead.
 class ProfileObjective : public ceres::FirstOrderFunction {
  public:
+  struct ReducedVolumeTerm {
+    const Eigen::Matrix3Xi* triangles = nullptr;  // null: none
+    double target = 0, multiplier = 0, weight = 0;
+  };
+
   ProfileObjective(const WillmoreEnergy& energy, const RevolutionRings& rings,
                    Eigen::Matrix2Xd base, Eigen::Matrix2Xd normals,
-                   Eigen::Matrix3Xd* scratch)
+                   const ReducedVolumeTerm& term, Eigen::Matrix3Xd* scratch)
       : energy_(energy),
         rings_(rings),
         base_(std::move(base)),
         normals_(std::move(normals)),
+        term_(term),
         scratch_(*scratch),
         gradient_(3, scratch->cols()) {}
 
@@ -141,6 +151,20 @@ class ProfileObjective : public ceres::FirstOrderFunction {
                 double* gradient) const override {
     PlaceRings(rings_, Profile(s), &scratch_);
     *cost = energy_.Evaluate(scratch_, gradient ? &gradient_ : nullptr);
+    if (term_.triangles != nullptr) {
+      // v = 6 sqrt(pi) V / A^(3/2): grad v = v (grad V / V - 3/2 grad A / A).
+      const double area =
+          AreaAndGradient(scratch_, *term_.triangles, &area_gradient_);
+      const double volume =
+          VolumeAndGradient(scratch_, *term_.triangles, &volume_gradient_);
+      const double v = ReducedVolume(area, volume);
+      const double gap = v - term_.target;
+      *cost += term_.multiplier * gap + 0.5 * term_.weight * gap * gap;
+      if (gradient) {
+        gradient_ += (term_.multiplier + term_.weight * gap) * v *
+                     (volume_gradient_ / volume - 1.5 * area_gradient_ / area);
+      }
+    }
     if (gradient == nullptr) return std::isfinite(*cost);
     // The chain rule through x_v = axis + (rho cos phi_v, rho sin phi_v, z).
     std::fill(gradient, gradient + NumParameters(), 0.0);
@@ -158,9 +182,27 @@ class ProfileObjective : public ceres::FirstOrderFunction {
   const WillmoreEnergy& energy_;
   const RevolutionRings& rings_;
   const Eigen::Matrix2Xd base_, normals_;
+  const ReducedVolumeTerm term_;
   Eigen::Matrix3Xd& scratch_;
-  mutable Eigen::Matrix3Xd gradient_;
+  mutable Eigen::Matrix3Xd gradient_, area_gradient_, volume_gradient_;
 };
+
+// The profile of a mesh of revolution whose rings have drifted apart by
+// roundoff (a projection moves each vertex on its own): each ring's mean
+// distance from the axis and height.
+Eigen::Matrix2Xd MeanProfile(const RevolutionRings& rings,
+                             const Eigen::Matrix3Xd& x) {
+  Eigen::Matrix2Xd profile = Eigen::Matrix2Xd::Zero(2, rings.num_rings());
+  Eigen::VectorXd count = Eigen::VectorXd::Zero(rings.num_rings());
+  for (int v = 0; v < static_cast<int>(rings.ring_of_vertex.size()); ++v) {
+    const int r = rings.ring_of_vertex[v];
+    profile(0, r) += (x.col(v).head<2>() - rings.axis).norm();
+    profile(1, r) += x(2, v);
+    ++count[r];
+  }
+  for (int r = 0; r < rings.num_rings(); ++r) profile.col(r) /= count[r];
+  return profile;
+}
 
 // Each ring's unit normal to the profile: across the chord of its two
 // neighbours, or along the axis for a ring on it.
@@ -177,6 +219,21 @@ Eigen::Matrix2Xd ProfileNormals(const RevolutionRings& rings,
     normals.col(r) = Eigen::Vector2d(chord.y(), -chord.x()).normalized();
   }
   return normals;
+}
+
+// A gradient over the vertices taken to the rings' normal motions (the
+// chain rule of ProfileObjective).
+Eigen::VectorXd AlongProfileNormals(const RevolutionRings& rings,
+                                    const Eigen::Matrix2Xd& normals,
+                                    const Eigen::Matrix3Xd& gradient) {
+  Eigen::VectorXd reduced = Eigen::VectorXd::Zero(rings.num_rings());
+  for (int v = 0; v < static_cast<int>(rings.ring_of_vertex.size()); ++v) {
+    const int r = rings.ring_of_vertex[v];
+    const double along_rho = gradient(0, v) * std::cos(rings.angle[v]) +
+                             gradient(1, v) * std::sin(rings.angle[v]);
+    reduced[r] += along_rho * normals(0, r) + gradient(2, v) * normals(1, r);
+  }
+  return reduced;
 }
 
 class RecordingCallback : public ceres::IterationCallback {
@@ -215,17 +272,30 @@ class RecordingCallback : public ceres::IterationCallback {
 
 }  // namespace
 
-SolveSummary MinimizeAmongSurfacesOfRevolution(const WillmoreEnergy& energy,
-                                               const RevolutionRings& rings,
-                                               const RevolutionOptions& options,
-                                               const StoppingRules& rules,
-                                               Eigen::Matrix3Xd* positions) {
+SolveSummary MinimizeAmongSurfacesOfRevolution(
+    const WillmoreEnergy& energy, const Eigen::Matrix3Xi& triangles,
+    const RevolutionRings& rings, const SurfaceConstraints& targets,
+    const RevolutionOptions& options, const StoppingRules& rules,
+    Eigen::Matrix3Xd* positions) {
   SolveSummary summary;
   const std::vector<char> fixed(positions->cols(), 0);
   ProgressTracker tracker(energy, fixed, rules, &summary);
   tracker.Record(0, *positions, 0, true);
   Eigen::Matrix2Xd profile = rings.profile;
   Eigen::Matrix3Xd scratch = *positions;
+  // Area and volume held: the reduced volume, by the augmented Lagrangian
+  // (its multiplier updated after each round), then the exact projection.
+  ProfileObjective::ReducedVolumeTerm term;
+  if (targets.area && targets.volume) {
+    term.triangles = &triangles;
+    term.target = ReducedVolume(*targets.area, *targets.volume);
+    term.weight = options.reduced_volume_weight;
+  }
+  auto reduced_volume_gap = [&](const Eigen::Matrix3Xd& x) {
+    return ReducedVolume(AreaAndGradient(x, triangles, &scratch),
+                         VolumeAndGradient(x, triangles, &scratch)) -
+           term.target;
+  };
   int iteration = 0;
   double W = summary.initial_W;
   summary.termination = Termination::kNoConvergence;
@@ -233,7 +303,7 @@ SolveSummary MinimizeAmongSurfacesOfRevolution(const WillmoreEnergy& energy,
     const int budget = std::min(options.iterations_per_round,
                                 rules.max_iterations - iteration);
     auto* objective = new ProfileObjective(
-        energy, rings, profile, ProfileNormals(rings, profile), &scratch);
+        energy, rings, profile, ProfileNormals(rings, profile), term, &scratch);
     ceres::GradientProblem problem(objective);  // takes ownership
     std::vector<double> s(rings.num_rings(), 0.0);
     ceres::GradientProblemSolver::Options o;
@@ -259,19 +329,82 @@ SolveSummary MinimizeAmongSurfacesOfRevolution(const WillmoreEnergy& energy,
     iteration += std::max(done, 1);
     if (summary.termination != Termination::kNoConvergence) break;  // a rule
     const double next_W = energy.Evaluate(*positions);
-    if (!(next_W < W - options.function_tolerance * std::abs(W))) {
+    double gap = 0;
+    if (term.triangles != nullptr) {
+      gap = reduced_volume_gap(*positions);
+      term.multiplier += term.weight * gap;
+    }
+    const bool settled =
+        !(next_W < W - options.function_tolerance * std::abs(W));
+    W = next_W;
+    if (settled && std::abs(gap) <= options.reduced_volume_tolerance) {
       summary.termination = Termination::kConvergence;
       summary.message =
-          "a round along the profile's normals lowered W by "
-          "less than the function tolerance";
-      W = next_W;
+          "a round along the profile's normals lowered W by less than the "
+          "function tolerance";
       break;
     }
-    W = next_W;
   }
   if (summary.termination == Termination::kNoConvergence)
     summary.message = "the iteration limit was reached";
   tracker.Finish(positions);
+  if (!targets.empty()) {
+    // Onto the targets exactly (Gauss-Newton along the gradients of area
+    // and volume, which are of revolution here), then each ring put back
+    // on its mean circle.
+    // W and the reduced volume are scale-invariant, so the rounds left the
+    // area free: scaling about the centroid first leaves the projection
+    // only the reduced volume's small gap to close.
+    if (targets.area) {
+      const double area = AreaAndGradient(*positions, triangles, &scratch);
+      const Eigen::Vector3d centroid = positions->rowwise().mean();
+      *positions =
+          ((positions->colwise() - centroid) * std::sqrt(*targets.area / area))
+              .colwise() +
+          centroid;
+    } else if (targets.volume) {
+      const double volume = VolumeAndGradient(*positions, triangles, &scratch);
+      const Eigen::Vector3d centroid = positions->rowwise().mean();
+      *positions = ((positions->colwise() - centroid) *
+                    std::cbrt(*targets.volume / volume))
+                       .colwise() +
+                   centroid;
+    }
+    const ConstraintProjector projector(triangles, fixed, targets);
+    projector.Project(positions);
+    PlaceRings(rings, MeanProfile(rings, *positions), positions);
+    Eigen::Matrix3Xd gradient;
+    summary.final_W = energy.Evaluate(*positions, &gradient);
+    summary.constraints = projector.Report(*positions, gradient);
+    // The multipliers of grad W = p grad V - sigma grad A over the motions
+    // the rounds make, the profile's normal ones: over every vertex motion
+    // the fit would be dominated by the sliding along the profile, which
+    // the rounds leave alone (the discrete energy's, not the model's).
+    const Eigen::Matrix2Xd normals =
+        ProfileNormals(rings, MeanProfile(rings, *positions));
+    Eigen::Matrix3Xd area_gradient, volume_gradient;
+    AreaAndGradient(*positions, triangles, &area_gradient);
+    VolumeAndGradient(*positions, triangles, &volume_gradient);
+    const Eigen::VectorXd g = AlongProfileNormals(rings, normals, gradient);
+    Eigen::MatrixXd basis(g.size(), 0);
+    std::vector<int> held;  // 0: area, 1: volume
+    if (targets.area) held.push_back(0);
+    if (targets.volume) held.push_back(1);
+    basis.resize(g.size(), static_cast<int>(held.size()));
+    for (size_t k = 0; k < held.size(); ++k) {
+      basis.col(static_cast<int>(k)) = AlongProfileNormals(
+          rings, normals, held[k] == 0 ? area_gradient : volume_gradient);
+    }
+    const Eigen::VectorXd fit = basis.colPivHouseholderQr().solve(g);
+    ConstraintMultipliers& m = summary.constraints->multipliers;
+    m.tension = 0;
+    m.pressure = 0;
+    for (size_t k = 0; k < held.size(); ++k) {
+      if (held[k] == 0) m.tension = -fit[static_cast<int>(k)];
+      if (held[k] == 1) m.pressure = fit[static_cast<int>(k)];
+    }
+    m.stationarity = g.norm() > 0 ? (g - basis * fit).norm() / g.norm() : 0;
+  }
   return summary;
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "willmore/shapes.h"
+#include "willmore/surface_constraints.h"
 #include "willmore/topology.h"
 
 namespace willmore {
@@ -34,6 +35,31 @@ TEST(FindRevolutionRingsTest, FindsTheParallelsOfATorus) {
   Eigen::Matrix3Xd x = torus.positions;
   PlaceRings(rings, rings.profile, &x);
   EXPECT_LT((x - torus.positions).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+// The latitude-longitude sphere: 7 parallels and the two poles, each pole
+// a ring of one vertex on the axis with one neighbouring ring; its faces
+// face outward (a positive volume, below the unit ball's).
+TEST(FindRevolutionRingsTest, FindsTheParallelsAndPolesOfASphere) {
+  const TriangleMesh sphere = LatitudeLongitudeSphere(8, 16);
+  EXPECT_EQ(sphere.num_vertices(), 7 * 16 + 2);
+  RevolutionRings rings;
+  std::string why;
+  ASSERT_TRUE(FindRevolutionRings(sphere, 1e-9, &rings, &why)) << why;
+  ASSERT_EQ(rings.num_rings(), 9);
+  int poles = 0;
+  for (int r = 0; r < 9; ++r) {
+    if (rings.profile(0, r) < 1e-12) {
+      ++poles;
+      EXPECT_EQ(rings.neighbours[r][1], -1);
+    }
+  }
+  EXPECT_EQ(poles, 2);
+  Eigen::Matrix3Xd unused;
+  const double volume =
+      VolumeAndGradient(sphere.positions, sphere.triangles, &unused);
+  EXPECT_GT(volume, 0.9 * 4 * M_PI / 3);
+  EXPECT_LT(volume, 4 * M_PI / 3);
 }
 
 TEST(FindRevolutionRingsTest, RefusesAMeshThatIsNotOfRevolution) {
@@ -94,7 +120,7 @@ TEST(MinimizeAmongSurfacesOfRevolutionTest, TorusBecomesTheCliffordTorus) {
   StoppingRules rules;
   rules.max_iterations = 3000;
   const SolveSummary summary = MinimizeAmongSurfacesOfRevolution(
-      energy, rings, RevolutionOptions{}, rules, &x);
+      energy, torus.triangles, rings, {}, RevolutionOptions{}, rules, &x);
   EXPECT_EQ(summary.termination, Termination::kConvergence) << summary.message;
   const TorusShape shape = Shape(energy, rings, x);
   EXPECT_NEAR(shape.W_bobenko / (2 * M_PI * M_PI), 1, 0.01);
@@ -108,6 +134,55 @@ TEST(MinimizeAmongSurfacesOfRevolutionTest, TorusBecomesTheCliffordTorus) {
   EXPECT_EQ(again.num_rings(), rings.num_rings());
   EXPECT_NEAR(summary.final_W, energy.Evaluate(x), 1e-12);
   EXPECT_LT(summary.final_W, summary.initial_W);
+}
+
+// The red blood cell among the surfaces of revolution: the oblate spheroid
+// of reduced volume 0.62 on a 40 x 80 latitude-longitude grid, area and
+// volume held, becomes the biconcave discocyte: thinner on the axis than
+// at its thickest, round by construction, area and volume held to 1e-8,
+// and W lower than at the start.
+TEST(MinimizeAmongSurfacesOfRevolutionTest, OblateSpheroidBecomesADiscocyte) {
+  const TriangleMesh start =
+      ScaledToReducedVolume(LatitudeLongitudeSphere(40, 80), 0.62, true);
+  RevolutionRings rings;
+  std::string why;
+  ASSERT_TRUE(FindRevolutionRings(start, 1e-9, &rings, &why)) << why;
+  const WillmoreEnergy energy(BuildTopology(start), EnergyOptions{});
+  Eigen::Matrix3Xd x = start.positions;
+  Eigen::Matrix3Xd unused;
+  SurfaceConstraints targets;
+  targets.area = AreaAndGradient(x, start.triangles, &unused);
+  targets.volume = VolumeAndGradient(x, start.triangles, &unused);
+  StoppingRules rules;
+  rules.max_iterations = 6000;
+  const SolveSummary summary = MinimizeAmongSurfacesOfRevolution(
+      energy, start.triangles, rings, targets, RevolutionOptions{}, rules, &x);
+  EXPECT_EQ(summary.termination, Termination::kConvergence) << summary.message;
+  ASSERT_TRUE(summary.constraints.has_value());
+  EXPECT_NEAR(AreaAndGradient(x, start.triangles, &unused) / *targets.area, 1,
+              1e-8);
+  EXPECT_NEAR(VolumeAndGradient(x, start.triangles, &unused) / *targets.volume,
+              1, 1e-8);
+  EXPECT_LT(summary.constraints->relative_violation, 1e-8);
+  // W is scale-invariant, so at a constrained critical point the Euler
+  // relation 3 p V = 2 sigma A holds (surface_constraints.h): a check of
+  // the fitted pressure and tension that needs no solver.
+  const ConstraintReport& report = *summary.constraints;
+  const double euler_p = 3 * report.multipliers.pressure * report.volume;
+  const double euler_sigma = 2 * report.multipliers.tension * report.area;
+  EXPECT_NEAR(euler_p / euler_sigma, 1, 0.01) << euler_p << " " << euler_sigma;
+  EXPECT_LT(summary.final_W, 0.6 * summary.initial_W);
+  // The thickness on the axis (between the poles) against the thickest
+  // part (twice the largest height of a ring above the middle plane).
+  const double middle = 0.5 * (x.row(2).maxCoeff() + x.row(2).minCoeff());
+  double axis = 0, thickest = 0;
+  for (int v = 0; v < x.cols(); ++v) {
+    const double thickness = 2 * std::abs(x(2, v) - middle);
+    thickest = std::max(thickest, thickness);
+    if ((x.col(v).head<2>() - rings.axis).norm() < 1e-9)
+      axis = std::max(axis, thickness);
+  }
+  EXPECT_LT(axis, 0.6 * thickest) << axis << " " << thickest;
 }
 
 }  // namespace

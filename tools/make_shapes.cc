@@ -17,6 +17,9 @@
 // oblate-062.off     Icosphere(4) squashed along z to the reduced volume
 //                    0.62 (the red blood cell's start; configs/rbc.flags)
 // prolate-080.off    Icosphere(3) stretched along z to the reduced volume 0.8
+// oblate-062-revolution.off
+//                    the 40 x 80 latitude-longitude sphere squashed to the
+//                    reduced volume 0.62 (configs/rbc-revolution.flags)
 // moebius.off        a Moebius strip (48 x 6 quads, half-width 0.3)
 // klein-bottle.off   the figure-8 Klein bottle, r = 3, on 48 x 24 quads
 // torus-60x180.obj   torus of revolution R = 3, r = 1 on its 60 x 180 grid
@@ -57,6 +60,9 @@ int main(int argc, char** argv) {
     WriteMesh(folder + "/sphere-hole.off", RemoveTriangles(sphere, cap));
     WriteMesh(folder + "/oblate-062.off", Spheroid(4, 0.62, /*oblate=*/true));
     WriteMesh(folder + "/prolate-080.off", Spheroid(3, 0.8, /*oblate=*/false));
+    WriteMesh(folder + "/oblate-062-revolution.off",
+              ScaledToReducedVolume(LatitudeLongitudeSphere(40, 80), 0.62,
+                                    /*oblate=*/true));
     WriteMesh(folder + "/moebius.off", MoebiusStrip(48, 6, 0.3));
     WriteMesh(folder + "/klein-bottle.off", KleinBottle(3, 48, 24));
   } catch (const std::exception& error) {

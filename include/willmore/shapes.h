@@ -44,6 +44,13 @@ TriangleMesh MoebiusStrip(int num_around, int num_across, double width);
 // orientable.  num_v must be even.
 TriangleMesh KleinBottle(double r, int num_u, int num_v);
 
+// The unit sphere on a latitude-longitude grid: the two poles and
+// `num_bands` - 1 parallels of `num_around` vertices, uniform in the polar
+// angle; each quad (a cyclic trapezoid) is cut by one diagonal, the caps
+// are fans.  A mesh of revolution about the z axis
+// (surface_of_revolution.h).
+TriangleMesh LatitudeLongitudeSphere(int num_bands, int num_around);
+
 // Icosphere(levels) scaled along z until its reduced volume
 // 6 sqrt(pi) V / A^(3/2) (surface_constraints.h) is `reduced_volume`, in
 // (0, 1): squashed (oblate, the start of the red blood cell) or stretched

@@ -37,6 +37,7 @@
 
 #include "willmore/mesh.h"
 #include "willmore/solve_summary.h"
+#include "willmore/surface_constraints.h"
 #include "willmore/willmore_energy.h"
 
 namespace willmore {
@@ -69,18 +70,29 @@ struct RevolutionOptions {
   // LBFGS iterations a round along the profile's normals, after which the
   // normals are taken again.
   int iterations_per_round = 100;
-  // The rounds end when one lowers W by less than this, relative.
+  // The rounds end when one lowers W by less than this, relative (and the
+  // reduced volume is within reduced_volume_tolerance of its target).
   double function_tolerance = 1e-6;
+  // Area and volume held: the weight k of the augmented Lagrangian
+  // W + lambda (v - v0) + (k / 2) (v - v0)^2 in the reduced volume v, the
+  // multiplier lambda updated after each round.
+  double reduced_volume_weight = 1e4;
+  double reduced_volume_tolerance = 1e-6;
 };
 
 // Minimises W over the surfaces of revolution of `rings`, from `positions`
 // (which must be of revolution: PlaceRings(rings, rings.profile) of them),
-// for at most rules.max_iterations LBFGS iterations in all.
-SolveSummary MinimizeAmongSurfacesOfRevolution(const WillmoreEnergy& energy,
-                                               const RevolutionRings& rings,
-                                               const RevolutionOptions& options,
-                                               const StoppingRules& rules,
-                                               Eigen::Matrix3Xd* positions);
+// for at most rules.max_iterations LBFGS iterations in all.  With targets
+// (an area, a volume or both), which W's scale invariance reduces to the
+// reduced volume when both are held and to nothing otherwise, the result
+// is projected onto them at the end and the report's constraints filled
+// in: the multipliers (the pressure and the tension) and the stationarity
+// are fitted over the profile's normal motions, the ones the rounds make.
+SolveSummary MinimizeAmongSurfacesOfRevolution(
+    const WillmoreEnergy& energy, const Eigen::Matrix3Xi& triangles,
+    const RevolutionRings& rings, const SurfaceConstraints& targets,
+    const RevolutionOptions& options, const StoppingRules& rules,
+    Eigen::Matrix3Xd* positions);
 
 }  // namespace willmore
 

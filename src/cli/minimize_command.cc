@@ -157,12 +157,11 @@ int RunMinimization(const std::string& command_name,
       throw UsageError("--symmetry must be revolution or empty, not '" +
                        FLAGS_symmetry + "'");
     }
-    if (!automatic || !targets.empty() || FLAGS_kink_radius > 0 ||
+    if (!automatic || FLAGS_kink_radius > 0 ||
         std::count(fixed.begin(), fixed.end(), 1) > 0) {
       throw UsageError(
-          "--symmetry=revolution takes no --solver, constraints, "
-          "--kink_radius or held vertices (it runs its own LBFGS rounds on "
-          "a closed mesh)");
+          "--symmetry=revolution takes no --solver, --kink_radius or held "
+          "vertices (it runs its own LBFGS rounds on a closed mesh)");
     }
     std::string why;
     if (!FindRevolutionRings(input, 1e-9, &rings, &why)) {
@@ -194,8 +193,9 @@ int RunMinimization(const std::string& command_name,
     summary = RestoreAlongNormals(input, energy, energy_options, fixed,
                                   restoration, rules, &result.positions);
   } else if (revolution) {
-    summary = MinimizeAmongSurfacesOfRevolution(
-        energy, rings, RevolutionOptions{}, rules, &result.positions);
+    summary = MinimizeAmongSurfacesOfRevolution(energy, input.triangles, rings,
+                                                targets, RevolutionOptions{},
+                                                rules, &result.positions);
   } else {
     summary = MinimizeSurface(input, topology, energy, energy_options, fixed,
                               solver, rules, how, &result.positions);
