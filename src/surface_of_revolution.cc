@@ -221,6 +221,84 @@ Eigen::Matrix2Xd ProfileNormals(const RevolutionRings& rings,
   return normals;
 }
 
+// A gradient over the vertices taken to each ring's distance and height.
+Eigen::VectorXd AlongProfile(const RevolutionRings& rings,
+                             const Eigen::Matrix3Xd& gradient) {
+  Eigen::VectorXd reduced = Eigen::VectorXd::Zero(2 * rings.num_rings());
+  for (int v = 0; v < static_cast<int>(rings.ring_of_vertex.size()); ++v) {
+    const int r = rings.ring_of_vertex[v];
+    reduced[2 * r] += gradient(0, v) * std::cos(rings.angle[v]) +
+                      gradient(1, v) * std::sin(rings.angle[v]);
+    reduced[2 * r + 1] += gradient(2, v);
+  }
+  return reduced;
+}
+
+// Onto the targets by Gauss-Newton over the rings' distances and heights
+// (the shortest such move to first order), halving a step until the
+// violation falls, to 1e-13 relative.  Not ConstraintProjector::Project,
+// which moves every vertex on its own: on a grid whose diagonals all turn
+// one way the gradient of the area has a part around the axis, and putting
+// the rings back on their angles afterwards undid 8e-8 of the volume.
+void ProjectProfile(const Eigen::Matrix3Xi& triangles,
+                    const RevolutionRings& rings,
+                    const SurfaceConstraints& targets,
+                    Eigen::Matrix3Xd* positions) {
+  Eigen::Matrix2Xd profile = MeanProfile(rings, *positions);
+  PlaceRings(rings, profile, positions);
+  Eigen::Matrix3Xd area_gradient, volume_gradient;
+  auto linearize = [&](const Eigen::Matrix3Xd& x, Eigen::VectorXd* residual,
+                       Eigen::MatrixXd* jacobian) {
+    const double area = AreaAndGradient(x, triangles, &area_gradient);
+    const double volume = VolumeAndGradient(x, triangles, &volume_gradient);
+    std::vector<std::pair<double, Eigen::VectorXd>> rows;
+    if (targets.area) {
+      rows.push_back({area / *targets.area - 1,
+                      AlongProfile(rings, area_gradient) / *targets.area});
+    }
+    if (targets.volume) {
+      rows.push_back({volume / *targets.volume - 1,
+                      AlongProfile(rings, volume_gradient) / *targets.volume});
+    }
+    residual->resize(static_cast<int>(rows.size()));
+    jacobian->resize(static_cast<int>(rows.size()), 2 * rings.num_rings());
+    for (size_t k = 0; k < rows.size(); ++k) {
+      (*residual)[static_cast<int>(k)] = rows[k].first;
+      jacobian->row(static_cast<int>(k)) = rows[k].second.transpose();
+    }
+  };
+  Eigen::VectorXd residual;
+  Eigen::MatrixXd jacobian;
+  linearize(*positions, &residual, &jacobian);
+  Eigen::Matrix3Xd trial = *positions;
+  for (int step = 0; step < 50; ++step) {
+    const double violation = residual.lpNorm<Eigen::Infinity>();
+    if (violation <= 1e-13) return;
+    const Eigen::MatrixXd gram = jacobian * jacobian.transpose();
+    const Eigen::VectorXd move =
+        -jacobian.transpose() * gram.ldlt().solve(residual);
+    bool improved = false;
+    for (double t = 1; t > 1e-4 && !improved; t /= 2) {
+      Eigen::Matrix2Xd next = profile;
+      for (int r = 0; r < rings.num_rings(); ++r)
+        next.col(r) += t * move.segment<2>(2 * r);
+      PlaceRings(rings, next, &trial);
+      Eigen::VectorXd trial_residual;
+      Eigen::MatrixXd trial_jacobian;
+      linearize(trial, &trial_residual, &trial_jacobian);
+      if (trial_residual.allFinite() &&
+          trial_residual.lpNorm<Eigen::Infinity>() < violation) {
+        profile = next;
+        *positions = trial;
+        residual = trial_residual;
+        jacobian = trial_jacobian;
+        improved = true;
+      }
+    }
+    if (!improved) return;
+  }
+}
+
 // A gradient over the vertices taken to the rings' normal motions (the
 // chain rule of ProfileObjective).
 Eigen::VectorXd AlongProfileNormals(const RevolutionRings& rings,
@@ -371,8 +449,7 @@ SolveSummary MinimizeAmongSurfacesOfRevolution(
                    centroid;
     }
     const ConstraintProjector projector(triangles, fixed, targets);
-    projector.Project(positions);
-    PlaceRings(rings, MeanProfile(rings, *positions), positions);
+    ProjectProfile(triangles, rings, targets, positions);
     Eigen::Matrix3Xd gradient;
     summary.final_W = energy.Evaluate(*positions, &gradient);
     summary.constraints = projector.Report(*positions, gradient);
