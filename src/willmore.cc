@@ -7,6 +7,7 @@
 #include "willmore/mesh_validation.h"
 #include "willmore/solve_region.h"
 #include "willmore/surface_minimization.h"
+#include "willmore/surface_of_revolution.h"
 #include "willmore/topology.h"
 #include "willmore/vertex_constraints.h"
 
@@ -127,6 +128,25 @@ Result Minimize(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
       FixedFrom(free, checked, options.energy, options.fixed_rings);
   const SurfaceConstraints targets =
       TargetsFor(options.constraints, checked.mesh, options.energy);
+  if (options.revolution) {
+    if (!options.automatic_solver || options.kink_radius > 0 ||
+        std::count(fixed.begin(), fixed.end(), 1) > 0) {
+      throw OptionsError(
+          "among surfaces of revolution: no solver, kink radius or held "
+          "vertices (it runs its own LBFGS rounds on a closed mesh)");
+    }
+    RevolutionRings rings;
+    std::string why;
+    if (!FindRevolutionRings(checked.mesh, 1e-9, &rings, &why))
+      throw InputError("(V, F): not a mesh of revolution: " + why);
+    Eigen::Matrix3Xd x = checked.mesh.positions;
+    Result result;
+    result.summary = MinimizeAmongSurfacesOfRevolution(
+        energy, checked.mesh.triangles, rings, targets, RevolutionOptions{},
+        options.rules, &x);
+    result.V = x.transpose();
+    return result;
+  }
   SurfaceMinimization how;
   how.targets = targets;
   how.kink_radius = options.kink_radius;

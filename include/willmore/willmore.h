@@ -80,6 +80,11 @@ struct MinimizeOptions {
   // collapse guard, relax the mesh tangentially and go on, at most this
   // many times (tangential_relaxation.h); 0 stops at the guard.
   int relax_rounds = 3;
+  // Among the surfaces of revolution about the vertical axis through the
+  // vertices' centroid (surface_of_revolution.h): for a closed mesh of
+  // revolution with nothing held, the automatic solver only, and no
+  // kink_radius; constraints are held.
+  bool revolution = false;
 };
 
 // A Willmore surface: W minimised over the free vertices (over the region

@@ -226,8 +226,13 @@ PYBIND11_MODULE(willmore, m) {
          bool keep_volume, std::optional<double> area,
          std::optional<double> volume, std::optional<double> reduced_volume,
          double kink_radius, int relax_rounds, bool newton_hand_over,
-         int lbfgs_rank) {
+         int lbfgs_rank, const std::string& symmetry) {
         MinimizeOptions options;
+        if (symmetry != "" && symmetry != "revolution") {
+          throw OptionsError("symmetry must be 'revolution' or '', not '" +
+                             symmetry + "'");
+        }
+        options.revolution = symmetry == "revolution";
         options.relax_rounds = relax_rounds;
         options.solver.newton_hand_over = newton_hand_over;
         options.solver.lbfgs_rank = lbfgs_rank;
@@ -256,6 +261,7 @@ PYBIND11_MODULE(willmore, m) {
       py::arg("volume") = py::none(), py::arg("reduced_volume") = py::none(),
       py::arg("kink_radius") = 0.0, py::arg("relax_rounds") = 3,
       py::arg("newton_hand_over") = true, py::arg("lbfgs_rank") = 0,
+      py::arg("symmetry") = "",
       "A Willmore surface: W minimised over the free vertices (a boolean "
       "array; default: the boundary convention), optionally at fixed area "
       "and volume (keep_area, keep_volume, area, volume, reduced_volume; "
@@ -267,7 +273,10 @@ PYBIND11_MODULE(willmore, m) {
       "turns linear on a closed mesh with nothing held (newton_hand_over; "
       "the report's 'stages' say where).  lbfgs_rank: the pairs LBFGS "
       "keeps (0: 20, and 10 for preconditioned-lbfgs from 20,000 free "
-      "vertices).  Returns (V, report).");
+      "vertices).  symmetry='revolution': among the surfaces of revolution "
+      "about the vertical axis through the centroid, each ring of vertices "
+      "moving as a whole (a closed mesh of revolution, solver 'auto', "
+      "constraints held).  Returns (V, report).");
   m.def(
       "flow",
       [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,

@@ -136,6 +136,31 @@ def test_lbfgs_rank_is_passed_and_checked():
         willmore.minimize(V, F, lbfgs_rank=-1)
 
 
+def test_minimize_among_surfaces_of_revolution():
+    # The red blood cell's axisymmetric start: area and volume held, the
+    # result still of revolution (every vertex of a ring at one distance
+    # from the axis and one height), W lower, and thinner on the axis than
+    # at its thickest (the discocyte's dimple).
+    V, F = willmore.read_mesh(os.path.join(DATA, "oblate-062-revolution.off"))
+    before = willmore.energy(V, F)
+    V2, report = willmore.minimize(V, F, symmetry="revolution",
+                                   keep_area=True, keep_volume=True,
+                                   max_iterations=6000)
+    assert report["termination"] == "CONVERGENCE"
+    assert willmore.energy(V2, F)["W"] < 0.6 * before["W"]
+    assert report["constraints"]["relative_violation"] < 1e-8
+    centre = V2[:, :2].mean(axis=0)
+    rho = np.linalg.norm(V2[:, :2] - centre, axis=1)
+    middle = 0.5 * (V2[:, 2].max() + V2[:, 2].min())
+    thickness = 2 * np.abs(V2[:, 2] - middle)
+    assert thickness[rho < 1e-9].max() < 0.6 * thickness.max()
+    with pytest.raises(ValueError, match="symmetry"):
+        willmore.minimize(V, F, symmetry="mirror")
+    ico, ico_faces = willmore.read_mesh(os.path.join(DATA, "ico4.obj"))
+    with pytest.raises(ValueError, match="not a mesh of revolution"):
+        willmore.minimize(ico, ico_faces, symmetry="revolution")
+
+
 def test_fill_read_and_write_round_trip(tmp_path):
     V, F = willmore.read_mesh(os.path.join(DATA, "sphere-hole.off"))
     assert willmore.energy(V, F)["boundary_loops"] == 1
