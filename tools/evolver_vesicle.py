@@ -9,7 +9,11 @@ runs conjugate gradient (`U`, then `g 1` steps), willmore runs `minimize
 volume, iterations and seconds (Evolver's own clock around its loop; ours
 is the report's solve time).
 
-    tools/evolver_vesicle.py [--input=F] [--iterations=300]
+    tools/evolver_vesicle.py [--input=F] [--iterations=300] [--revolution]
+
+With --revolution (a start of revolution, such as
+data/oblate-062-revolution.off) a third row runs `minimize
+--symmetry=revolution --keep_area --keep_volume` on it.
 
 Needs Debian's evolver-nox (tools/evolver_benchmark.sh installs it) and
 build/willmore.
@@ -99,20 +103,26 @@ def run_evolver(V, F, iterations, evolver):
         out = subprocess.run([evolver, "-f", commands, data],
                              capture_output=True, text=True).stdout
     found = re.search(r"RESULT (\S+) (\S+) (\S+) (\S+)", out)
+    if not found and "START (NaN)" in out:
+        # circle_willmore divides by sin beta: on a start whose diamonds
+        # are cocircular (a grid of revolution) it is NaN from the outset.
+        print("Surface Evolver: circle_willmore is NaN at the start "
+              "(cocircular diamonds); no Evolver row")
+        return None
     if not found:
         sys.exit("evolver printed no result:\n" + out[-2000:])
     seconds, w, a, v = map(float, found.groups())
     return {"W_bobenko": w, "area": a, "volume": v, "seconds": seconds}
 
 
-def run_willmore(path, iterations):
+def run_willmore(path, iterations, extra=()):
     with tempfile.TemporaryDirectory(prefix="willmore-rbc-") as folder:
         report = os.path.join(folder, "report.json")
         subprocess.run([os.path.join(ROOT, "build", "willmore"), "minimize",
                         f"--input={path}", f"--output={folder}/rbc.off",
                         "--keep_area", "--keep_volume",
                         f"--max_iterations={iterations}",
-                        f"--report={report}"],
+                        f"--report={report}", *extra],
                        check=True, capture_output=True)
         r = json.load(open(report))
     c = r["constraints"]
@@ -126,16 +136,23 @@ def main():
                         default=os.path.join(ROOT, "data", "oblate-062.off"))
     parser.add_argument("--iterations", type=int, default=300)
     parser.add_argument("--evolver", default="evolver-nox-d")
+    parser.add_argument("--revolution", action="store_true")
     args = parser.parse_args()
     V, F = read_off(args.input)
     area, volume = measures(V, F)
     print(f"start: area {area:.10g}, volume {volume:.10g}")
     print("| tool | W_bobenko | area | volume | iterations | seconds |")
     print("|---|---|---|---|---|---|")
-    for name, row in (("Surface Evolver (g, conjugate gradient)",
-                       run_evolver(V, F, args.iterations, args.evolver)),
-                      ("willmore minimize --keep_area --keep_volume",
-                       run_willmore(args.input, args.iterations))):
+    rows = [("Surface Evolver (g, conjugate gradient)",
+             run_evolver(V, F, args.iterations, args.evolver)),
+            ("willmore minimize --keep_area --keep_volume",
+             run_willmore(args.input, args.iterations))]
+    if args.revolution:
+        rows.append(("willmore minimize --symmetry=revolution --keep_area "
+                     "--keep_volume",
+                     run_willmore(args.input, args.iterations,
+                                  ["--symmetry=revolution"])))
+    for name, row in [(n, r) for n, r in rows if r is not None]:
         print(f"| {name} | {row['W_bobenko']:.6f} | {row['area']:.10g} | "
               f"{row['volume']:.10g} | {args.iterations} | "
               f"{row['seconds']:.3f} |")
