@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
+#include <utility>
 
 #include "willmore/atomic_file.h"
 #include "willmore/polygon_soup.h"
@@ -146,7 +147,7 @@ TriangleMesh ReadMesh(const std::string& path, const MeshRepairOptions& options,
     throw InputError(path + ": unknown mesh format '" + extension +
                      "' (expected .obj, .off, .ply or .stl)");
   }
-  return BuildTriangleMesh(soup, path, options, report);
+  return BuildTriangleMesh(std::move(soup), path, options, report);
 }
 
 void WriteMesh(const std::string& path, const TriangleMesh& mesh,

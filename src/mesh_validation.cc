@@ -15,17 +15,16 @@ namespace {
 
 using Triangle = std::array<int, 3>;
 
-// One directed edge of a triangle: triangle t runs from `from` to to().
-// 16 bytes: a million-vertex mesh has 6 million of them.
-struct Halfedge {
-  uint64_t key;  // (min vertex, max vertex), packed
-  int triangle;
-  int from;
-  int to() const {
-    return static_cast<int>(static_cast<int64_t>(key >> 32) +
-                            static_cast<int64_t>(key & 0xffffffffu) - from);
-  }
-};
+// A halfedge is an index h = 3 t + c: triangle t runs from its corner c to
+// corner c + 1.  4 bytes, where the edge and its ends spelled out took 16
+// (a million-vertex mesh has 6 million halfedges).
+int TriangleOf(int h) { return h / 3; }
+int FromOf(const std::vector<std::array<int, 3>>& triangles, int h) {
+  return triangles[h / 3][h % 3];
+}
+int ToOf(const std::vector<std::array<int, 3>>& triangles, int h) {
+  return triangles[h / 3][(h % 3 + 1) % 3];
+}
 
 uint64_t EdgeKey(int a, int b) {
   const uint64_t lo = static_cast<uint32_t>(std::min(a, b));
@@ -70,38 +69,41 @@ std::vector<T> BucketSorted(int num_buckets, ForEach for_each, Bucket bucket,
   return sorted;
 }
 
+// (min vertex, max vertex) of halfedge h's edge, packed.
+uint64_t KeyOf(const std::vector<Triangle>& triangles, int h) {
+  return EdgeKey(FromOf(triangles, h), ToOf(triangles, h));
+}
+
 // Halfedges of the live triangles, grouped by undirected edge, each group
-// sorted by triangle index.
-std::vector<Halfedge> SortedHalfedges(const std::vector<Triangle>& triangles,
-                                      const std::vector<char>& alive,
-                                      int num_vertices) {
-  return BucketSorted<Halfedge>(
+// sorted by triangle index.  Valid until a triangle flips.
+std::vector<int> SortedHalfedges(const std::vector<Triangle>& triangles,
+                                 const std::vector<char>& alive,
+                                 int num_vertices) {
+  return BucketSorted<int>(
       num_vertices,
       [&](auto emit) {
         for (int t = 0; t < static_cast<int>(triangles.size()); ++t) {
           if (!alive[t]) continue;
-          for (int c = 0; c < 3; ++c) {
-            const int a = triangles[t][c], b = triangles[t][(c + 1) % 3];
-            emit(Halfedge{EdgeKey(a, b), t, a});
-          }
+          for (int c = 0; c < 3; ++c) emit(3 * t + c);
         }
       },
-      [](const Halfedge& h) { return static_cast<int>(h.key >> 32); },
-      [](const Halfedge& x, const Halfedge& y) {
-        return x.key != y.key ? x.key < y.key : x.triangle < y.triangle;
+      [&](int h) { return std::min(FromOf(triangles, h), ToOf(triangles, h)); },
+      [&](int x, int y) {
+        const uint64_t kx = KeyOf(triangles, x), ky = KeyOf(triangles, y);
+        return kx != ky ? kx < ky : x < y;
       });
 }
 
 // Calls visit(begin, end) for each group of halfedges on one edge.
 template <typename Visit>
-void ForEachEdge(const std::vector<Halfedge>& halfedges, Visit visit) {
+void ForEachEdge(const std::vector<Triangle>& triangles,
+                 const std::vector<int>& halfedges, Visit visit) {
   size_t begin = 0;
   while (begin < halfedges.size()) {
+    const uint64_t key = KeyOf(triangles, halfedges[begin]);
     size_t end = begin + 1;
-    while (end < halfedges.size() &&
-           halfedges[end].key == halfedges[begin].key) {
+    while (end < halfedges.size() && KeyOf(triangles, halfedges[end]) == key)
       ++end;
-    }
     visit(begin, end);
     begin = end;
   }
@@ -136,15 +138,26 @@ int CornerOf(const Triangle& triangle, int vertex) {
 // polygon each came from, and which are still alive (repair drops some).
 class Validator {
  public:
+  // With `disposable` (the soup itself, given up by the caller), its
+  // polygons are released once triangulated.
   Validator(const PolygonSoup& soup, const std::string& path,
-            const MeshRepairOptions& options, MeshRepairReport* report)
-      : soup_(soup), path_(path), repair_(options.repair), report_(*report) {}
+            const MeshRepairOptions& options, MeshRepairReport* report,
+            PolygonSoup* disposable = nullptr)
+      : soup_(soup),
+        path_(path),
+        repair_(options.repair),
+        report_(*report),
+        disposable_(disposable) {}
 
   TriangleMesh Run() {
     if (soup_.num_polygons() == 0) {
       throw InputError(path_ + ": empty mesh: the file has no faces");
     }
     CheckPolygonsAndTriangulate();
+    if (disposable_ != nullptr) {
+      std::vector<long long>().swap(disposable_->corners);
+      std::vector<size_t>{0}.swap(disposable_->polygon_start);
+    }
     CheckDegenerateTriangles();
     CheckDuplicates();
     // A repair can create new problems (dropping a face can pinch a vertex),
@@ -183,7 +196,7 @@ class Validator {
   // The live triangles' halfedges sorted by edge (SortedHalfedges), kept
   // until a triangle dies or flips: strict loading sorts them once where
   // the edge, orientation and fan checks each sorted them again.
-  const std::vector<Halfedge>& Halfedges() {
+  const std::vector<int>& Halfedges() {
     if (!halfedges_current_) {
       halfedges_ = SortedHalfedges(triangles_, alive_, num_points());
       halfedges_current_ = true;
@@ -325,7 +338,7 @@ class Validator {
 
   // Non-manifold edges, then the orientation.
   void CheckEdges() {
-    const std::vector<Halfedge>& halfedges = Halfedges();
+    const std::vector<int>& halfedges = Halfedges();
     int worst_triangle = -1;
     std::string worst_message;
     auto offend_first = [&](int triangle, const std::string& message) {
@@ -334,17 +347,20 @@ class Validator {
         worst_message = message;
       }
     };
-    ForEachEdge(halfedges, [&](size_t begin, size_t end) {
+    ForEachEdge(triangles_, halfedges, [&](size_t begin, size_t end) {
       if (end - begin <= 2) return;
-      const Halfedge& h = halfedges[begin];
+      const int h = halfedges[begin];
       for (size_t i = begin + 2; i < end; ++i) {
         if (repair_) {
-          Offend(halfedges[i].triangle, &report_.non_manifold_edge_faces, "");
+          Offend(TriangleOf(halfedges[i]), &report_.non_manifold_edge_faces,
+                 "");
         } else {
-          offend_first(halfedges[i].triangle,
-                       "non-manifold edge (" + std::to_string(h.from) + ", " +
-                           std::to_string(h.to()) + "): it is shared by " +
-                           std::to_string(end - begin) + " faces");
+          offend_first(TriangleOf(halfedges[i]),
+                       "non-manifold edge (" +
+                           std::to_string(FromOf(triangles_, h)) + ", " +
+                           std::to_string(ToOf(triangles_, h)) +
+                           "): it is shared by " + std::to_string(end - begin) +
+                           " faces");
         }
       }
     });
@@ -363,7 +379,7 @@ class Validator {
   // it came and counted as non-orientable.  Of the two consistent
   // orientations, the one that flips fewer faces wins.
   void OrientComponents() {
-    const std::vector<Halfedge>& halfedges = Halfedges();
+    const std::vector<int>& halfedges = Halfedges();
     const int n = static_cast<int>(triangles_.size());
     // Neighbours across manifold edges, and whether they agree: at most
     // three a triangle, kept in place as 2 t + agree, -1 for none (a
@@ -375,10 +391,10 @@ class Validator {
       while (*slot >= 0) ++slot;
       *slot = 2 * u + agree;
     };
-    ForEachEdge(halfedges, [&](size_t begin, size_t end) {
+    ForEachEdge(triangles_, halfedges, [&](size_t begin, size_t end) {
       if (end - begin != 2) return;
-      const int a = halfedges[begin].triangle,
-                b = halfedges[begin + 1].triangle;
+      const int a = TriangleOf(halfedges[begin]),
+                b = TriangleOf(halfedges[begin + 1]);
       const bool agree = OrientationsAgree(triangles_[a], triangles_[b]);
       add(a, b, agree);
       add(b, a, agree);
@@ -439,14 +455,15 @@ class Validator {
   // The corners at a vertex are joined across each edge two faces share;
   // more than one group of corners means the faces there form several fans.
   void CheckVertexFans() {
-    const std::vector<Halfedge>& halfedges = Halfedges();
+    const std::vector<int>& halfedges = Halfedges();
     const int n = static_cast<int>(triangles_.size());
     UnionFind corners(3 * n);
-    ForEachEdge(halfedges, [&](size_t begin, size_t end) {
+    ForEachEdge(triangles_, halfedges, [&](size_t begin, size_t end) {
       if (end - begin != 2) return;
-      const int t0 = halfedges[begin].triangle,
-                t1 = halfedges[begin + 1].triangle;
-      for (int vertex : {halfedges[begin].from, halfedges[begin].to()}) {
+      const int t0 = TriangleOf(halfedges[begin]),
+                t1 = TriangleOf(halfedges[begin + 1]);
+      for (int vertex : {FromOf(triangles_, halfedges[begin]),
+                         ToOf(triangles_, halfedges[begin])}) {
         corners.Union(3 * t0 + CornerOf(triangles_[t0], vertex),
                       3 * t1 + CornerOf(triangles_[t1], vertex));
       }
@@ -500,10 +517,11 @@ class Validator {
   void KeepLargestComponent() {
     const int n = static_cast<int>(triangles_.size());
     UnionFind components(n);
-    const std::vector<Halfedge>& halfedges = Halfedges();
-    ForEachEdge(halfedges, [&](size_t begin, size_t end) {
+    const std::vector<int>& halfedges = Halfedges();
+    ForEachEdge(triangles_, halfedges, [&](size_t begin, size_t end) {
       for (size_t i = begin + 1; i < end; ++i) {
-        components.Union(halfedges[begin].triangle, halfedges[i].triangle);
+        components.Union(TriangleOf(halfedges[begin]),
+                         TriangleOf(halfedges[i]));
       }
     });
     std::vector<int> size(n, 0);
@@ -572,10 +590,11 @@ class Validator {
   const std::string& path_;
   const bool repair_;
   MeshRepairReport& report_;
+  PolygonSoup* disposable_;
   std::vector<Triangle> triangles_;
   std::vector<int> source_;  // polygon of each triangle
   std::vector<char> alive_;
-  std::vector<Halfedge> halfedges_;
+  std::vector<int> halfedges_;
   bool halfedges_current_ = false;
 };
 
@@ -612,6 +631,14 @@ TriangleMesh BuildTriangleMesh(const PolygonSoup& soup, const std::string& path,
                                MeshRepairReport* report) {
   MeshRepairReport local;
   Validator validator(soup, path, options, report ? report : &local);
+  return validator.Run();
+}
+
+TriangleMesh BuildTriangleMesh(PolygonSoup&& soup, const std::string& path,
+                               const MeshRepairOptions& options,
+                               MeshRepairReport* report) {
+  MeshRepairReport local;
+  Validator validator(soup, path, options, report ? report : &local, &soup);
   return validator.Run();
 }
 

@@ -12,6 +12,8 @@
 #include "bad_meshes.h"
 #include "test_util.h"
 #include "willmore/atomic_file.h"
+#include "willmore/mesh_validation.h"
+#include "willmore/polygon_soup.h"
 #include "willmore/shapes.h"
 #include "willmore/topology.h"
 
@@ -283,6 +285,21 @@ TEST_F(MeshIoTest, PinchedVertexWithThreeFans) {
   // 4 and 5.
   EXPECT_EQ(mesh.file_face, (std::vector<int>{1, 2}));
   EXPECT_EQ(mesh.file_vertex, (std::vector<int>{0, 3, 4, 5}));
+}
+
+// A soup given up to the validator gives the same mesh, and is left with
+// its points and lines, its polygons released.
+TEST(BuildTriangleMeshTest, AGivenUpSoupGivesTheSameMesh) {
+  PolygonSoup soup = ReadOff("t.off", kTetrahedronOff);
+  const TriangleMesh kept = BuildTriangleMesh(soup, "t.off");
+  const TriangleMesh moved = BuildTriangleMesh(std::move(soup), "t.off");
+  EXPECT_EQ(moved.positions, kept.positions);
+  EXPECT_EQ(moved.triangles, kept.triangles);
+  EXPECT_EQ(moved.file_face, kept.file_face);
+  EXPECT_EQ(soup.num_polygons(), 0u);  // NOLINT(bugprone-use-after-move)
+  EXPECT_TRUE(soup.corners.empty());
+  EXPECT_EQ(soup.points.size(), 4u);
+  EXPECT_EQ(soup.polygon_lines.size(), 4u);
 }
 
 // A file that cannot be mapped (a pipe) is read all the same.

@@ -67,6 +67,12 @@ struct MeshRepairReport {
 TriangleMesh BuildTriangleMesh(const PolygonSoup& soup, const std::string& path,
                                const MeshRepairOptions& options = {},
                                MeshRepairReport* report = nullptr);
+// The same, releasing the soup's polygons once they are triangulated (at a
+// million vertices they take 64 MB, at the peak of loading); `soup` is
+// left with its points and lines only.
+TriangleMesh BuildTriangleMesh(PolygonSoup&& soup, const std::string& path,
+                               const MeshRepairOptions& options = {},
+                               MeshRepairReport* report = nullptr);
 
 // Runs a mesh made in memory (a filled mesh, say) through the same checks
 // as every input; throws InputError naming `name` and the first offending
