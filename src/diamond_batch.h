@@ -22,6 +22,11 @@ struct DiamondBatch {
   double point[4][3][kDiamondBatch];
   // Output: beta, and the gradient at each point (zero where singular).
   double beta[kDiamondBatch];
+  // 1 where the lane is singular (|sin beta| below the threshold: no
+  // gradient), else 0, for the statistics.  A double, as every other
+  // output: a bool array stopped the compiler vectorising the kernel (37%
+  // slower).
+  double singular[kDiamondBatch];
   double gradient[4][3][kDiamondBatch];
 };
 
@@ -79,6 +84,7 @@ inline void EvaluateDiamondBatch(double singular_sin_threshold,
     // gradient is minus the sum of the others.  Singular lanes get zero;
     // smoothed ones the factor h_r'(beta) / sin beta.
     const bool regular = sin_beta >= singular_sin_threshold;
+    batch->singular[l] = regular ? 0.0 : 1.0;
     const double inverse_sin = 1.0 / (regular ? sin_beta : 1.0);
     double minus_inverse_sin = regular ? -inverse_sin : 0.0;
     if constexpr (kSmoothed) {

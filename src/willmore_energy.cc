@@ -117,7 +117,8 @@ namespace {
 void AccumulateDiamonds(const std::vector<DiamondTerm>& diamonds, int begin,
                         int end, const Eigen::Matrix3Xd& x,
                         double singular_sin_threshold, double kink_radius,
-                        double* sums, double* gradient) {
+                        double* sums, double* gradient,
+                        EnergyStatistics* statistics) {
   internal::DiamondBatch batch;
   constexpr int kBatch = internal::kDiamondBatch;
   for (int first = begin; first < end; first += kBatch) {
@@ -137,6 +138,12 @@ void AccumulateDiamonds(const std::vector<DiamondTerm>& diamonds, int begin,
                                            &batch);
     } else {
       internal::EvaluateDiamondBatch<false>(singular_sin_threshold, 0, &batch);
+    }
+    if (statistics != nullptr) {
+      for (int l = 0; l < count; ++l) {
+        statistics->min_beta = std::min(statistics->min_beta, batch.beta[l]);
+        statistics->cocircular_edges += batch.singular[l] != 0;
+      }
     }
     for (int l = 0; l < count; ++l) {
       const DiamondTerm& term = diamonds[first + l];
@@ -159,7 +166,8 @@ constexpr int kMinDiamondsPerThread = 20000;
 }  // namespace
 
 const std::vector<double>& WillmoreEnergy::SlotSums(
-    const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd* gradient) const {
+    const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd* gradient,
+    EnergyStatistics* statistics) const {
   // Reused across calls (per thread): fresh multi-megabyte buffers on every
   // evaluation cost more in page faults than the evaluation itself.
   thread_local std::vector<double> sums;
@@ -176,10 +184,13 @@ const std::vector<double>& WillmoreEnergy::SlotSums(
   double* gradient_data = gradient != nullptr ? gradient->data() : nullptr;
   if (threads == 1) {
     AccumulateDiamonds(diamonds_, 0, num_diamonds, x, singular_sin_threshold_,
-                       kink_radius_, sums.data(), gradient_data);
+                       kink_radius_, sums.data(), gradient_data, statistics);
   } else {
     std::vector<std::vector<double>> thread_sums(threads - 1);
     std::vector<Eigen::Matrix3Xd> thread_gradients(threads - 1);
+    EnergyStatistics unscanned;
+    unscanned.min_beta = M_PI;
+    std::vector<EnergyStatistics> thread_statistics(threads - 1, unscanned);
     std::vector<std::thread> workers;
     auto share = [&](int t) {
       return static_cast<int>(int64_t(num_diamonds) * t / threads);
@@ -192,15 +203,22 @@ const std::vector<double>& WillmoreEnergy::SlotSums(
         AccumulateDiamonds(
             diamonds_, share(t), share(t + 1), x, singular_sin_threshold_,
             kink_radius_, thread_sums[t - 1].data(),
-            gradient != nullptr ? thread_gradients[t - 1].data() : nullptr);
+            gradient != nullptr ? thread_gradients[t - 1].data() : nullptr,
+            statistics != nullptr ? &thread_statistics[t - 1] : nullptr);
       });
     }
     AccumulateDiamonds(diamonds_, 0, share(1), x, singular_sin_threshold_,
-                       kink_radius_, sums.data(), gradient_data);
+                       kink_radius_, sums.data(), gradient_data, statistics);
     for (std::thread& worker : workers) worker.join();
     for (int t = 1; t < threads; ++t) {
       for (size_t s = 0; s < sums.size(); ++s) sums[s] += thread_sums[t - 1][s];
       if (gradient != nullptr) *gradient += thread_gradients[t - 1];
+      if (statistics != nullptr) {
+        statistics->min_beta =
+            std::min(statistics->min_beta, thread_statistics[t - 1].min_beta);
+        statistics->cocircular_edges +=
+            thread_statistics[t - 1].cocircular_edges;
+      }
     }
   }
   CornerAngleDerivative a;
@@ -255,10 +273,20 @@ Eigen::VectorXd WillmoreEnergy::InfiniteVertexEnergies(
 
 EnergyStatistics WillmoreEnergy::Statistics(const Eigen::Matrix3Xd& x) const {
   EnergyStatistics statistics;
+  statistics.min_beta = M_PI;
+  if (kink_radius_ <= 0) {
+    // One pass: the batch kernel's beta is beta itself here, and it
+    // decides the singular rule as the gradient does.
+    const std::vector<double>& sums = SlotSums(x, nullptr, &statistics);
+    for (size_t s = 0; s < sums.size(); ++s) {
+      if (counted_[s]) statistics.W += sums[s] - 2 * M_PI;
+    }
+    return statistics;
+  }
   statistics.W = Evaluate(x);
-  // The smallest beta and the cocircular diamonds, each thread over its
-  // own contiguous share (the minimum and the count do not depend on the
-  // order).
+  // Smoothed angles are not beta: the smallest beta and the cocircular
+  // diamonds from the frames, each thread over its own contiguous share
+  // (the minimum and the count do not depend on the order).
   const int num_diamonds = static_cast<int>(diamonds_.size());
   const int threads =
       std::max(1, std::min(num_threads_, num_diamonds / kMinDiamondsPerThread));

@@ -119,9 +119,12 @@ class WillmoreEnergy {
 
  private:
   // Per-slot sums of the angles, and the gradient unless it is null.
-  // Valid until the next call on this thread.
-  const std::vector<double>& SlotSums(const Eigen::Matrix3Xd& positions,
-                                      Eigen::Matrix3Xd* gradient) const;
+  // Valid until the next call on this thread.  With `statistics` (only
+  // without the kink smoothing, whose angles are not beta), also the
+  // smallest beta and the singular diamonds, from the same pass.
+  const std::vector<double>& SlotSums(
+      const Eigen::Matrix3Xd& positions, Eigen::Matrix3Xd* gradient,
+      EnergyStatistics* statistics = nullptr) const;
 
   BoundaryMode boundary_;
   int num_vertices_;
