@@ -19,10 +19,10 @@ using Triangle = std::array<int, 3>;
 // corner c + 1.  4 bytes, where the edge and its ends spelled out took 16
 // (a million-vertex mesh has 6 million halfedges).
 int TriangleOf(int h) { return h / 3; }
-int FromOf(const std::vector<std::array<int, 3>>& triangles, int h) {
+int FromOf(const std::vector<Triangle>& triangles, int h) {
   return triangles[h / 3][h % 3];
 }
-int ToOf(const std::vector<std::array<int, 3>>& triangles, int h) {
+int ToOf(const std::vector<Triangle>& triangles, int h) {
   return triangles[h / 3][(h % 3 + 1) % 3];
 }
 

@@ -116,6 +116,40 @@ void PlaceRings(const RevolutionRings& rings, const Eigen::Matrix2Xd& profile,
 
 namespace {
 
+// Vertex v's gradient along its ring's distance from the axis: the chain
+// rule through x_v = axis + (rho cos phi_v, rho sin phi_v, z).
+double AlongDistance(const RevolutionRings& rings,
+                     const Eigen::Matrix3Xd& gradient, int v) {
+  return gradient(0, v) * std::cos(rings.angle[v]) +
+         gradient(1, v) * std::sin(rings.angle[v]);
+}
+
+// A gradient over the vertices taken to each ring's distance and height.
+Eigen::VectorXd AlongProfile(const RevolutionRings& rings,
+                             const Eigen::Matrix3Xd& gradient) {
+  Eigen::VectorXd reduced = Eigen::VectorXd::Zero(2 * rings.num_rings());
+  for (int v = 0; v < static_cast<int>(rings.ring_of_vertex.size()); ++v) {
+    const int r = rings.ring_of_vertex[v];
+    reduced[2 * r] += AlongDistance(rings, gradient, v);
+    reduced[2 * r + 1] += gradient(2, v);
+  }
+  return reduced;
+}
+
+// A gradient over the vertices taken to the rings' normal motions (the
+// chain rule of ProfileObjective).
+Eigen::VectorXd AlongProfileNormals(const RevolutionRings& rings,
+                                    const Eigen::Matrix2Xd& normals,
+                                    const Eigen::Matrix3Xd& gradient) {
+  Eigen::VectorXd reduced = Eigen::VectorXd::Zero(rings.num_rings());
+  for (int v = 0; v < static_cast<int>(rings.ring_of_vertex.size()); ++v) {
+    const int r = rings.ring_of_vertex[v];
+    reduced[r] += AlongDistance(rings, gradient, v) * normals(0, r) +
+                  gradient(2, v) * normals(1, r);
+  }
+  return reduced;
+}
+
 // W of the rings moved along their normals n_r in the meridian half-plane:
 // profile_r = base_r + s_r n_r, one parameter a ring.  With a reduced volume
 // v0 to hold (area and volume held: W and v are both scale-invariant), the
@@ -165,15 +199,9 @@ class ProfileObjective : public ceres::FirstOrderFunction {
                      (volume_gradient_ / volume - 1.5 * area_gradient_ / area);
       }
     }
-    if (gradient == nullptr) return std::isfinite(*cost);
-    // The chain rule through x_v = axis + (rho cos phi_v, rho sin phi_v, z).
-    std::fill(gradient, gradient + NumParameters(), 0.0);
-    for (int v = 0; v < static_cast<int>(rings_.ring_of_vertex.size()); ++v) {
-      const int r = rings_.ring_of_vertex[v];
-      const double along_rho = gradient_(0, v) * std::cos(rings_.angle[v]) +
-                               gradient_(1, v) * std::sin(rings_.angle[v]);
-      gradient[r] +=
-          along_rho * normals_(0, r) + gradient_(2, v) * normals_(1, r);
+    if (gradient != nullptr) {
+      Eigen::Map<Eigen::VectorXd>(gradient, NumParameters()) =
+          AlongProfileNormals(rings_, normals_, gradient_);
     }
     return std::isfinite(*cost);
   }
@@ -187,9 +215,8 @@ class ProfileObjective : public ceres::FirstOrderFunction {
   mutable Eigen::Matrix3Xd gradient_, area_gradient_, volume_gradient_;
 };
 
-// The profile of a mesh of revolution whose rings have drifted apart by
-// roundoff (a projection moves each vertex on its own): each ring's mean
-// distance from the axis and height.
+// The profile of a mesh of revolution (each ring's mean distance from the
+// axis and height), robust to rings drifted apart by roundoff.
 Eigen::Matrix2Xd MeanProfile(const RevolutionRings& rings,
                              const Eigen::Matrix3Xd& x) {
   Eigen::Matrix2Xd profile = Eigen::Matrix2Xd::Zero(2, rings.num_rings());
@@ -219,19 +246,6 @@ Eigen::Matrix2Xd ProfileNormals(const RevolutionRings& rings,
     normals.col(r) = Eigen::Vector2d(chord.y(), -chord.x()).normalized();
   }
   return normals;
-}
-
-// A gradient over the vertices taken to each ring's distance and height.
-Eigen::VectorXd AlongProfile(const RevolutionRings& rings,
-                             const Eigen::Matrix3Xd& gradient) {
-  Eigen::VectorXd reduced = Eigen::VectorXd::Zero(2 * rings.num_rings());
-  for (int v = 0; v < static_cast<int>(rings.ring_of_vertex.size()); ++v) {
-    const int r = rings.ring_of_vertex[v];
-    reduced[2 * r] += gradient(0, v) * std::cos(rings.angle[v]) +
-                      gradient(1, v) * std::sin(rings.angle[v]);
-    reduced[2 * r + 1] += gradient(2, v);
-  }
-  return reduced;
 }
 
 // Onto the targets by Gauss-Newton over the rings' distances and heights
@@ -299,21 +313,6 @@ void ProjectProfile(const Eigen::Matrix3Xi& triangles,
   }
 }
 
-// A gradient over the vertices taken to the rings' normal motions (the
-// chain rule of ProfileObjective).
-Eigen::VectorXd AlongProfileNormals(const RevolutionRings& rings,
-                                    const Eigen::Matrix2Xd& normals,
-                                    const Eigen::Matrix3Xd& gradient) {
-  Eigen::VectorXd reduced = Eigen::VectorXd::Zero(rings.num_rings());
-  for (int v = 0; v < static_cast<int>(rings.ring_of_vertex.size()); ++v) {
-    const int r = rings.ring_of_vertex[v];
-    const double along_rho = gradient(0, v) * std::cos(rings.angle[v]) +
-                             gradient(1, v) * std::sin(rings.angle[v]);
-    reduced[r] += along_rho * normals(0, r) + gradient(2, v) * normals(1, r);
-  }
-  return reduced;
-}
-
 class RecordingCallback : public ceres::IterationCallback {
  public:
   RecordingCallback(const ProfileObjective& objective, const double* s,
@@ -330,13 +329,11 @@ class RecordingCallback : public ceres::IterationCallback {
       const ceres::IterationSummary& summary) override {
     if (summary.iteration == 0) return ceres::SOLVER_CONTINUE;
     PlaceRings(rings_, objective_.Profile(s_), &positions_);
-    last_ = first_iteration_ + summary.iteration;
-    return tracker_.Record(last_, positions_, summary.step_size,
-                           summary.step_is_successful)
+    return tracker_.Record(first_iteration_ + summary.iteration, positions_,
+                           summary.step_size, summary.step_is_successful)
                ? ceres::SOLVER_CONTINUE
                : ceres::SOLVER_TERMINATE_SUCCESSFULLY;
   }
-  int last() const { return last_; }
 
  private:
   const ProfileObjective& objective_;
@@ -345,7 +342,6 @@ class RecordingCallback : public ceres::IterationCallback {
   ProgressTracker& tracker_;
   const int first_iteration_;
   Eigen::Matrix3Xd& positions_;
-  int last_ = 0;
 };
 
 }  // namespace
@@ -427,27 +423,19 @@ SolveSummary MinimizeAmongSurfacesOfRevolution(
     summary.message = "the iteration limit was reached";
   tracker.Finish(positions);
   if (!targets.empty()) {
-    // Onto the targets exactly (Gauss-Newton along the gradients of area
-    // and volume, which are of revolution here), then each ring put back
-    // on its mean circle.
     // W and the reduced volume are scale-invariant, so the rounds left the
-    // area free: scaling about the centroid first leaves the projection
-    // only the reduced volume's small gap to close.
-    if (targets.area) {
-      const double area = AreaAndGradient(*positions, triangles, &scratch);
-      const Eigen::Vector3d centroid = positions->rowwise().mean();
-      *positions =
-          ((positions->colwise() - centroid) * std::sqrt(*targets.area / area))
-              .colwise() +
-          centroid;
-    } else if (targets.volume) {
-      const double volume = VolumeAndGradient(*positions, triangles, &scratch);
-      const Eigen::Vector3d centroid = positions->rowwise().mean();
-      *positions = ((positions->colwise() - centroid) *
-                    std::cbrt(*targets.volume / volume))
-                       .colwise() +
-                   centroid;
-    }
+    // scale free: scaling about the centroid to the held area (or else the
+    // held volume) first leaves the projection only the reduced volume's
+    // small gap to close.
+    const double factor =
+        targets.area
+            ? std::sqrt(*targets.area /
+                        AreaAndGradient(*positions, triangles, &scratch))
+            : std::cbrt(*targets.volume /
+                        VolumeAndGradient(*positions, triangles, &scratch));
+    const Eigen::Vector3d centroid = positions->rowwise().mean();
+    *positions =
+        ((positions->colwise() - centroid) * factor).colwise() + centroid;
     const ConstraintProjector projector(triangles, fixed, targets);
     ProjectProfile(triangles, rings, targets, positions);
     Eigen::Matrix3Xd gradient;
@@ -463,23 +451,19 @@ SolveSummary MinimizeAmongSurfacesOfRevolution(
     AreaAndGradient(*positions, triangles, &area_gradient);
     VolumeAndGradient(*positions, triangles, &volume_gradient);
     const Eigen::VectorXd g = AlongProfileNormals(rings, normals, gradient);
-    Eigen::MatrixXd basis(g.size(), 0);
-    std::vector<int> held;  // 0: area, 1: volume
-    if (targets.area) held.push_back(0);
-    if (targets.volume) held.push_back(1);
-    basis.resize(g.size(), static_cast<int>(held.size()));
+    // Columns: the area's gradient, then the volume's, the held ones.
+    std::vector<const Eigen::Matrix3Xd*> held;
+    if (targets.area) held.push_back(&area_gradient);
+    if (targets.volume) held.push_back(&volume_gradient);
+    Eigen::MatrixXd basis(g.size(), static_cast<int>(held.size()));
     for (size_t k = 0; k < held.size(); ++k) {
-      basis.col(static_cast<int>(k)) = AlongProfileNormals(
-          rings, normals, held[k] == 0 ? area_gradient : volume_gradient);
+      basis.col(static_cast<int>(k)) =
+          AlongProfileNormals(rings, normals, *held[k]);
     }
     const Eigen::VectorXd fit = basis.colPivHouseholderQr().solve(g);
     ConstraintMultipliers& m = summary.constraints->multipliers;
-    m.tension = 0;
-    m.pressure = 0;
-    for (size_t k = 0; k < held.size(); ++k) {
-      if (held[k] == 0) m.tension = -fit[static_cast<int>(k)];
-      if (held[k] == 1) m.pressure = fit[static_cast<int>(k)];
-    }
+    m.tension = targets.area ? -fit[0] : 0;
+    m.pressure = targets.volume ? fit[static_cast<int>(held.size()) - 1] : 0;
     m.stationarity = g.norm() > 0 ? (g - basis * fit).norm() / g.norm() : 0;
   }
   return summary;
