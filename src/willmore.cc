@@ -219,8 +219,8 @@ DenoiseResult Denoise(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
 
 Result Restore(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                const VertexMask& free, const RestorationOptions& options,
-               const EnergyOptions& energy_options,
-               const StoppingRules& rules) {
+               const EnergyOptions& energy_options, const StoppingRules& rules,
+               RestorationChoice* choice) {
   std::string why;
   if (!ValidateRestorationOptions(options, &why)) throw OptionsError(why);
   CheckRules(rules);
@@ -233,7 +233,7 @@ Result Restore(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
   Eigen::Matrix3Xd x = checked.mesh.positions;
   Result result;
   result.summary = RestoreAlongNormals(checked.mesh, energy, energy_options,
-                                       fixed, options, rules, &x);
+                                       fixed, options, rules, &x, choice);
   result.V = x.transpose();
   return result;
 }

@@ -329,14 +329,25 @@ INSTANTIATE_TEST_SUITE_P(
                 "restore --input=$D/ico.obj --output=$D/out.ply "
                 "--free_sphere=0,0,1,0.5 --restore_rounds=0",
                 "--restore_rounds must be > 0"},
-        BadCall{"RestoreZeroScale",
+        BadCall{"RestoreNegativeScale",
                 "restore --input=$D/ico.obj --output=$D/out.ply "
-                "--free_sphere=0,0,1,0.5 --restore_scale=0",
-                "--restore_scale must be > 0 (inf: the Willmore patch)"},
+                "--free_sphere=0,0,1,0.5 --restore_scale=-1",
+                "--restore_scale must be >= 0 (0: the fair alone; inf: the "
+                "Willmore patch)"},
         BadCall{"RestoreNaNScale",
                 "restore --input=$D/ico.obj --output=$D/out.ply "
                 "--free_sphere=0,0,1,0.5 --restore_scale=nan",
-                "--restore_scale must be > 0 (inf: the Willmore patch)"},
+                "--restore_scale must be >= 0 (0: the fair alone; inf: the "
+                "Willmore patch)"},
+        BadCall{"RestoreZeroPatches",
+                "restore --input=$D/ico.obj --output=$D/out.ply "
+                "--free_sphere=0,0,1,0.5 --restore_patches=0",
+                "--restore_patches must be > 0"},
+        BadCall{"RestoreChoiceAndScale",
+                "restore --input=$D/ico.obj --output=$D/out.ply "
+                "--free_sphere=0,0,1,0.5 --restore_choice --restore_scale=3",
+                "--restore_choice chooses the start and the scale; give it or "
+                "--restore_start and --restore_scale, not both"},
         BadCall{"RestoreUnknownStart",
                 "restore --input=$D/ico.obj --output=$D/out.ply "
                 "--free_sphere=0,0,1,0.5 --restore_start=harmonic",

@@ -322,10 +322,9 @@ TEST(RestoreAlongNormalsTest, SphereCapComesBackToTheSphere) {
 }
 
 // A noisy patch of Spot (0.1 h along the normals, 7% of the diagonal
-// around vertex 1000): the restoration is closer to the clean surface than
-// both bi-Laplacian fairs of the region (measured: 0.034 h against 0.061 h
-// uniform and 0.093 h cotan), with no edge collapse and the smallest angle
-// at least half the input's.
+// around vertex 1000): the default restoration (chosen on known patches) is
+// closer to the clean surface than both bi-Laplacian fairs of the region,
+// with no edge collapse and the smallest angle at least half the input's.
 TEST(RestoreAlongNormalsTest, NoisyPatchCloserThanTheBiLaplacianFair) {
   const TriangleMesh truth =
       ReadMesh(std::string(WILLMORE_DATA_DIR) + "/spot.obj");
@@ -369,6 +368,111 @@ TEST(RestoreAlongNormalsTest, NoisyPatchCloserThanTheBiLaplacianFair) {
   }
   EXPECT_GE(SmallestFreeAngle(x, truth.triangles, fixed),
             0.5 * SmallestFreeAngle(noisy.positions, truth.triangles, fixed));
+}
+
+// A quadratic height field on a regular grid (every quad split along the
+// same diagonal): the uniform Laplacian of a quadratic is constant there, so
+// the uniform bi-Laplacian fair rebuilds any patch of it exactly, and the
+// cotan fair and the Willmore patches do not.  The choice on known patches
+// must find that, and the restoration of a bumped region must then
+// reproduce the field to roundoff.
+TEST(ChooseRestorationTest, QuadraticHeightFieldTakesTheUniformFair) {
+  const int n = 61;
+  const double spacing = 0.05;
+  TriangleMesh grid;
+  grid.positions.resize(3, n * n);
+  auto height = [](double x, double y) {
+    return 0.3 * x * x - 0.2 * y * y + 0.1 * x * y + 0.05 * x;
+  };
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const double x = (i - n / 2) * spacing, y = (j - n / 2) * spacing;
+      grid.positions.col(i * n + j) << x, y, height(x, y);
+    }
+  }
+  grid.triangles.resize(3, 2 * (n - 1) * (n - 1));
+  int t = 0;
+  for (int i = 0; i + 1 < n; ++i) {
+    for (int j = 0; j + 1 < n; ++j) {
+      const int a = i * n + j, b = a + n, c = a + n + 1, d = a + 1;
+      grid.triangles.col(t++) << a, b, c;
+      grid.triangles.col(t++) << a, c, d;
+    }
+  }
+  const Eigen::Matrix3Xd truth = grid.positions;
+  std::vector<char> fixed(n * n, 1);
+  for (int v = 0; v < n * n; ++v) {
+    const double r = truth.col(v).head<2>().norm();
+    if (r < 5 * spacing) {
+      fixed[v] = 0;
+      grid.positions(2, v) += 0.5 * spacing * (1 - r / (5 * spacing));
+    }
+  }
+  const RestorationChoice choice = ChooseRestoration(
+      grid, EnergyOptions(), fixed, RestorationOptions(), StoppingRules());
+  ASSERT_EQ(choice.num_patches, 4);
+  ASSERT_GE(choice.chosen, 0);
+  const RestorationCandidate& chosen = choice.candidates[choice.chosen];
+  EXPECT_EQ(chosen.start_weights, LaplacianWeights::kUniform);
+  EXPECT_EQ(chosen.scale, 0);
+  EXPECT_LT(chosen.patch_error, 1e-9);
+  for (const RestorationCandidate& other : choice.candidates) {
+    if (&other != &chosen) {
+      EXPECT_GT(other.patch_error, 1e-6);
+    }
+  }
+  const MeshTopology topology = BuildTopology(grid);
+  const WillmoreEnergy energy(topology, EnergyOptions());
+  Eigen::Matrix3Xd x = grid.positions;
+  RestorationChoice reported;
+  const SolveSummary summary =
+      RestoreAlongNormals(grid, energy, EnergyOptions(), fixed,
+                          RestorationOptions(), StoppingRules(), &x, &reported);
+  EXPECT_EQ(reported.chosen, choice.chosen);
+  EXPECT_EQ(summary.termination, Termination::kConvergence);
+  EXPECT_LT((x - truth).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+// On a sphere every known patch is a cap of the sphere, a Willmore
+// surface: the Willmore patch rebuilds them closer than either fair.
+TEST(ChooseRestorationTest, SphereTakesTheWillmorePatch) {
+  const TriangleMesh sphere = Icosphere(4);
+  std::vector<char> fixed(sphere.num_vertices(), 1);
+  for (int v = 0; v < sphere.num_vertices(); ++v)
+    fixed[v] = sphere.positions(2, v) <= 0.8;
+  const RestorationChoice choice = ChooseRestoration(
+      sphere, EnergyOptions(), fixed, RestorationOptions(), StoppingRules());
+  ASSERT_EQ(choice.num_patches, 4);
+  ASSERT_GE(choice.chosen, 0);
+  EXPECT_TRUE(std::isinf(choice.candidates[choice.chosen].scale));
+  for (const RestorationCandidate& c : choice.candidates) {
+    if (c.scale == 0) {
+      EXPECT_GT(c.patch_error, choice.candidates[choice.chosen].patch_error);
+    }
+  }
+}
+
+// Where no known patch of the region's size fits (half of a small sphere
+// freed), nothing is chosen and the restoration is the one the options
+// name, to the bit.
+TEST(ChooseRestorationTest, NoRoomKeepsTheGivenRestoration) {
+  const TriangleMesh sphere = Icosphere(3);
+  std::vector<char> fixed(sphere.num_vertices(), 1);
+  for (int v = 0; v < sphere.num_vertices(); ++v)
+    fixed[v] = sphere.positions(2, v) <= 0;
+  const MeshTopology topology = BuildTopology(sphere);
+  const WillmoreEnergy energy(topology, EnergyOptions());
+  Eigen::Matrix3Xd chosen = sphere.positions, given = sphere.positions;
+  RestorationChoice choice;
+  RestoreAlongNormals(sphere, energy, EnergyOptions(), fixed,
+                      RestorationOptions(), StoppingRules(), &chosen, &choice);
+  EXPECT_EQ(choice.num_patches, 0);
+  EXPECT_EQ(choice.chosen, -1);
+  RestorationOptions no_choice;
+  no_choice.choose_by_patches = false;
+  RestoreAlongNormals(sphere, energy, EnergyOptions(), fixed, no_choice,
+                      StoppingRules(), &given);
+  EXPECT_EQ(chosen, given);
 }
 
 }  // namespace

@@ -54,6 +54,8 @@ DEFINE_bool(fill_along_normals, false,
             "shark, elephant: fair along the normals (FillOptions)");
 DEFINE_double(patch_radius, 0.07,
               "patches: the free sphere's radius, a fraction of the diagonal");
+DEFINE_int32(validation_patches, 4,
+             "patches: RestorationOptions::validation_patches of the default");
 DEFINE_string(scaling_sizes, "10000,1000000",
               "scaling: vertex counts of the tori the same three holes are "
               "cut into");
@@ -181,6 +183,17 @@ void DenoiseBunny(const std::string& path) {
 namespace willmore {
 namespace {
 
+// A restoration candidate in the words of restore's flags.
+std::string Describe(const RestorationCandidate& c) {
+  const std::string start =
+      c.start_weights == LaplacianWeights::kCotangent ? "cotan" : "uniform";
+  if (c.scale == 0) return start + " fair";
+  if (std::isinf(c.scale)) return "Willmore patch";
+  char text[48];
+  std::snprintf(text, sizeof(text), "flow %g from %s", c.scale, start.c_str());
+  return text;
+}
+
 double SmallestAngleAt(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xi& t,
                        const std::vector<char>& fixed) {
   return SmallestTriangleAngle(x, t, fixed) * 180 / M_PI;
@@ -275,26 +288,43 @@ void RestorePatches(const std::string& name, const std::string& path,
            ToString(summary.termination) + " after " +
                std::to_string(summary.trace.size() - 1) + ", W " +
                std::to_string(energy.Evaluate(x)));
-    // The default (from the cotangent fair), the former default (from the
-    // uniform one) and a finite flow from the cotangent fair.
-    RestorationOptions from_uniform, finite;
-    from_uniform.start_weights = LaplacianWeights::kUniform;
+    // The default (the prior chosen on known patches nearby), the former
+    // one (the Willmore patch from the cotangent fair) and a finite flow
+    // from the cotangent fair.
+    RestorationOptions chosen, patch, finite;
+    chosen.validation_patches = FLAGS_validation_patches;
+    patch.choose_by_patches = finite.choose_by_patches = false;
     finite.scale = 3;
     for (const auto& [name, options] :
          {std::pair<const char*, RestorationOptions>{
-              "willmore restore (the default: Willmore patch from the cotan "
-              "fair)",
-              RestorationOptions()},
-          {"restore --restore_start=uniform (the former default)",
-           from_uniform},
-          {"restore --restore_scale=3", finite}}) {
+              "willmore restore (the default: chosen on known patches)",
+              chosen},
+          {"restore --restore_choice=false (the Willmore patch from the "
+           "cotan fair, the former default)",
+           patch},
+          {"restore --restore_choice=false --restore_scale=3", finite}}) {
       Eigen::Matrix3Xd y = damaged.positions;
+      RestorationChoice choice;
       const auto begin = std::chrono::steady_clock::now();
-      const SolveSummary along = RestoreAlongNormals(
-          damaged, energy, energy_options, fixed, options, StoppingRules(), &y);
-      report(
-          name, y, Seconds(begin),
-          ToString(along.termination) + ", W " + std::to_string(along.final_W));
+      const SolveSummary along =
+          RestoreAlongNormals(damaged, energy, energy_options, fixed, options,
+                              StoppingRules(), &y, &choice);
+      std::string ending =
+          ToString(along.termination) + ", W " + std::to_string(along.final_W);
+      if (choice.chosen >= 0) {
+        ending += "; chose " + Describe(choice.candidates[choice.chosen]) +
+                  " on " + std::to_string(choice.num_patches) +
+                  " patches of depth " + std::to_string(choice.depth) + " (";
+        for (const RestorationCandidate& c : choice.candidates) {
+          char entry[80];
+          std::snprintf(entry, sizeof(entry), "%s%s %.3f",
+                        &c == &choice.candidates.front() ? "" : ", ",
+                        Describe(c).c_str(), c.patch_error);
+          ending += entry;
+        }
+        ending += " h)";
+      }
+      report(name, y, Seconds(begin), ending);
     }
     // denoise with the same selection (the noise estimated in it).
     Eigen::Matrix3Xd z = damaged.positions;

@@ -1,30 +1,32 @@
-// Restoration of a damaged region: a Willmore patch over the free vertices
-// whose triangles stay sound.
+// Restoration of a damaged region: a patch over the free vertices, rebuilt
+// from the held surroundings, whose triangles stay sound.
 //
-// 1. The free vertices start from the cotangent bi-Laplacian fair of the
-//    region (classical_smoothing.h, CGAL's `fair`): a smooth surface that
-//    joins the held surroundings.
+// 1. The free vertices start from the bi-Laplacian fair of the region
+//    (classical_smoothing.h, CGAL's `fair`): a smooth surface that joins
+//    the held surroundings.
 // 2. Willmore flow from there for the time (scale h)^2 (h the median edge
 //    length), in `rounds` backward-Euler steps with every free vertex moving
 //    along the line through it in the direction of its area-weighted normal
 //    (LBFGS over one offset a vertex, willmore/denoise.h), the normals
-//    recomputed between steps.  An infinite scale, the default, minimises
-//    W along the normals: the region's Willmore patch.
+//    recomputed between steps.  An infinite scale minimises W along the
+//    normals (the region's Willmore patch); 0 keeps the fair.
+// 3. By default the fair's weights and the scale are chosen on data: each
+//    candidate (RestorationCandidates) restores known patches of the
+//    region's size nearby, and the one that rebuilds them closest is used
+//    (ChooseRestoration).
 //
 // Why, measured by tools/restoration_benchmark --cases=patches (noisy and
-// scarred patches of camel-head, spot, the elephant and the bunny): W sees
-// circles, not lengths, so minimised over free positions it slides
-// vertices until an edge vanishes (EDGE_COLLAPSE after 58-172 iterations,
-// smallest angles 0.01-1.9 degrees against 6-29 in the input); along the
-// normals the triangles keep the bi-Laplacian start's shape (smallest
-// angles 6-22 degrees) and every solve converges.  From the cotangent fair
-// the Willmore patch is closer to the truth than that fair in 6 of the
-// benchmark's 12 cases (the bunny's 0.42 h against 0.67 h) and ties in one;
-// from the uniform fair it was in 4.  It is farther on camel-head and the
-// noisy elephant.  A finite flow from the fair, (3 h)^2, is closer in 8, but
-// leaves a large region near its fair: a bumped cap of a sphere (a Willmore
-// surface) stays 0.46 h off it, where the Willmore patch comes within
-// 0.02 h (docs/restoration.md).
+// scarred patches of camel-head, spot, the elephant and the bunny; mean
+// distance of the free vertices to the truth).  W sees circles, not
+// lengths, so minimised over free positions it slides vertices until an
+// edge vanishes; along the normals the triangles keep the fair's shape and
+// every solve converges.  No one prior wins everywhere: the Willmore patch
+// is the closest on spot and the bunny (0.42 h against the cotan fair's
+// 0.67 h), the uniform fair on camel-head (0.23 h against the Willmore
+// patch's 0.37-0.47 h), and a short flow on the elephant.  Chosen on known
+// patches, the restoration is as close as the cotan fair or closer in 10
+// of the 12 cases at 7% of the diagonal, 31 of 36 at 5, 7 and 10%
+// (docs/restoration.md), at about ten times the cost of one restoration.
 #ifndef WILLMORE_RESTORATION_H_
 #define WILLMORE_RESTORATION_H_
 
@@ -42,13 +44,58 @@ namespace willmore {
 struct RestorationOptions {
   bool bilaplacian_start = true;
   LaplacianWeights start_weights = LaplacianWeights::kCotangent;
-  // The flow's time is (scale h)^2; infinity: W minimised along the normals.
+  // The flow's time is (scale h)^2; infinity: W minimised along the normals;
+  // 0: the bi-Laplacian fair alone.
   double scale = std::numeric_limits<double>::infinity();
   int rounds = 3;
   // LBFGS iterations per round, and its relative tolerance on W.
   int max_iterations = 100;
   double function_tolerance = 1e-8;
+  // Choose start_weights and scale among RestorationCandidates() by
+  // restoring `validation_patches` known patches of the region's size
+  // around it (ChooseRestoration); false: use them as given.
+  bool choose_by_patches = true;
+  int validation_patches = 4;
 };
+
+// One way to restore a region: the weights of its bi-Laplacian start and
+// the flow's scale (0: the fair alone), with the mean distance at which it
+// rebuilt the known patches, in median edge lengths.
+struct RestorationCandidate {
+  LaplacianWeights start_weights = LaplacianWeights::kCotangent;
+  double scale = 0;
+  double patch_error = 0;
+};
+
+// The ways ChooseRestoration compares: the Willmore patch (the cotan fair,
+// then W minimised along the normals), the flow from the cotan fair for
+// (3 h)^2 and h^2, and the cotan and uniform fairs alone.
+std::vector<RestorationCandidate> RestorationCandidates();
+
+struct RestorationChoice {
+  // Rings from the held vertices to the deepest free vertex: the patches'
+  // radius.
+  int depth = 0;
+  int num_patches = 0;
+  std::vector<RestorationCandidate> candidates;
+  // Into candidates; -1 when no patch fits (the options are then kept).
+  int chosen = -1;
+};
+
+// Which prior rebuilds this mesh best near the region, measured on data.
+// Up to options.validation_patches centres are spread (farthest first) over
+// the nearest ring of interior vertices at least 2 depth + 3 rings from the
+// free region.  Around each, as many interior vertices as the region frees,
+// the nearest in rings, are freed and restored by every candidate; the
+// candidate whose free vertices come closest, on average, to the surface
+// they were taken from is chosen.  A restoration discards the region's
+// positions, so each patch poses the region's problem on true data.  Each
+// patch costs what the region costs (solve_region.h); nothing is moved.
+RestorationChoice ChooseRestoration(const TriangleMesh& mesh,
+                                    const EnergyOptions& energy_options,
+                                    const std::vector<char>& fixed,
+                                    const RestorationOptions& options,
+                                    const StoppingRules& rules);
 
 // True when `options` can be used; otherwise false with the reason.
 bool ValidateRestorationOptions(const RestorationOptions& options,
@@ -61,15 +108,14 @@ void CheckRestorationSelection(const Eigen::Matrix3Xi& triangles,
                                const std::vector<char>& fixed);
 
 // Restores the free vertices (fixed[v] == 0) of `mesh` at `positions`, over
-// their solve region when that is exact (solve_region.h).  W in the
-// summary is the whole mesh's.
-SolveSummary RestoreAlongNormals(const TriangleMesh& mesh,
-                                 const WillmoreEnergy& energy,
-                                 const EnergyOptions& energy_options,
-                                 const std::vector<char>& fixed,
-                                 const RestorationOptions& options,
-                                 const StoppingRules& rules,
-                                 Eigen::Matrix3Xd* positions);
+// their solve region when that is exact (solve_region.h), with the
+// candidate ChooseRestoration picks when options.choose_by_patches (and
+// reports in *choice, if given).  W in the summary is the whole mesh's.
+SolveSummary RestoreAlongNormals(
+    const TriangleMesh& mesh, const WillmoreEnergy& energy,
+    const EnergyOptions& energy_options, const std::vector<char>& fixed,
+    const RestorationOptions& options, const StoppingRules& rules,
+    Eigen::Matrix3Xd* positions, RestorationChoice* choice = nullptr);
 
 }  // namespace willmore
 

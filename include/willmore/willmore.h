@@ -123,12 +123,14 @@ DenoiseResult Denoise(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                       const EnergyOptions& energy = {},
                       const StoppingRules& rules = {});
 
-// Restoration of the selected vertices (restoration.h: W along the normals
-// from the bi-Laplace start); `free` must select at least one vertex.
+// Restoration of the selected vertices (restoration.h: the prior chosen on
+// known patches nearby, or as options give it); `free` must select at
+// least one vertex.  *choice (if given) reports the choice.
 Result Restore(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                const VertexMask& free, const RestorationOptions& options = {},
                const EnergyOptions& energy = {},
-               const StoppingRules& rules = {});
+               const StoppingRules& rules = {},
+               RestorationChoice* choice = nullptr);
 
 struct FillMatrixResult {
   // The input's rows (less the copies welded at pinches, see

@@ -68,30 +68,37 @@ const std::vector<Command>& Commands() {
        "dt after a step that lowers W and rejects and quarters it otherwise.",
        &RunFlowCommand},
       {"restore", kRestoreCommand,
-       "restore a marked region: minimise W there, G1 to the rest",
+       "restore a marked region from its surroundings (G1), on the prior "
+       "that rebuilds known patches nearby best",
        "willmore restore --input=F --output=G (--free_vertices=FILE | "
        "--free_faces=FILE |\n"
        "       --free_sphere=x,y,z,r | --free_property=NAME) [minimize's "
        "flags]",
-       "Holds every vertex outside the selection fixed and minimises W over "
-       "the selection,\n"
+       "Holds every vertex outside the selection fixed and rebuilds the "
+       "selection from them,\n"
        "so that the fixed surroundings give position and tangent data (G1) "
        "wherever a ring\n"
        "of fixed vertices encloses the region; islands of fixed vertices "
        "inside it are\n"
        "allowed.  Index files use the mesh file's 0-based numbers, one a "
-       "line.  By default\n"
-       "the region starts from its cotangent bi-Laplacian fair (as CGAL's "
-       "fair), then Willmore\n"
-       "flows for the time (--restore_scale h)^2 with each free vertex moving "
-       "along its normal\n"
-       "(--restore_rounds steps, the normals recomputed), so the triangles "
-       "stay sound;\n"
-       "--restore_scale=inf minimises W along the normals, and "
-       "--along_normals=false over\n"
-       "free positions with --solver.  Either way only the region the free "
-       "vertices touch\n"
-       "is solved.",
+       "line.  The region\n"
+       "starts from its bi-Laplacian fair (--restore_start: cotan, as CGAL's "
+       "fair, or uniform),\n"
+       "then Willmore flows for the time (--restore_scale h)^2 with each free "
+       "vertex moving\n"
+       "along its normal (--restore_rounds steps, the normals recomputed), so "
+       "the triangles\n"
+       "stay sound; inf minimises W along the normals (the Willmore patch), 0 "
+       "keeps the fair.\n"
+       "By default (--restore_choice) the start and the scale are chosen on "
+       "data: known\n"
+       "patches of the region's size nearby are restored by each candidate, "
+       "and the one\n"
+       "that rebuilds them closest is used (stderr and the report name it).  "
+       "--along_normals=false\n"
+       "minimises W over free positions with --solver instead.  Either way "
+       "only the region\n"
+       "the free vertices touch is solved.",
        &RunRestoreCommand},
       {"denoise", kDenoiseCommand,
        "remove noise by Willmore flow along the normals, volume held",

@@ -30,14 +30,29 @@ WILLMORE_FLAG(bool, along_normals, true, kRestoreCommand,
               "sound); false minimises W over free positions with --solver "
               "(W sees circles, not lengths: vertices slide until an edge "
               "collapses).");
+WILLMORE_FLAG(bool, restore_choice, true, kRestoreCommand,
+              "With --along_normals: choose the start and the scale by "
+              "restoring --restore_patches known patches of the region's "
+              "size nearby with each of the Willmore patch, the flow from "
+              "the cotan fair for (3 h)^2 and h^2, and the cotan and uniform "
+              "fairs alone, and taking the one that rebuilt them closest; "
+              "false (implied by --restore_start or --restore_scale): "
+              "--restore_start and --restore_scale as given.");
+WILLMORE_FLAG(int32, restore_patches, 4, kRestoreCommand,
+              "With --restore_choice: the number of known patches, spread "
+              "over the nearest ring of vertices at least 2 depth + 3 rings "
+              "from the region (depth: its rings from the held vertices to "
+              "its deepest vertex).");
 WILLMORE_FLAG(string, restore_start, "cotan", kRestoreCommand,
-              "With --along_normals: the weights of the bi-Laplacian fair "
-              "the region starts from, cotan (as CGAL's fair) or uniform.");
+              "With --along_normals and no --restore_choice: the weights of "
+              "the bi-Laplacian fair the region starts from, cotan (as "
+              "CGAL's fair) or uniform.");
 WILLMORE_FLAG(double, restore_scale, std::numeric_limits<double>::infinity(),
               kRestoreCommand,
-              "With --along_normals: the flow's time is (S h)^2, h the median "
-              "edge length; inf minimises W along the normals (the region's "
-              "Willmore patch).");
+              "With --along_normals and no --restore_choice: the flow's time "
+              "is (S h)^2, h the median edge length; inf minimises W along "
+              "the normals (the region's Willmore patch); 0 keeps the fair "
+              "alone.");
 WILLMORE_FLAG(int32, restore_rounds, 3, kRestoreCommand,
               "With --along_normals: the flow's steps, the normals "
               "recomputed between them.");
@@ -68,6 +83,71 @@ WILLMORE_FLAG(int32, relax_rounds, 3, kMinimizeCommand | kRestoreCommand,
 
 namespace willmore {
 namespace cli {
+
+// --restore_choice, unless --restore_start or --restore_scale names the
+// restoration.
+bool RestorationChosenOnPatches() {
+  if (WILLMORE_FLAG_GIVEN(restore_choice)) return FLAGS_restore_choice;
+  return !WILLMORE_FLAG_GIVEN(restore_start) &&
+         !WILLMORE_FLAG_GIVEN(restore_scale);
+}
+
+std::string Describe(const RestorationCandidate& candidate) {
+  const std::string start =
+      candidate.start_weights == LaplacianWeights::kCotangent ? "cotan"
+                                                              : "uniform";
+  if (candidate.scale == 0) return "the " + start + " fair alone";
+  if (std::isinf(candidate.scale))
+    return "the Willmore patch (from the " + start + " fair)";
+  std::ostringstream text;
+  text << "the flow for (" << candidate.scale << " h)^2 from the " << start
+       << " fair";
+  return text.str();
+}
+
+void ReportRestorationChoice(const RestorationChoice& choice) {
+  if (!RestorationChosenOnPatches()) return;
+  if (choice.chosen < 0) {
+    LOG(WARNING) << "restore: no known patch of the region's size fits "
+                    "around it; the Willmore patch from the cotan fair";
+    return;
+  }
+  std::ostringstream errors;
+  errors.precision(3);
+  for (const RestorationCandidate& candidate : choice.candidates) {
+    errors << (&candidate == &choice.candidates.front() ? "" : ", ")
+           << Describe(candidate) << " " << candidate.patch_error;
+  }
+  LOG(INFO) << "restore: chose " << Describe(choice.candidates[choice.chosen])
+            << " on " << choice.num_patches << " known patches of depth "
+            << choice.depth << " (mean distance, h: " << errors.str() << ")";
+}
+
+void WriteRestorationChoice(const RestorationChoice& choice, JsonWriter* json) {
+  json->Key("restoration").BeginObject();
+  json->Key("chosen_on_patches").Bool(RestorationChosenOnPatches());
+  if (RestorationChosenOnPatches()) {
+    json->Key("depth").Integer(choice.depth);
+    json->Key("patches").Integer(choice.num_patches);
+    json->Key("candidates").BeginArray();
+    for (const RestorationCandidate& candidate : choice.candidates) {
+      json->BeginObject();
+      json->Key("start").String(
+          candidate.start_weights == LaplacianWeights::kCotangent ? "cotan"
+                                                                  : "uniform");
+      if (std::isinf(candidate.scale)) {
+        json->Key("scale").String("inf");
+      } else {
+        json->Key("scale").Number(candidate.scale);
+      }
+      json->Key("patch_error").Number(candidate.patch_error);
+      json->EndObject();
+    }
+    json->EndArray();
+    json->Key("chosen").Integer(choice.chosen);
+  }
+  json->EndObject();
+}
 
 // Prints the result's energy keys and the termination as one JSON line.
 int PrintOutcome(const std::string& output, const TriangleMesh& result,
@@ -183,15 +263,20 @@ int RunMinimization(const std::string& command_name,
   InstallInterruptHandlers();
   TriangleMesh result = input;
   SolveSummary summary;
+  RestorationChoice choice;
   if (along_normals) {
     RestorationOptions restoration;
     restoration.rounds = FLAGS_restore_rounds;
     restoration.scale = FLAGS_restore_scale;
     ParseLaplacianWeights(FLAGS_restore_start, &restoration.start_weights);
+    restoration.choose_by_patches = RestorationChosenOnPatches();
+    restoration.validation_patches = FLAGS_restore_patches;
     if (WILLMORE_FLAG_GIVEN(max_iterations))
       restoration.max_iterations = FLAGS_max_iterations;
-    summary = RestoreAlongNormals(input, energy, energy_options, fixed,
-                                  restoration, rules, &result.positions);
+    summary =
+        RestoreAlongNormals(input, energy, energy_options, fixed, restoration,
+                            rules, &result.positions, &choice);
+    ReportRestorationChoice(choice);
   } else if (revolution) {
     summary = MinimizeAmongSurfacesOfRevolution(energy, input.triangles, rings,
                                                 targets, RevolutionOptions{},
@@ -201,7 +286,9 @@ int RunMinimization(const std::string& command_name,
                               solver, rules, how, &result.positions);
   }
   WriteResults(*FindCommand(command_name), input, topology, energy, result,
-               summary);
+               topology, energy, summary, [&](JsonWriter* json) {
+                 if (along_normals) WriteRestorationChoice(choice, json);
+               });
   return PrintOutcome(FLAGS_output, result, topology, energy, summary);
 }
 
@@ -222,8 +309,20 @@ int RunRestoreCommand() {
   CheckSelectionFlags();
   if (FLAGS_restore_rounds <= 0)
     throw UsageError("--restore_rounds must be > 0");
-  if (!(FLAGS_restore_scale > 0))
-    throw UsageError("--restore_scale must be > 0 (inf: the Willmore patch)");
+  if (!(FLAGS_restore_scale >= 0)) {
+    throw UsageError(
+        "--restore_scale must be >= 0 (0: the fair alone; inf: the Willmore "
+        "patch)");
+  }
+  if (FLAGS_restore_patches <= 0)
+    throw UsageError("--restore_patches must be > 0");
+  if (WILLMORE_FLAG_GIVEN(restore_choice) && FLAGS_restore_choice &&
+      (WILLMORE_FLAG_GIVEN(restore_start) ||
+       WILLMORE_FLAG_GIVEN(restore_scale))) {
+    throw UsageError(
+        "--restore_choice chooses the start and the scale; give it or "
+        "--restore_start and --restore_scale, not both");
+  }
   LaplacianWeights start_weights;
   if (!ParseLaplacianWeights(FLAGS_restore_start, &start_weights)) {
     throw UsageError("--restore_start must be cotan or uniform, not '" +

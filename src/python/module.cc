@@ -352,30 +352,58 @@ PYBIND11_MODULE(willmore, m) {
       "restore",
       [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
          const Eigen::VectorXi& free, int rounds, int max_iterations,
-         double scale, const std::string& start) {
+         std::optional<double> scale, std::optional<std::string> start,
+         std::optional<bool> choose, int patches) {
         RestorationOptions options;
         options.rounds = rounds;
-        options.scale = scale;
-        if (!ParseLaplacianWeights(start, &options.start_weights))
-          throw OptionsError("start must be cotan or uniform, not '" + start +
+        if (scale) options.scale = *scale;
+        if (start && !ParseLaplacianWeights(*start, &options.start_weights))
+          throw OptionsError("start must be cotan or uniform, not '" + *start +
                              "'");
+        if (choose && *choose && (scale || start))
+          throw OptionsError(
+              "choose picks the start and the scale; give it or start and "
+              "scale, not both");
+        options.choose_by_patches = choose ? *choose : !scale && !start;
+        options.validation_patches = patches;
         options.max_iterations = max_iterations;
         StoppingRules rules;
         const VertexMask mask = MaskFrom(free);
+        RestorationChoice choice;
         const Result result = Interruptible(&rules, [&] {
-          return Restore(V, F, mask, options, EnergyOptions(), rules);
+          return Restore(V, F, mask, options, EnergyOptions(), rules, &choice);
         });
-        return py::make_tuple(RowMatrixXd(result.V),
-                              SummaryDict(result.summary));
+        py::dict report = SummaryDict(result.summary);
+        if (options.choose_by_patches) {
+          py::list candidates;
+          for (const RestorationCandidate& c : choice.candidates) {
+            py::dict entry;
+            entry["start"] = c.start_weights == LaplacianWeights::kCotangent
+                                 ? "cotan"
+                                 : "uniform";
+            entry["scale"] = c.scale;
+            entry["patch_error"] = c.patch_error;
+            candidates.append(entry);
+          }
+          report["candidates"] = candidates;
+          report["chosen"] = choice.chosen;
+          report["patches"] = choice.num_patches;
+          report["depth"] = choice.depth;
+        }
+        return py::make_tuple(RowMatrixXd(result.V), report);
       },
       py::arg("V"), py::arg("F"), py::arg("free"), py::arg("rounds") = 3,
-      py::arg("max_iterations") = 100,
-      py::arg("scale") = std::numeric_limits<double>::infinity(),
-      py::arg("start") = "cotan",
+      py::arg("max_iterations") = 100, py::arg("scale") = py::none(),
+      py::arg("start") = py::none(), py::arg("choose") = py::none(),
+      py::arg("patches") = 4,
       "Restores the free vertices (a boolean array) with everything else "
       "held: from the region's bi-Laplacian fair (start: cotan or uniform), "
       "Willmore flow along the normals for the time (scale h)^2 (inf: W's "
-      "minimum along them).  Returns (V, report).");
+      "minimum along them; 0: the fair alone).  By default (choose, unless "
+      "scale or start is given) the start and the scale are those that "
+      "rebuild `patches` known patches of the region's size nearby best; "
+      "the report lists them with their mean distances (in median edge "
+      "lengths) and the chosen index.  Returns (V, report).");
   m.def(
       "fill",
       [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,

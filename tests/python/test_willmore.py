@@ -241,6 +241,13 @@ def test_restore_moves_only_the_selection():
     before = np.abs(np.linalg.norm(damaged[free], axis=1) - 1).mean()
     after = np.abs(np.linalg.norm(V2[free], axis=1) - 1).mean()
     assert after < 0.2 * before
+    # Chosen on known patches of the same sphere: the Willmore patch (the
+    # round sphere is a Willmore surface), closer there than either fair.
+    errors = [c["patch_error"] for c in report["candidates"]]
+    assert report["patches"] == 4 and len(errors) == 5
+    chosen = report["candidates"][report["chosen"]]
+    assert chosen["scale"] == float("inf") and chosen["start"] == "cotan"
+    assert errors[report["chosen"]] == min(errors)
     # A short flow from the cotangent fair stops short of the sphere (a
     # Willmore surface), and the uniform fair's patch comes back onto it too.
     V3, _ = willmore.restore(damaged, F, free, scale=0.5)
@@ -363,8 +370,12 @@ def test_bad_options_raise_value_error():
         willmore.restore(V, F, np.ones(V.shape[0], bool))
     with pytest.raises(ValueError, match="start must be cotan or uniform"):
         willmore.restore(V, F, np.ones(V.shape[0], bool), start="harmonic")
-    with pytest.raises(ValueError, match="restoration scale must be > 0"):
-        willmore.restore(V, F, np.ones(V.shape[0], bool), scale=0)
+    with pytest.raises(ValueError, match="restoration scale must be >= 0"):
+        willmore.restore(V, F, np.ones(V.shape[0], bool), scale=-1)
+    with pytest.raises(ValueError, match="choose picks the start"):
+        willmore.restore(V, F, np.ones(V.shape[0], bool), scale=3, choose=True)
+    with pytest.raises(ValueError, match="validation patches must be > 0"):
+        willmore.restore(V, F, np.ones(V.shape[0], bool), patches=0)
     with pytest.raises(ValueError):
         willmore.read_mesh(os.path.join(HERE, "no-such-mesh.off"))
 
