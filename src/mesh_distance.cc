@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
-#include <set>
+#include <utility>
 
 namespace willmore {
 
@@ -135,16 +137,43 @@ CornerTriple SortedCorners(const TriangleMesh& mesh, int t) {
   return corners;
 }
 
+// A hash of the corners' bit patterns (-0 taken as +0, which compares
+// equal to it).
+uint64_t HashCorners(const CornerTriple& corners) {
+  uint64_t hash = 1469598103934665603ull;
+  for (const Corner& corner : corners) {
+    for (double x : corner) {
+      const double positive_zero = x + 0.0;
+      uint64_t bits;
+      std::memcpy(&bits, &positive_zero, sizeof(bits));
+      hash = (hash ^ bits) * 1099511628211ull;
+      hash ^= hash >> 29;
+    }
+  }
+  return hash;
+}
+
 }  // namespace
 
 std::vector<int> AddedTriangles(const TriangleMesh& filled,
                                 const TriangleMesh& original) {
-  std::set<CornerTriple> known;
+  // The original's triangles sorted by the hash of their corners: a set of
+  // 2M corner triples cost seconds in comparisons and allocations.
+  std::vector<std::pair<uint64_t, int>> known(original.num_triangles());
   for (int t = 0; t < original.num_triangles(); ++t)
-    known.insert(SortedCorners(original, t));
+    known[t] = {HashCorners(SortedCorners(original, t)), t};
+  std::sort(known.begin(), known.end());
   std::vector<int> added;
   for (int t = 0; t < filled.num_triangles(); ++t) {
-    if (!known.count(SortedCorners(filled, t))) added.push_back(t);
+    const CornerTriple corners = SortedCorners(filled, t);
+    const uint64_t hash = HashCorners(corners);
+    bool found = false;
+    for (auto it = std::lower_bound(known.begin(), known.end(),
+                                    std::make_pair(hash, -1));
+         it != known.end() && it->first == hash && !found; ++it) {
+      found = SortedCorners(original, it->second) == corners;
+    }
+    if (!found) added.push_back(t);
   }
   return added;
 }

@@ -1,6 +1,7 @@
 #include "willmore/restoration.h"
 
 #include <algorithm>
+#include <chrono>
 #include <limits>
 #include <string>
 
@@ -313,6 +314,7 @@ SolveSummary RestoreAlongNormals(
     const EnergyOptions& energy_options, const std::vector<char>& fixed,
     const RestorationOptions& options, const StoppingRules& rules,
     Eigen::Matrix3Xd* positions, RestorationChoice* choice) {
+  const auto start = std::chrono::steady_clock::now();
   if (options.bilaplacian_start)
     CheckRestorationSelection(mesh.triangles, fixed);
   RestorationOptions used = options;
@@ -339,6 +341,10 @@ SolveSummary RestoreAlongNormals(
       positions);
   // The damaged input's W, not the start's: what the restoration changed.
   summary.initial_W = start_W;
+  // The choice on known patches included.
+  summary.total_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
   return summary;
 }
 

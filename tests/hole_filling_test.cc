@@ -184,5 +184,36 @@ TEST(MeshDistanceTest, PointTriangleDistanceMatchesClosedForms) {
   }
 }
 
+// AddedTriangles compares by corner positions alone: renumbering the
+// vertices, turning a triangle's corners and writing -0 for 0 add nothing;
+// moving a corner adds the triangles at it.
+TEST(MeshDistanceTest, AddedTrianglesCompareCornerPositions) {
+  const TriangleMesh sphere = Icosphere(2);
+  TriangleMesh renumbered;
+  const int n = sphere.num_vertices();
+  renumbered.positions.resize(3, n);
+  for (int v = 0; v < n; ++v)
+    renumbered.positions.col(n - 1 - v) = sphere.positions.col(v);
+  renumbered.triangles.resize(3, sphere.num_triangles());
+  for (int t = 0; t < sphere.num_triangles(); ++t) {
+    for (int c = 0; c < 3; ++c)
+      renumbered.triangles(c, t) = n - 1 - sphere.triangles((c + 1) % 3, t);
+  }
+  for (int v = 0; v < n; ++v) {
+    for (int i = 0; i < 3; ++i) {
+      if (renumbered.positions(i, v) == 0) renumbered.positions(i, v) = -0.0;
+    }
+  }
+  EXPECT_TRUE(AddedTriangles(renumbered, sphere).empty());
+  EXPECT_TRUE(AddedTriangles(sphere, renumbered).empty());
+  TriangleMesh moved = sphere;
+  moved.positions.col(7) *= 1.01;
+  std::vector<int> expected;
+  for (int t = 0; t < sphere.num_triangles(); ++t) {
+    if ((sphere.triangles.col(t).array() == 7).any()) expected.push_back(t);
+  }
+  EXPECT_EQ(AddedTriangles(moved, sphere), expected);
+}
+
 }  // namespace
 }  // namespace willmore

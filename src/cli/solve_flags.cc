@@ -290,11 +290,28 @@ void WriteChangedRegion(const TriangleMesh& input, const TriangleMesh& result,
                         JsonWriter* json) {
   const double degrees = 180 / M_PI;
   // AddedTriangles compares by corner positions: a fill's patches and a
-  // restore's moved triangles alike.
-  const Eigen::Matrix3Xi after =
-      TrianglesOf(result, AddedTriangles(result, input));
-  const Eigen::Matrix3Xi before =
-      TrianglesOf(input, AddedTriangles(input, result));
+  // restore's moved triangles alike.  With the same triangles (every command
+  // but fill) a triangle changed when a corner moved.
+  Eigen::Matrix3Xi after, before;
+  if (input.positions.cols() == result.positions.cols() &&
+      input.triangles.cols() == result.triangles.cols() &&
+      input.triangles == result.triangles) {
+    std::vector<int> moved;
+    for (int t = 0; t < input.num_triangles(); ++t) {
+      for (int c = 0; c < 3; ++c) {
+        const int v = input.triangles(c, t);
+        if (input.positions.col(v) != result.positions.col(v)) {
+          moved.push_back(t);
+          break;
+        }
+      }
+    }
+    after = TrianglesOf(result, moved);
+    before = TrianglesOf(input, moved);
+  } else {
+    after = TrianglesOf(result, AddedTriangles(result, input));
+    before = TrianglesOf(input, AddedTriangles(input, result));
+  }
   json->Key("changed_region").BeginObject();
   json->Key("triangles").Integer(after.cols());
   json->Key("smallest_angle");
