@@ -52,6 +52,38 @@ ProgressTracker::ProgressTracker(const WillmoreEnergy& energy,
       if (!fixed_[a] || !fixed_[b]) edges_.emplace_back(a, b);
     }
   }
+  if (rules_.min_angle > 0) {
+    // The two triangles of each diamond (j, i, k) and (i, j, l) with a free
+    // corner, each once.
+    for (const DiamondTerm& term : energy.diamond_terms()) {
+      const Diamond& d = term.diamond;
+      for (std::array<int, 3> t : {std::array<int, 3>{d.j(), d.i(), d.k()},
+                                   std::array<int, 3>{d.i(), d.j(), d.l()}}) {
+        if (fixed_[t[0]] && fixed_[t[1]] && fixed_[t[2]]) continue;
+        std::sort(t.begin(), t.end());
+        triangles_.push_back(t);
+      }
+    }
+    std::sort(triangles_.begin(), triangles_.end());
+    triangles_.erase(std::unique(triangles_.begin(), triangles_.end()),
+                     triangles_.end());
+  }
+}
+
+double ProgressTracker::SmallestAngle(const Eigen::Matrix3Xd& positions) const {
+  // The largest cosine of a corner: one arc cosine in all.
+  double largest_cosine = -1;
+  for (const std::array<int, 3>& t : triangles_) {
+    for (int c = 0; c < 3; ++c) {
+      const Eigen::Vector3d apex = positions.col(t[c]);
+      const Eigen::Vector3d u = positions.col(t[(c + 1) % 3]) - apex;
+      const Eigen::Vector3d w = positions.col(t[(c + 2) % 3]) - apex;
+      const double norms = u.norm() * w.norm();
+      largest_cosine =
+          std::max(largest_cosine, norms > 0 ? u.dot(w) / norms : 1.0);
+    }
+  }
+  return std::acos(std::min(1.0, largest_cosine));
 }
 
 double ProgressTracker::ShortestEdge(const Eigen::Matrix3Xd& positions) const {
@@ -108,6 +140,21 @@ bool ProgressTracker::Record(int iteration, const Eigen::Matrix3Xd& positions,
                     "(%.3g); W does not see lengths (a smallest edge ratio "
                     "of 0 goes on)",
                     shortest, rules_.min_edge_ratio, initial_shortest_edge_);
+      summary_->termination = Termination::kEdgeCollapse;
+      summary_->message = message;
+      return false;
+    }
+  }
+  // Not at the start: a solve may begin on poor triangles.
+  if (!triangles_.empty() && summary_->trace.size() > 1) {
+    const double smallest = SmallestAngle(positions);
+    if (smallest < rules_.min_angle) {
+      collapsed_ = true;
+      char message[256];
+      std::snprintf(message, sizeof(message),
+                    "stopped before a triangle at a free vertex degenerated: "
+                    "its smallest angle fell to %.3g degrees, below %.3g",
+                    smallest * 180 / M_PI, rules_.min_angle * 180 / M_PI);
       summary_->termination = Termination::kEdgeCollapse;
       summary_->message = message;
       return false;

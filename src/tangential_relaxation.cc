@@ -1,10 +1,25 @@
 #include "willmore/tangential_relaxation.h"
 
+#include <limits>
+#include <string>
+
 #include "willmore/mesh_measures.h"
 #include "willmore/solve_region.h"
 #include "willmore/topology.h"
 
 namespace willmore {
+
+namespace {
+
+// A round of a minimisation ends where a triangle at a free vertex would get
+// an angle below this fraction of the input's smallest one there.
+constexpr double kRelaxationAngleFraction = 0.5;
+// The rounds end when this many in a row lowered W by less than this
+// fraction of its decrease so far.
+constexpr double kRelaxationProgress = 1e-3;
+constexpr int kRelaxationPatience = 3;
+
+}  // namespace
 
 void RelaxTangentially(const Eigen::Matrix3Xi& triangles,
                        const std::vector<char>& fixed, int iterations,
@@ -38,17 +53,67 @@ SolveSummary MinimizeRelaxingOnCollapse(const TriangleMesh& mesh,
                                         Eigen::Matrix3Xd* positions) {
   SolveSummary total;
   total.initial_W = energy.Evaluate(*positions);
+  // After the first collapse, each round ends where a triangle at a free
+  // vertex would fall below this (radians).
+  const double angle_floor =
+      kRelaxationAngleFraction *
+      SmallestTriangleAngle(*positions, mesh.triangles, fixed);
+  // The lowest W a round after the first collapse reached (its triangles
+  // above the floor), and the rounds since W last fell by more than
+  // kRelaxationProgress of its decrease so far.
+  // The input is one such state.
+  double best_W = total.initial_W;
+  Eigen::Matrix3Xd best = *positions;
+  int rounds_without_progress = 0;
   for (int round = 0;; ++round) {
+    StoppingRules next = NextStageRules(rules, total);
+    if (round > 0) {
+      // The rounds share the iterations.
+      next.min_angle = angle_floor;
+      // (its first record, the relaxed start, is numbered on too).
+      next.max_iterations =
+          rules.max_iterations - total.trace.back().iteration - 1;
+    }
     // MinimizeOverFreeRegion reads the mesh's triangles, the solve's
     // positions from `positions`.
-    const SolveSummary solve =
-        MinimizeOverFreeRegion(mesh, energy, energy_options, fixed, options,
-                               NextStageRules(rules, total), positions);
+    const SolveSummary solve = MinimizeOverFreeRegion(
+        mesh, energy, energy_options, fixed, options, next, positions);
     AppendStage(solve, &total);
-    if (solve.termination != Termination::kEdgeCollapse || round == rounds)
+    if (round > 0) {
+      const double W = energy.Evaluate(*positions);
+      if (W < best_W - kRelaxationProgress * (total.initial_W - W)) {
+        rounds_without_progress = 0;
+      } else {
+        ++rounds_without_progress;
+      }
+      if (W < best_W) {
+        best_W = W;
+        best = *positions;
+      }
+    }
+    if (solve.termination != Termination::kEdgeCollapse || round == rounds ||
+        (round > 0 &&
+         next.max_iterations <= static_cast<int>(solve.trace.size()) - 1)) {
       break;
+    }
+    if (rounds_without_progress == kRelaxationPatience) {
+      total.termination = Termination::kConvergence;
+      total.message =
+          "W fell by less than " + std::to_string(kRelaxationProgress) +
+          " of its decrease in " + std::to_string(kRelaxationPatience) +
+          " rounds of relaxation, each ended where a triangle at a free "
+          "vertex would have fallen below half the input's smallest angle";
+      break;
+    }
     RelaxTangentially(mesh.triangles, fixed, /*iterations=*/5, /*step=*/0.5,
                       positions);
+  }
+  if (best_W < energy.Evaluate(*positions)) {
+    *positions = best;
+    total.restored_best_iterate = true;
+    total.message +=
+        "; the result is the lowest W reached with every triangle at a free "
+        "vertex above half the input's smallest angle";
   }
   total.final_W = energy.Evaluate(*positions);
   return total;

@@ -773,7 +773,7 @@ TEST_F(CliTest, NonOrientableMeshes) {
   EXPECT_NEAR(JsonNumber(energy.out, "W"),
               klein_energy.Evaluate(klein.positions), 1e-9);
   for (const std::string command :
-       {"minimize --max_iterations=20", "flow --steps=3 --dt=1e-4"}) {
+       {"minimize --max_iterations=200", "flow --steps=3 --dt=1e-4"}) {
     const Result r =
         RunWillmore(command + " --input=" + folder_ +
                         "/strip.off --output=" + folder_ + "/moved.off",
@@ -1454,6 +1454,7 @@ TEST_F(CliTest, ProgressInALogIsALineASecondAndEveryIterationWithV) {
   };
   const std::string run = "minimize --input=" WILLMORE_DATA_DIR
                           "/ico4.obj --solver=lbfgs --max_iterations=30 "
+                          "--relax_rounds=0 "
                           "--output=" +
                           folder_ + "/out.off";
   const Result quiet = RunWillmore(run, folder_);

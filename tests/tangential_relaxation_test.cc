@@ -60,9 +60,12 @@ TEST(RelaxTangentiallyTest, StaysNearACurvedSurface) {
   EXPECT_GT((x - sphere.positions).norm(), 0);
 }
 
-// bob_small under the default solver stops at the collapse guard; relaxing
-// and going on ends lower, with its smallest angle larger.
-TEST(MinimizeRelaxingOnCollapseTest, GoesOnWhereTheGuardStopped) {
+// bob_small under the default solver stops at the collapse guard, its
+// smallest angle a twentieth of the input's; in rounds that end where a
+// triangle would fall below half the input's smallest angle, each followed
+// by a relaxation, the minimisation lowers W and keeps its triangles sound,
+// and ends when the rounds stop lowering W rather than at the guard.
+TEST(MinimizeRelaxingOnCollapseTest, RoundsKeepHalfTheSmallestAngle) {
   const std::string path =
       std::string(WILLMORE_SHARED_MESHES) + "/bob_small.off";
   if (!std::ifstream(path)) GTEST_SKIP() << path << " is not here";
@@ -78,17 +81,20 @@ TEST(MinimizeRelaxingOnCollapseTest, GoesOnWhereTheGuardStopped) {
                                  StoppingRules(), 0, &stopped);
   const SolveSummary on =
       MinimizeRelaxingOnCollapse(bob, energy, energy_options, fixed, options,
-                                 StoppingRules(), 3, &relaxed);
+                                 StoppingRules(), 100, &relaxed);
+  const double input_angle =
+      SmallestTriangleAngle(bob.positions, bob.triangles);
   ASSERT_EQ(guard.termination, Termination::kEdgeCollapse);
-  EXPECT_NE(on.termination, Termination::kEdgeCollapse);
+  EXPECT_LT(SmallestTriangleAngle(stopped, bob.triangles), 0.1 * input_angle);
+  EXPECT_NE(on.termination, Termination::kEdgeCollapse) << on.message;
+  EXPECT_GE(SmallestTriangleAngle(relaxed, bob.triangles), 0.5 * input_angle);
   EXPECT_EQ(on.final_W, energy.Evaluate(relaxed));
   EXPECT_EQ(on.initial_W, energy.Evaluate(bob.positions));
-  EXPECT_LT(on.final_W, guard.final_W);
-  EXPECT_GT(SmallestTriangleAngle(relaxed, bob.triangles),
-            SmallestTriangleAngle(stopped, bob.triangles));
+  EXPECT_LT(on.final_W, 0.4 * on.initial_W);
   EXPECT_GT(on.trace.size(), guard.trace.size());
   for (size_t k = 1; k < on.trace.size(); ++k)
     EXPECT_GT(on.trace[k].iteration, on.trace[k - 1].iteration);
+  EXPECT_LE(on.trace.back().iteration, StoppingRules().max_iterations);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #define WILLMORE_SOLVE_SUMMARY_H_
 
 #include <Eigen/Core>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <functional>
@@ -106,6 +107,11 @@ struct StoppingRules {
   // iterations); the iterate before the one that crossed the line is kept,
   // with termination EDGE_COLLAPSE.
   double min_edge_ratio = 0.01;
+  // Stop before a triangle at a free vertex gets an angle below this, in
+  // radians (0: never), likewise keeping the iterate before, with
+  // termination EDGE_COLLAPSE: the degeneration guard that the relaxation
+  // rounds of a minimisation hand over at (tangential_relaxation.h).
+  double min_angle = 0;
   // Stop with CONVERGENCE when the last progress_window records lowered W
   // by less than progress_tolerance of its decrease since the first record
   // (0: never): progress that has turned to crawling, as on cocircular
@@ -172,6 +178,9 @@ class ProgressTracker {
   std::chrono::steady_clock::time_point start_;
   // The shortest of `edges_` at `positions`.
   double ShortestEdge(const Eigen::Matrix3Xd& positions) const;
+  // The smallest angle of `triangles_` at `positions`.
+  double SmallestAngle(const Eigen::Matrix3Xd& positions) const;
+  std::vector<std::array<int, 3>> triangles_;
 
   Eigen::Matrix3Xd best_;
   double best_W_;

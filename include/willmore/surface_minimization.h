@@ -25,7 +25,7 @@ struct SurfaceMinimization {
   // Otherwise, over the free region, relaxing tangentially where the
   // collapse guard stops the solve, at most this many times
   // (tangential_relaxation.h).
-  int relax_rounds = 3;
+  int relax_rounds = 100;
 };
 
 // The solver `auto` stands for under `how`: newton with a kink radius,

@@ -8,11 +8,14 @@
 // its smallest angle 0.11 degrees (6.6 in the input), the elephant at W 214.8
 // with 0.16 degrees (30.0).  Relaxing the mesh within the surface (each free
 // vertex moved toward its neighbours' centroid in its tangent plane, a few
-// times) and going on lets the solver continue where the degenerate
-// triangles stopped it: with three rounds bob_small ends at W 42.59 with
-// 0.30 degrees, the elephant at 171.93 with 0.43 degrees (docs/usage.md).
-// The minimiser still degenerates.  A relaxation raises W (bob_small from
-// 42.7 to 72.5: W sees the sampling), so it is never the last step.
+// times) and going on lets the solver continue, but left to run it
+// degenerates again (three rounds: bob_small 0.30 degrees, the elephant
+// 0.43).  So after the first collapse every round stops where a triangle
+// at a free vertex would fall below half the input's smallest angle
+// (StoppingRules::min_angle), and the result is the lowest W reached above
+// that floor: bob_small W_bobenko 23.6 with 3.9 degrees, the elephant 134.1
+// with 15.2 (docs/usage.md).  A relaxation raises W (bob_small from 42.7 to
+// 72.5: W sees the sampling), so it is never the last step.
 #ifndef WILLMORE_TANGENTIAL_RELAXATION_H_
 #define WILLMORE_TANGENTIAL_RELAXATION_H_
 
@@ -34,11 +37,16 @@ void RelaxTangentially(const Eigen::Matrix3Xi& triangles,
                        const std::vector<char>& fixed, int iterations,
                        double step, Eigen::Matrix3Xd* positions);
 
-// MinimizeOverFreeRegion (solve_region.h); each time it ends at the collapse
-// guard (EDGE_COLLAPSE), RelaxTangentially(5 rounds, step 0.5) and go on from
-// there, at most `rounds` times, each solve under `rules`.  The trace holds
-// the solves in turn, numbered on (W rises where a relaxation came in
-// between); initial_W and final_W are the first start's and the result's.
+// MinimizeOverFreeRegion (solve_region.h) under `rules`.  Where it ends at
+// the collapse guard (EDGE_COLLAPSE), RelaxTangentially(5 rounds, step 0.5)
+// and go on in rounds, at most `rounds` of them, sharing
+// rules.max_iterations; each ends where a triangle at a free vertex would
+// get an angle below half the input's smallest one there and is followed by
+// a relaxation.  The rounds end when three in a row lowered W by less than
+// 1e-3 of its decrease (CONVERGENCE), and the result is the lowest W
+// reached above that angle, the input included.  The trace holds the
+// solves in turn, numbered on (W rises where a relaxation came in between);
+// initial_W and final_W are the first start's and the result's.
 SolveSummary MinimizeRelaxingOnCollapse(const TriangleMesh& mesh,
                                         const WillmoreEnergy& energy,
                                         const EnergyOptions& energy_options,

@@ -79,7 +79,7 @@ struct MinimizeOptions {
   // Without constraints or kink_radius: where the solve stops at the
   // collapse guard, relax the mesh tangentially and go on, at most this
   // many times (tangential_relaxation.h); 0 stops at the guard.
-  int relax_rounds = 3;
+  int relax_rounds = 100;
   // Among the surfaces of revolution about the vertical axis through the
   // vertices' centroid (surface_of_revolution.h): for a closed mesh of
   // revolution with nothing held, the automatic solver only, and no

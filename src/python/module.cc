@@ -259,7 +259,7 @@ PYBIND11_MODULE(willmore, m) {
       py::arg("num_threads") = 0, py::arg("keep_area") = false,
       py::arg("keep_volume") = false, py::arg("area") = py::none(),
       py::arg("volume") = py::none(), py::arg("reduced_volume") = py::none(),
-      py::arg("kink_radius") = 0.0, py::arg("relax_rounds") = 3,
+      py::arg("kink_radius") = 0.0, py::arg("relax_rounds") = 100,
       py::arg("newton_hand_over") = true, py::arg("lbfgs_rank") = 0,
       py::arg("symmetry") = "",
       "A Willmore surface: W minimised over the free vertices (a boolean "
@@ -268,8 +268,10 @@ PYBIND11_MODULE(willmore, m) {
       "the report's 'constraints' gives the values, the pressure and the "
       "tension), and through cone points from kink_radius > 0 (radians; "
       "auto is then newton); where the collapse guard stops it, the mesh "
-      "is relaxed tangentially and the solve goes on, at most relax_rounds "
-      "times.  lm and dogleg hand over to newton where their progress "
+      "is relaxed tangentially and the solve goes on in rounds that keep "
+      "every triangle above half the input's smallest angle, at most "
+      "relax_rounds of them.  lm and dogleg hand over to newton where their "
+      "progress "
       "turns linear on a closed mesh with nothing held (newton_hand_over; "
       "the report's 'stages' say where).  lbfgs_rank: the pairs LBFGS "
       "keeps (0: 20, and 10 for preconditioned-lbfgs from 20,000 free "
