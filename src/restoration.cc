@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
+#include <sstream>
 #include <string>
 
 #include "willmore/classical_smoothing.h"
@@ -173,6 +175,19 @@ bool IsInteriorVertex(const Eigen::Matrix3Xi& triangles,
 }
 
 }  // namespace
+
+std::string Describe(const RestorationCandidate& candidate) {
+  const std::string start =
+      candidate.start_weights == LaplacianWeights::kCotangent ? "cotan"
+                                                              : "uniform";
+  if (candidate.scale == 0) return "the " + start + " fair alone";
+  if (std::isinf(candidate.scale))
+    return "the Willmore patch (from the " + start + " fair)";
+  std::ostringstream text;
+  text << "the flow for (" << candidate.scale << " h)^2 from the " << start
+       << " fair";
+  return text.str();
+}
 
 std::vector<RestorationCandidate> RestorationCandidates() {
   const double inf = std::numeric_limits<double>::infinity();

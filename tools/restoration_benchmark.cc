@@ -183,17 +183,6 @@ void DenoiseBunny(const std::string& path) {
 namespace willmore {
 namespace {
 
-// A restoration candidate in the words of restore's flags.
-std::string Describe(const RestorationCandidate& c) {
-  const std::string start =
-      c.start_weights == LaplacianWeights::kCotangent ? "cotan" : "uniform";
-  if (c.scale == 0) return start + " fair";
-  if (std::isinf(c.scale)) return "Willmore patch";
-  char text[48];
-  std::snprintf(text, sizeof(text), "flow %g from %s", c.scale, start.c_str());
-  return text;
-}
-
 double SmallestAngleAt(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xi& t,
                        const std::vector<char>& fixed) {
   return SmallestTriangleAngle(x, t, fixed) * 180 / M_PI;
@@ -316,7 +305,7 @@ void RestorePatches(const std::string& name, const std::string& path,
                   " on " + std::to_string(choice.num_patches) +
                   " patches of depth " + std::to_string(choice.depth) + " (";
         for (const RestorationCandidate& c : choice.candidates) {
-          char entry[80];
+          char entry[128];
           std::snprintf(entry, sizeof(entry), "%s%s %.3f",
                         &c == &choice.candidates.front() ? "" : ", ",
                         Describe(c).c_str(), c.patch_error);

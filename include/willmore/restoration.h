@@ -32,6 +32,7 @@
 
 #include <Eigen/Core>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "willmore/classical_smoothing.h"
@@ -66,6 +67,10 @@ struct RestorationCandidate {
   double scale = 0;
   double patch_error = 0;
 };
+
+// In words: "the Willmore patch (from the cotan fair)", "the flow for
+// (3 h)^2 from the cotan fair", "the uniform fair alone".
+std::string Describe(const RestorationCandidate& candidate);
 
 // The ways ChooseRestoration compares: the Willmore patch (the cotan fair,
 // then W minimised along the normals), the flow from the cotan fair for

@@ -96,19 +96,6 @@ bool RestorationChosenOnPatches() {
          !WILLMORE_FLAG_GIVEN(restore_scale);
 }
 
-std::string Describe(const RestorationCandidate& candidate) {
-  const std::string start =
-      candidate.start_weights == LaplacianWeights::kCotangent ? "cotan"
-                                                              : "uniform";
-  if (candidate.scale == 0) return "the " + start + " fair alone";
-  if (std::isinf(candidate.scale))
-    return "the Willmore patch (from the " + start + " fair)";
-  std::ostringstream text;
-  text << "the flow for (" << candidate.scale << " h)^2 from the " << start
-       << " fair";
-  return text.str();
-}
-
 void ReportRestorationChoice(const RestorationChoice& choice) {
   if (!RestorationChosenOnPatches()) return;
   if (choice.chosen < 0) {
