@@ -1,11 +1,13 @@
 #include "willmore/restoration.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "willmore/classical_smoothing.h"
 #include "willmore/denoise.h"
@@ -268,7 +270,7 @@ RestorationChoice ChooseRestoration(const TriangleMesh& mesh,
     if (pick < 0) break;
     centres.push_back(pick);
   }
-  std::vector<double> error(choice.candidates.size(), 0);
+  std::vector<SolveRegion> regions;
   std::vector<char> patch_fixed(n, 1);
   for (int centre : centres) {
     // As many free vertices as the region's, the nearest to the centre
@@ -279,13 +281,23 @@ RestorationChoice ChooseRestoration(const TriangleMesh& mesh,
       if (IsInteriorVertex(mesh.triangles, incidence, v)) ball.push_back(v);
     }
     for (int v : ball) patch_fixed[v] = 0;
-    SolveRegion region =
-        ExtractSolveRegion(mesh.positions, mesh.triangles, patch_fixed);
+    regions.push_back(
+        ExtractSolveRegion(mesh.positions, mesh.triangles, patch_fixed));
     for (int v : ball) patch_fixed[v] = 1;
+  }
+  choice.num_patches = static_cast<int>(regions.size());
+  if (choice.num_patches == 0) return choice;
+  // Each patch's mean distance for each candidate, the patches on
+  // energy_options.num_threads threads (each patch on one).
+  std::vector<std::vector<double>> errors(
+      regions.size(), std::vector<double>(choice.candidates.size()));
+  auto score = [&](size_t p) {
+    const SolveRegion& region = regions[p];
     const MeshTopology topology = BuildTopology(region.mesh);
     EnergyOptions region_options = energy_options;
     region_options.boundary = BoundaryMode::kFixed;
     region_options.free_loops.clear();
+    region_options.num_threads = 1;
     const WillmoreEnergy energy(topology, region_options);
     const SurfaceDistance distance(region.mesh);
     const double h =
@@ -309,12 +321,27 @@ RestorationChoice ChooseRestoration(const TriangleMesh& mesh,
       for (int v = 0; v < x.cols(); ++v)
         if (!region.fixed[v]) sum += distance(x.col(v));
       // A fair that failed leaves NaN, which never wins.
-      error[k] += std::isfinite(sum) ? sum / (num_free * h)
-                                     : std::numeric_limits<double>::infinity();
+      errors[p][k] = std::isfinite(sum)
+                         ? sum / (num_free * h)
+                         : std::numeric_limits<double>::infinity();
     }
-    ++choice.num_patches;
-  }
-  if (choice.num_patches == 0) return choice;
+  };
+  int num_threads = energy_options.num_threads > 0
+                        ? energy_options.num_threads
+                        : static_cast<int>(std::thread::hardware_concurrency());
+  num_threads = std::clamp(num_threads, 1, choice.num_patches);
+  std::atomic<size_t> next_patch{0};
+  auto work = [&] {
+    for (size_t p = next_patch++; p < regions.size(); p = next_patch++)
+      score(p);
+  };
+  std::vector<std::thread> threads;
+  for (int t = 1; t < num_threads; ++t) threads.emplace_back(work);
+  work();
+  for (std::thread& thread : threads) thread.join();
+  std::vector<double> error(choice.candidates.size(), 0);
+  for (const std::vector<double>& patch : errors)
+    for (size_t k = 0; k < patch.size(); ++k) error[k] += patch[k];
   for (size_t k = 0; k < choice.candidates.size(); ++k) {
     choice.candidates[k].patch_error = error[k] / choice.num_patches;
     if (choice.chosen < 0 || choice.candidates[k].patch_error <

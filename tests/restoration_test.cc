@@ -450,6 +450,16 @@ TEST(ChooseRestorationTest, SphereTakesTheWillmorePatch) {
       EXPECT_GT(c.patch_error, choice.candidates[choice.chosen].patch_error);
     }
   }
+  // The patches on two threads: the same figures to the bit.
+  EnergyOptions two_threads;
+  two_threads.num_threads = 2;
+  const RestorationChoice threaded = ChooseRestoration(
+      sphere, two_threads, fixed, RestorationOptions(), StoppingRules());
+  ASSERT_EQ(threaded.candidates.size(), choice.candidates.size());
+  for (size_t k = 0; k < choice.candidates.size(); ++k) {
+    EXPECT_EQ(threaded.candidates[k].patch_error,
+              choice.candidates[k].patch_error);
+  }
 }
 
 // Where no known patch of the region's size fits (half of a small sphere
