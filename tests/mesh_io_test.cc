@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -74,6 +76,68 @@ TEST_F(MeshIoTest, ObjWithTexturesNormalsLinesAndNegativeIndices) {
   ASSERT_EQ(mesh.num_triangles(), 4);
   EXPECT_EQ(mesh.positions(0, 0), 0.12345678901234567);  // double precision
   EXPECT_EQ(mesh.triangles.col(2), Eigen::Vector3i(0, 3, 2));
+}
+
+// A file of several megabytes is read in two halves on two threads: the
+// same mesh, with negative indices in both halves, and an error in the second
+// half named at its line in the whole file and with its face number in the
+// whole file.
+TEST_F(MeshIoTest, LargeObjReadInTwoHalvesIsTheSameMesh) {
+  const TriangleMesh torus = TorusOfRevolution(3, 1, 200, 400);  // 80k
+  const int n = torus.num_vertices();
+  // Vertices and faces interleaved in blocks, so that the split falls
+  // among both: each block's faces use negative indices into the block's
+  // vertices or the ones before, positive ones elsewhere.
+  std::string obj;
+  int written = 0, lines = 0, faces = 0;
+  char line[128];
+  const int block = n / 8;
+  for (int b = 0; b < 8; ++b) {
+    const int end = b == 7 ? n : (b + 1) * block;
+    for (; written < end; ++written, ++lines) {
+      const Eigen::Vector3d p = torus.positions.col(written);
+      std::snprintf(line, sizeof(line), "v %.17g %.17g %.17g\n", p[0], p[1],
+                    p[2]);
+      obj += line;
+    }
+    for (int t = 0; t < torus.num_triangles(); ++t) {
+      const Eigen::Vector3i f = torus.triangles.col(t);
+      // Each once: with the first block that holds all its corners.
+      const int top = f.maxCoeff();
+      if (top >= written || (b > 0 && top < b * block)) continue;
+      std::string record = "f";
+      for (int c = 0; c < 3; ++c) {
+        const int v = f[c];
+        const bool relative = (t + c) % 2 == 0;
+        record += " " + std::to_string(relative ? v - written : v + 1);
+      }
+      obj += record + "\n";
+      ++lines;
+      ++faces;
+    }
+  }
+  ASSERT_EQ(faces, torus.num_triangles());
+  ASSERT_GT(obj.size(), size_t{4} << 20);
+  WriteText(Path("big.obj"), obj);
+  const TriangleMesh read = ReadMesh(Path("big.obj"));
+  EXPECT_EQ(read.positions, torus.positions);
+  ASSERT_EQ(read.num_triangles(), torus.num_triangles());
+  // The same triangles, perhaps in another order: compare as sets.
+  auto sorted = [](const Eigen::Matrix3Xi& t) {
+    std::vector<std::array<int, 3>> v;
+    for (int k = 0; k < t.cols(); ++k) v.push_back({t(0, k), t(1, k), t(2, k)});
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  EXPECT_EQ(sorted(read.triangles), sorted(torus.triangles));
+  // A bad index on the file's second-to-last line.
+  const size_t last = obj.rfind('\n', obj.size() - 2);
+  const std::string bad =
+      obj.substr(0, last + 1) + "f 1 2 x\n" + obj.substr(last + 1);
+  EXPECT_EQ(Refusal("bad.obj", bad),
+            Path("bad.obj") + ": line " + std::to_string(lines) +
+                ": cannot read vertex index 'x' of face " +
+                std::to_string(faces - 1));
 }
 
 TEST_F(MeshIoTest, OffVariants) {
