@@ -52,7 +52,46 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
       return RestoreAlongNormals(result.mesh, energy, options.energy, fixed,
                                  along, options.rules, &result.mesh.positions);
     };
-    if (options.along_normals) {
+    if (options.choose_by_patches) {
+      result.choice = ChooseRestoration(result.mesh, options.energy, fixed,
+                                        RestorationOptions(), options.rules);
+    }
+    // The cotan fair against the Willmore candidates: the uniform fair's
+    // figures on the mesh's own triangles say little of the fill's new
+    // ones (a regular grid rebuilds a quadratic exactly under it, the new
+    // triangles do not).
+    int chosen = -1, cotan = -1;
+    for (size_t k = 0; k < result.choice.candidates.size(); ++k) {
+      const RestorationCandidate& c = result.choice.candidates[k];
+      if (result.choice.chosen < 0) break;
+      if (c.scale > 0 &&
+          (chosen < 0 ||
+           c.patch_error < result.choice.candidates[chosen].patch_error)) {
+        chosen = static_cast<int>(k);
+      }
+      if (c.scale == 0 && c.start_weights == LaplacianWeights::kCotangent)
+        cotan = static_cast<int>(k);
+    }
+    if (chosen >= 0 && cotan >= 0 &&
+        result.choice.candidates[cotan].patch_error <
+            result.choice.candidates[chosen].patch_error) {
+      chosen = cotan;
+    }
+    result.choice.chosen = chosen;
+    if (chosen >= 0 && result.choice.candidates[chosen].scale == 0) {
+      // The known patches are rebuilt closer by the cotan fair than by W.
+      RestorationOptions fair;
+      fair.choose_by_patches = false;
+      fair.start_weights = LaplacianWeights::kCotangent;
+      fair.scale = 0;
+      result.fairing =
+          RestoreAlongNormals(result.mesh, energy, options.energy, fixed, fair,
+                              options.rules, &result.mesh.positions);
+      result.fairing.message =
+          Describe(result.choice.candidates[chosen]) +
+          ", which rebuilt known patches nearby closer than W";
+      result.filled_by_fair = true;
+    } else if (options.along_normals) {
       result.fairing = fair_along_normals();
     } else {
       const Eigen::Matrix3Xd start = result.mesh.positions;

@@ -126,6 +126,81 @@ TEST(FillHolesTest, WillmoreFillIsCloserToTheSphereThanBiLaplace) {
   RecordProperty("fair_max", std::to_string(fair_distance.max));
 }
 
+// FillOptions::choose_by_patches.  The sphere cap keeps W (the known
+// patches of a sphere are rebuilt best by the Willmore patch).  A hole in a
+// quadratic height field on a regular grid is filled by the uniform fair,
+// which rebuilds every known patch of such a grid exactly (the uniform
+// Laplacian of a quadratic is constant there), and comes closer to the
+// field than the W fill.
+TEST(FillHolesTest, ChoiceOnKnownPatchesKeepsWOnASphereAndFairsAQuadratic) {
+  const TriangleMesh cut = SphereWithCapCut();
+  FillOptions options = QuietOptions();
+  options.choose_by_patches = true;
+  const FillResult sphere = FillHoles(cut, BuildTopology(cut), {0}, options);
+  ASSERT_GE(sphere.choice.chosen, 0);
+  EXPECT_FALSE(sphere.filled_by_fair);
+  EXPECT_GT(sphere.choice.candidates[sphere.choice.chosen].scale, 0);
+
+  const int n = 61;
+  const double spacing = 0.05;
+  auto height = [](double x, double y) {
+    return 0.3 * x * x - 0.2 * y * y + 0.1 * x * y;
+  };
+  TriangleMesh grid;
+  grid.positions.resize(3, n * n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const double x = (i - n / 2) * spacing, y = (j - n / 2) * spacing;
+      grid.positions.col(i * n + j) << x, y, height(x, y);
+    }
+  }
+  grid.triangles.resize(3, 2 * (n - 1) * (n - 1));
+  std::vector<char> remove;
+  for (int i = 0, t = 0; i + 1 < n; ++i) {
+    for (int j = 0; j + 1 < n; ++j) {
+      const int a = i * n + j, b = a + n, c = a + n + 1, d = a + 1;
+      grid.triangles.col(t++) << a, b, c;
+      grid.triangles.col(t++) << a, c, d;
+      for (int k = 0; k < 2; ++k) {
+        bool inside = true;
+        for (int v : {a, c, k == 0 ? b : d})
+          inside &= grid.positions.col(v).head<2>().norm() < 4 * spacing;
+        remove.push_back(inside);
+      }
+    }
+  }
+  const TriangleMesh holed = RemoveTriangles(grid, remove);
+  const MeshTopology topology = BuildTopology(holed);
+  // The inner loop: the shorter one (the outer border stays open).
+  int hole = 0;
+  for (int l = 1; l < topology.num_boundary_loops(); ++l) {
+    if (topology.boundary_loops[l].size() <
+        topology.boundary_loops[hole].size())
+      hole = l;
+  }
+  options.energy.boundary = BoundaryMode::kFixed;
+  const FillResult chosen = FillHoles(holed, topology, {hole}, options);
+  options.choose_by_patches = false;
+  const FillResult willmore = FillHoles(holed, topology, {hole}, options);
+  ASSERT_GE(chosen.choice.chosen, 0);
+  EXPECT_TRUE(chosen.filled_by_fair);
+  EXPECT_EQ(chosen.choice.candidates[chosen.choice.chosen].start_weights,
+            LaplacianWeights::kCotangent);
+  auto off_the_field = [&](const FillResult& fill) {
+    double sum = 0;
+    int count = 0;
+    for (size_t v = 0; v < fill.new_vertex.size(); ++v) {
+      if (!fill.new_vertex[v]) continue;
+      const Eigen::Vector3d p = fill.mesh.positions.col(v);
+      sum += std::abs(p.z() - height(p.x(), p.y()));
+      ++count;
+    }
+    return sum / count;
+  };
+  ASSERT_GT(chosen.patches[0].new_vertices.size(), 3u);
+  EXPECT_LT(off_the_field(chosen), off_the_field(willmore));
+}
+
 // Fairing along the normals from the bi-Laplace start: the same cap comes
 // at least twofold closer to the sphere than the start, the solve ends on
 // its tolerance, and no patch triangle degenerates.

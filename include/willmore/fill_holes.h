@@ -9,6 +9,7 @@
 
 #include "willmore/hole_filling.h"
 #include "willmore/minimizer.h"
+#include "willmore/restoration.h"
 
 namespace willmore {
 
@@ -42,6 +43,14 @@ struct FillOptions {
   // the bi-Laplace start along the normals.  The bunny scan's five holes:
   // smallest patch angle 0.22 degrees at the guard, 13.0 after the fallback.
   bool fall_back_along_normals = true;
+  // Before fairing, compare the Willmore patch with the bi-Laplacian fairs
+  // on known patches of the new vertices' size nearby (ChooseRestoration,
+  // restoration.h); where the cotan fair rebuilds them closer, the holes are
+  // filled by that fair instead of W (FillResult::choice).  The double torus
+  // with eight holes cut: 3.4e-4 of the diagonal from the truth against 6.6e-4
+  // for W (CGAL 3.1e-4); spot and the torus keep W.  Off by default: on
+  // the shark it costs 0.36 s against the fill's 0.06 s (docs/restoration.md).
+  bool choose_by_patches = false;
   EnergyOptions energy;
   SolverOptions solver;
   StoppingRules rules;
@@ -59,6 +68,13 @@ struct FillResult {
   // The fairing over free positions ended EDGE_COLLAPSE, and the patches
   // were faired along the normals instead (FillOptions).
   bool fell_back_along_normals = false;
+  // FillOptions::choose_by_patches: the known patches' figures, chosen
+  // naming the candidate used (the best Willmore one, or the cotan fair
+  // where it beat them all; the uniform fair is not taken, since its
+  // figures on the mesh's own triangles say little of new ones), -1 when
+  // the choice was off or no patch fitted; and whether the fair replaced W.
+  RestorationChoice choice;
+  bool filled_by_fair = false;
   double triangulation_seconds = 0;  // triangulation and refinement
 };
 

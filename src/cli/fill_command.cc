@@ -55,6 +55,13 @@ WILLMORE_FLAG(bool, fair_fallback, true, kFillCommand,
               "bi-Laplace start along the normals, where no triangle "
               "degenerates (said on stderr and as fell_back_along_normals in "
               "the report).");
+WILLMORE_FLAG(bool, fill_choice, false, kFillCommand,
+              "Before fairing, restore known patches of the new vertices' "
+              "size nearby with the Willmore patch and with the cotan and "
+              "uniform bi-Laplacian fairs (as restore's --restore_choice), "
+              "and where a fair rebuilds them closer, fill with that fair "
+              "instead of W (said on stderr and as filled_by_fair in the "
+              "report).  Off by default: it costs several times the fill.");
 WILLMORE_FLAG(bool, fair, true, kFillCommand,
               "Willmore-fair the patches (otherwise only the bi-Laplace "
               "start is written).");
@@ -175,6 +182,7 @@ int RunFillCommand() {
   options.along_normals = FLAGS_fair_along_normals;
   options.weld_pinches = FLAGS_weld_pinches;
   options.fall_back_along_normals = FLAGS_fair_fallback;
+  options.choose_by_patches = FLAGS_fill_choice;
   options.energy = energy_options;
   options.solver = solver;
   options.rules = rules;
@@ -229,11 +237,26 @@ int RunFillCommand() {
                  "guard; faired along the normals instead (--nofair_fallback "
                  "keeps the guarded result)";
   }
+  if (filled.choice.chosen >= 0) {
+    std::ostringstream errors;
+    errors.precision(3);
+    for (const RestorationCandidate& c : filled.choice.candidates) {
+      errors << (&c == &filled.choice.candidates.front() ? "" : ", ")
+             << Describe(c) << " " << c.patch_error;
+    }
+    LOG(INFO) << "--fill_choice: "
+              << (filled.filled_by_fair ? "filled by "
+                                        : "kept W; the best was ")
+              << Describe(filled.choice.candidates[filled.choice.chosen])
+              << " on " << filled.choice.num_patches
+              << " known patches (mean distance, h: " << errors.str() << ")";
+  }
   WriteResults(
       *FindCommand("fill"), input, input_topology, input_energy, result,
       topology, energy, summary, [&](JsonWriter* json) {
         json->Key("triangulation_time").Number(triangulation_time);
         json->Key("fell_back_along_normals").Bool(fell_back);
+        json->Key("filled_by_fair").Bool(filled.filled_by_fair);
         json->Key("border_loop");
         if (border >= 0) {
           json->Integer(border);
