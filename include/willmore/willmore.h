@@ -145,6 +145,8 @@ struct FillMatrixResult {
   // The fairing over free positions stopped at the collapse guard and the
   // patches were faired along the normals (FillOptions).
   bool fell_back_along_normals = false;
+  // FillOptions::choose_by_patches filled by the cotan fair instead of W.
+  bool filled_by_fair = false;
 };
 
 // Fills `loops` (boundary loop indices as BuildTopology numbers them), or

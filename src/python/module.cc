@@ -410,9 +410,10 @@ PYBIND11_MODULE(willmore, m) {
       "fill",
       [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
          const std::vector<int>& loops, bool refine, bool fair,
-         double border_area, bool weld_pinches) {
+         double border_area, bool weld_pinches, bool choose) {
         FillOptions options;
         options.weld_pinches = weld_pinches;
+        options.choose_by_patches = choose;
         options.refine = refine;
         options.fair = fair;
         const FillMatrixResult result = Interruptible(&options.rules, [&] {
@@ -433,14 +434,18 @@ PYBIND11_MODULE(willmore, m) {
         report["holes"] = holes;
         report["output_index"] = result.output_index;
         report["fell_back_along_normals"] = result.fell_back_along_normals;
+        report["filled_by_fair"] = result.filled_by_fair;
         return py::make_tuple(RowMatrixXd(result.V), RowMatrixXi(result.F),
                               report);
       },
       py::arg("V"), py::arg("F"), py::arg("loops") = std::vector<int>(),
       py::arg("refine") = true, py::arg("fair") = true,
       py::arg("border_area") = 0.4, py::arg("weld_pinches") = true,
+      py::arg("choose") = false,
       "Fills the holes (boundary loops; default every loop but an outer "
-      "border) with G1 Willmore patches.  Returns (V, F, report); the "
+      "border) with G1 Willmore patches (choose: the cotan fair instead "
+      "where it rebuilds known patches nearby closer; the report's "
+      "filled_by_fair says so).  Returns (V, F, report); the "
       "report's output_index gives each input row's row in V (with "
       "weld_pinches, the copies of a point a loop passes twice are welded "
       "into one vertex).");

@@ -176,6 +176,10 @@ def test_fill_read_and_write_round_trip(tmp_path):
     V3, F3 = willmore.read_mesh(path)
     assert (V3 == V2).all() and (F3 == F2).all()
     assert willmore.energy(V3, F3)["boundary_loops"] == 0
+    # Chosen on known patches of the sphere: W is kept, the same fill.
+    V4, F4, chosen = willmore.fill(V, F, choose=True)
+    assert not chosen["filled_by_fair"] and not report["filled_by_fair"]
+    assert (V4 == V2).all() and (F4 == F2).all()
 
 
 def test_fill_welds_the_points_a_hole_loop_passes_twice():
