@@ -21,6 +21,7 @@
 namespace willmore {
 namespace {
 
+using internal::IsSpace;
 using internal::LineReader;
 using internal::ParseDouble;
 using internal::ParseInteger;
@@ -31,24 +32,31 @@ using internal::TokenizeInto;
 // saves).
 constexpr size_t kTwoThreadBytes = size_t{1} << 22;
 
-bool IsBlank(char c) { return c == ' ' || c == '\t'; }
-
 struct RecordCounts {
   size_t vertices = 0, faces = 0;
 };
 
-// The `v` and `f` records of `text`, so that the arrays are allocated once:
-// growing them by doubling copied and faulted in twice what they hold.
+// The `v` and `f` records of `text`, so that the arrays are allocated once
+// (growing them by doubling copied and faulted in twice what they hold) and
+// the second half knows how many vertices come before it.  Lines are split
+// as LineReader splits them and the first token found as TokenizeInto finds
+// it, so that the count is exactly what the parser reads.
 RecordCounts CountRecords(std::string_view text) {
   RecordCounts counts;
-  for (size_t at = 0; at < text.size();) {
-    while (at < text.size() && IsBlank(text[at])) ++at;
-    if (at + 1 < text.size() && IsBlank(text[at + 1])) {
-      counts.vertices += text[at] == 'v';
-      counts.faces += text[at] == 'f';
+  size_t at = 0;
+  while (at < text.size()) {
+    size_t end = at;
+    while (end < text.size() && text[end] != '\n' && text[end] != '\r') ++end;
+    // The first token of [at, end): a run of non-space up to a '#'.
+    size_t i = at;
+    while (i < end && IsSpace(text[i])) ++i;
+    if (i < end && (text[i] == 'v' || text[i] == 'f') &&
+        (i + 1 == end || IsSpace(text[i + 1]) || text[i + 1] == '#')) {
+      ++(text[i] == 'v' ? counts.vertices : counts.faces);
     }
-    const size_t end = text.find('\n', at);
-    at = end == std::string_view::npos ? text.size() : end + 1;
+    if (end < text.size() && text[end] == '\r') ++end;
+    if (end < text.size() && text[end] == '\n') ++end;
+    at = end;
   }
   return counts;
 }

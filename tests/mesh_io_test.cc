@@ -79,7 +79,8 @@ TEST_F(MeshIoTest, ObjWithTexturesNormalsLinesAndNegativeIndices) {
 }
 
 // A file of several megabytes is read in two halves on two threads: the
-// same mesh, with negative indices in both halves, and an error in the second
+// same mesh, with negative indices in both halves and odd white space and
+// line ends in the first, and an error in the second
 // half named at its line in the whole file and with its face number in the
 // whole file.
 TEST_F(MeshIoTest, LargeObjReadInTwoHalvesIsTheSameMesh) {
@@ -96,8 +97,12 @@ TEST_F(MeshIoTest, LargeObjReadInTwoHalvesIsTheSameMesh) {
     const int end = b == 7 ? n : (b + 1) * block;
     for (; written < end; ++written, ++lines) {
       const Eigen::Vector3d p = torus.positions.col(written);
-      std::snprintf(line, sizeof(line), "v %.17g %.17g %.17g\n", p[0], p[1],
-                    p[2]);
+      // Every 97th vertex line begins with a vertical tab and ends with a
+      // lone carriage return: the reader's lines and tokens, which the
+      // second half's count of the vertices before it must follow.
+      const bool odd = written % 97 == 5;
+      std::snprintf(line, sizeof(line), "%sv %.17g %.17g %.17g%s",
+                    odd ? "\v" : "", p[0], p[1], p[2], odd ? "\r" : "\n");
       obj += line;
     }
     for (int t = 0; t < torus.num_triangles(); ++t) {
