@@ -231,6 +231,16 @@ RestorationChoice ChooseRestoration(const TriangleMesh& mesh,
     if (rim.empty()) return choice;
     for (int v : search.Run(rim, n, is_free))
       choice.depth = std::max(choice.depth, search.ring(v) + 1);
+    // The largest connected part of the free region: several regions
+    // restored at once are each a problem of their own size.
+    std::vector<char> seen(n, 0);
+    for (int v : free_vertices) {
+      if (seen[v]) continue;
+      const std::vector<int>& part = search.Run({v}, n, is_free);
+      for (int w : part) seen[w] = 1;
+      choice.patch_size =
+          std::max(choice.patch_size, static_cast<int>(part.size()));
+    }
   }
   // The patches' centres: interior vertices spread over the nearest ring at
   // least 2 depth + 3 rings from the region, so that a patch (at most
@@ -273,11 +283,12 @@ RestorationChoice ChooseRestoration(const TriangleMesh& mesh,
   std::vector<SolveRegion> regions;
   std::vector<char> patch_fixed(n, 1);
   for (int centre : centres) {
-    // As many free vertices as the region's, the nearest to the centre
+    // As many free vertices as the region's largest part, the nearest to
+    // the centre
     // (rings of the mesh), at most 2 depth rings out.
     std::vector<int> ball;
     for (int v : search.Run({centre}, gap - 3)) {
-      if (ball.size() == free_vertices.size()) break;
+      if (static_cast<int>(ball.size()) == choice.patch_size) break;
       if (IsInteriorVertex(mesh.triangles, incidence, v)) ball.push_back(v);
     }
     for (int v : ball) patch_fixed[v] = 0;

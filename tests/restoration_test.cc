@@ -462,6 +462,30 @@ TEST(ChooseRestorationTest, SphereTakesTheWillmorePatch) {
   }
 }
 
+// Two regions restored at once: the patches are as large as the larger
+// (each region is a problem of its own size), not as both together.
+TEST(ChooseRestorationTest, PatchesTakeTheLargestPartsSize) {
+  const TriangleMesh sphere = Icosphere(4);
+  std::vector<char> fixed(sphere.num_vertices(), 1);
+  int north = 0, south = 0;
+  for (int v = 0; v < sphere.num_vertices(); ++v) {
+    const double z = sphere.positions(2, v);
+    if (z > 0.9) {
+      fixed[v] = 0;
+      ++north;
+    } else if (z < -0.95) {
+      fixed[v] = 0;
+      ++south;
+    }
+  }
+  ASSERT_GT(north, south);
+  ASSERT_GT(south, 5);
+  const RestorationChoice choice = ChooseRestoration(
+      sphere, EnergyOptions(), fixed, RestorationOptions(), StoppingRules());
+  EXPECT_EQ(choice.patch_size, north);
+  EXPECT_GT(choice.num_patches, 0);
+}
+
 // Where no known patch of the region's size fits (half of a small sphere
 // freed), nothing is chosen and the restoration is the one the options
 // name, to the bit.

@@ -49,7 +49,7 @@ struct FillOptions {
   // filled by that fair instead of W (FillResult::choice).  The double torus
   // with eight holes cut: 3.4e-4 of the diagonal from the truth against 6.6e-4
   // for W (CGAL 3.1e-4); spot and the torus keep W.  Off by default: on
-  // the shark it costs 0.36 s against the fill's 0.06 s (docs/restoration.md).
+  // the shark it costs 0.26 s against the fill's 0.06 s (docs/restoration.md).
   bool choose_by_patches = false;
   EnergyOptions energy;
   SolverOptions solver;

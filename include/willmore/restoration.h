@@ -81,6 +81,9 @@ struct RestorationChoice {
   // Rings from the held vertices to the deepest free vertex: the patches'
   // radius.
   int depth = 0;
+  // The vertices a patch frees: those of the region's largest connected
+  // part.
+  int patch_size = 0;
   int num_patches = 0;
   std::vector<RestorationCandidate> candidates;
   // Into candidates; -1 when no patch fits (the options are then kept).
@@ -90,8 +93,9 @@ struct RestorationChoice {
 // Which prior rebuilds this mesh best near the region, measured on data.
 // Up to options.validation_patches centres are spread (farthest first) over
 // the nearest ring of interior vertices at least 2 depth + 3 rings from the
-// free region.  Around each, as many interior vertices as the region frees,
-// the nearest in rings, are freed and restored by every candidate; the
+// free region.  Around each, as many interior vertices as the region's
+// largest connected part frees, the nearest in rings, are freed and
+// restored by every candidate; the
 // candidate whose free vertices come closest, on average, to the surface
 // they were taken from is chosen.  A restoration discards the region's
 // positions, so each patch poses the region's problem on true data.  Each
