@@ -132,6 +132,10 @@ void BilateralNormalFilter(const Eigen::Matrix3Xi& t, double sigma_s,
   }
 }
 
+std::string ToString(LaplacianWeights weights) {
+  return weights == LaplacianWeights::kCotangent ? "cotan" : "uniform";
+}
+
 bool ParseLaplacianWeights(const std::string& text, LaplacianWeights* weights) {
   if (text == "cotan") {
     *weights = LaplacianWeights::kCotangent;

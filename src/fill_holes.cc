@@ -53,17 +53,19 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
                                  along, options.rules, &result.mesh.positions);
     };
     if (options.choose_by_patches) {
-      result.choice = ChooseRestoration(result.mesh, options.energy, fixed,
-                                        RestorationOptions(), options.rules);
+      result.choice = ChooseRestoration(
+          result.mesh.positions, result.mesh.triangles, options.energy, fixed,
+          RestorationOptions(), options.rules);
     }
     // The cotan fair against the Willmore candidates: the uniform fair's
     // figures on the mesh's own triangles say little of the fill's new
     // ones (a regular grid rebuilds a quadratic exactly under it, the new
     // triangles do not).
     int chosen = -1, cotan = -1;
-    for (size_t k = 0; k < result.choice.candidates.size(); ++k) {
+    for (size_t k = 0;
+         result.choice.chosen >= 0 && k < result.choice.candidates.size();
+         ++k) {
       const RestorationCandidate& c = result.choice.candidates[k];
-      if (result.choice.chosen < 0) break;
       if (c.scale > 0 &&
           (chosen < 0 ||
            c.patch_error < result.choice.candidates[chosen].patch_error)) {

@@ -179,15 +179,23 @@ bool IsInteriorVertex(const Eigen::Matrix3Xi& triangles,
 }  // namespace
 
 std::string Describe(const RestorationCandidate& candidate) {
-  const std::string start =
-      candidate.start_weights == LaplacianWeights::kCotangent ? "cotan"
-                                                              : "uniform";
+  const std::string start = ToString(candidate.start_weights);
   if (candidate.scale == 0) return "the " + start + " fair alone";
   if (std::isinf(candidate.scale))
     return "the Willmore patch (from the " + start + " fair)";
   std::ostringstream text;
   text << "the flow for (" << candidate.scale << " h)^2 from the " << start
        << " fair";
+  return text.str();
+}
+
+std::string DescribePatchErrors(const RestorationChoice& choice) {
+  std::ostringstream text;
+  text.precision(3);
+  for (const RestorationCandidate& candidate : choice.candidates) {
+    text << (&candidate == &choice.candidates.front() ? "" : ", ")
+         << Describe(candidate) << " " << candidate.patch_error;
+  }
   return text.str();
 }
 
@@ -201,16 +209,17 @@ std::vector<RestorationCandidate> RestorationCandidates() {
           {LaplacianWeights::kUniform, 0, 0}};
 }
 
-RestorationChoice ChooseRestoration(const TriangleMesh& mesh,
+RestorationChoice ChooseRestoration(const Eigen::Matrix3Xd& positions,
+                                    const Eigen::Matrix3Xi& triangles,
                                     const EnergyOptions& energy_options,
                                     const std::vector<char>& fixed,
                                     const RestorationOptions& options,
                                     const StoppingRules& rules) {
   RestorationChoice choice;
   choice.candidates = RestorationCandidates();
-  const int n = mesh.num_vertices();
-  const VertexTriangles incidence = IncidentTriangles(mesh.triangles, n);
-  RingSearch search(mesh.triangles, incidence, n);
+  const int n = static_cast<int>(positions.cols());
+  const VertexTriangles incidence = IncidentTriangles(triangles, n);
+  RingSearch search(triangles, incidence, n);
   // The depth: rings from the held vertices, within the free region.
   std::vector<int> free_vertices, rim;
   for (int v = 0; v < n; ++v) {
@@ -225,7 +234,7 @@ RestorationChoice ChooseRestoration(const TriangleMesh& mesh,
       bool next_to_held = false;
       for (int k = incidence.start[v]; k < incidence.start[v + 1]; ++k)
         for (int c = 0; c < 3; ++c)
-          next_to_held |= !is_free[mesh.triangles(c, incidence.triangles[k])];
+          next_to_held |= !is_free[triangles(c, incidence.triangles[k])];
       if (next_to_held) rim.push_back(v);
     }
     if (rim.empty()) return choice;
@@ -254,7 +263,7 @@ RestorationChoice ChooseRestoration(const TriangleMesh& mesh,
     for (int v : reached) {
       const int r = search.ring(v);
       if (r < gap || (nearest >= 0 && r > nearest)) continue;
-      if (!IsInteriorVertex(mesh.triangles, incidence, v)) continue;
+      if (!IsInteriorVertex(triangles, incidence, v)) continue;
       nearest = r;
       ring.push_back(v);
     }
@@ -268,9 +277,8 @@ RestorationChoice ChooseRestoration(const TriangleMesh& mesh,
     for (int v : ring) {
       double nearest = std::numeric_limits<double>::infinity();
       for (int c : centres) {
-        nearest = std::min(
-            nearest,
-            (mesh.positions.col(v) - mesh.positions.col(c)).squaredNorm());
+        nearest = std::min(nearest,
+                           (positions.col(v) - positions.col(c)).squaredNorm());
       }
       if (nearest > farthest) {
         farthest = nearest;
@@ -284,16 +292,14 @@ RestorationChoice ChooseRestoration(const TriangleMesh& mesh,
   std::vector<char> patch_fixed(n, 1);
   for (int centre : centres) {
     // As many free vertices as the region's largest part, the nearest to
-    // the centre
-    // (rings of the mesh), at most 2 depth rings out.
+    // the centre (rings of the mesh), at most 2 depth rings out.
     std::vector<int> ball;
     for (int v : search.Run({centre}, gap - 3)) {
       if (static_cast<int>(ball.size()) == choice.patch_size) break;
-      if (IsInteriorVertex(mesh.triangles, incidence, v)) ball.push_back(v);
+      if (IsInteriorVertex(triangles, incidence, v)) ball.push_back(v);
     }
     for (int v : ball) patch_fixed[v] = 0;
-    regions.push_back(
-        ExtractSolveRegion(mesh.positions, mesh.triangles, patch_fixed));
+    regions.push_back(ExtractSolveRegion(positions, triangles, patch_fixed));
     for (int v : ball) patch_fixed[v] = 1;
   }
   choice.num_patches = static_cast<int>(regions.size());
@@ -372,11 +378,8 @@ SolveSummary RestoreAlongNormals(
     CheckRestorationSelection(mesh.triangles, fixed);
   RestorationOptions used = options;
   if (options.choose_by_patches && options.bilaplacian_start) {
-    TriangleMesh damaged;
-    damaged.positions = *positions;
-    damaged.triangles = mesh.triangles;
-    const RestorationChoice chosen =
-        ChooseRestoration(damaged, energy_options, fixed, options, rules);
+    const RestorationChoice chosen = ChooseRestoration(
+        *positions, mesh.triangles, energy_options, fixed, options, rules);
     if (chosen.chosen >= 0) {
       used.start_weights = chosen.candidates[chosen.chosen].start_weights;
       used.scale = chosen.candidates[chosen.chosen].scale;

@@ -408,8 +408,9 @@ TEST(ChooseRestorationTest, QuadraticHeightFieldTakesTheUniformFair) {
       grid.positions(2, v) += 0.5 * spacing * (1 - r / (5 * spacing));
     }
   }
-  const RestorationChoice choice = ChooseRestoration(
-      grid, EnergyOptions(), fixed, RestorationOptions(), StoppingRules());
+  const RestorationChoice choice =
+      ChooseRestoration(grid.positions, grid.triangles, EnergyOptions(), fixed,
+                        RestorationOptions(), StoppingRules());
   ASSERT_EQ(choice.num_patches, 4);
   ASSERT_GE(choice.chosen, 0);
   const RestorationCandidate& chosen = choice.candidates[choice.chosen];
@@ -440,8 +441,9 @@ TEST(ChooseRestorationTest, SphereTakesTheWillmorePatch) {
   std::vector<char> fixed(sphere.num_vertices(), 1);
   for (int v = 0; v < sphere.num_vertices(); ++v)
     fixed[v] = sphere.positions(2, v) <= 0.8;
-  const RestorationChoice choice = ChooseRestoration(
-      sphere, EnergyOptions(), fixed, RestorationOptions(), StoppingRules());
+  const RestorationChoice choice =
+      ChooseRestoration(sphere.positions, sphere.triangles, EnergyOptions(),
+                        fixed, RestorationOptions(), StoppingRules());
   ASSERT_EQ(choice.num_patches, 4);
   ASSERT_GE(choice.chosen, 0);
   EXPECT_TRUE(std::isinf(choice.candidates[choice.chosen].scale));
@@ -453,8 +455,9 @@ TEST(ChooseRestorationTest, SphereTakesTheWillmorePatch) {
   // The patches on two threads: the same figures to the bit.
   EnergyOptions two_threads;
   two_threads.num_threads = 2;
-  const RestorationChoice threaded = ChooseRestoration(
-      sphere, two_threads, fixed, RestorationOptions(), StoppingRules());
+  const RestorationChoice threaded =
+      ChooseRestoration(sphere.positions, sphere.triangles, two_threads, fixed,
+                        RestorationOptions(), StoppingRules());
   ASSERT_EQ(threaded.candidates.size(), choice.candidates.size());
   for (size_t k = 0; k < choice.candidates.size(); ++k) {
     EXPECT_EQ(threaded.candidates[k].patch_error,
@@ -480,8 +483,9 @@ TEST(ChooseRestorationTest, PatchesTakeTheLargestPartsSize) {
   }
   ASSERT_GT(north, south);
   ASSERT_GT(south, 5);
-  const RestorationChoice choice = ChooseRestoration(
-      sphere, EnergyOptions(), fixed, RestorationOptions(), StoppingRules());
+  const RestorationChoice choice =
+      ChooseRestoration(sphere.positions, sphere.triangles, EnergyOptions(),
+                        fixed, RestorationOptions(), StoppingRules());
   EXPECT_EQ(choice.patch_size, north);
   EXPECT_GT(choice.num_patches, 0);
 }

@@ -303,15 +303,8 @@ void RestorePatches(const std::string& name, const std::string& path,
       if (choice.chosen >= 0) {
         ending += "; chose " + Describe(choice.candidates[choice.chosen]) +
                   " on " + std::to_string(choice.num_patches) +
-                  " patches of depth " + std::to_string(choice.depth) + " (";
-        for (const RestorationCandidate& c : choice.candidates) {
-          char entry[128];
-          std::snprintf(entry, sizeof(entry), "%s%s %.3f",
-                        &c == &choice.candidates.front() ? "" : ", ",
-                        Describe(c).c_str(), c.patch_error);
-          ending += entry;
-        }
-        ending += " h)";
+                  " patches of depth " + std::to_string(choice.depth) + " (" +
+                  DescribePatchErrors(choice) + " h)";
       }
       report(name, y, Seconds(begin), ending);
     }

@@ -47,6 +47,8 @@ void BilateralNormalFilter(const Eigen::Matrix3Xi& triangles, double sigma_s,
 enum class LaplacianWeights { kCotangent, kUniform };
 // Parses "cotan" or "uniform"; false otherwise.
 bool ParseLaplacianWeights(const std::string& text, LaplacianWeights* weights);
+// "cotan" or "uniform", as ParseLaplacianWeights reads them.
+std::string ToString(LaplacianWeights weights);
 bool BiLaplacianFair(const Eigen::Matrix3Xi& triangles,
                      const std::vector<char>& fixed, LaplacianWeights weights,
                      Eigen::Matrix3Xd* positions);

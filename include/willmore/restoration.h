@@ -95,16 +95,21 @@ struct RestorationChoice {
 // the nearest ring of interior vertices at least 2 depth + 3 rings from the
 // free region.  Around each, as many interior vertices as the region's
 // largest connected part frees, the nearest in rings, are freed and
-// restored by every candidate; the
-// candidate whose free vertices come closest, on average, to the surface
-// they were taken from is chosen.  A restoration discards the region's
-// positions, so each patch poses the region's problem on true data.  Each
-// patch costs what the region costs (solve_region.h); nothing is moved.
-RestorationChoice ChooseRestoration(const TriangleMesh& mesh,
+// restored by every candidate; the candidate whose free vertices come
+// closest, on average, to the surface they were taken from is chosen.  A
+// restoration discards the region's positions, so each patch poses the
+// region's problem on true data.  Each patch costs what the region costs
+// (solve_region.h); nothing is moved.
+RestorationChoice ChooseRestoration(const Eigen::Matrix3Xd& positions,
+                                    const Eigen::Matrix3Xi& triangles,
                                     const EnergyOptions& energy_options,
                                     const std::vector<char>& fixed,
                                     const RestorationOptions& options,
                                     const StoppingRules& rules);
+
+// Every candidate in words with its mean patch distance, for a log line:
+// "the Willmore patch (from the cotan fair) 0.429, ..." (3 digits).
+std::string DescribePatchErrors(const RestorationChoice& choice);
 
 // True when `options` can be used; otherwise false with the reason.
 bool ValidateRestorationOptions(const RestorationOptions& options,

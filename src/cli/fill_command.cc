@@ -238,18 +238,13 @@ int RunFillCommand() {
                  "keeps the guarded result)";
   }
   if (filled.choice.chosen >= 0) {
-    std::ostringstream errors;
-    errors.precision(3);
-    for (const RestorationCandidate& c : filled.choice.candidates) {
-      errors << (&c == &filled.choice.candidates.front() ? "" : ", ")
-             << Describe(c) << " " << c.patch_error;
-    }
     LOG(INFO) << "--fill_choice: "
               << (filled.filled_by_fair ? "filled by "
                                         : "kept W; the best was ")
               << Describe(filled.choice.candidates[filled.choice.chosen])
               << " on " << filled.choice.num_patches
-              << " known patches (mean distance, h: " << errors.str() << ")";
+              << " known patches (mean distance, h: "
+              << DescribePatchErrors(filled.choice) << ")";
   }
   WriteResults(
       *FindCommand("fill"), input, input_topology, input_energy, result,

@@ -103,15 +103,10 @@ void ReportRestorationChoice(const RestorationChoice& choice) {
                     "around it; the Willmore patch from the cotan fair";
     return;
   }
-  std::ostringstream errors;
-  errors.precision(3);
-  for (const RestorationCandidate& candidate : choice.candidates) {
-    errors << (&candidate == &choice.candidates.front() ? "" : ", ")
-           << Describe(candidate) << " " << candidate.patch_error;
-  }
   LOG(INFO) << "restore: chose " << Describe(choice.candidates[choice.chosen])
             << " on " << choice.num_patches << " known patches of depth "
-            << choice.depth << " (mean distance, h: " << errors.str() << ")";
+            << choice.depth
+            << " (mean distance, h: " << DescribePatchErrors(choice) << ")";
 }
 
 void WriteRestorationChoice(const RestorationChoice& choice, JsonWriter* json) {
@@ -123,9 +118,7 @@ void WriteRestorationChoice(const RestorationChoice& choice, JsonWriter* json) {
     json->Key("candidates").BeginArray();
     for (const RestorationCandidate& candidate : choice.candidates) {
       json->BeginObject();
-      json->Key("start").String(
-          candidate.start_weights == LaplacianWeights::kCotangent ? "cotan"
-                                                                  : "uniform");
+      json->Key("start").String(ToString(candidate.start_weights));
       if (std::isinf(candidate.scale)) {
         json->Key("scale").String("inf");
       } else {

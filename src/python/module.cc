@@ -380,9 +380,7 @@ PYBIND11_MODULE(willmore, m) {
           py::list candidates;
           for (const RestorationCandidate& c : choice.candidates) {
             py::dict entry;
-            entry["start"] = c.start_weights == LaplacianWeights::kCotangent
-                                 ? "cotan"
-                                 : "uniform";
+            entry["start"] = ToString(c.start_weights);
             entry["scale"] = c.scale;
             entry["patch_error"] = c.patch_error;
             candidates.append(entry);
