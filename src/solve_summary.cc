@@ -1,9 +1,12 @@
 #include "willmore/solve_summary.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+
+#include "willmore/mesh_measures.h"
 
 namespace willmore {
 
@@ -55,35 +58,23 @@ ProgressTracker::ProgressTracker(const WillmoreEnergy& energy,
   if (rules_.min_angle > 0) {
     // The two triangles of each diamond (j, i, k) and (i, j, l) with a free
     // corner, each once.
+    std::vector<std::array<int, 3>> triangles;
     for (const DiamondTerm& term : energy.diamond_terms()) {
       const Diamond& d = term.diamond;
       for (std::array<int, 3> t : {std::array<int, 3>{d.j(), d.i(), d.k()},
                                    std::array<int, 3>{d.i(), d.j(), d.l()}}) {
         if (fixed_[t[0]] && fixed_[t[1]] && fixed_[t[2]]) continue;
         std::sort(t.begin(), t.end());
-        triangles_.push_back(t);
+        triangles.push_back(t);
       }
     }
-    std::sort(triangles_.begin(), triangles_.end());
-    triangles_.erase(std::unique(triangles_.begin(), triangles_.end()),
-                     triangles_.end());
+    std::sort(triangles.begin(), triangles.end());
+    triangles.erase(std::unique(triangles.begin(), triangles.end()),
+                    triangles.end());
+    triangles_.resize(3, triangles.size());
+    for (size_t t = 0; t < triangles.size(); ++t)
+      triangles_.col(t) << triangles[t][0], triangles[t][1], triangles[t][2];
   }
-}
-
-double ProgressTracker::SmallestAngle(const Eigen::Matrix3Xd& positions) const {
-  // The largest cosine of a corner: one arc cosine in all.
-  double largest_cosine = -1;
-  for (const std::array<int, 3>& t : triangles_) {
-    for (int c = 0; c < 3; ++c) {
-      const Eigen::Vector3d apex = positions.col(t[c]);
-      const Eigen::Vector3d u = positions.col(t[(c + 1) % 3]) - apex;
-      const Eigen::Vector3d w = positions.col(t[(c + 2) % 3]) - apex;
-      const double norms = u.norm() * w.norm();
-      largest_cosine =
-          std::max(largest_cosine, norms > 0 ? u.dot(w) / norms : 1.0);
-    }
-  }
-  return std::acos(std::min(1.0, largest_cosine));
 }
 
 double ProgressTracker::ShortestEdge(const Eigen::Matrix3Xd& positions) const {
@@ -146,8 +137,8 @@ bool ProgressTracker::Record(int iteration, const Eigen::Matrix3Xd& positions,
     }
   }
   // Not at the start: a solve may begin on poor triangles.
-  if (!triangles_.empty() && summary_->trace.size() > 1) {
-    const double smallest = SmallestAngle(positions);
+  if (triangles_.cols() > 0 && summary_->trace.size() > 1) {
+    const double smallest = SmallestTriangleAngle(positions, triangles_);
     if (smallest < rules_.min_angle) {
       collapsed_ = true;
       char message[256];

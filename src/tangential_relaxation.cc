@@ -59,18 +59,17 @@ SolveSummary MinimizeRelaxingOnCollapse(const TriangleMesh& mesh,
       kRelaxationAngleFraction *
       SmallestTriangleAngle(*positions, mesh.triangles, fixed);
   // The lowest W a round after the first collapse reached (its triangles
-  // above the floor), and the rounds since W last fell by more than
-  // kRelaxationProgress of its decrease so far.
-  // The input is one such state.
+  // above the floor; the input is such a state too), and the rounds since W
+  // last fell by more than kRelaxationProgress of its decrease so far.
   double best_W = total.initial_W;
   Eigen::Matrix3Xd best = *positions;
   int rounds_without_progress = 0;
   for (int round = 0;; ++round) {
     StoppingRules next = NextStageRules(rules, total);
     if (round > 0) {
-      // The rounds share the iterations.
       next.min_angle = angle_floor;
-      // (its first record, the relaxed start, is numbered on too).
+      // The rounds share the iterations (each round's first record, its
+      // relaxed start, is numbered on too).
       next.max_iterations =
           rules.max_iterations - total.trace.back().iteration - 1;
     }
@@ -80,7 +79,7 @@ SolveSummary MinimizeRelaxingOnCollapse(const TriangleMesh& mesh,
         mesh, energy, energy_options, fixed, options, next, positions);
     AppendStage(solve, &total);
     if (round > 0) {
-      const double W = energy.Evaluate(*positions);
+      const double W = solve.final_W;  // the whole mesh's
       if (W < best_W - kRelaxationProgress * (total.initial_W - W)) {
         rounds_without_progress = 0;
       } else {
@@ -108,14 +107,15 @@ SolveSummary MinimizeRelaxingOnCollapse(const TriangleMesh& mesh,
     RelaxTangentially(mesh.triangles, fixed, /*iterations=*/5, /*step=*/0.5,
                       positions);
   }
-  if (best_W < energy.Evaluate(*positions)) {
+  total.final_W = energy.Evaluate(*positions);
+  if (best_W < total.final_W) {
     *positions = best;
+    total.final_W = energy.Evaluate(best);
     total.restored_best_iterate = true;
     total.message +=
         "; the result is the lowest W reached with every triangle at a free "
         "vertex above half the input's smallest angle";
   }
-  total.final_W = energy.Evaluate(*positions);
   return total;
 }
 

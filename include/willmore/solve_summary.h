@@ -9,7 +9,6 @@
 #define WILLMORE_SOLVE_SUMMARY_H_
 
 #include <Eigen/Core>
-#include <array>
 #include <atomic>
 #include <chrono>
 #include <functional>
@@ -178,9 +177,8 @@ class ProgressTracker {
   std::chrono::steady_clock::time_point start_;
   // The shortest of `edges_` at `positions`.
   double ShortestEdge(const Eigen::Matrix3Xd& positions) const;
-  // The smallest angle of `triangles_` at `positions`.
-  double SmallestAngle(const Eigen::Matrix3Xd& positions) const;
-  std::vector<std::array<int, 3>> triangles_;
+  // The triangles with a free corner, for StoppingRules::min_angle.
+  Eigen::Matrix3Xi triangles_;
 
   Eigen::Matrix3Xd best_;
   double best_W_;
