@@ -92,6 +92,7 @@ add_library(willmore_energy
   src/mesh_io.cc
   src/atomic_file.cc
   src/topology.cc
+  src/edge_flips.cc
   src/willmore_energy.cc
   src/linearized_operator.cc
   src/willmore_hessian.cc

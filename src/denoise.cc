@@ -9,8 +9,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <string>
 
+#include "willmore/edge_flips.h"
 #include "willmore/mesh_measures.h"
 #include "willmore/solve_region.h"
 #include "willmore/topology.h"
@@ -290,6 +292,11 @@ bool ValidateDenoiseOptions(const DenoiseOptions& options, std::string* why) {
     *why = "the orientation floor must be in [0, 1)";
   } else if (options.reference_smoothing < 0) {
     *why = "the reference normals' smoothing rounds must be >= 0";
+  } else if (!(options.flip_tolerance >= 0) ||
+             !std::isfinite(options.flip_tolerance)) {
+    *why = "the edge flips' tolerance must be >= 0 radians";
+  } else if (options.flip_smoothing < 0) {
+    *why = "the edge flips' smoothing rounds must be >= 0";
   } else {
     return true;
   }
@@ -358,6 +365,52 @@ double RmsDisplacement(const Eigen::Matrix3Xd& a, const Eigen::Matrix3Xd& b,
   for (int v = 0; v < a.cols(); ++v)
     sum += weights[v] * (a.col(v) - b.col(v)).squaredNorm();
   return std::sqrt(sum / std::max<Eigen::Index>(1, a.cols()));
+}
+
+// The enclosed volumes before and after on a closed mesh, and with
+// `rescale`, the result scaled about its centroid back to the input's
+// volume: W is invariant under similarities, so that costs nothing in W.
+void KeepEnclosedVolume(const Eigen::Matrix3Xd& input,
+                        const Eigen::Matrix3Xi& triangles, bool rescale,
+                        DenoiseSummary* result, Eigen::Matrix3Xd* positions) {
+  result->volume_before = EnclosedVolume(input, triangles);
+  double volume = EnclosedVolume(*positions, triangles);
+  if (rescale && volume != 0 && (volume > 0) == (result->volume_before > 0)) {
+    const Eigen::Vector3d centroid = positions->rowwise().mean();
+    const double factor = std::cbrt(result->volume_before / volume);
+    *positions =
+        ((positions->colwise() - centroid) * factor).colwise() + centroid;
+    result->volume_rescaled = true;
+    volume = EnclosedVolume(*positions, triangles);
+  }
+  result->volume_after = volume;
+}
+
+// Taubin's lambda/mu pairs of umbrella steps, each moving a vertex along its
+// normal only: the noise along the normals smoothed away, the tangential
+// layout, and with it the triangles' angles in the tangent plane, kept.
+Eigen::Matrix3Xd SmoothedAlongNormals(const Eigen::Matrix3Xd& positions,
+                                      const Eigen::Matrix3Xi& triangles,
+                                      int rounds) {
+  const int n = static_cast<int>(positions.cols());
+  const std::vector<std::vector<int>> ring = VertexNeighbours(triangles, n);
+  Eigen::Matrix3Xd x = positions;
+  for (int round = 0; round < rounds; ++round) {
+    for (const double factor : {0.5, -0.53}) {
+      const Eigen::Matrix3Xd normals = VertexNormals(x, triangles);
+      Eigen::Matrix3Xd next = x;
+      for (int v = 0; v < n; ++v) {
+        if (ring[v].empty() || !normals.col(v).allFinite()) continue;
+        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+        for (int w : ring[v]) mean += x.col(w);
+        mean /= static_cast<double>(ring[v].size());
+        next.col(v) +=
+            factor * normals.col(v) * normals.col(v).dot(mean - x.col(v));
+      }
+      x = next;
+    }
+  }
+  return x;
 }
 
 }  // namespace
@@ -528,23 +581,11 @@ DenoiseSummary Denoise(const WillmoreEnergy& energy,
     summary.message = std::to_string(result.capped_steps) +
                       " of the steps reached their iteration limit";
   }
-  const bool closed = energy.boundary() == BoundaryMode::kNone;
-  if (closed) {
-    result.volume_before = EnclosedVolume(noisy, triangles);
-    const bool all_free = free.size() == static_cast<size_t>(noisy.cols());
-    double volume = EnclosedVolume(*positions, triangles);
-    if (options.keep_volume && all_free && volume != 0 &&
-        (volume > 0) == (result.volume_before > 0)) {
-      // W is invariant under similarities: scaling about the centroid to
-      // the input's volume costs nothing in W.
-      const Eigen::Vector3d centroid = positions->rowwise().mean();
-      const double factor = std::cbrt(result.volume_before / volume);
-      *positions =
-          ((positions->colwise() - centroid) * factor).colwise() + centroid;
-      result.volume_rescaled = true;
-      volume = EnclosedVolume(*positions, triangles);
-    }
-    result.volume_after = volume;
+  if (energy.boundary() == BoundaryMode::kNone) {
+    KeepEnclosedVolume(
+        noisy, triangles,
+        options.keep_volume && free.size() == static_cast<size_t>(noisy.cols()),
+        &result, positions);
   }
   summary.final_W = energy.Evaluate(*positions);
   summary.total_time =
@@ -560,18 +601,56 @@ DenoiseSummary DenoiseOverFreeRegion(const TriangleMesh& mesh,
                                      const DenoiseOptions& options,
                                      const StoppingRules& rules,
                                      Eigen::Matrix3Xd* positions) {
+  const Eigen::Matrix3Xd input = *positions;
   DenoiseSummary summary;
   const SolveSummary solve = SolveOverFreeRegion(
       mesh, energy, energy_options, fixed, rules,
       [&](const WillmoreEnergy& e, const Eigen::Matrix3Xi& triangles,
           const std::vector<char>& f, const StoppingRules& r,
           Eigen::Matrix3Xd* x) {
-        summary = Denoise(e, triangles, f, options, r, x);
+        // The flow's energy: on these triangles with the edges flipped that
+        // are plainly not Delaunay on a copy smoothed along the normals
+        // (the noise moves the angles; the copy's are the surface's).
+        const WillmoreEnergy* flow = &e;
+        MeshTopology flipped_topology;
+        std::unique_ptr<WillmoreEnergy> flipped_energy;
+        int flips = 0;
+        if (options.flip_edges) {
+          std::vector<char> movable(f.size());
+          for (size_t v = 0; v < f.size(); ++v) movable[v] = !f[v];
+          EdgeFlipOptions flip_options;
+          flip_options.tolerance = options.flip_tolerance;
+          TriangleMesh flipped;
+          flipped.positions = *x;
+          EdgeFlipResult flip = FlipTowardDelaunay(
+              SmoothedAlongNormals(*x, triangles, options.flip_smoothing),
+              triangles, movable, flip_options);
+          flips = flip.flips;
+          if (flips > 0) {
+            flipped.triangles = std::move(flip.triangles);
+            flipped_topology = BuildTopology(flipped);
+            // A region (solve_region.h) is solved under the fixed
+            // boundary convention.
+            EnergyOptions flow_options = energy_options;
+            if (&e != &energy) {
+              flow_options.boundary = BoundaryMode::kFixed;
+              flow_options.free_loops.clear();
+            }
+            flipped_energy = std::make_unique<WillmoreEnergy>(flipped_topology,
+                                                              flow_options);
+            flow = flipped_energy.get();
+          }
+        }
+        summary = Denoise(*flow, triangles, f, options, r, x);
+        summary.flipped_edges = flips;
         return summary.solve;
       },
       positions);
-  // W in the trace is the whole mesh's (SolveOverFreeRegion adds the rest).
+  // The trace's W is the flow's (plus, over a region, the rest of the
+  // mesh); the first and the last are the mesh's own.
   summary.solve = solve;
+  summary.solve.initial_W = energy.Evaluate(input);
+  summary.solve.final_W = energy.Evaluate(*positions);
   return summary;
 }
 

@@ -208,11 +208,8 @@ DenoiseResult Denoise(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
   rules.max_iterations = options.max_iterations;
   Eigen::Matrix3Xd x = checked.mesh.positions;
   DenoiseResult result;
-  result.summary =
-      free.empty()
-          ? Denoise(energy, checked.mesh.triangles, fixed, options, rules, &x)
-          : DenoiseOverFreeRegion(checked.mesh, energy, energy_options, fixed,
-                                  options, rules, &x);
+  result.summary = DenoiseOverFreeRegion(checked.mesh, energy, energy_options,
+                                         fixed, options, rules, &x);
   result.V = x.transpose();
   return result;
 }

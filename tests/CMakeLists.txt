@@ -45,6 +45,7 @@ willmore_tests(willmore_energy_tests LABEL energy SOURCES
   willmore_energy_test.cc
   willmore_hessian_test.cc
   topology_test.cc
+  edge_flips_test.cc
   mesh_io_test.cc
   json_writer_test.cc
   hole_filling_test.cc

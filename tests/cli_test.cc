@@ -321,6 +321,10 @@ INSTANTIATE_TEST_SUITE_P(
                 "denoise --input=$D/ico.obj --output=$D/out.ply "
                 "--tangential_stiffness=0",
                 "--tangential_stiffness must be > 0"},
+        BadCall{"DenoiseNegativeFlipTolerance",
+                "denoise --input=$D/ico.obj --output=$D/out.ply "
+                "--flip_tolerance=-0.1",
+                "--flip_tolerance must be a number of radians >= 0"},
         BadCall{"FillBorderAreaOutOfRange",
                 "fill --input=$D/hexagon.off --output=$D/out.ply "
                 "--border_area=2",

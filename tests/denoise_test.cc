@@ -91,6 +91,43 @@ TEST(DenoiseTest, NoisySphereComesBackAndKeepsItsVolume) {
   EXPECT_GT(summary.solves, 1);
 }
 
+// A sphere whose vertices lie on it exactly but whose triangles are far from
+// Delaunay (the icosphere twisted about its axis, each vertex turned by an
+// angle that grows with its height): W is then mostly the triangulation's,
+// and the flow on the flipped triangles comes closer to the exact sphere
+// than the flow on the mesh's own; both keep the input's volume on the
+// input's triangles.
+TEST(DenoiseTest, FlippedTrianglesBringATwistedSphereCloser) {
+  TriangleMesh sphere = Icosphere(4);
+  for (int v = 0; v < sphere.num_vertices(); ++v) {
+    const Eigen::Vector3d p = sphere.positions.col(v);
+    const double angle = 0.6 * std::sin(3 * p.z());
+    sphere.positions.col(v)
+        << std::cos(angle) * p.x() - std::sin(angle) * p.y(),
+        std::sin(angle) * p.x() + std::cos(angle) * p.y(), p.z();
+  }
+  const TriangleMesh noisy = WithNormalNoise(sphere, 0.2, 3);
+  const MeshTopology topology = BuildTopology(noisy);
+  const WillmoreEnergy energy(topology, EnergyOptions());
+  const std::vector<char> fixed(noisy.num_vertices(), 0);
+  const double v0 = EnclosedVolume(noisy.positions, noisy.triangles);
+  double distance[2];
+  for (const bool flip : {false, true}) {
+    DenoiseOptions options;
+    options.flip_edges = flip;
+    Eigen::Matrix3Xd x = noisy.positions;
+    const DenoiseSummary summary = DenoiseOverFreeRegion(
+        noisy, energy, EnergyOptions(), fixed, options, StoppingRules(), &x);
+    distance[flip] = MeanSphereDistance(x);
+    EXPECT_NEAR(EnclosedVolume(x, noisy.triangles) / v0, 1, 1e-9);
+    EXPECT_EQ(summary.flipped_edges > 0, flip);
+    EXPECT_NEAR(summary.solve.final_W, energy.Evaluate(x), 1e-9);
+  }
+  EXPECT_LT(distance[1], 0.8 * distance[0])
+      << distance[0] << " -> " << distance[1];
+  EXPECT_LT(distance[1], 0.5 * MeanSphereDistance(noisy.positions));
+}
+
 // A noisy torus of revolution R = 3, r = 1 keeps both radii within 1%:
 // on the uniform grid of angles, the mean distance to the axis is R and
 // the mean distance to the centre circle is r.
@@ -261,6 +298,14 @@ TEST(DenoiseTest, InvalidOptionsAreNamed) {
   options.orientation_floor = 1;
   EXPECT_FALSE(ValidateDenoiseOptions(options, &why));
   EXPECT_NE(why.find("orientation floor"), std::string::npos);
+  options = DenoiseOptions();
+  options.flip_tolerance = NAN;
+  EXPECT_FALSE(ValidateDenoiseOptions(options, &why));
+  EXPECT_NE(why.find("flips' tolerance"), std::string::npos);
+  options = DenoiseOptions();
+  options.flip_smoothing = -1;
+  EXPECT_FALSE(ValidateDenoiseOptions(options, &why));
+  EXPECT_NE(why.find("flips' smoothing"), std::string::npos);
   options = DenoiseOptions();
   options.reference_smoothing = -1;
   EXPECT_FALSE(ValidateDenoiseOptions(options, &why));

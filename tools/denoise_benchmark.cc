@@ -78,12 +78,19 @@ DEFINE_bool(flow, true, "with --scales: DenoiseOptions::flow");
 DEFINE_double(tangential_stiffness, 10,
               "with --scales: DenoiseOptions::tangential_stiffness (inf: "
               "along the normals only)");
+DEFINE_bool(flip_edges, true, "with --scales: DenoiseOptions::flip_edges");
+DEFINE_double(flip_tolerance, 0.3,
+              "with --scales: DenoiseOptions::flip_tolerance (radians)");
+DEFINE_int32(flip_smoothing, 10,
+             "with --scales: DenoiseOptions::flip_smoothing");
 DEFINE_bool(baselines, true, "run the baselines' sweeps");
 DEFINE_bool(variants, false,
             "extra Willmore rows: fixed time in 1, 4 and 8 steps (flowing "
             "or anchored to the input), and free (not normal) motion");
 DEFINE_int32(seed, 3, "noise seed");
 DEFINE_int32(num_threads, 1, "threads for the energy");
+DEFINE_double(kink_radius, 0,
+              "EnergyOptions::kink_radius of the Willmore rows");
 DEFINE_string(write_dir, "", "write the noisy input and each result here");
 DEFINE_bool(speed, false, "time the default on large noisy tori instead");
 DEFINE_string(speed_sizes, "10000,100000,1000000",
@@ -237,12 +244,14 @@ Eigen::Matrix3Xd WillmoreDenoise(const TriangleMesh& noisy,
   const MeshTopology topology = BuildTopology(noisy);
   EnergyOptions energy_options;
   energy_options.num_threads = FLAGS_num_threads;
+  energy_options.kink_radius = FLAGS_kink_radius;
   const WillmoreEnergy energy(topology, energy_options);
   const std::vector<char> fixed =
       FixedVerticesFor(topology, energy_options, /*rings=*/1);
   Eigen::Matrix3Xd x = noisy.positions;
   StoppingRules rules;
-  Denoise(energy, noisy.triangles, fixed, options, rules, &x);
+  DenoiseOverFreeRegion(noisy, energy, energy_options, fixed, options, rules,
+                        &x);
   *seconds = Seconds(start);
   return x;
 }
@@ -368,6 +377,9 @@ void RunCase(const std::string& name, const std::string& noise_spec,
       options.function_tolerance = FLAGS_function_tolerance;
       options.first_step = FLAGS_first_step;
       options.flow = FLAGS_flow;
+      options.flip_edges = FLAGS_flip_edges;
+      options.flip_tolerance = FLAGS_flip_tolerance;
+      options.flip_smoothing = FLAGS_flip_smoothing;
       x = WillmoreDenoise(noisy, options, &seconds);
       add("willmore", "scale " + scale + ", " + count + " steps", x, seconds);
     }
@@ -410,12 +422,14 @@ void RunSpeed() {
     const MeshTopology topology = BuildTopology(noisy);
     EnergyOptions energy_options;
     energy_options.num_threads = FLAGS_num_threads;
+    energy_options.kink_radius = FLAGS_kink_radius;
     const WillmoreEnergy energy(topology, energy_options);
     const std::vector<char> fixed(noisy.num_vertices(), 0);
     Eigen::Matrix3Xd x = noisy.positions;
     const auto start = std::chrono::steady_clock::now();
-    const DenoiseSummary summary = Denoise(
-        energy, noisy.triangles, fixed, DenoiseOptions(), StoppingRules(), &x);
+    const DenoiseSummary summary =
+        DenoiseOverFreeRegion(noisy, energy, energy_options, fixed,
+                              DenoiseOptions(), StoppingRules(), &x);
     const double seconds = Seconds(start);
     // The exact torus is the truth: the distance to it in closed form.
     auto torus_distance = [](const Eigen::Vector3d& p) {

@@ -102,6 +102,19 @@ struct DenoiseOptions {
   double orientation_weight = 100;
   double orientation_floor = 0.25;
   int reference_smoothing = 10;
+  // The flow's triangles (DenoiseOverFreeRegion only; the output keeps the
+  // input's, and the orientation term above guards those).  W on a fine mesh of
+  // a smooth surface is mostly the triangulation's: each edge that is not
+  // Delaunay adds about 2 (alpha + alpha' - pi) (edge_flips.h), and the flow
+  // lowers that part first by moving vertices, off the surface (the clean
+  // double torus has W = 1388, the default's result 505).  So the flow runs on
+  // the mesh's triangles with every free edge flipped whose opposite angles
+  // exceed pi by flip_tolerance radians, judged on a copy smoothed along the
+  // normals by flip_smoothing Taubin rounds (so that the noise does not
+  // decide).
+  bool flip_edges = true;
+  double flip_tolerance = 0.3;
+  int flip_smoothing = 10;
 };
 
 struct DenoiseSummary {
@@ -113,7 +126,8 @@ struct DenoiseSummary {
   double volume_before = 0, volume_after = 0;  // closed meshes only
   bool volume_rescaled = false;
   int solves = 0;
-  int capped_steps = 0;  // steps whose solve reached max_iterations
+  int capped_steps = 0;   // steps whose solve reached max_iterations
+  int flipped_edges = 0;  // DenoiseOptions::flip_edges
 };
 
 // The standard deviation of independent noise along the normals, estimated
@@ -128,16 +142,24 @@ double EstimateNormalNoise(const Eigen::Matrix3Xd& positions,
 bool ValidateDenoiseOptions(const DenoiseOptions& options, std::string* why);
 
 // Denoises `positions` in place; vertices with fixed[v] != 0 stay.  The
-// energy must have been built on a mesh with these `triangles`.
+// energy must have been built on a mesh with the same vertices; its
+// triangles may be other than `triangles` (the flow's, flipped), which are
+// the output's: the median edge, the normals, the faces kept from turning
+// and the enclosed volume are theirs.  DenoiseOptions::flip_edges is
+// DenoiseOverFreeRegion's.
 DenoiseSummary Denoise(const WillmoreEnergy& energy,
                        const Eigen::Matrix3Xi& triangles,
                        const std::vector<char>& fixed,
                        const DenoiseOptions& options,
                        const StoppingRules& rules, Eigen::Matrix3Xd* positions);
 
-// Denoise over the region the free vertices of `mesh` touch alone, when that
-// is exact (solve_region.h), so that a selection costs what its region
-// costs; `energy` is the whole mesh's.
+// The whole denoising of `mesh` at `positions`, as the `denoise` command
+// runs it: Denoise on the flow's triangles (DenoiseOptions::flip_edges),
+// over the region the free vertices touch alone when that is exact
+// (solve_region.h), so that a selection costs what its region costs, and
+// the enclosed volume held on the mesh's own triangles.  `energy` is the
+// whole mesh's, built with `energy_options`; the summary's first and last
+// W are its, the trace's the flow's.
 DenoiseSummary DenoiseOverFreeRegion(const TriangleMesh& mesh,
                                      const WillmoreEnergy& energy,
                                      const EnergyOptions& energy_options,

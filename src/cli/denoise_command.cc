@@ -33,6 +33,15 @@ WILLMORE_FLAG(double, tangential_stiffness, 10, kDenoiseCommand,
               "circles, not lengths: weakly held vertices slide and "
               "triangles degenerate.");
 
+WILLMORE_FLAG(bool, flip_edges, true, kDenoiseCommand,
+              "Flow on the triangles with the edges flipped that are plainly "
+              "not Delaunay (the output keeps the input's): W on a mesh is "
+              "mostly its triangulation's, which the flow would otherwise "
+              "lower by moving vertices off the surface.");
+WILLMORE_FLAG(double, flip_tolerance, 0.3, kDenoiseCommand,
+              "With --flip_edges: flip an edge whose opposite angles add up "
+              "to more than pi plus this many radians.");
+
 namespace willmore {
 namespace cli {
 
@@ -45,6 +54,8 @@ int RunDenoiseCommand() {
   options.discrepancy = FLAGS_discrepancy;
   options.steps = FLAGS_time_steps;
   options.tangential_stiffness = FLAGS_tangential_stiffness;
+  options.flip_edges = FLAGS_flip_edges;
+  options.flip_tolerance = FLAGS_flip_tolerance;
   // On unless turned off (the flag's default, false, is minimize's and
   // flow's).
   options.keep_volume = !WILLMORE_FLAG_GIVEN(keep_volume) || FLAGS_keep_volume;
@@ -61,6 +72,8 @@ int RunDenoiseCommand() {
     throw UsageError("--tangential_stiffness must be > 0 (inf: normals only)");
   if (FLAGS_max_iterations <= 0)
     throw UsageError("--max_iterations must be > 0");
+  if (!(FLAGS_flip_tolerance >= 0) || !std::isfinite(FLAGS_flip_tolerance))
+    throw UsageError("--flip_tolerance must be a number of radians >= 0");
   std::string why;
   if (!ValidateDenoiseOptions(options, &why)) throw UsageError(why);
   CheckSelectionFlags();
@@ -79,19 +92,14 @@ int RunDenoiseCommand() {
   }
   InstallInterruptHandlers();
   TriangleMesh result = input;
-  DenoiseSummary summary;
-  if (SelectionFlagGiven()) {
-    summary = DenoiseOverFreeRegion(input, energy, energy_options, fixed,
-                                    options, rules, &result.positions);
-  } else {
-    summary = Denoise(energy, input.triangles, fixed, options, rules,
-                      &result.positions);
-  }
+  const DenoiseSummary summary = DenoiseOverFreeRegion(
+      input, energy, energy_options, fixed, options, rules, &result.positions);
   LOG(INFO) << "denoise: noise " << summary.noise << " ("
             << summary.noise / summary.median_edge << " h), moved "
             << summary.moved << ", flow time " << summary.tau << " ("
             << summary.tau / (summary.median_edge * summary.median_edge)
-            << " h^2) in " << summary.solves << " steps";
+            << " h^2) in " << summary.solves << " steps, on the triangles with "
+            << summary.flipped_edges << " edges flipped";
   if (topology.is_closed()) {
     LOG(INFO) << "enclosed volume " << summary.volume_before << " -> "
               << summary.volume_after << " ("
@@ -107,6 +115,7 @@ int RunDenoiseCommand() {
                  json->Key("moved").Number(summary.moved);
                  json->Key("flow_time").Number(summary.tau);
                  json->Key("steps").Integer(summary.solves);
+                 json->Key("flipped_edges").Integer(summary.flipped_edges);
                  if (topology.is_closed()) {
                    json->Key("volume_before").Number(summary.volume_before);
                    json->Key("volume_after").Number(summary.volume_after);

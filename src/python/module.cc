@@ -324,8 +324,9 @@ PYBIND11_MODULE(willmore, m) {
       "denoise",
       [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, double scale,
          double noise, double tangential_stiffness, bool keep_volume,
-         const std::optional<Eigen::VectorXi>& free) {
+         const std::optional<Eigen::VectorXi>& free, bool flip_edges) {
         DenoiseOptions options;
+        options.flip_edges = flip_edges;
         options.scale = scale;
         options.noise = noise;
         options.tangential_stiffness = tangential_stiffness;
@@ -340,6 +341,7 @@ PYBIND11_MODULE(willmore, m) {
         report["moved"] = result.summary.moved;
         report["flow_time"] = result.summary.tau;
         report["median_edge"] = result.summary.median_edge;
+        report["flipped_edges"] = result.summary.flipped_edges;
         report["volume_before"] = result.summary.volume_before;
         report["volume_after"] = result.summary.volume_after;
         return py::make_tuple(RowMatrixXd(result.V), report);
@@ -347,9 +349,11 @@ PYBIND11_MODULE(willmore, m) {
       py::arg("V"), py::arg("F"), py::arg("scale") = 0.0,
       py::arg("noise") = 0.0, py::arg("tangential_stiffness") = 10.0,
       py::arg("keep_volume") = true, py::arg("free") = py::none(),
+      py::arg("flip_edges") = true,
       "Willmore denoising (scale 0: until the surface has moved as far as "
-      "the noise, estimated unless given, both in median edge lengths).  "
-      "Returns (V, report).");
+      "the noise, estimated unless given, both in median edge lengths), "
+      "flowing on the triangles with the edges flipped that are plainly not "
+      "Delaunay (flip_edges; F is kept).  Returns (V, report).");
   m.def(
       "restore",
       [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,

@@ -232,6 +232,11 @@ def test_denoise_halves_the_noise_of_a_sphere_and_keeps_its_volume():
     assert error(V2) < 0.5 * error(noisy)
     assert report["volume_after"] == pytest.approx(report["volume_before"],
                                                    rel=1e-9)
+    # The icosphere is Delaunay: nothing to flip, and turning the flips off
+    # gives the same result.
+    assert report["flipped_edges"] == 0
+    V3, _ = willmore.denoise(noisy, F, flip_edges=False)
+    assert np.array_equal(V2, V3)
 
 
 def test_restore_moves_only_the_selection():
