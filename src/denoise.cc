@@ -326,15 +326,7 @@ bool BackwardEulerStep(
   ceres::GradientProblemSolver::Options o;
   o.line_search_direction_type = ceres::LBFGS;
   o.max_lbfgs_rank = options.lbfgs_rank;
-  // The first inverse Hessian scaled by an estimate of the curvature along
-  // the last step (Nocedal and Wright, eq. 6.20) instead of the identity:
-  // the steps stop at their iteration cap either way, and mostly end
-  // closer (tools/denoise_benchmark at 0.1-0.3 h and isotropic noise: 15 of
-  // 32 rows closer, 5 farther, the torus at isotropic noise 0.093 -> 0.079
-  // h, the double torus 0.048 -> 0.046, camel-head 0.077 -> 0.079; one row
-  // below half its input's smallest angle instead of three; the speed
-  // tori 0.038 -> 0.041 h at 100k).
-  o.use_approximate_eigenvalue_bfgs_scaling = true;
+  o.use_approximate_eigenvalue_bfgs_scaling = options.lbfgs_eigenvalue_scaling;
   o.max_num_iterations = options.max_iterations;
   o.function_tolerance = options.function_tolerance;
   o.gradient_tolerance = 1e-12;

@@ -92,6 +92,7 @@ SolveSummary RestoreFreeVertices(const WillmoreEnergy& energy,
   // (the benchmark's figures are without the orientation term).
   along.orientation_weight = 0;
   along.max_iterations = options.max_iterations;
+  along.lbfgs_eigenvalue_scaling = false;  // denoise.h
   along.function_tolerance = options.function_tolerance;
   return Denoise(energy, triangles, fixed, along, rules, positions).solve;
 }

@@ -85,6 +85,17 @@ struct DenoiseOptions {
   // 100k-vertex run at Ceres' default of 20; 6 was 30% faster, but left
   // spot's smallest angle at 0.02 degrees (1.79 at 20, 0.2 h noise).
   int lbfgs_rank = 20;
+  // LBFGS's first inverse Hessian scaled by an estimate of the curvature
+  // along the last step (Ceres' approximate-eigenvalue scaling, Nocedal and
+  // Wright's (6.20)) instead of the identity: the steps stop at their
+  // iteration cap either way, and mostly end closer (tools/denoise_benchmark
+  // at 0.1-0.3 h and isotropic noise: 15 of 32 rows closer, 5 farther; the
+  // torus at isotropic noise 0.093 -> 0.079 h, the double torus 0.048 ->
+  // 0.046, camel-head 0.077 -> 0.079; one row below half its input's
+  // smallest angle instead of three).  The restoration's flow along the
+  // normals keeps the identity (its benchmark: the bunny 0.399 -> 0.419 h
+  // with the scaling).
+  bool lbfgs_eigenvalue_scaling = true;
   // Face orientation.  W sees circles, and a thin triangle whose apex
   // crosses the line of its base is a smooth move for circles: camel-head
   // (0.2 h noise) came out with 252 faces turned against the truth's
