@@ -490,6 +490,8 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
     ceres_options.max_lbfgs_rank = LbfgsRank(
         options,
         3 * static_cast<int>(std::count(fixed.begin(), fixed.end(), 0)));
+    ceres_options.use_approximate_eigenvalue_bfgs_scaling =
+        options.lbfgs_eigenvalue_scaling;
     SetFillReducingOrdering(energy, fixed, options.residual, positions,
                             &ceres_options);
     if (options.residual == ResidualForm::kGradient) {
@@ -582,6 +584,8 @@ SolveSummary Minimize(const WillmoreEnergy& energy,
             : ceres::LBFGS;
     o.max_num_iterations = rules.max_iterations;
     o.max_lbfgs_rank = LbfgsRank(options, function->NumParameters());
+    o.use_approximate_eigenvalue_bfgs_scaling =
+        options.lbfgs_eigenvalue_scaling;
     o.function_tolerance = options.function_tolerance;
     o.gradient_tolerance = options.gradient_tolerance;
     o.parameter_tolerance = 1e-14;

@@ -92,6 +92,41 @@ TEST(SolverTest, Ico4ReachesTheTargetWithACeresSolver) {
   EXPECT_LT(energy.Evaluate(mesh.positions), 1e-7);
 }
 
+// LBFGS from an inverse Hessian scaled to the last step's curvature
+// (SolverOptions::lbfgs_eigenvalue_scaling) reaches the round sphere (W = 0
+// on an inscribed convex polyhedron with a Delaunay triangulation) in less
+// than half the iterations preconditioned-lbfgs takes from the identity;
+// gradient-lbfgs, which stalls from the identity (W 0.0079 after 1903
+// iterations), reaches it too.
+TEST(SolverTest, LbfgsScalingReachesTheRoundSphereSooner) {
+  for (const SolverKind solver :
+       {SolverKind::kPreconditionedLbfgs, SolverKind::kGradientLbfgs}) {
+    int iterations[2] = {0, 0};
+    for (const bool scaling : {false, true}) {
+      TriangleMesh mesh = Ico4();
+      const WillmoreEnergy energy(BuildTopology(mesh), EnergyOptions());
+      const std::vector<char> fixed(mesh.num_vertices(), 0);
+      SolverOptions options;
+      options.solver = solver;
+      options.lbfgs_eigenvalue_scaling = scaling;
+      StoppingRules rules;
+      rules.max_iterations = 3000;
+      rules.target_W = 1e-7;
+      const SolveSummary summary =
+          Minimize(energy, fixed, options, rules, &mesh.positions);
+      iterations[scaling] = summary.trace.back().iteration;
+      if (!scaling && solver == SolverKind::kGradientLbfgs) {
+        EXPECT_GT(energy.Evaluate(mesh.positions), 1e-3);
+        continue;
+      }
+      EXPECT_EQ(summary.termination, Termination::kTargetReached)
+          << SolverName(solver) << " scaling " << scaling;
+      EXPECT_LT(energy.Evaluate(mesh.positions), 1e-7);
+    }
+    EXPECT_LT(2 * iterations[1], iterations[0]) << SolverName(solver);
+  }
+}
+
 // lm and dogleg with nothing but the solver named: the chord residual
 // alone converges linearly (the second half of the check), so they hand
 // over to newton, whose quadratic tail reaches W < 1e-7 (an inscribed

@@ -35,6 +35,8 @@ DEFINE_string(evolver, "evolver-nox-d", "the Evolver executable");
 DEFINE_int32(max_evolver_iterations, 3000, "cap on Evolver's g steps");
 DEFINE_double(max_time, 120, "time cap per run of ours, seconds");
 DEFINE_int32(num_threads, 0, "threads of our energy (0: the hardware's)");
+DEFINE_bool(lbfgs_scaling, false,
+            "SolverOptions::lbfgs_eigenvalue_scaling for our LBFGS solvers");
 
 namespace willmore {
 namespace {
@@ -112,6 +114,7 @@ void RunCase(const std::string& name, const TriangleMesh& mesh,
   for (std::string solver; std::getline(list, solver, ',');) {
     SolverOptions options;
     options.num_threads = FLAGS_num_threads;
+    options.lbfgs_eigenvalue_scaling = FLAGS_lbfgs_scaling;
     if (!ParseSolver(solver, &options.solver)) {
       std::fprintf(stderr, "unknown solver %s\n", solver.c_str());
       continue;

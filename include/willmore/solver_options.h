@@ -76,6 +76,18 @@ struct SolverOptions {
   // The pairs of vectors LBFGS keeps (lbfgs, gradient-lbfgs,
   // preconditioned-lbfgs), 16 bytes a variable each; 0: LbfgsRank's choice.
   int lbfgs_rank = 0;
+  // LBFGS's first inverse Hessian scaled by an estimate of the curvature
+  // along the last step (Ceres' approximate-eigenvalue scaling; Nocedal and
+  // Wright, (6.20)) instead of the identity.  Faster to W's minimum
+  // (tools/evolver_benchmark, 2026-12-18: ico4 in 9 preconditioned-lbfgs
+  // iterations instead of 30, and 78 gradient-lbfgs ones instead of 1903;
+  // the noisy 41k sphere to its target in 16 iterations and 0.38 s instead
+  // of 50 and 0.92 s, gradient-lbfgs in 2.0 s instead of 48 s), but off by
+  // default: `minimize` on the elephant then lowers W to 85.3 by thinning
+  // its triangles to 0.99 degrees without an edge collapsing (134.1 with
+  // 15.2 degrees without it), and the red blood cell's to 2.4 degrees
+  // (5.3).
+  bool lbfgs_eigenvalue_scaling = false;
   // Nonlinear CG update (ncg, gradient-ncg).
   ceres::NonlinearConjugateGradientType ncg_type = ceres::FLETCHER_REEVES;
 };

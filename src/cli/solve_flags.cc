@@ -39,6 +39,13 @@ WILLMORE_FLAG(int32, lbfgs_rank, 0, kSolvingCommands | kCompareCommand,
               "preconditioned-lbfgs), 48 bytes a vertex each; 0: 20, and 10 "
               "for preconditioned-lbfgs from 20,000 free vertices, where "
               "they cost memory and time.");
+WILLMORE_FLAG(bool, lbfgs_scaling, false, kSolvingCommands | kCompareCommand,
+              "LBFGS (lbfgs, gradient-lbfgs, preconditioned-lbfgs) starts "
+              "each iteration from an inverse Hessian scaled to the last "
+              "step's curvature instead of the identity: 2-24 times fewer "
+              "iterations to W's minimum on spheres, but minimize then "
+              "thins some meshes' triangles without an edge collapsing "
+              "(the elephant to 0.99 degrees).");
 WILLMORE_FLAG(bool, newton_hand_over, true, kSolvingCommands | kCompareCommand,
               "lm and dogleg on the chord residual, on a closed mesh with "
               "nothing held: hand over to newton where the trust region's "
@@ -175,6 +182,7 @@ SolverOptions SolverOptionsFromFlags(const std::string& default_solver) {
   if (FLAGS_num_threads < 0) throw UsageError("--num_threads must be >= 0");
   if (FLAGS_lbfgs_rank < 0) throw UsageError("--lbfgs_rank must be >= 0");
   options.lbfgs_rank = FLAGS_lbfgs_rank;
+  options.lbfgs_eigenvalue_scaling = FLAGS_lbfgs_scaling;
   options.num_threads = FLAGS_num_threads;
   options.newton_hand_over = FLAGS_newton_hand_over;
   return options;

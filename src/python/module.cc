@@ -226,8 +226,9 @@ PYBIND11_MODULE(willmore, m) {
          bool keep_volume, std::optional<double> area,
          std::optional<double> volume, std::optional<double> reduced_volume,
          double kink_radius, int relax_rounds, bool newton_hand_over,
-         int lbfgs_rank, const std::string& symmetry) {
+         int lbfgs_rank, const std::string& symmetry, bool lbfgs_scaling) {
         MinimizeOptions options;
+        options.solver.lbfgs_eigenvalue_scaling = lbfgs_scaling;
         if (symmetry != "" && symmetry != "revolution") {
           throw OptionsError("symmetry must be 'revolution' or '', not '" +
                              symmetry + "'");
@@ -261,7 +262,7 @@ PYBIND11_MODULE(willmore, m) {
       py::arg("volume") = py::none(), py::arg("reduced_volume") = py::none(),
       py::arg("kink_radius") = 0.0, py::arg("relax_rounds") = 100,
       py::arg("newton_hand_over") = true, py::arg("lbfgs_rank") = 0,
-      py::arg("symmetry") = "",
+      py::arg("symmetry") = "", py::arg("lbfgs_scaling") = false,
       "A Willmore surface: W minimised over the free vertices (a boolean "
       "array; default: the boundary convention), optionally at fixed area "
       "and volume (keep_area, keep_volume, area, volume, reduced_volume; "
@@ -275,7 +276,9 @@ PYBIND11_MODULE(willmore, m) {
       "turns linear on a closed mesh with nothing held (newton_hand_over; "
       "the report's 'stages' say where).  lbfgs_rank: the pairs LBFGS "
       "keeps (0: 20, and 10 for preconditioned-lbfgs from 20,000 free "
-      "vertices).  symmetry='revolution': among the surfaces of revolution "
+      "vertices); lbfgs_scaling: LBFGS from an inverse Hessian scaled to the "
+      "last step's curvature (fewer iterations on spheres; it may thin "
+      "triangles).  symmetry='revolution': among the surfaces of revolution "
       "about the vertical axis through the centroid, each ring of vertices "
       "moving as a whole (a closed mesh of revolution, solver 'auto', "
       "constraints held).  Returns (V, report).");

@@ -95,6 +95,10 @@ def test_ico4_is_minimised_to_the_round_sphere():
     # centre.
     radii = np.linalg.norm(V2 - V2.mean(axis=0), axis=1)
     assert radii.std() / radii.mean() < 1e-4
+    # LBFGS from the scaled inverse Hessian gets there too.
+    V3, scaled = willmore.minimize(V, F, solver="preconditioned-lbfgs",
+                                   lbfgs_scaling=True)
+    assert willmore.energy(V3, F)["W"] < 1e-7
 
 
 def test_newton_reaches_a_critical_point_to_machine_precision():
