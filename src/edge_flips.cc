@@ -23,7 +23,8 @@ Eigen::Vector3d AreaVector(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
   return (b - a).cross(c - a);
 }
 
-// True when the unit directions of u and w lie within `angle` of each other.
+// True when the directions of u and w lie within the angle whose cosine is
+// cos_angle of each other.
 bool Within(const Eigen::Vector3d& u, const Eigen::Vector3d& w,
             double cos_angle) {
   const double norms = u.norm() * w.norm();

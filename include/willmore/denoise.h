@@ -114,15 +114,15 @@ struct DenoiseOptions {
   double orientation_floor = 0.25;
   int reference_smoothing = 10;
   // The flow's triangles (DenoiseOverFreeRegion only; the output keeps the
-  // input's, and the orientation term above guards those).  W on a fine mesh of
-  // a smooth surface is mostly the triangulation's: each edge that is not
-  // Delaunay adds about 2 (alpha + alpha' - pi) (edge_flips.h), and the flow
-  // lowers that part first by moving vertices, off the surface (the clean
-  // double torus has W = 1388, the default's result 505).  So the flow runs on
-  // the mesh's triangles with every free edge flipped whose opposite angles
-  // exceed pi by flip_tolerance radians, judged on a copy smoothed along the
-  // normals by flip_smoothing Taubin rounds (so that the noise does not
-  // decide).
+  // input's, and the orientation term above guards those).  W on a fine
+  // mesh of a smooth surface is mostly the triangulation's: each edge that
+  // is not Delaunay adds about 2 (alpha + alpha' - pi) (edge_flips.h), and
+  // the flow lowers that part first by moving vertices, off the surface
+  // (the clean double torus has W = 1388, the default's result 505).  So
+  // the flow runs on the mesh's triangles with every free edge flipped
+  // whose opposite angles exceed pi by more than flip_tolerance radians,
+  // judged on a copy smoothed along the normals by flip_smoothing Taubin
+  // rounds (so that the noise does not decide).
   bool flip_edges = true;
   double flip_tolerance = 0.3;
   int flip_smoothing = 10;
