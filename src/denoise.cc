@@ -368,25 +368,6 @@ double RmsDisplacement(const Eigen::Matrix3Xd& a, const Eigen::Matrix3Xd& b,
   return std::sqrt(sum / std::max<Eigen::Index>(1, a.cols()));
 }
 
-// The enclosed volumes before and after on a closed mesh, and with
-// `rescale`, the result scaled about its centroid back to the input's
-// volume: W is invariant under similarities, so that costs nothing in W.
-void KeepEnclosedVolume(const Eigen::Matrix3Xd& input,
-                        const Eigen::Matrix3Xi& triangles, bool rescale,
-                        DenoiseSummary* result, Eigen::Matrix3Xd* positions) {
-  result->volume_before = EnclosedVolume(input, triangles);
-  double volume = EnclosedVolume(*positions, triangles);
-  if (rescale && volume != 0 && (volume > 0) == (result->volume_before > 0)) {
-    const Eigen::Vector3d centroid = positions->rowwise().mean();
-    const double factor = std::cbrt(result->volume_before / volume);
-    *positions =
-        ((positions->colwise() - centroid) * factor).colwise() + centroid;
-    result->volume_rescaled = true;
-    volume = EnclosedVolume(*positions, triangles);
-  }
-  result->volume_after = volume;
-}
-
 // Taubin's lambda/mu pairs of umbrella steps, each moving a vertex along its
 // normal only: the noise along the normals smoothed away, the tangential
 // layout, and with it the triangles' angles in the tangent plane, kept.
@@ -582,11 +563,23 @@ DenoiseSummary Denoise(const WillmoreEnergy& energy,
     summary.message = std::to_string(result.capped_steps) +
                       " of the steps reached their iteration limit";
   }
-  if (energy.boundary() == BoundaryMode::kNone) {
-    KeepEnclosedVolume(
-        noisy, triangles,
-        options.keep_volume && free.size() == static_cast<size_t>(noisy.cols()),
-        &result, positions);
+  const bool closed = energy.boundary() == BoundaryMode::kNone;
+  if (closed) {
+    result.volume_before = EnclosedVolume(noisy, triangles);
+    const bool all_free = free.size() == static_cast<size_t>(noisy.cols());
+    double volume = EnclosedVolume(*positions, triangles);
+    if (options.keep_volume && all_free && volume != 0 &&
+        (volume > 0) == (result.volume_before > 0)) {
+      // W is invariant under similarities: scaling about the centroid to
+      // the input's volume costs nothing in W.
+      const Eigen::Vector3d centroid = positions->rowwise().mean();
+      const double factor = std::cbrt(result.volume_before / volume);
+      *positions =
+          ((positions->colwise() - centroid) * factor).colwise() + centroid;
+      result.volume_rescaled = true;
+      volume = EnclosedVolume(*positions, triangles);
+    }
+    result.volume_after = volume;
   }
   summary.final_W = energy.Evaluate(*positions);
   summary.total_time =
@@ -602,7 +595,6 @@ DenoiseSummary DenoiseOverFreeRegion(const TriangleMesh& mesh,
                                      const DenoiseOptions& options,
                                      const StoppingRules& rules,
                                      Eigen::Matrix3Xd* positions) {
-  const Eigen::Matrix3Xd input = *positions;
   DenoiseSummary summary;
   const SolveSummary solve = SolveOverFreeRegion(
       mesh, energy, energy_options, fixed, rules,
@@ -630,28 +622,29 @@ DenoiseSummary DenoiseOverFreeRegion(const TriangleMesh& mesh,
           if (flips > 0) {
             flipped.triangles = std::move(flip.triangles);
             flipped_topology = BuildTopology(flipped);
-            // A region (solve_region.h) is solved under the fixed
-            // boundary convention.
-            EnergyOptions flow_options = energy_options;
-            if (&e != &energy) {
-              flow_options.boundary = BoundaryMode::kFixed;
-              flow_options.free_loops.clear();
-            }
-            flipped_energy = std::make_unique<WillmoreEnergy>(flipped_topology,
-                                                              flow_options);
+            // `e` is the whole mesh's energy or a region's
+            // (solve_region.h), and the flow's takes the same convention.
+            flipped_energy = std::make_unique<WillmoreEnergy>(
+                flipped_topology, &e == &energy
+                                      ? energy_options
+                                      : RegionEnergyOptions(energy_options));
             flow = flipped_energy.get();
           }
         }
+        // The first and the last W are the mesh's own triangles' (over a
+        // region, SolveOverFreeRegion adds the rest of the mesh to them and
+        // to the trace, which is the flow's).
+        const double initial_W = flips > 0 ? e.Evaluate(*x) : 0;
         summary = Denoise(*flow, triangles, f, options, r, x);
         summary.flipped_edges = flips;
+        if (flips > 0) {
+          summary.solve.initial_W = initial_W;
+          summary.solve.final_W = e.Evaluate(*x);
+        }
         return summary.solve;
       },
       positions);
-  // The trace's W is the flow's (plus, over a region, the rest of the
-  // mesh); the first and the last are the mesh's own.
   summary.solve = solve;
-  summary.solve.initial_W = energy.Evaluate(input);
-  summary.solve.final_W = energy.Evaluate(*positions);
   return summary;
 }
 

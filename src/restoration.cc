@@ -312,9 +312,7 @@ RestorationChoice ChooseRestoration(const Eigen::Matrix3Xd& positions,
   auto score = [&](size_t p) {
     const SolveRegion& region = regions[p];
     const MeshTopology topology = BuildTopology(region.mesh);
-    EnergyOptions region_options = energy_options;
-    region_options.boundary = BoundaryMode::kFixed;
-    region_options.free_loops.clear();
+    EnergyOptions region_options = RegionEnergyOptions(energy_options);
     region_options.num_threads = 1;
     const WillmoreEnergy energy(topology, region_options);
     const SurfaceDistance distance(region.mesh);

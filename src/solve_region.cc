@@ -100,6 +100,13 @@ SolveRegion ExtractSolveRegion(const Eigen::Matrix3Xd& positions,
   return region;
 }
 
+EnergyOptions RegionEnergyOptions(const EnergyOptions& energy_options) {
+  EnergyOptions region_options = energy_options;
+  region_options.boundary = BoundaryMode::kFixed;
+  region_options.free_loops.clear();
+  return region_options;
+}
+
 SolveSummary SolveOverFreeRegion(
     const TriangleMesh& mesh, const WillmoreEnergy& energy,
     const EnergyOptions& energy_options, const std::vector<char>& fixed,
@@ -120,10 +127,8 @@ SolveSummary SolveOverFreeRegion(
   }
   if (restricted) *restricted = true;
   const MeshTopology topology = BuildTopology(region.mesh);
-  EnergyOptions region_options = energy_options;
-  region_options.boundary = BoundaryMode::kFixed;
-  region_options.free_loops.clear();
-  const WillmoreEnergy region_energy(topology, region_options);
+  const WillmoreEnergy region_energy(topology,
+                                     RegionEnergyOptions(energy_options));
   // W of the rest, which the free vertices do not change.
   const double rest = energy.Evaluate(*positions) -
                       region_energy.Evaluate(region.mesh.positions);

@@ -39,6 +39,10 @@ SolveRegion ExtractSolveRegion(const Eigen::Matrix3Xd& positions,
                                const Eigen::Matrix3Xi& triangles,
                                const std::vector<char>& fixed);
 
+// The options of a region's energy: `energy_options` under the fixed
+// boundary convention, which makes it differ from the mesh's by a constant.
+EnergyOptions RegionEnergyOptions(const EnergyOptions& energy_options);
+
 // A solve over the free vertices: given an energy, its mesh's triangles, the
 // held vertices, the stopping rules and the positions to change.
 using FreeVertexSolve = std::function<SolveSummary(
