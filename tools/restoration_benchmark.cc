@@ -192,12 +192,13 @@ double SmallestAngleAt(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xi& t,
 // FLAGS_patch_radius of the diagonal around a vertex, the patch moved by
 // noise along the normals (0.1 h, 0.3 h; h the median edge, seed 3) or by a
 // smooth bump of 2 h (a scar).  Rows: the cotan and uniform bi-Laplacian
-// fairs of the same region (what CGAL's PMP::fair does) and `restore`'s
-// default (W along the normals from the uniform bi-Laplacian start,
-// willmore/restoration.h) and the former one (dogleg on the chord residual
-// over free positions), with the mean and
-// largest distance of the free vertices to the clean surface in h, the
-// smallest angle of the triangles at free vertices, and the ending.
+// fairs of the same region (what CGAL's PMP::fair does), the free-position
+// minimisation (dogleg on the chord residual, the restore before
+// 2026-12-15), `restore`'s default (the prior chosen on known patches,
+// willmore/restoration.h) and two fixed priors, and `denoise` with the same
+// selection as the command runs it; each with the mean and largest
+// distance of the free vertices to the clean surface in h, the smallest
+// angle of the triangles at free vertices, and the ending.
 void RestorePatches(const std::string& name, const std::string& path,
                     int centre_vertex) {
   const TriangleMesh truth = ReadMesh(path);
@@ -308,11 +309,14 @@ void RestorePatches(const std::string& name, const std::string& path,
       }
       report(name, y, Seconds(begin), ending);
     }
-    // denoise with the same selection (the noise estimated in it).
+    // denoise with the same selection, as the command runs it (the noise
+    // estimated in it, the solve over its region, the flow's triangles
+    // flipped).
     Eigen::Matrix3Xd z = damaged.positions;
     const auto denoise_start = std::chrono::steady_clock::now();
-    const DenoiseSummary denoised = Denoise(
-        energy, truth.triangles, fixed, DenoiseOptions(), StoppingRules(), &z);
+    const DenoiseSummary denoised =
+        DenoiseOverFreeRegion(damaged, energy, energy_options, fixed,
+                              DenoiseOptions(), StoppingRules(), &z);
     char note[96];
     std::snprintf(note, sizeof(note), "%s, noise %.3f h",
                   ToString(denoised.solve.termination).c_str(),
