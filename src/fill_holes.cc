@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <string>
 #include <unordered_map>
@@ -11,6 +13,7 @@
 #include "willmore/mesh_measures.h"
 #include "willmore/restoration.h"
 #include "willmore/solve_region.h"
+#include "willmore/tangential_relaxation.h"
 
 namespace willmore {
 
@@ -96,23 +99,65 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
     } else if (options.along_normals) {
       result.fairing = fair_along_normals();
     } else {
+      // W sees circles, not lengths: over free positions it thins a
+      // patch's triangles, with an edge shrinking to the collapse guard or
+      // without one (elephant.off with 8 holes cut, tools/cut_holes.py
+      // --rings=3 --seed=3: from 13.1 degrees in the start to 0.24).  A
+      // triangle below kSoundAngleFraction of the start's smallest angle
+      // counts as degenerating, and the remedies follow in turn:
+      //  1. at the collapse guard, rounds that each end at that angle, with
+      //     a tangential relaxation between (as minimize does);
+      //  2. a fairing that converged on thinner triangles all the same is
+      //     relaxed tangentially, which moves the surface only at second
+      //     order in the edge length;
+      //  3. what is still below the floor (a thin triangle at the rim,
+      //     which the relaxation cannot reach) is faired again from the
+      //     bi-Laplace start along the normals, as is a fairing stopped at
+      //     the guard with the rounds switched off.
+      // Refairing every such patch along the normals instead lost on the
+      // smooth meshes (spot, the double torus) what it won on the scans
+      // (docs/restoration.md).
       const Eigen::Matrix3Xd start = result.mesh.positions;
-      result.fairing = MinimizeOverFreeRegion(
+      const double angle_floor =
+          kSoundAngleFraction *
+          SmallestTriangleAngle(start, result.mesh.triangles, fixed);
+      auto sound = [&]() {
+        return SmallestTriangleAngle(result.mesh.positions,
+                                     result.mesh.triangles,
+                                     fixed) >= angle_floor;
+      };
+      result.fairing = MinimizeRelaxingOnCollapse(
           result.mesh, energy, options.energy, fixed, options.solver,
-          options.rules, &result.mesh.positions);
-      if (options.fall_back_along_normals &&
-          result.fairing.termination == Termination::kEdgeCollapse) {
-        // W was lowering itself by shrinking an edge: the patch is faired
-        // again from the bi-Laplace start, along the normals, where no
-        // triangle degenerates.
+          options.rules, options.relax_rounds, &result.mesh.positions);
+      if (options.relax_rounds > 0 && !sound()) {
+        const double faired_W = result.fairing.final_W;
+        RelaxTangentially(result.mesh.triangles, fixed,
+                          options.relaxation_steps, /*step=*/0.5,
+                          &result.mesh.positions);
+        result.fairing.final_W = energy.Evaluate(result.mesh.positions);
+        result.relaxed_tangentially = true;
+        char note[160];
+        std::snprintf(note, sizeof(note),
+                      "; then relaxed tangentially in %d steps, where W had "
+                      "thinned a triangle below half the start's smallest "
+                      "angle (W %.6g -> %.6g)",
+                      options.relaxation_steps, faired_W,
+                      result.fairing.final_W);
+        result.fairing.message += note;
+      }
+      const bool guarded =
+          options.relax_rounds == 0 &&
+          result.fairing.termination == Termination::kEdgeCollapse;
+      if (options.fall_back_along_normals && (guarded || !sound())) {
         const std::string why = result.fairing.message;
         result.mesh.positions = start;
         result.fairing = fair_along_normals();
+        result.relaxed_tangentially = false;
         result.fell_back_along_normals = true;
         result.fairing.message =
-            "faired along the normals after the fairing "
-            "over free positions " +
-            why +
+            "faired along the normals, since the fairing over free "
+            "positions degenerated a triangle (" +
+            why + ")" +
             (result.fairing.message.empty() ? ""
                                             : "; " + result.fairing.message);
       }

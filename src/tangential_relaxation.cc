@@ -11,11 +11,9 @@ namespace willmore {
 
 namespace {
 
-// A round of a minimisation ends where a triangle at a free vertex would get
-// an angle below this fraction of the input's smallest one there.
-constexpr double kRelaxationAngleFraction = 0.5;
 // The rounds end when this many in a row lowered W by less than this
-// fraction of its decrease so far.
+// fraction of its decrease so far (or the rules' progress_tolerance, where
+// they have a progress rule: a fill's 1e-2).
 constexpr double kRelaxationProgress = 1e-3;
 constexpr int kRelaxationPatience = 3;
 
@@ -56,7 +54,7 @@ SolveSummary MinimizeRelaxingOnCollapse(const TriangleMesh& mesh,
   // After the first collapse, each round ends where a triangle at a free
   // vertex would fall below this (radians).
   const double angle_floor =
-      kRelaxationAngleFraction *
+      kSoundAngleFraction *
       SmallestTriangleAngle(*positions, mesh.triangles, fixed);
   // The lowest W a round after the first collapse reached (its triangles
   // above the floor; the input is such a state too), and the rounds since W
@@ -64,6 +62,8 @@ SolveSummary MinimizeRelaxingOnCollapse(const TriangleMesh& mesh,
   double best_W = total.initial_W;
   Eigen::Matrix3Xd best = *positions;
   int rounds_without_progress = 0;
+  const double progress = rules.progress_window > 0 ? rules.progress_tolerance
+                                                    : kRelaxationProgress;
   for (int round = 0;; ++round) {
     StoppingRules next = NextStageRules(rules, total);
     if (round > 0) {
@@ -80,7 +80,7 @@ SolveSummary MinimizeRelaxingOnCollapse(const TriangleMesh& mesh,
     AppendStage(solve, &total);
     if (round > 0) {
       const double W = solve.final_W;  // the whole mesh's
-      if (W < best_W - kRelaxationProgress * (total.initial_W - W)) {
+      if (W < best_W - progress * (total.initial_W - W)) {
         rounds_without_progress = 0;
       } else {
         ++rounds_without_progress;
@@ -98,7 +98,7 @@ SolveSummary MinimizeRelaxingOnCollapse(const TriangleMesh& mesh,
     if (rounds_without_progress == kRelaxationPatience) {
       total.termination = Termination::kConvergence;
       total.message =
-          "W fell by less than " + std::to_string(kRelaxationProgress) +
+          "W fell by less than " + std::to_string(progress) +
           " of its decrease in " + std::to_string(kRelaxationPatience) +
           " rounds of relaxation, each ended where a triangle at a free "
           "vertex would have fallen below half the input's smallest angle";

@@ -277,6 +277,7 @@ FillMatrixResult Fill(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
   result.F = filled.mesh.triangles.transpose();
   result.patches = std::move(filled.patches);
   result.output_index = std::move(filled.output_index);
+  result.relaxed_tangentially = filled.relaxed_tangentially;
   result.fell_back_along_normals = filled.fell_back_along_normals;
   result.filled_by_fair = filled.filled_by_fair;
   result.fairing = std::move(filled.fairing);

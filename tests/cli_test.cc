@@ -888,7 +888,8 @@ TEST_F(CliTest, FillStopsBeforeAnEdgeCollapses) {
   // them the fill runs its 200 iterations with no edge shrinking).
   const std::string common = "fill --input=" + input +
                              " --num_threads=1 --progress_window=0 "
-                             "--noweld_pinches --nofair_fallback ";
+                             "--noweld_pinches --nofair_fallback "
+                             "--relax_rounds=0 ";
   // The shortest edge with an end at a new vertex, independently of the
   // tracker.
   auto shortest_free_edge = [num_input_vertices](const TriangleMesh& mesh) {
@@ -945,14 +946,35 @@ TEST_F(CliTest, FillStopsBeforeAnEdgeCollapses) {
             energy.Evaluate(collapsed.positions));
   EXPECT_LT(energy.Evaluate(kept.positions), energy.Evaluate(start.positions));
 
-  // By default a fairing stopped at the guard is redone along the normals
-  // from the bi-Laplace start: it ends on its tolerance, with no edge
-  // shorter than the start's shortest.
+  // By default a fairing stopped at the guard goes on in rounds of
+  // relaxation, each ending where a triangle at a new vertex would fall
+  // below half the start's smallest angle: it ends CONVERGENCE with every
+  // such triangle above that floor.
   const std::string fallback_common = "fill --input=" + input +
                                       " --num_threads=1 --progress_window=0 "
                                       "--noweld_pinches ";
+  const Result rounds = RunWillmore(
+      fallback_common + "--output=" + folder_ + "/rounds.obj", folder_);
+  ASSERT_EQ(rounds.status, 0) << rounds.err;
+  EXPECT_NE(rounds.out.find("\"termination\":\"CONVERGENCE\""),
+            std::string::npos)
+      << rounds.out;
+  std::vector<char> old_vertex;
+  auto smallest_new_angle = [&](const TriangleMesh& mesh) {
+    old_vertex.assign(mesh.num_vertices(), 0);
+    for (int v = 0; v < num_input_vertices; ++v) old_vertex[v] = 1;
+    return SmallestTriangleAngle(mesh.positions, mesh.triangles, old_vertex);
+  };
+  EXPECT_GE(smallest_new_angle(ReadMesh(folder_ + "/rounds.obj")),
+            0.5 * smallest_new_angle(start));
+  EXPECT_GE(shortest_free_edge(ReadMesh(folder_ + "/rounds.obj")),
+            0.01 * start_edge);
+
+  // Without the rounds, a fairing stopped at the guard is redone along the
+  // normals from the bi-Laplace start: it ends on its tolerance, with no
+  // edge shorter than the start's shortest.
   const Result fallback =
-      RunWillmore(fallback_common + "--output=" + folder_ +
+      RunWillmore(fallback_common + "--relax_rounds=0 --output=" + folder_ +
                       "/fallback.obj --report=" + folder_ + "/fallback.json",
                   folder_);
   ASSERT_EQ(fallback.status, 0) << fallback.err;

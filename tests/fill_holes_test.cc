@@ -9,6 +9,7 @@
 
 #include "test_util.h"
 #include "willmore/mesh_distance.h"
+#include "willmore/mesh_io.h"
 #include "willmore/mesh_measures.h"
 #include "willmore/mesh_validation.h"
 #include "willmore/shapes.h"
@@ -273,6 +274,68 @@ TEST(FillHolesTest, HoleCutThroughAVertexIsFilledAsTheTwoDisksItBounds) {
   RecordProperty("bridged_mean", std::to_string(bridged_distance.mean));
   RecordProperty("welded_jump", std::to_string(welded_jump));
   RecordProperty("bridged_jump", std::to_string(bridged_jump));
+}
+
+// A hole of two rings cut around vertex 873 of the elephant: over free
+// positions W thins a patch triangle from 19 degrees in the start to 0.23
+// without any edge reaching the collapse guard.  By default the converged
+// patch is relaxed tangentially: every triangle at a new vertex keeps half
+// the start's smallest angle, and the patch stays far closer to the truth
+// than its bi-Laplace start (measured: 0.11 h against 0.55 h mean).
+TEST(FillHolesTest, TrianglesThatWThinsWithoutACollapseAreRelaxed) {
+  const TriangleMesh truth =
+      ReadMesh(std::string(WILLMORE_DATA_DIR) + "/elephant.off");
+  const int n = truth.num_vertices();
+  const std::vector<std::vector<int>> ring =
+      VertexNeighbours(truth.triangles, n);
+  std::vector<char> cut_vertex(n, 0);
+  cut_vertex[873] = 1;
+  for (int rings = 0; rings < 2; ++rings) {
+    std::vector<char> next = cut_vertex;
+    for (int v = 0; v < n; ++v)
+      if (cut_vertex[v])
+        for (int w : ring[v]) next[w] = 1;
+    cut_vertex = next;
+  }
+  std::vector<char> remove(truth.num_triangles(), 0);
+  for (int t = 0; t < truth.num_triangles(); ++t)
+    for (int c = 0; c < 3; ++c) remove[t] |= cut_vertex[truth.triangles(c, t)];
+  const TriangleMesh cut = RemoveTriangles(truth, remove);
+  const MeshTopology topology = BuildTopology(cut);
+  ASSERT_EQ(topology.num_boundary_loops(), 1);
+
+  auto smallest_new_angle = [](const FillResult& result) {
+    std::vector<char> fixed(result.new_vertex.size());
+    for (size_t v = 0; v < fixed.size(); ++v) fixed[v] = !result.new_vertex[v];
+    return SmallestTriangleAngle(result.mesh.positions, result.mesh.triangles,
+                                 fixed);
+  };
+  const SurfaceDistance to_truth(truth);
+  auto mean_distance = [&](const FillResult& result) {
+    return TriangleDistances(
+               result.mesh, AddedTriangles(result.mesh, cut),
+               [&](const Eigen::Vector3d& p) { return to_truth(p); })
+        .mean;
+  };
+  FillOptions options;
+  options.fair = false;
+  const FillResult start = FillHoles(cut, topology, {0}, options);
+  options.fair = true;
+  options.relax_rounds = 0;
+  options.fall_back_along_normals = false;
+  const FillResult thinned = FillHoles(cut, topology, {0}, options);
+  EXPECT_EQ(thinned.fairing.termination, Termination::kConvergence);
+  EXPECT_LT(smallest_new_angle(thinned), 0.1 * smallest_new_angle(start));
+  const FillResult relaxed = FillHoles(cut, topology, {0}, FillOptions());
+  EXPECT_TRUE(relaxed.relaxed_tangentially);
+  EXPECT_FALSE(relaxed.fell_back_along_normals);
+  EXPECT_GE(smallest_new_angle(relaxed),
+            kSoundAngleFraction * smallest_new_angle(start));
+  EXPECT_LT(mean_distance(relaxed), 0.5 * mean_distance(start));
+  EXPECT_NO_THROW(Validate(relaxed.mesh));
+  RecordProperty("start_mean", std::to_string(mean_distance(start)));
+  RecordProperty("thinned_mean", std::to_string(mean_distance(thinned)));
+  RecordProperty("relaxed_mean", std::to_string(mean_distance(relaxed)));
 }
 
 // The outer border of an open surface against a hole in a closed one.

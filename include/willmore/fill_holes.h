@@ -38,18 +38,31 @@ struct FillOptions {
   // Fair by minimising W along the normals from the bi-Laplace start
   // (restoration.h) instead of over free positions with `solver`.
   bool along_normals = false;
-  // When the fairing over free positions ends at the collapse guard
-  // (EDGE_COLLAPSE: W was shrinking an edge of a patch), fair again from
-  // the bi-Laplace start along the normals.  The bunny scan's five holes:
-  // smallest patch angle 0.22 degrees at the guard, 13.0 after the fallback.
+  // Where the fairing over free positions thins a triangle at a new vertex
+  // below kSoundAngleFraction of the start's smallest angle (W sees
+  // circles, not lengths), in turn: at the collapse guard, go on in at
+  // most relax_rounds rounds that end at that floor with a tangential
+  // relaxation between (MinimizeRelaxingOnCollapse); a fairing that
+  // converged on thinner triangles all the same is relaxed tangentially
+  // in relaxation_steps steps (RelaxTangentially, step 0.5); and what is
+  // still below the floor is faired again from the bi-Laplace start along
+  // the normals (fall_back_along_normals).  relax_rounds = 0 and no
+  // fallback keep the fairing over free positions as it ends.  Measured
+  // (docs/restoration.md): of 24 fills of 8 holes cut into six shared
+  // meshes, 14 had thinned a triangle below the floor, 9 of them below 1.3
+  // degrees; now every one keeps 9.2 degrees or more, 10 come closer to the
+  // truth and 4 go farther, by up to 3.5%.  Single holes cut into the
+  // elephant pay more: their mean distance rose by 10%.
+  int relax_rounds = 100;
+  int relaxation_steps = 10;
   bool fall_back_along_normals = true;
   // Before fairing, compare the Willmore patch with the bi-Laplacian fairs
   // on known patches of the new vertices' size nearby (ChooseRestoration,
   // restoration.h); where the cotan fair rebuilds them closer, the holes are
   // filled by that fair instead of W (FillResult::choice).  The double torus
-  // with eight holes cut: 3.4e-4 of the diagonal from the truth against 6.6e-4
+  // with eight holes cut: 3.4e-4 of the diagonal from the truth against 4.0e-4
   // for W (CGAL 3.1e-4); spot and the torus keep W.  Off by default: on
-  // the shark it costs 0.26 s against the fill's 0.06 s (docs/restoration.md).
+  // the shark it costs 0.23 s against the fill's 0.023 s (docs/restoration.md).
   bool choose_by_patches = false;
   EnergyOptions energy;
   SolverOptions solver;
@@ -65,8 +78,10 @@ struct FillResult {
   // vertex's.
   std::vector<int> output_index;
   SolveSummary fairing;
-  // The fairing over free positions ended EDGE_COLLAPSE, and the patches
-  // were faired along the normals instead (FillOptions).
+  // The fairing over free positions thinned a triangle below the floor
+  // (FillOptions::relax_rounds): its patches were relaxed tangentially, or
+  // faired along the normals instead.
+  bool relaxed_tangentially = false;
   bool fell_back_along_normals = false;
   // FillOptions::choose_by_patches: the known patches' figures, chosen
   // naming the candidate used (the best Willmore one, or the cotan fair

@@ -93,6 +93,13 @@ struct ProgressUpdate {
   double seconds_left = 0;
 };
 
+// The floor under which a triangle at a free vertex counts as degenerating:
+// this fraction of the smallest angle there at the start.  Minimisation's
+// relaxation rounds end at it (tangential_relaxation.h), the fill's fairing
+// over free positions hands over to the fairing along the normals at it
+// (fill_holes.h), and the restoration benchmarks hold their results to it.
+constexpr double kSoundAngleFraction = 0.5;
+
 // Stopping rules shared by all solvers.
 struct StoppingRules {
   int max_iterations = 200;

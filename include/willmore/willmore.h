@@ -142,8 +142,10 @@ struct FillMatrixResult {
   std::vector<HolePatch> patches;
   SolveSummary fairing;
   int border_loop = -1;  // the outer border left open, or -1
-  // The fairing over free positions stopped at the collapse guard and the
-  // patches were faired along the normals (FillOptions).
+  // The fairing over free positions thinned a triangle below half the
+  // start's smallest angle, and its patches were relaxed tangentially or
+  // faired along the normals instead (FillOptions::relax_rounds).
+  bool relaxed_tangentially = false;
   bool fell_back_along_normals = false;
   // FillOptions::choose_by_patches filled by the cotan fair instead of W.
   bool filled_by_fair = false;

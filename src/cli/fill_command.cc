@@ -50,11 +50,12 @@ WILLMORE_FLAG(bool, weld_pinches, true, kFillCommand,
               "welded_vertices in the report).  Otherwise no triangle may "
               "join the copies and the patch folds over the pinch.");
 WILLMORE_FLAG(bool, fair_fallback, true, kFillCommand,
-              "When the fairing over free positions stops at the collapse "
-              "guard (EDGE_COLLAPSE), fair the patches again from the "
-              "bi-Laplace start along the normals, where no triangle "
-              "degenerates (said on stderr and as fell_back_along_normals in "
-              "the report).");
+              "When the fairing over free positions still leaves a triangle "
+              "at a new vertex below half the start's smallest angle after "
+              "--relax_rounds (or stops at the collapse guard with "
+              "--relax_rounds=0), fair the patches again from the bi-Laplace "
+              "start along the normals, where no triangle degenerates (said "
+              "on stderr and as fell_back_along_normals in the report).");
 WILLMORE_FLAG(bool, fill_choice, false, kFillCommand,
               "Before fairing, restore known patches of the new vertices' "
               "size nearby with the Willmore patch and with the cotan and "
@@ -130,6 +131,7 @@ int RunFillCommand() {
   SolverOptions solver =
       SolverOptionsFromFlags(automatic ? "semi-implicit" : FLAGS_solver);
   if (!(FLAGS_relative_dt > 0)) throw UsageError("--relative_dt must be > 0");
+  if (FLAGS_relax_rounds < 0) throw UsageError("--relax_rounds must be >= 0");
   solver.relative_initial_dt = FLAGS_relative_dt;
   StoppingRules rules = StoppingRulesFromFlags(FLAGS_max_iterations);
   rules.progress_window = FLAGS_progress_window;
@@ -182,6 +184,7 @@ int RunFillCommand() {
   options.along_normals = FLAGS_fair_along_normals;
   options.weld_pinches = FLAGS_weld_pinches;
   options.fall_back_along_normals = FLAGS_fair_fallback;
+  options.relax_rounds = FLAGS_relax_rounds;
   options.choose_by_patches = FLAGS_fill_choice;
   options.energy = energy_options;
   options.solver = solver;
@@ -232,10 +235,16 @@ int RunFillCommand() {
   const SolveSummary& summary = filled.fairing;
   const double triangulation_time = filled.triangulation_seconds;
   const bool fell_back = filled.fell_back_along_normals;
+  if (filled.relaxed_tangentially) {
+    LOG(INFO) << "the fairing over free positions thinned a triangle below "
+                 "half the start's smallest angle; its patches were relaxed "
+                 "tangentially (--relax_rounds=0 keeps them as faired)";
+  }
   if (fell_back) {
-    LOG(INFO) << "the fairing over free positions stopped at the collapse "
-                 "guard; faired along the normals instead (--nofair_fallback "
-                 "keeps the guarded result)";
+    LOG(INFO) << "the fairing over free positions degenerated a triangle "
+                 "(below half the start's smallest angle, or at the collapse "
+                 "guard); faired along the normals instead (--nofair_fallback "
+                 "keeps the fairing over free positions)";
   }
   if (filled.choice.chosen >= 0) {
     LOG(INFO) << "--fill_choice: "
@@ -250,6 +259,7 @@ int RunFillCommand() {
       *FindCommand("fill"), input, input_topology, input_energy, result,
       topology, energy, summary, [&](JsonWriter* json) {
         json->Key("triangulation_time").Number(triangulation_time);
+        json->Key("relaxed_tangentially").Bool(filled.relaxed_tangentially);
         json->Key("fell_back_along_normals").Bool(fell_back);
         json->Key("filled_by_fair").Bool(filled.filled_by_fair);
         json->Key("border_loop");

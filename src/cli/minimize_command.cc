@@ -75,16 +75,6 @@ WILLMORE_FLAG(string, symmetry, "", kMinimizeCommand,
               "torus on its grid of curvature lines, whose cone points stop "
               "every other solver (configs/clifford.flags).  Empty: none.");
 
-WILLMORE_FLAG(int32, relax_rounds, 100, kMinimizeCommand | kRestoreCommand,
-              "Over free positions: where the solve stops at the collapse "
-              "guard (EDGE_COLLAPSE), relax the mesh tangentially (each free "
-              "vertex toward its neighbours' centroid in its tangent plane) "
-              "and go on in rounds, each ending where a triangle at a free "
-              "vertex would fall below half the input's smallest angle, at "
-              "most this many (sharing --max_iterations), until they stop "
-              "lowering W; the result keeps its triangles above that floor.  "
-              "0 stops at the guard.");
-
 namespace willmore {
 namespace cli {
 

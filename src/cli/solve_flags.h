@@ -22,6 +22,7 @@ DECLARE_string(linear_solver);
 DECLARE_string(sparse_backend);
 DECLARE_string(semi_implicit_solver);
 DECLARE_int32(max_iterations);
+DECLARE_int32(relax_rounds);
 DECLARE_double(relative_dt);
 DECLARE_int32(num_threads);
 DECLARE_int32(fixed_rings);

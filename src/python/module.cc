@@ -415,8 +415,12 @@ PYBIND11_MODULE(willmore, m) {
       "fill",
       [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
          const std::vector<int>& loops, bool refine, bool fair,
-         double border_area, bool weld_pinches, bool choose) {
+         double border_area, bool weld_pinches, bool choose, int relax_rounds,
+         bool fall_back) {
+        if (relax_rounds < 0) throw OptionsError("relax_rounds must be >= 0");
         FillOptions options;
+        options.relax_rounds = relax_rounds;
+        options.fall_back_along_normals = fall_back;
         options.weld_pinches = weld_pinches;
         options.choose_by_patches = choose;
         options.refine = refine;
@@ -438,6 +442,7 @@ PYBIND11_MODULE(willmore, m) {
         }
         report["holes"] = holes;
         report["output_index"] = result.output_index;
+        report["relaxed_tangentially"] = result.relaxed_tangentially;
         report["fell_back_along_normals"] = result.fell_back_along_normals;
         report["filled_by_fair"] = result.filled_by_fair;
         return py::make_tuple(RowMatrixXd(result.V), RowMatrixXi(result.F),
@@ -446,11 +451,17 @@ PYBIND11_MODULE(willmore, m) {
       py::arg("V"), py::arg("F"), py::arg("loops") = std::vector<int>(),
       py::arg("refine") = true, py::arg("fair") = true,
       py::arg("border_area") = 0.4, py::arg("weld_pinches") = true,
-      py::arg("choose") = false,
+      py::arg("choose") = false, py::arg("relax_rounds") = 100,
+      py::arg("fall_back") = true,
       "Fills the holes (boundary loops; default every loop but an outer "
       "border) with G1 Willmore patches (choose: the cotan fair instead "
       "where it rebuilds known patches nearby closer; the report's "
-      "filled_by_fair says so).  Returns (V, F, report); the "
+      "filled_by_fair says so).  Where W thins a patch's triangle below "
+      "half the start's smallest angle: at the collapse guard, relax_rounds "
+      "rounds of relaxation; a converged patch relaxed tangentially "
+      "(relaxed_tangentially); what is still thinner refaired along the "
+      "normals (fall_back; fell_back_along_normals).  Returns (V, F, "
+      "report); the "
       "report's output_index gives each input row's row in V (with "
       "weld_pinches, the copies of a point a loop passes twice are welded "
       "into one vertex).");

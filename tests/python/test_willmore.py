@@ -207,23 +207,34 @@ def test_fill_welds_the_points_a_hole_loop_passes_twice():
     assert kept["fell_back_along_normals"] is False
 
 
-def test_fill_falls_back_along_the_normals_where_the_fairing_collapses():
+def test_fill_keeps_its_triangles_where_the_fairing_collapses():
     # The bunny scan's five holes: the fairing over free positions stops at
-    # the collapse guard, and the patches are faired along the normals.
+    # the collapse guard (0.22 degrees).  By default it goes on in rounds
+    # that keep every patch triangle above half the start's smallest angle;
+    # without them the patches are faired along the normals instead.
     V, F = willmore.read_mesh(shared("stanford-bunny-zipper.obj"))
-    V2, F2, report = willmore.fill(V, F)
+
+    def smallest(V2, F2):
+        patch = F2[F.shape[0]:]
+        a, b, c = V2[patch[:, 0]], V2[patch[:, 1]], V2[patch[:, 2]]
+
+        def angle(p, q, r):
+            u, v = q - p, r - p
+            return np.degrees(np.arctan2(
+                np.linalg.norm(np.cross(u, v), axis=1), (u * v).sum(axis=1)))
+        return np.minimum(np.minimum(angle(a, b, c), angle(b, c, a)),
+                          angle(c, a, b)).min()
+    V0, F0, _ = willmore.fill(V, F, fair=False)
+    V1, F1, report = willmore.fill(V, F)
+    assert report["termination"] == "CONVERGENCE"
+    assert report["fell_back_along_normals"] is False
+    assert smallest(V1, F1) >= 0.5 * smallest(V0, F0)
+    V2, F2, report = willmore.fill(V, F, relax_rounds=0)
     assert report["fell_back_along_normals"] is True
     assert report["termination"] == "CONVERGENCE"
-    patch = F2[F.shape[0]:]
-    a, b, c = V2[patch[:, 0]], V2[patch[:, 1]], V2[patch[:, 2]]
-
-    def angle(p, q, r):
-        u, v = q - p, r - p
-        return np.degrees(np.arctan2(np.linalg.norm(np.cross(u, v), axis=1),
-                                     (u * v).sum(axis=1)))
-    smallest = np.minimum(np.minimum(angle(a, b, c), angle(b, c, a)),
-                          angle(c, a, b)).min()
-    assert smallest > 5
+    assert smallest(V2, F2) > 5
+    with pytest.raises(ValueError):
+        willmore.fill(V, F, relax_rounds=-1)
 
 
 def test_denoise_halves_the_noise_of_a_sphere_and_keeps_its_volume():
