@@ -15,6 +15,7 @@
 #include "willmore/edge_flips.h"
 #include "willmore/mesh_measures.h"
 #include "willmore/solve_region.h"
+#include "willmore/tangential_relaxation.h"
 #include "willmore/topology.h"
 
 namespace willmore {
@@ -297,6 +298,8 @@ bool ValidateDenoiseOptions(const DenoiseOptions& options, std::string* why) {
     *why = "the edge flips' tolerance must be >= 0 radians";
   } else if (options.flip_smoothing < 0) {
     *why = "the edge flips' smoothing rounds must be >= 0";
+  } else if (options.relaxation_steps < 0) {
+    *why = "the tangential relaxation's steps must be >= 0";
   } else {
     return true;
   }
@@ -562,6 +565,19 @@ DenoiseSummary Denoise(const WillmoreEnergy& energy,
       summary.termination == Termination::kConvergence) {
     summary.message = std::to_string(result.capped_steps) +
                       " of the steps reached their iteration limit";
+  }
+  // W sees circles, not lengths: where the flow thinned a triangle below
+  // the floor of sound triangles, even the triangles out in the tangent
+  // planes, which moves the surface only at second order in the edge
+  // length (the torus at 0.3 h noise: 3.00 degrees against the input's
+  // 13.02, then 13.8, and 0.071 h from the truth against 0.072).
+  if (options.relaxation_steps > 0 &&
+      SmallestTriangleAngle(*positions, triangles, fixed) <
+          kSoundAngleFraction *
+              SmallestTriangleAngle(noisy, triangles, fixed)) {
+    RelaxTangentially(triangles, fixed, options.relaxation_steps,
+                      /*step=*/0.5, positions);
+    result.relaxed_tangentially = true;
   }
   const bool closed = energy.boundary() == BoundaryMode::kNone;
   if (closed) {

@@ -93,6 +93,7 @@ SolveSummary RestoreFreeVertices(const WillmoreEnergy& energy,
   along.orientation_weight = 0;
   along.max_iterations = options.max_iterations;
   along.lbfgs_eigenvalue_scaling = false;  // denoise.h
+  along.relaxation_steps = 0;  // the vertices stay on their normal lines
   along.function_tolerance = options.function_tolerance;
   return Denoise(energy, triangles, fixed, along, rules, positions).solve;
 }

@@ -270,6 +270,52 @@ TEST(DenoiseTest, ThinTrianglesDoNotTurnOver) {
                                std::to_string(free_turned) + ")");
 }
 
+// The shared torus of revolution (R = 1, r = 0.25 about the y axis) under
+// 0.3 h of noise along the normals, denoised as the command does: the flow
+// thins a triangle to about a quarter of the input's smallest angle, and
+// the tangential relaxation that follows brings every triangle back above
+// half of it, as close to the exact torus, with the volume held.
+TEST(DenoiseTest, TrianglesTheFlowThinsAreRelaxed) {
+  const std::string path = std::string(WILLMORE_SHARED_MESHES) + "/torus.obj";
+  if (!std::ifstream(path)) GTEST_SKIP() << path << " is not here";
+  const TriangleMesh noisy = WithNormalNoise(ReadMesh(path), 0.3, 3);
+  const WillmoreEnergy energy(BuildTopology(noisy), EnergyOptions());
+  const std::vector<char> fixed(noisy.num_vertices(), 0);
+  auto denoised = [&](int relaxation_steps, DenoiseSummary* summary) {
+    DenoiseOptions options;
+    options.relaxation_steps = relaxation_steps;
+    Eigen::Matrix3Xd x = noisy.positions;
+    *summary = DenoiseOverFreeRegion(noisy, energy, EnergyOptions(), fixed,
+                                     options, StoppingRules(), &x);
+    return x;
+  };
+  auto torus_distance = [](const Eigen::Matrix3Xd& x) {
+    double sum = 0;
+    for (int v = 0; v < x.cols(); ++v)
+      sum += std::abs(std::hypot(std::hypot(x(0, v), x(2, v)) - 1, x(1, v)) -
+                      0.25);
+    return sum / x.cols();
+  };
+  DenoiseSummary thinned_summary, relaxed_summary;
+  const Eigen::Matrix3Xd thinned = denoised(0, &thinned_summary);
+  const Eigen::Matrix3Xd relaxed =
+      denoised(DenoiseOptions().relaxation_steps, &relaxed_summary);
+  const double input_angle =
+      SmallestTriangleAngle(noisy.positions, noisy.triangles);
+  EXPECT_FALSE(thinned_summary.relaxed_tangentially);
+  EXPECT_LT(SmallestTriangleAngle(thinned, noisy.triangles),
+            kSoundAngleFraction * input_angle);
+  EXPECT_TRUE(relaxed_summary.relaxed_tangentially);
+  EXPECT_GE(SmallestTriangleAngle(relaxed, noisy.triangles),
+            kSoundAngleFraction * input_angle);
+  EXPECT_LE(torus_distance(relaxed), 1.02 * torus_distance(thinned));
+  EXPECT_LT(torus_distance(relaxed), 0.5 * torus_distance(noisy.positions));
+  EXPECT_NEAR(
+      EnclosedVolume(relaxed, noisy.triangles),
+      EnclosedVolume(noisy.positions, noisy.triangles),
+      1e-9 * std::abs(EnclosedVolume(noisy.positions, noisy.triangles)));
+}
+
 TEST(DenoiseTest, InvalidOptionsAreNamed) {
   std::string why;
   DenoiseOptions options;

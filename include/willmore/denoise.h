@@ -126,6 +126,13 @@ struct DenoiseOptions {
   bool flip_edges = true;
   double flip_tolerance = 0.3;
   int flip_smoothing = 10;
+  // Where the result has a triangle at a free vertex below
+  // kSoundAngleFraction of the input's smallest angle there, this many
+  // steps of tangential relaxation (RelaxTangentially, step 0.5) follow,
+  // before the volume is restored; 0: never.  Of the benchmark's 32 rows
+  // only the torus at 0.3 h noise needs it: 3.00 degrees (input 13.02)
+  // becomes 13.8, and 0.072 h from the truth 0.071.
+  int relaxation_steps = 10;
 };
 
 struct DenoiseSummary {
@@ -139,6 +146,7 @@ struct DenoiseSummary {
   int solves = 0;
   int capped_steps = 0;   // steps whose solve reached max_iterations
   int flipped_edges = 0;  // DenoiseOptions::flip_edges
+  bool relaxed_tangentially = false;  // DenoiseOptions::relaxation_steps
 };
 
 // The standard deviation of independent noise along the normals, estimated

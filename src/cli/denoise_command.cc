@@ -100,6 +100,10 @@ int RunDenoiseCommand() {
             << summary.tau / (summary.median_edge * summary.median_edge)
             << " h^2) in " << summary.solves << " steps, on the triangles with "
             << summary.flipped_edges << " edges flipped";
+  if (summary.relaxed_tangentially) {
+    LOG(INFO) << "the flow thinned a triangle below half the input's "
+                 "smallest angle; the result was relaxed tangentially";
+  }
   if (topology.is_closed()) {
     LOG(INFO) << "enclosed volume " << summary.volume_before << " -> "
               << summary.volume_after << " ("
@@ -107,22 +111,24 @@ int RunDenoiseCommand() {
                      summary.volume_before
               << "%)" << (summary.volume_rescaled ? ", rescaled" : "");
   }
-  WriteResults(*FindCommand("denoise"), input, topology, energy, result,
-               topology, energy, summary.solve, [&](JsonWriter* json) {
-                 json->Key("denoise").BeginObject();
-                 json->Key("median_edge").Number(summary.median_edge);
-                 json->Key("noise").Number(summary.noise);
-                 json->Key("moved").Number(summary.moved);
-                 json->Key("flow_time").Number(summary.tau);
-                 json->Key("steps").Integer(summary.solves);
-                 json->Key("flipped_edges").Integer(summary.flipped_edges);
-                 if (topology.is_closed()) {
-                   json->Key("volume_before").Number(summary.volume_before);
-                   json->Key("volume_after").Number(summary.volume_after);
-                   json->Key("volume_rescaled").Bool(summary.volume_rescaled);
-                 }
-                 json->EndObject();
-               });
+  WriteResults(
+      *FindCommand("denoise"), input, topology, energy, result, topology,
+      energy, summary.solve, [&](JsonWriter* json) {
+        json->Key("denoise").BeginObject();
+        json->Key("median_edge").Number(summary.median_edge);
+        json->Key("noise").Number(summary.noise);
+        json->Key("moved").Number(summary.moved);
+        json->Key("flow_time").Number(summary.tau);
+        json->Key("steps").Integer(summary.solves);
+        json->Key("flipped_edges").Integer(summary.flipped_edges);
+        json->Key("relaxed_tangentially").Bool(summary.relaxed_tangentially);
+        if (topology.is_closed()) {
+          json->Key("volume_before").Number(summary.volume_before);
+          json->Key("volume_after").Number(summary.volume_after);
+          json->Key("volume_rescaled").Bool(summary.volume_rescaled);
+        }
+        json->EndObject();
+      });
   return PrintOutcome(FLAGS_output, result, topology, energy, summary.solve);
 }
 

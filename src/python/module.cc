@@ -345,6 +345,7 @@ PYBIND11_MODULE(willmore, m) {
         report["flow_time"] = result.summary.tau;
         report["median_edge"] = result.summary.median_edge;
         report["flipped_edges"] = result.summary.flipped_edges;
+        report["relaxed_tangentially"] = result.summary.relaxed_tangentially;
         report["volume_before"] = result.summary.volume_before;
         report["volume_after"] = result.summary.volume_after;
         return py::make_tuple(RowMatrixXd(result.V), report);
