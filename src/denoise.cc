@@ -300,6 +300,8 @@ bool ValidateDenoiseOptions(const DenoiseOptions& options, std::string* why) {
     *why = "the edge flips' smoothing rounds must be >= 0";
   } else if (options.relaxation_steps < 0) {
     *why = "the tangential relaxation's steps must be >= 0";
+  } else if (options.input_relaxation_steps < 0) {
+    *why = "the input's tangential relaxation steps must be >= 0";
   } else {
     return true;
   }
@@ -369,6 +371,20 @@ double RmsDisplacement(const Eigen::Matrix3Xd& a, const Eigen::Matrix3Xd& b,
   for (int v = 0; v < a.cols(); ++v)
     sum += weights[v] * (a.col(v) - b.col(v)).squaredNorm();
   return std::sqrt(sum / std::max<Eigen::Index>(1, a.cols()));
+}
+
+// Scales `positions` about their centroid to the enclosed volume `target`
+// (W is invariant under similarities, so this costs nothing in W); false,
+// with nothing moved, where the volume is 0 or of the other sign.
+bool RescaleToVolume(double target, const Eigen::Matrix3Xi& triangles,
+                     Eigen::Matrix3Xd* positions) {
+  const double volume = EnclosedVolume(*positions, triangles);
+  if (volume == 0 || (volume > 0) != (target > 0)) return false;
+  const Eigen::Vector3d centroid = positions->rowwise().mean();
+  const double factor = std::cbrt(target / volume);
+  *positions =
+      ((positions->colwise() - centroid) * factor).colwise() + centroid;
+  return true;
 }
 
 // Taubin's lambda/mu pairs of umbrella steps, each moving a vertex along its
@@ -583,19 +599,12 @@ DenoiseSummary Denoise(const WillmoreEnergy& energy,
   if (closed) {
     result.volume_before = EnclosedVolume(noisy, triangles);
     const bool all_free = free.size() == static_cast<size_t>(noisy.cols());
-    double volume = EnclosedVolume(*positions, triangles);
-    if (options.keep_volume && all_free && volume != 0 &&
-        (volume > 0) == (result.volume_before > 0)) {
-      // W is invariant under similarities: scaling about the centroid to
-      // the input's volume costs nothing in W.
-      const Eigen::Vector3d centroid = positions->rowwise().mean();
-      const double factor = std::cbrt(result.volume_before / volume);
-      *positions =
-          ((positions->colwise() - centroid) * factor).colwise() + centroid;
-      result.volume_rescaled = true;
-      volume = EnclosedVolume(*positions, triangles);
+    result.volume_after = EnclosedVolume(*positions, triangles);
+    if (options.keep_volume && all_free) {
+      result.volume_rescaled =
+          RescaleToVolume(result.volume_before, triangles, positions);
+      result.volume_after = EnclosedVolume(*positions, triangles);
     }
-    result.volume_after = volume;
   }
   summary.final_W = energy.Evaluate(*positions);
   summary.total_time =
@@ -617,6 +626,15 @@ DenoiseSummary DenoiseOverFreeRegion(const TriangleMesh& mesh,
       [&](const WillmoreEnergy& e, const Eigen::Matrix3Xi& triangles,
           const std::vector<char>& f, const StoppingRules& r,
           Eigen::Matrix3Xd* x) {
+        // The input relaxed in its tangent planes first
+        // (DenoiseOptions::input_relaxation_steps), so that the flips and
+        // the flow see its triangles evened out; the volume stays the
+        // input's.
+        const double input_volume = EnclosedVolume(*x, triangles);
+        if (options.input_relaxation_steps > 0) {
+          RelaxTangentially(triangles, f, options.input_relaxation_steps,
+                            /*step=*/0.5, x);
+        }
         // The flow's energy: on these triangles with the edges flipped that
         // are plainly not Delaunay on a copy smoothed along the normals
         // (the noise moves the angles; the copy's are the surface's).
@@ -653,6 +671,11 @@ DenoiseSummary DenoiseOverFreeRegion(const TriangleMesh& mesh,
         const double initial_W = flips > 0 ? e.Evaluate(*x) : 0;
         summary = Denoise(*flow, triangles, f, options, r, x);
         summary.flipped_edges = flips;
+        if (options.input_relaxation_steps > 0 && summary.volume_rescaled) {
+          summary.volume_before = input_volume;
+          RescaleToVolume(input_volume, triangles, x);
+          summary.volume_after = EnclosedVolume(*x, triangles);
+        }
         if (flips > 0) {
           summary.solve.initial_W = initial_W;
           summary.solve.final_W = e.Evaluate(*x);

@@ -325,6 +325,14 @@ INSTANTIATE_TEST_SUITE_P(
                 "denoise --input=$D/ico.obj --output=$D/out.ply "
                 "--flip_tolerance=-0.1",
                 "--flip_tolerance must be a number of radians >= 0"},
+        BadCall{"DenoiseNegativeInputRelaxation",
+                "denoise --input=$D/ico.obj --output=$D/out.ply "
+                "--relax_input=-1",
+                "--relax_input must be >= 0"},
+        BadCall{"FillNegativeRelaxRounds",
+                "fill --input=$D/hexagon.off --output=$D/out.ply "
+                "--relax_rounds=-1",
+                "--relax_rounds must be >= 0"},
         BadCall{"FillBorderAreaOutOfRange",
                 "fill --input=$D/hexagon.off --output=$D/out.ply "
                 "--border_area=2",

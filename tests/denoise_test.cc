@@ -316,6 +316,40 @@ TEST(DenoiseTest, TrianglesTheFlowThinsAreRelaxed) {
       1e-9 * std::abs(EnclosedVolume(noisy.positions, noisy.triangles)));
 }
 
+// Isotropic noise also moves the vertices within the surface, and W, which
+// sees circles, pulls on the ragged triangles: relaxing the input in its
+// tangent planes first brings the noisy sphere closer to the exact one
+// (measured: 0.018 h against 0.034 h at 0.2 h of noise), with the input's
+// volume held.
+TEST(DenoiseTest, RelaxingTheInputHelpsWithIsotropicNoise) {
+  TriangleMesh noisy = Icosphere(4);
+  const double h =
+      SummarizeEdgeLengths(noisy.positions, noisy.triangles).median;
+  std::mt19937 random(3);
+  std::normal_distribution<double> gaussian(0, 0.2 * h);
+  for (int v = 0; v < noisy.num_vertices(); ++v)
+    for (int c = 0; c < 3; ++c) noisy.positions(c, v) += gaussian(random);
+  const WillmoreEnergy energy(BuildTopology(noisy), EnergyOptions());
+  const std::vector<char> fixed(noisy.num_vertices(), 0);
+  auto denoised = [&](int input_relaxation_steps) {
+    DenoiseOptions options;
+    options.input_relaxation_steps = input_relaxation_steps;
+    Eigen::Matrix3Xd x = noisy.positions;
+    DenoiseOverFreeRegion(noisy, energy, EnergyOptions(), fixed, options,
+                          StoppingRules(), &x);
+    return x;
+  };
+  const Eigen::Matrix3Xd plain = denoised(0);
+  const Eigen::Matrix3Xd relaxed = denoised(3);
+  EXPECT_LT(MeanSphereDistance(relaxed), 0.75 * MeanSphereDistance(plain));
+  const double volume = EnclosedVolume(noisy.positions, noisy.triangles);
+  EXPECT_NEAR(EnclosedVolume(relaxed, noisy.triangles), volume, 1e-9 * volume);
+  RecordProperty("distances",
+                 std::to_string(MeanSphereDistance(relaxed) / h) +
+                     " h against " +
+                     std::to_string(MeanSphereDistance(plain) / h));
+}
+
 TEST(DenoiseTest, InvalidOptionsAreNamed) {
   std::string why;
   DenoiseOptions options;

@@ -84,6 +84,8 @@ DEFINE_double(flip_tolerance, 0.3,
 DEFINE_int32(flip_smoothing, 10,
              "with --scales: DenoiseOptions::flip_smoothing");
 DEFINE_int32(lbfgs_rank, 20, "with --scales: DenoiseOptions::lbfgs_rank");
+DEFINE_int32(input_relaxation, 0,
+             "with --scales: DenoiseOptions::input_relaxation_steps");
 DEFINE_bool(baselines, true, "run the baselines' sweeps");
 DEFINE_bool(variants, false,
             "extra Willmore rows: fixed time in 1, 4 and 8 steps (flowing "
@@ -382,6 +384,7 @@ void RunCase(const std::string& name, const std::string& noise_spec,
       options.flip_tolerance = FLAGS_flip_tolerance;
       options.flip_smoothing = FLAGS_flip_smoothing;
       options.lbfgs_rank = FLAGS_lbfgs_rank;
+      options.input_relaxation_steps = FLAGS_input_relaxation;
       x = WillmoreDenoise(noisy, options, &seconds);
       add("willmore", "scale " + scale + ", " + count + " steps", x, seconds);
     }

@@ -133,6 +133,18 @@ struct DenoiseOptions {
   // only the torus at 0.3 h noise needs it: 3.00 degrees (input 13.02)
   // becomes 13.8, and 0.072 h from the truth 0.071.
   int relaxation_steps = 10;
+  // Steps of tangential relaxation of the input before anything else
+  // (DenoiseOverFreeRegion only; the enclosed volume stays the input's):
+  // noise with a part in the tangent planes (isotropic noise, or a
+  // scanner's along its rays) leaves the triangles ragged, and W, which
+  // sees circles, pulls on them.  Measured (tools/denoise_benchmark
+  // --scales=0 --input_relaxation=3; docs/restoration.md): at isotropic
+  // noise of 0.2 h the double torus 0.071 -> 0.048 h, the torus 0.079 ->
+  // 0.053, spot 0.085 -> 0.065, camel-head 0.096 -> 0.075 and the icosphere
+  // 0.034 -> 0.018, but along the normals (where the layout is the
+  // truth's) the torus 0.038 -> 0.057 and bob_small 0.097 -> 0.114; so 0
+  // by default.  The CLI's --relax_input.
+  int input_relaxation_steps = 0;
 };
 
 struct DenoiseSummary {

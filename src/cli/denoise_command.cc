@@ -41,6 +41,14 @@ WILLMORE_FLAG(bool, flip_edges, true, kDenoiseCommand,
 WILLMORE_FLAG(double, flip_tolerance, 0.3, kDenoiseCommand,
               "With --flip_edges: flip an edge whose opposite angles add up "
               "to more than pi plus this many radians.");
+WILLMORE_FLAG(int32, relax_input, 0, kDenoiseCommand,
+              "Steps of tangential relaxation of the input first (each free "
+              "vertex toward its neighbours' centroid in its tangent plane; "
+              "the volume stays the input's), for noise with a part across "
+              "the normals (a scanner's along its rays): at isotropic noise "
+              "3 brought the benchmark's tori 31-33% closer to the truth, "
+              "but with noise along the normals alone the torus 50% "
+              "farther.");
 
 namespace willmore {
 namespace cli {
@@ -56,6 +64,7 @@ int RunDenoiseCommand() {
   options.tangential_stiffness = FLAGS_tangential_stiffness;
   options.flip_edges = FLAGS_flip_edges;
   options.flip_tolerance = FLAGS_flip_tolerance;
+  options.input_relaxation_steps = FLAGS_relax_input;
   // On unless turned off (the flag's default, false, is minimize's and
   // flow's).
   options.keep_volume = !WILLMORE_FLAG_GIVEN(keep_volume) || FLAGS_keep_volume;
@@ -74,6 +83,7 @@ int RunDenoiseCommand() {
     throw UsageError("--max_iterations must be > 0");
   if (!(FLAGS_flip_tolerance >= 0) || !std::isfinite(FLAGS_flip_tolerance))
     throw UsageError("--flip_tolerance must be a number of radians >= 0");
+  if (FLAGS_relax_input < 0) throw UsageError("--relax_input must be >= 0");
   std::string why;
   if (!ValidateDenoiseOptions(options, &why)) throw UsageError(why);
   CheckSelectionFlags();

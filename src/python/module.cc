@@ -327,9 +327,11 @@ PYBIND11_MODULE(willmore, m) {
       "denoise",
       [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, double scale,
          double noise, double tangential_stiffness, bool keep_volume,
-         const std::optional<Eigen::VectorXi>& free, bool flip_edges) {
+         const std::optional<Eigen::VectorXi>& free, bool flip_edges,
+         int relax_input) {
         DenoiseOptions options;
         options.flip_edges = flip_edges;
+        options.input_relaxation_steps = relax_input;
         options.scale = scale;
         options.noise = noise;
         options.tangential_stiffness = tangential_stiffness;
@@ -353,11 +355,13 @@ PYBIND11_MODULE(willmore, m) {
       py::arg("V"), py::arg("F"), py::arg("scale") = 0.0,
       py::arg("noise") = 0.0, py::arg("tangential_stiffness") = 10.0,
       py::arg("keep_volume") = true, py::arg("free") = py::none(),
-      py::arg("flip_edges") = true,
+      py::arg("flip_edges") = true, py::arg("relax_input") = 0,
       "Willmore denoising (scale 0: until the surface has moved as far as "
       "the noise, estimated unless given, both in median edge lengths), "
       "flowing on the triangles with the edges flipped that are plainly not "
-      "Delaunay (flip_edges; F is kept).  Returns (V, report).");
+      "Delaunay (flip_edges; F is kept), after relax_input steps of "
+      "tangential relaxation of the input (for noise across the normals).  "
+      "Returns (V, report).");
   m.def(
       "restore",
       [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,

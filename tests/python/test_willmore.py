@@ -252,6 +252,15 @@ def test_denoise_halves_the_noise_of_a_sphere_and_keeps_its_volume():
     assert report["flipped_edges"] == 0
     V3, _ = willmore.denoise(noisy, F, flip_edges=False)
     assert np.array_equal(V2, V3)
+    # The input relaxed first: its volume is still the one held.
+    V4, report = willmore.denoise(noisy, F, relax_input=3)
+    assert report["volume_after"] == pytest.approx(
+        abs(np.einsum("ij,ij->i", noisy[F[:, 0]],
+                      np.cross(noisy[F[:, 1]], noisy[F[:, 2]])).sum()) / 6,
+        rel=1e-9)
+    assert error(V4) < 0.5 * error(noisy)
+    with pytest.raises(ValueError):
+        willmore.denoise(noisy, F, relax_input=-1)
 
 
 def test_restore_moves_only_the_selection():
