@@ -55,12 +55,14 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
       return RestoreAlongNormals(result.mesh, energy, options.energy, fixed,
                                  along, options.rules, &result.mesh.positions);
     };
+    const Eigen::Matrix3Xd start_positions = result.mesh.positions;
     if (options.choose_by_patches) {
       result.choice = ChooseRestoration(
           result.mesh.positions, result.mesh.triangles, options.energy, fixed,
-          RestorationOptions(), options.rules);
+          options.choice_options, options.rules);
     }
-    // The cotan fair against the Willmore candidates: the uniform fair's
+    // The cotan fair against the Willmore candidates (FillOptions::
+    // choice_options names only these two by default): the uniform fair's
     // figures on the mesh's own triangles say little of the fill's new
     // ones (a regular grid rebuilds a quadratic exactly under it, the new
     // triangles do not).
@@ -96,6 +98,20 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
           Describe(result.choice.candidates[chosen]) +
           ", which rebuilt known patches nearby closer than W";
       result.filled_by_fair = true;
+      // The fair moves the vertices freely too; where it thins a triangle
+      // below the floor of sound triangles (measured: none of the 11 fills
+      // of docs/restoration.md that took it), it is relaxed as W's would be.
+      const double angle_floor =
+          kSoundAngleFraction *
+          SmallestTriangleAngle(start_positions, result.mesh.triangles, fixed);
+      if (options.relax_rounds > 0 &&
+          SmallestTriangleAngle(result.mesh.positions, result.mesh.triangles,
+                                fixed) < angle_floor) {
+        RelaxTangentially(result.mesh.triangles, fixed,
+                          options.relaxation_steps, /*step=*/0.5,
+                          &result.mesh.positions);
+        result.relaxed_tangentially = true;
+      }
     } else if (options.along_normals) {
       result.fairing = fair_along_normals();
     } else {
@@ -117,7 +133,7 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
       // Refairing every such patch along the normals instead lost on the
       // smooth meshes (spot, the double torus) what it won on the scans
       // (docs/restoration.md).
-      const Eigen::Matrix3Xd start = result.mesh.positions;
+      const Eigen::Matrix3Xd& start = start_positions;
       const double angle_floor =
           kSoundAngleFraction *
           SmallestTriangleAngle(start, result.mesh.triangles, fixed);

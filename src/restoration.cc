@@ -33,6 +33,11 @@ bool ValidateRestorationOptions(const RestorationOptions& options,
     *why = "the function tolerance must be > 0";
   } else if (options.validation_patches <= 0) {
     *why = "the number of validation patches must be > 0";
+  } else if (std::any_of(options.candidates.begin(), options.candidates.end(),
+                         [](const RestorationCandidate& c) {
+                           return !(c.scale >= 0);
+                         })) {
+    *why = "a restoration candidate's scale must be >= 0";
   } else {
     return true;
   }
@@ -218,7 +223,10 @@ RestorationChoice ChooseRestoration(const Eigen::Matrix3Xd& positions,
                                     const RestorationOptions& options,
                                     const StoppingRules& rules) {
   RestorationChoice choice;
-  choice.candidates = RestorationCandidates();
+  choice.candidates =
+      options.candidates.empty() ? RestorationCandidates() : options.candidates;
+  for (RestorationCandidate& candidate : choice.candidates)
+    candidate.patch_error = 0;
   const int n = static_cast<int>(positions.cols());
   const VertexTriangles incidence = IncidentTriangles(triangles, n);
   RingSearch search(triangles, incidence, n);

@@ -897,7 +897,7 @@ TEST_F(CliTest, FillStopsBeforeAnEdgeCollapses) {
   const std::string common = "fill --input=" + input +
                              " --num_threads=1 --progress_window=0 "
                              "--noweld_pinches --nofair_fallback "
-                             "--relax_rounds=0 ";
+                             "--relax_rounds=0 --nofill_choice ";
   // The shortest edge with an end at a new vertex, independently of the
   // tracker.
   auto shortest_free_edge = [num_input_vertices](const TriangleMesh& mesh) {
@@ -960,7 +960,7 @@ TEST_F(CliTest, FillStopsBeforeAnEdgeCollapses) {
   // such triangle above that floor.
   const std::string fallback_common = "fill --input=" + input +
                                       " --num_threads=1 --progress_window=0 "
-                                      "--noweld_pinches ";
+                                      "--noweld_pinches --nofill_choice ";
   const Result rounds = RunWillmore(
       fallback_common + "--output=" + folder_ + "/rounds.obj", folder_);
   ASSERT_EQ(rounds.status, 0) << rounds.err;

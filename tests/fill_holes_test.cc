@@ -39,9 +39,12 @@ double LargestSphereDistance(const FillResult& result) {
   return largest;
 }
 
+// The fill with W's fairing itself (no choice of the cotan fair on known
+// patches, which has its own test).
 FillOptions QuietOptions() {
   FillOptions options;
   options.rules.max_iterations = 500;
+  options.choose_by_patches = false;
   return options;
 }
 
@@ -129,10 +132,10 @@ TEST(FillHolesTest, WillmoreFillIsCloserToTheSphereThanBiLaplace) {
 
 // FillOptions::choose_by_patches.  The sphere cap keeps W (the known
 // patches of a sphere are rebuilt best by the Willmore patch).  A hole in a
-// quadratic height field on a regular grid is filled by the uniform fair,
-// which rebuilds every known patch of such a grid exactly (the uniform
-// Laplacian of a quadratic is constant there), and comes closer to the
-// field than the W fill.
+// quadratic height field on a regular grid is filled by the cotan fair,
+// which rebuilds every known patch of such a grid exactly (the Laplacian of
+// a quadratic is constant there), and comes closer to the field than the W
+// fill.
 TEST(FillHolesTest, ChoiceOnKnownPatchesKeepsWOnASphereAndFairsAQuadratic) {
   const TriangleMesh cut = SphereWithCapCut();
   FillOptions options = QuietOptions();
@@ -318,6 +321,7 @@ TEST(FillHolesTest, TrianglesThatWThinsWithoutACollapseAreRelaxed) {
         .mean;
   };
   FillOptions options;
+  options.choose_by_patches = false;  // W's fairing itself
   options.fair = false;
   const FillResult start = FillHoles(cut, topology, {0}, options);
   options.fair = true;
@@ -326,7 +330,9 @@ TEST(FillHolesTest, TrianglesThatWThinsWithoutACollapseAreRelaxed) {
   const FillResult thinned = FillHoles(cut, topology, {0}, options);
   EXPECT_EQ(thinned.fairing.termination, Termination::kConvergence);
   EXPECT_LT(smallest_new_angle(thinned), 0.1 * smallest_new_angle(start));
-  const FillResult relaxed = FillHoles(cut, topology, {0}, FillOptions());
+  options.relax_rounds = FillOptions().relax_rounds;
+  options.fall_back_along_normals = true;
+  const FillResult relaxed = FillHoles(cut, topology, {0}, options);
   EXPECT_TRUE(relaxed.relaxed_tangentially);
   EXPECT_FALSE(relaxed.fell_back_along_normals);
   EXPECT_GE(smallest_new_angle(relaxed),

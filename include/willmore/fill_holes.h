@@ -5,6 +5,7 @@
 #ifndef WILLMORE_FILL_HOLES_H_
 #define WILLMORE_FILL_HOLES_H_
 
+#include <limits>
 #include <vector>
 
 #include "willmore/hole_filling.h"
@@ -23,6 +24,11 @@ struct FillOptions {
     solver.solver = SolverKind::kPreconditionedLbfgs;
     rules.progress_window = 10;
     rules.progress_tolerance = 1e-2;
+    choice_options.validation_patches = 2;
+    choice_options.rounds = 1;
+    choice_options.candidates = {{LaplacianWeights::kCotangent,
+                                  std::numeric_limits<double>::infinity(), 0},
+                                 {LaplacianWeights::kCotangent, 0, 0}};
   }
 
   // Weld the copies of a point that a loop passes twice (TriangulateHoles):
@@ -56,14 +62,21 @@ struct FillOptions {
   int relax_rounds = 100;
   int relaxation_steps = 10;
   bool fall_back_along_normals = true;
-  // Before fairing, compare the Willmore patch with the bi-Laplacian fairs
-  // on known patches of the new vertices' size nearby (ChooseRestoration,
-  // restoration.h); where the cotan fair rebuilds them closer, the holes are
-  // filled by that fair instead of W (FillResult::choice).  The double torus
-  // with eight holes cut: 3.4e-4 of the diagonal from the truth against 4.0e-4
-  // for W (CGAL 3.1e-4); spot and the torus keep W.  Off by default: on
-  // the shark it costs 0.23 s against the fill's 0.023 s (docs/restoration.md).
-  bool choose_by_patches = false;
+  // Before fairing, compare the Willmore patch with the cotan bi-Laplacian
+  // fair on known patches of the new vertices' size nearby
+  // (ChooseRestoration, restoration.h, with choice_options); where the
+  // cotan fair rebuilds them closer, the holes are filled by that fair
+  // instead of W (FillResult::choice).  Measured on 24 fills of 8 holes
+  // cut into six shared meshes (docs/restoration.md): 10 came closer to the
+  // truth (every camel-head, three double tori, three bunnies), none went
+  // farther, and 13 are closer than CGAL's fair against 5 without; the
+  // sphere cap and elephant-with-holes keep W.  The shark takes 0.037 s
+  // against 0.024 s without (CGAL 0.016 s).
+  bool choose_by_patches = true;
+  // Two patches, and the Willmore patch from one solve along the normals
+  // (rounds 1): the same 24 choices as four patches and three rounds, at a
+  // quarter of the cost (the shark 0.037 s against 0.168 s).
+  RestorationOptions choice_options;
   EnergyOptions energy;
   SolverOptions solver;
   StoppingRules rules;

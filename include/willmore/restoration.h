@@ -42,6 +42,15 @@
 
 namespace willmore {
 
+// One way to restore a region: the weights of its bi-Laplacian start and
+// the flow's scale (0: the fair alone), with the mean distance at which it
+// rebuilt the known patches, in median edge lengths.
+struct RestorationCandidate {
+  LaplacianWeights start_weights = LaplacianWeights::kCotangent;
+  double scale = 0;
+  double patch_error = 0;
+};
+
 struct RestorationOptions {
   bool bilaplacian_start = true;
   LaplacianWeights start_weights = LaplacianWeights::kCotangent;
@@ -57,15 +66,10 @@ struct RestorationOptions {
   // around it (ChooseRestoration); false: use them as given.
   bool choose_by_patches = true;
   int validation_patches = 4;
-};
-
-// One way to restore a region: the weights of its bi-Laplacian start and
-// the flow's scale (0: the fair alone), with the mean distance at which it
-// rebuilt the known patches, in median edge lengths.
-struct RestorationCandidate {
-  LaplacianWeights start_weights = LaplacianWeights::kCotangent;
-  double scale = 0;
-  double patch_error = 0;
+  // The candidates ChooseRestoration compares (empty: all of
+  // RestorationCandidates()); each solved with `rounds` and
+  // `max_iterations` above.
+  std::vector<RestorationCandidate> candidates;
 };
 
 // In words: "the Willmore patch (from the cotan fair)", "the flow for

@@ -56,13 +56,14 @@ WILLMORE_FLAG(bool, fair_fallback, true, kFillCommand,
               "--relax_rounds=0), fair the patches again from the bi-Laplace "
               "start along the normals, where no triangle degenerates (said "
               "on stderr and as fell_back_along_normals in the report).");
-WILLMORE_FLAG(bool, fill_choice, false, kFillCommand,
-              "Before fairing, restore known patches of the new vertices' "
-              "size nearby with the Willmore patch and with the cotan and "
-              "uniform bi-Laplacian fairs (as restore's --restore_choice), "
-              "and where a fair rebuilds them closer, fill with that fair "
-              "instead of W (said on stderr and as filled_by_fair in the "
-              "report).  Off by default: it costs several times the fill.");
+WILLMORE_FLAG(bool, fill_choice, true, kFillCommand,
+              "Before fairing, restore two known patches of the new "
+              "vertices' size nearby with the Willmore patch and with the "
+              "cotan bi-Laplacian fair (as restore's --restore_choice), and "
+              "where the fair rebuilds them closer, fill with it instead of "
+              "W (said on stderr and as filled_by_fair in the report): on "
+              "holes cut into shared meshes as close or closer in every "
+              "case, and closer than CGAL's fair in 13 of 24 against 5.");
 WILLMORE_FLAG(bool, fair, true, kFillCommand,
               "Willmore-fair the patches (otherwise only the bi-Laplace "
               "start is written).");

@@ -456,7 +456,7 @@ PYBIND11_MODULE(willmore, m) {
       py::arg("V"), py::arg("F"), py::arg("loops") = std::vector<int>(),
       py::arg("refine") = true, py::arg("fair") = true,
       py::arg("border_area") = 0.4, py::arg("weld_pinches") = true,
-      py::arg("choose") = false, py::arg("relax_rounds") = 100,
+      py::arg("choose") = true, py::arg("relax_rounds") = 100,
       py::arg("fall_back") = true,
       "Fills the holes (boundary loops; default every loop but an outer "
       "border) with G1 Willmore patches (choose: the cotan fair instead "

@@ -224,12 +224,12 @@ def test_fill_keeps_its_triangles_where_the_fairing_collapses():
                 np.linalg.norm(np.cross(u, v), axis=1), (u * v).sum(axis=1)))
         return np.minimum(np.minimum(angle(a, b, c), angle(b, c, a)),
                           angle(c, a, b)).min()
-    V0, F0, _ = willmore.fill(V, F, fair=False)
-    V1, F1, report = willmore.fill(V, F)
+    V0, F0, _ = willmore.fill(V, F, fair=False, choose=False)
+    V1, F1, report = willmore.fill(V, F, choose=False)
     assert report["termination"] == "CONVERGENCE"
     assert report["fell_back_along_normals"] is False
     assert smallest(V1, F1) >= 0.5 * smallest(V0, F0)
-    V2, F2, report = willmore.fill(V, F, relax_rounds=0)
+    V2, F2, report = willmore.fill(V, F, relax_rounds=0, choose=False)
     assert report["fell_back_along_normals"] is True
     assert report["termination"] == "CONVERGENCE"
     assert smallest(V2, F2) > 5
