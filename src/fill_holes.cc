@@ -55,7 +55,16 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
       return RestoreAlongNormals(result.mesh, energy, options.energy, fixed,
                                  along, options.rules, &result.mesh.positions);
     };
-    const Eigen::Matrix3Xd start_positions = result.mesh.positions;
+    // Below this fraction of the start's smallest angle a triangle at a
+    // new vertex counts as degenerating (solve_summary.h).
+    const Eigen::Matrix3Xd start = result.mesh.positions;
+    const double angle_floor =
+        kSoundAngleFraction *
+        SmallestTriangleAngle(start, result.mesh.triangles, fixed);
+    auto sound = [&]() {
+      return SmallestTriangleAngle(result.mesh.positions, result.mesh.triangles,
+                                   fixed) >= angle_floor;
+    };
     if (options.choose_by_patches) {
       result.choice = ChooseRestoration(
           result.mesh.positions, result.mesh.triangles, options.energy, fixed,
@@ -101,12 +110,7 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
       // The fair moves the vertices freely too; where it thins a triangle
       // below the floor of sound triangles (measured: none of the 11 fills
       // of docs/restoration.md that took it), it is relaxed as W's would be.
-      const double angle_floor =
-          kSoundAngleFraction *
-          SmallestTriangleAngle(start_positions, result.mesh.triangles, fixed);
-      if (options.relax_rounds > 0 &&
-          SmallestTriangleAngle(result.mesh.positions, result.mesh.triangles,
-                                fixed) < angle_floor) {
+      if (options.relax_rounds > 0 && !sound()) {
         RelaxTangentially(result.mesh.triangles, fixed,
                           options.relaxation_steps, /*step=*/0.5,
                           &result.mesh.positions);
@@ -133,15 +137,6 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
       // Refairing every such patch along the normals instead lost on the
       // smooth meshes (spot, the double torus) what it won on the scans
       // (docs/restoration.md).
-      const Eigen::Matrix3Xd& start = start_positions;
-      const double angle_floor =
-          kSoundAngleFraction *
-          SmallestTriangleAngle(start, result.mesh.triangles, fixed);
-      auto sound = [&]() {
-        return SmallestTriangleAngle(result.mesh.positions,
-                                     result.mesh.triangles,
-                                     fixed) >= angle_floor;
-      };
       result.fairing = MinimizeRelaxingOnCollapse(
           result.mesh, energy, options.energy, fixed, options.solver,
           options.rules, options.relax_rounds, &result.mesh.positions);
