@@ -74,8 +74,10 @@ struct FillOptions {
   // against 0.024 s without (CGAL 0.016 s).
   bool choose_by_patches = true;
   // Two patches, and the Willmore patch from one solve along the normals
-  // (rounds 1): the same 24 choices as four patches and three rounds, at a
-  // quarter of the cost (the shark 0.037 s against 0.168 s).
+  // (rounds 1; three rounds make the same 24 choices): a quarter of the
+  // cost of restore's set on four patches (the shark 0.037 s against
+  // 0.168 s), which chose differently on 5 of the 24 and came closer than
+  // CGAL on 11 instead of 13.
   RestorationOptions choice_options;
   EnergyOptions energy;
   SolverOptions solver;
