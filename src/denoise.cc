@@ -630,8 +630,10 @@ DenoiseSummary DenoiseOverFreeRegion(const TriangleMesh& mesh,
         // (DenoiseOptions::input_relaxation_steps), so that the flips and
         // the flow see its triangles evened out; the volume stays the
         // input's.
-        const double input_volume = EnclosedVolume(*x, triangles);
-        if (options.input_relaxation_steps > 0) {
+        const bool relax_input = options.input_relaxation_steps > 0;
+        const double input_volume =
+            relax_input ? EnclosedVolume(*x, triangles) : 0;
+        if (relax_input) {
           RelaxTangentially(triangles, f, options.input_relaxation_steps,
                             /*step=*/0.5, x);
         }
@@ -647,13 +649,13 @@ DenoiseSummary DenoiseOverFreeRegion(const TriangleMesh& mesh,
           for (size_t v = 0; v < f.size(); ++v) movable[v] = !f[v];
           EdgeFlipOptions flip_options;
           flip_options.tolerance = options.flip_tolerance;
-          TriangleMesh flipped;
-          flipped.positions = *x;
           EdgeFlipResult flip = FlipTowardDelaunay(
               SmoothedAlongNormals(*x, triangles, options.flip_smoothing),
               triangles, movable, flip_options);
           flips = flip.flips;
           if (flips > 0) {
+            TriangleMesh flipped;
+            flipped.positions = *x;
             flipped.triangles = std::move(flip.triangles);
             flipped_topology = BuildTopology(flipped);
             // `e` is the whole mesh's energy or a region's
@@ -671,7 +673,7 @@ DenoiseSummary DenoiseOverFreeRegion(const TriangleMesh& mesh,
         const double initial_W = flips > 0 ? e.Evaluate(*x) : 0;
         summary = Denoise(*flow, triangles, f, options, r, x);
         summary.flipped_edges = flips;
-        if (options.input_relaxation_steps > 0 && summary.volume_rescaled) {
+        if (relax_input && summary.volume_rescaled) {
           summary.volume_before = input_volume;
           RescaleToVolume(input_volume, triangles, x);
           summary.volume_after = EnclosedVolume(*x, triangles);

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <string>
 #include <unordered_map>
@@ -56,14 +55,46 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
                                  along, options.rules, &result.mesh.positions);
     };
     // Below this fraction of the start's smallest angle a triangle at a
-    // new vertex counts as degenerating (solve_summary.h).
+    // new vertex counts as degenerating (solve_summary.h).  Only the
+    // triangles with a new corner are measured: the check costs what the
+    // holes cost, not the mesh.
+    std::vector<int> at_new;
+    for (int t = 0; t < result.mesh.num_triangles(); ++t) {
+      for (int c = 0; c < 3; ++c) {
+        if (result.new_vertex[result.mesh.triangles(c, t)]) {
+          at_new.push_back(t);
+          break;
+        }
+      }
+    }
+    const Eigen::Matrix3Xi patch_triangles = result.mesh.triangles(
+        Eigen::all,
+        Eigen::Map<const Eigen::VectorXi>(
+            at_new.data(), static_cast<Eigen::Index>(at_new.size())));
     const Eigen::Matrix3Xd start = result.mesh.positions;
     const double angle_floor =
-        kSoundAngleFraction *
-        SmallestTriangleAngle(start, result.mesh.triangles, fixed);
+        kSoundAngleFraction * SmallestTriangleAngle(start, patch_triangles);
     auto sound = [&]() {
-      return SmallestTriangleAngle(result.mesh.positions, result.mesh.triangles,
-                                   fixed) >= angle_floor;
+      return SmallestTriangleAngle(result.mesh.positions, patch_triangles) >=
+             angle_floor;
+    };
+    // Remedy 2 below: the patches relaxed tangentially where a fairing
+    // thinned a triangle below the floor (it moves the surface only at
+    // second order in the edge length).
+    auto relax_if_thin = [&]() {
+      if (options.relax_rounds == 0 || sound()) return;
+      const double faired_W = result.fairing.final_W;
+      RelaxTangentially(result.mesh.triangles, fixed, options.relaxation_steps,
+                        /*step=*/0.5, &result.mesh.positions);
+      result.fairing.final_W = energy.Evaluate(result.mesh.positions);
+      result.relaxed_tangentially = true;
+      char note[160];
+      std::snprintf(note, sizeof(note),
+                    "; then relaxed tangentially in %d steps, where the "
+                    "fairing had thinned a triangle below half the start's "
+                    "smallest angle (W %.6g -> %.6g)",
+                    options.relaxation_steps, faired_W, result.fairing.final_W);
+      result.fairing.message += note;
     };
     if (options.choose_by_patches) {
       result.choice = ChooseRestoration(
@@ -110,12 +141,7 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
       // The fair moves the vertices freely too; where it thins a triangle
       // below the floor of sound triangles (measured: none of the 11 fills
       // of docs/restoration.md that took it), it is relaxed as W's would be.
-      if (options.relax_rounds > 0 && !sound()) {
-        RelaxTangentially(result.mesh.triangles, fixed,
-                          options.relaxation_steps, /*step=*/0.5,
-                          &result.mesh.positions);
-        result.relaxed_tangentially = true;
-      }
+      relax_if_thin();
     } else if (options.along_normals) {
       result.fairing = fair_along_normals();
     } else {
@@ -140,22 +166,7 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
       result.fairing = MinimizeRelaxingOnCollapse(
           result.mesh, energy, options.energy, fixed, options.solver,
           options.rules, options.relax_rounds, &result.mesh.positions);
-      if (options.relax_rounds > 0 && !sound()) {
-        const double faired_W = result.fairing.final_W;
-        RelaxTangentially(result.mesh.triangles, fixed,
-                          options.relaxation_steps, /*step=*/0.5,
-                          &result.mesh.positions);
-        result.fairing.final_W = energy.Evaluate(result.mesh.positions);
-        result.relaxed_tangentially = true;
-        char note[160];
-        std::snprintf(note, sizeof(note),
-                      "; then relaxed tangentially in %d steps, where W had "
-                      "thinned a triangle below half the start's smallest "
-                      "angle (W %.6g -> %.6g)",
-                      options.relaxation_steps, faired_W,
-                      result.fairing.final_W);
-        result.fairing.message += note;
-      }
+      relax_if_thin();
       const bool guarded =
           options.relax_rounds == 0 &&
           result.fairing.termination == Termination::kEdgeCollapse;

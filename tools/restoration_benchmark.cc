@@ -376,8 +376,13 @@ void FillScaling() {
     const MeshTopology topology = BuildTopology(holed);
     std::vector<int> loops;
     for (int l = 0; l < topology.num_boundary_loops(); ++l) loops.push_back(l);
+    // W's fairing itself (the choice on known patches, on by default,
+    // may take the cotan fair, whose cost is a sparse solve): its time
+    // should follow the holes.  The default follows in a row of its own.
+    FillOptions w_fairing;
+    w_fairing.choose_by_patches = false;
     const auto start = std::chrono::steady_clock::now();
-    const FillResult result = FillHoles(holed, topology, loops, FillOptions());
+    const FillResult result = FillHoles(holed, topology, loops, w_fairing);
     const double seconds = Seconds(start);
     const double fairing = result.fairing.trace.empty()
                                ? 0
@@ -393,6 +398,16 @@ void FillScaling() {
           << result.fairing.termination << ")";
     Row("scaling fill " + size, result.mesh.num_vertices(), seconds,
         result.fairing.initial_W, result.fairing.final_W, notes.str());
+    const auto default_start = std::chrono::steady_clock::now();
+    const FillResult chosen = FillHoles(holed, topology, loops, FillOptions());
+    const double default_seconds = Seconds(default_start);
+    Row("scaling fill " + size + " (default)", chosen.mesh.num_vertices(),
+        default_seconds, chosen.fairing.initial_W, chosen.fairing.final_W,
+        std::string(chosen.filled_by_fair ? "filled by the cotan fair"
+                                          : "W kept") +
+            ", after the triangulation " +
+            std::to_string(default_seconds - chosen.triangulation_seconds) +
+            " s");
   }
 }
 
