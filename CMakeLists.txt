@@ -143,6 +143,7 @@ add_library(willmore_core
   src/denoise.cc
   src/solve_region.cc
   src/restoration.cc
+  src/known_patches.cc
   src/surface_of_revolution.cc
   src/classical_smoothing.cc
   src/willmore.cc

@@ -1,14 +1,13 @@
 #include "willmore/restoration.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
 #include <string>
-#include <thread>
 
+#include "known_patches.h"
 #include "willmore/classical_smoothing.h"
 #include "willmore/denoise.h"
 #include "willmore/errors.h"
@@ -103,86 +102,6 @@ SolveSummary RestoreFreeVertices(const WillmoreEnergy& energy,
   return Denoise(energy, triangles, fixed, along, rules, positions).solve;
 }
 
-// Vertex-to-triangle incidence, in compressed rows.
-struct VertexTriangles {
-  std::vector<int> start, triangles;
-};
-
-VertexTriangles IncidentTriangles(const Eigen::Matrix3Xi& triangles,
-                                  int num_vertices) {
-  VertexTriangles incidence;
-  incidence.start.assign(num_vertices + 1, 0);
-  for (int t = 0; t < triangles.cols(); ++t)
-    for (int c = 0; c < 3; ++c) ++incidence.start[triangles(c, t) + 1];
-  for (int v = 0; v < num_vertices; ++v)
-    incidence.start[v + 1] += incidence.start[v];
-  incidence.triangles.resize(incidence.start[num_vertices]);
-  std::vector<int> next(incidence.start.begin(), incidence.start.end() - 1);
-  for (int t = 0; t < triangles.cols(); ++t)
-    for (int c = 0; c < 3; ++c)
-      incidence.triangles[next[triangles(c, t)]++] = t;
-  return incidence;
-}
-
-// Breadth-first ring distances over the mesh's edges from `sources` (at
-// distance 0), no farther than `limit` rings; -1 beyond, or where `allowed`
-// (if not empty) is 0.  Touches only what it reaches.
-class RingSearch {
- public:
-  RingSearch(const Eigen::Matrix3Xi& triangles,
-             const VertexTriangles& incidence, int num_vertices)
-      : triangles_(triangles), incidence_(incidence), ring_(num_vertices, -1) {}
-
-  // The vertices reached, in order of distance.
-  const std::vector<int>& Run(const std::vector<int>& sources, int limit,
-                              const std::vector<char>& allowed = {}) {
-    for (int v : reached_) ring_[v] = -1;
-    reached_ = sources;
-    for (int v : sources) ring_[v] = 0;
-    for (size_t i = 0; i < reached_.size(); ++i) {
-      const int v = reached_[i];
-      if (ring_[v] == limit) continue;
-      for (int k = incidence_.start[v]; k < incidence_.start[v + 1]; ++k) {
-        for (int c = 0; c < 3; ++c) {
-          const int w = triangles_(c, incidence_.triangles[k]);
-          if (ring_[w] >= 0 || (!allowed.empty() && !allowed[w])) continue;
-          ring_[w] = ring_[v] + 1;
-          reached_.push_back(w);
-        }
-      }
-    }
-    return reached_;
-  }
-  int ring(int v) const { return ring_[v]; }
-
- private:
-  const Eigen::Matrix3Xi& triangles_;
-  const VertexTriangles& incidence_;
-  std::vector<int> ring_;
-  std::vector<int> reached_;
-};
-
-// True when v's triangles close around it: every neighbour lies on exactly
-// two of them.
-bool IsInteriorVertex(const Eigen::Matrix3Xi& triangles,
-                      const VertexTriangles& incidence, int v) {
-  std::vector<int> neighbours;
-  for (int k = incidence.start[v]; k < incidence.start[v + 1]; ++k)
-    for (int c = 0; c < 3; ++c) {
-      const int w = triangles(c, incidence.triangles[k]);
-      if (w != v) neighbours.push_back(w);
-    }
-  if (neighbours.empty()) return false;
-  std::sort(neighbours.begin(), neighbours.end());
-  for (size_t i = 0; i < neighbours.size();) {
-    size_t j = i;
-    while (j < neighbours.size() && neighbours[j] == neighbours[i]) ++j;
-    if (j - i != 2) return false;
-    i = j;
-  }
-  return true;
-}
-
 }  // namespace
 
 std::string Describe(const RestorationCandidate& candidate) {
@@ -227,91 +146,11 @@ RestorationChoice ChooseRestoration(const Eigen::Matrix3Xd& positions,
       options.candidates.empty() ? RestorationCandidates() : options.candidates;
   for (RestorationCandidate& candidate : choice.candidates)
     candidate.patch_error = 0;
-  const int n = static_cast<int>(positions.cols());
-  const VertexTriangles incidence = IncidentTriangles(triangles, n);
-  RingSearch search(triangles, incidence, n);
-  // The depth: rings from the held vertices, within the free region.
-  std::vector<int> free_vertices, rim;
-  for (int v = 0; v < n; ++v) {
-    if (fixed[v]) continue;
-    free_vertices.push_back(v);
-  }
-  if (free_vertices.empty()) return choice;
-  {
-    std::vector<char> is_free(n, 0);
-    for (int v : free_vertices) is_free[v] = 1;
-    for (int v : free_vertices) {
-      bool next_to_held = false;
-      for (int k = incidence.start[v]; k < incidence.start[v + 1]; ++k)
-        for (int c = 0; c < 3; ++c)
-          next_to_held |= !is_free[triangles(c, incidence.triangles[k])];
-      if (next_to_held) rim.push_back(v);
-    }
-    if (rim.empty()) return choice;
-    for (int v : search.Run(rim, n, is_free))
-      choice.depth = std::max(choice.depth, search.ring(v) + 1);
-    // The largest connected part of the free region: several regions
-    // restored at once are each a problem of their own size.
-    std::vector<char> seen(n, 0);
-    for (int v : free_vertices) {
-      if (seen[v]) continue;
-      const std::vector<int>& part = search.Run({v}, n, is_free);
-      for (int w : part) seen[w] = 1;
-      choice.patch_size =
-          std::max(choice.patch_size, static_cast<int>(part.size()));
-    }
-  }
-  // The patches' centres: interior vertices spread over the nearest ring at
-  // least 2 depth + 3 rings from the region, so that a patch (at most
-  // 2 depth rings around its centre) and the two held rings its fair reads
-  // stay clear of the damaged positions.
-  const int gap = 2 * choice.depth + 3;
-  std::vector<int> ring;
-  {
-    const std::vector<int>& reached = search.Run(free_vertices, gap + 8);
-    int nearest = -1;
-    for (int v : reached) {
-      const int r = search.ring(v);
-      if (r < gap || (nearest >= 0 && r > nearest)) continue;
-      if (!IsInteriorVertex(triangles, incidence, v)) continue;
-      nearest = r;
-      ring.push_back(v);
-    }
-  }
-  std::vector<int> centres;
-  if (!ring.empty()) centres.push_back(ring.front());
-  while (static_cast<int>(centres.size()) < options.validation_patches) {
-    // The ring vertex farthest from the centres so far.
-    double farthest = 0;
-    int pick = -1;
-    for (int v : ring) {
-      double nearest = std::numeric_limits<double>::infinity();
-      for (int c : centres) {
-        nearest = std::min(nearest,
-                           (positions.col(v) - positions.col(c)).squaredNorm());
-      }
-      if (nearest > farthest) {
-        farthest = nearest;
-        pick = v;
-      }
-    }
-    if (pick < 0) break;
-    centres.push_back(pick);
-  }
-  std::vector<SolveRegion> regions;
-  std::vector<char> patch_fixed(n, 1);
-  for (int centre : centres) {
-    // As many free vertices as the region's largest part, the nearest to
-    // the centre (rings of the mesh), at most 2 depth rings out.
-    std::vector<int> ball;
-    for (int v : search.Run({centre}, gap - 3)) {
-      if (static_cast<int>(ball.size()) == choice.patch_size) break;
-      if (IsInteriorVertex(triangles, incidence, v)) ball.push_back(v);
-    }
-    for (int v : ball) patch_fixed[v] = 0;
-    regions.push_back(ExtractSolveRegion(positions, triangles, patch_fixed));
-    for (int v : ball) patch_fixed[v] = 1;
-  }
+  KnownPatches patches = SelectKnownPatches(positions, triangles, fixed,
+                                            options.validation_patches);
+  choice.depth = patches.depth;
+  choice.patch_size = patches.patch_size;
+  const std::vector<SolveRegion>& regions = patches.regions;
   choice.num_patches = static_cast<int>(regions.size());
   if (choice.num_patches == 0) return choice;
   // Each patch's mean distance for each candidate, the patches on
@@ -351,19 +190,7 @@ RestorationChoice ChooseRestoration(const Eigen::Matrix3Xd& positions,
                          : std::numeric_limits<double>::infinity();
     }
   };
-  int num_threads = energy_options.num_threads > 0
-                        ? energy_options.num_threads
-                        : static_cast<int>(std::thread::hardware_concurrency());
-  num_threads = std::clamp(num_threads, 1, choice.num_patches);
-  std::atomic<size_t> next_patch{0};
-  auto work = [&] {
-    for (size_t p = next_patch++; p < regions.size(); p = next_patch++)
-      score(p);
-  };
-  std::vector<std::thread> threads;
-  for (int t = 1; t < num_threads; ++t) threads.emplace_back(work);
-  work();
-  for (std::thread& thread : threads) thread.join();
+  ScoreEachPatch(choice.num_patches, energy_options.num_threads, score);
   std::vector<double> error(choice.candidates.size(), 0);
   for (const std::vector<double>& patch : errors)
     for (size_t k = 0; k < patch.size(); ++k) error[k] += patch[k];
