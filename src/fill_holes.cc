@@ -1,6 +1,7 @@
 #include "willmore/fill_holes.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,12 +10,124 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "known_patches.h"
+#include "willmore/mesh_distance.h"
 #include "willmore/mesh_measures.h"
 #include "willmore/restoration.h"
 #include "willmore/solve_region.h"
 #include "willmore/tangential_relaxation.h"
 
 namespace willmore {
+namespace {
+
+// The region with its free vertices' triangles cut out, the free vertices
+// dropped: a known hole, whose truth is the region itself.  `loops` gets
+// the cut's loops (not the region's own margin).
+TriangleMesh CutKnownHole(const SolveRegion& region, MeshTopology* topology,
+                          std::vector<int>* loops) {
+  const Eigen::Matrix3Xi& triangles = region.mesh.triangles;
+  const int n = region.mesh.num_vertices();
+  std::vector<int> index(n, -1);
+  std::vector<char> at_cut(n, 0);
+  std::vector<int> kept;
+  for (int t = 0; t < triangles.cols(); ++t) {
+    bool cut = false;
+    for (int c = 0; c < 3; ++c) cut |= !region.fixed[triangles(c, t)];
+    if (cut) {
+      for (int c = 0; c < 3; ++c) at_cut[triangles(c, t)] = 1;
+    } else {
+      kept.push_back(t);
+    }
+  }
+  TriangleMesh cut;
+  cut.triangles.resize(3, static_cast<Eigen::Index>(kept.size()));
+  int num_kept = 0;
+  std::vector<int> source;
+  for (size_t k = 0; k < kept.size(); ++k) {
+    for (int c = 0; c < 3; ++c) {
+      const int v = triangles(c, kept[k]);
+      if (index[v] < 0) {
+        index[v] = num_kept++;
+        source.push_back(v);
+      }
+      cut.triangles(c, static_cast<Eigen::Index>(k)) = index[v];
+    }
+  }
+  cut.positions.resize(3, num_kept);
+  for (int v = 0; v < num_kept; ++v)
+    cut.positions.col(v) = region.mesh.positions.col(source[v]);
+  *topology = BuildTopology(cut);
+  loops->clear();
+  for (int l = 0; l < topology->num_boundary_loops(); ++l) {
+    const std::vector<int>& loop = topology->boundary_loops[l];
+    if (std::any_of(loop.begin(), loop.end(),
+                    [&](int v) { return at_cut[source[v]]; }))
+      loops->push_back(l);
+  }
+  return cut;
+}
+
+// FillOptions::cut_hole_patches: known patches of the new vertices' size
+// nearby are cut out and filled as the holes are, once by W and once by the
+// cotan fair, and each fill's new vertices are measured against the surface
+// cut away (mean distance in median edges).  Candidate 0 is W, 1 the fair.
+RestorationChoice CompareOnCutHoles(const TriangleMesh& filled,
+                                    const std::vector<char>& fixed,
+                                    const FillOptions& options) {
+  RestorationChoice choice;
+  const double inf = std::numeric_limits<double>::infinity();
+  choice.candidates = {{LaplacianWeights::kCotangent, inf, 0},
+                       {LaplacianWeights::kCotangent, 0, 0}};
+  const KnownPatches patches = SelectKnownPatches(
+      filled.positions, filled.triangles, fixed, options.cut_hole_patches);
+  choice.depth = patches.depth;
+  choice.patch_size = patches.patch_size;
+  choice.num_patches = static_cast<int>(patches.regions.size());
+  if (choice.num_patches == 0) return choice;
+  FillOptions trial = options;
+  trial.choose_by_patches = false;
+  trial.energy = RegionEnergyOptions(options.energy);
+  trial.energy.num_threads = 1;
+  trial.rules.on_progress = nullptr;
+  trial.rules.hand_over = nullptr;
+  trial.rules.target_W = -1e300;
+  std::vector<std::array<double, 2>> errors(patches.regions.size());
+  auto score = [&](size_t p) {
+    const SolveRegion& region = patches.regions[p];
+    MeshTopology topology;
+    std::vector<int> loops;
+    const TriangleMesh cut = CutKnownHole(region, &topology, &loops);
+    const SurfaceDistance distance(region.mesh);
+    const double h =
+        SummarizeEdgeLengths(region.mesh.positions, region.mesh.triangles)
+            .median;
+    for (int k = 0; k < 2; ++k) {
+      FillOptions candidate = trial;
+      candidate.force_cotan_fair = k == 1;
+      const FillResult fill = FillHoles(cut, topology, loops, candidate);
+      double sum = 0;
+      int num_new = 0;
+      for (int v = 0; v < fill.mesh.num_vertices(); ++v) {
+        if (!fill.new_vertex[v]) continue;
+        sum += distance(fill.mesh.positions.col(v));
+        ++num_new;
+      }
+      errors[p][k] =
+          num_new > 0 && std::isfinite(sum) ? sum / (num_new * h) : inf;
+    }
+  };
+  ScoreEachPatch(choice.num_patches, options.energy.num_threads, score);
+  for (int k = 0; k < 2; ++k) {
+    double sum = 0;
+    for (const auto& patch : errors) sum += patch[k];
+    choice.candidates[k].patch_error = sum / choice.num_patches;
+  }
+  choice.chosen =
+      choice.candidates[1].patch_error < choice.candidates[0].patch_error;
+  return choice;
+}
+
+}  // namespace
 
 FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
                      const std::vector<int>& loops,
@@ -125,8 +238,28 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
       chosen = cotan;
     }
     result.choice.chosen = chosen;
-    if (chosen >= 0 && result.choice.candidates[chosen].scale == 0) {
-      // The known patches are rebuilt closer by the cotan fair than by W.
+    bool by_fair = chosen >= 0 && result.choice.candidates[chosen].scale == 0;
+    std::string why = by_fair ? Describe(result.choice.candidates[chosen]) +
+                                    ", which rebuilt known patches nearby "
+                                    "closer than W"
+                              : "";
+    if (chosen >= 0 && !by_fair && options.cut_hole_patches > 0) {
+      // W rebuilt the known patches closer on the mesh's own triangles; it
+      // must also fill known holes cut nearby closer (FillOptions::
+      // cut_hole_patches).
+      result.cut_hole_choice = CompareOnCutHoles(result.mesh, fixed, options);
+      if (result.cut_hole_choice.chosen == 1) {
+        by_fair = true;
+        why =
+            "the cotan fair alone, which filled known holes cut nearby "
+            "closer than W";
+      }
+    }
+    if (options.force_cotan_fair) {
+      by_fair = true;
+      why = "the cotan fair alone (FillOptions::force_cotan_fair)";
+    }
+    if (by_fair) {
       RestorationOptions fair;
       fair.choose_by_patches = false;
       fair.start_weights = LaplacianWeights::kCotangent;
@@ -134,9 +267,7 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
       result.fairing =
           RestoreAlongNormals(result.mesh, energy, options.energy, fixed, fair,
                               options.rules, &result.mesh.positions);
-      result.fairing.message =
-          Describe(result.choice.candidates[chosen]) +
-          ", which rebuilt known patches nearby closer than W";
+      result.fairing.message = why;
       result.filled_by_fair = true;
       // The fair moves the vertices freely too; where it thins a triangle
       // below the floor of sound triangles (measured: none of the 11 fills

@@ -205,6 +205,67 @@ TEST(FillHolesTest, ChoiceOnKnownPatchesKeepsWOnASphereAndFairsAQuadratic) {
   EXPECT_LT(off_the_field(chosen), off_the_field(willmore));
 }
 
+// FillOptions::cut_hole_patches.  On the curvature-line grid of a torus W
+// rebuilds the mesh's own triangles almost exactly, so the known patches
+// keep W; the holes' triangles are Liepa's, and on known holes cut nearby
+// and filled as the hole is, the cotan fair comes closer.  It does on the
+// hole too: measured against the exact torus.
+TEST(FillHolesTest, KnownHolesCutNearbyOverruleTheMeshsOwnTriangles) {
+  // torus.obj's proportions and grid (../shared/meshes).
+  const double R = 1, r = 0.25;
+  const TriangleMesh torus = TorusOfRevolution(R, r, 48, 80);
+  // The triangles at the vertices within two rings of vertex 0, as
+  // tools/cut_holes.py --rings=2 cuts them.
+  const std::vector<std::vector<int>> neighbours =
+      VertexNeighbours(torus.triangles, torus.num_vertices());
+  std::vector<char> in_hole(torus.num_vertices(), 0);
+  in_hole[0] = 1;
+  for (int ring = 0; ring < 2; ++ring) {
+    std::vector<char> next = in_hole;
+    for (int v = 0; v < torus.num_vertices(); ++v) {
+      if (!in_hole[v]) continue;
+      for (int w : neighbours[v]) next[w] = 1;
+    }
+    in_hole = next;
+  }
+  std::vector<char> remove(torus.num_triangles(), 0);
+  for (int t = 0; t < torus.num_triangles(); ++t) {
+    for (int c = 0; c < 3; ++c) remove[t] |= in_hole[torus.triangles(c, t)];
+  }
+  const TriangleMesh cut = RemoveTriangles(torus, remove);
+  const MeshTopology topology = BuildTopology(cut);
+  ASSERT_EQ(topology.num_boundary_loops(), 1);
+  FillOptions options = QuietOptions();
+  options.choose_by_patches = true;
+  options.cut_hole_patches = 0;
+  const FillResult first_test = FillHoles(cut, topology, {0}, options);
+  options.cut_hole_patches = 4;
+  const FillResult both_tests = FillHoles(cut, topology, {0}, options);
+  ASSERT_GE(first_test.choice.chosen, 0);
+  EXPECT_FALSE(first_test.filled_by_fair);
+  EXPECT_EQ(first_test.cut_hole_choice.num_patches, 0);
+  EXPECT_EQ(both_tests.cut_hole_choice.num_patches, 4);
+  EXPECT_TRUE(both_tests.filled_by_fair);
+  EXPECT_LT(both_tests.cut_hole_choice.candidates[1].patch_error,
+            both_tests.cut_hole_choice.candidates[0].patch_error);
+  // The torus of revolution about z: its distance in closed form.
+  auto off_the_torus = [&](const FillResult& fill) {
+    double sum = 0;
+    int count = 0;
+    for (size_t v = 0; v < fill.new_vertex.size(); ++v) {
+      if (!fill.new_vertex[v]) continue;
+      const Eigen::Vector3d p = fill.mesh.positions.col(v);
+      sum += std::abs(std::hypot(p.head<2>().norm() - R, p.z()) - r);
+      ++count;
+    }
+    return sum / count;
+  };
+  ASSERT_GT(both_tests.patches[0].new_vertices.size(), 3u);
+  EXPECT_LT(off_the_torus(both_tests), 0.8 * off_the_torus(first_test));
+  RecordProperty("first_test", std::to_string(off_the_torus(first_test)));
+  RecordProperty("both_tests", std::to_string(off_the_torus(both_tests)));
+}
+
 // Fairing along the normals from the bi-Laplace start: the same cap comes
 // at least twofold closer to the sphere than the start, the solve ends on
 // its tolerance, and no patch triangle degenerates.

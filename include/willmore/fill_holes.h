@@ -69,9 +69,9 @@ struct FillOptions {
   // instead of W (FillResult::choice).  Measured on 24 fills of 8 holes
   // cut into six shared meshes (docs/restoration.md): 10 came closer to the
   // truth (every camel-head, three double tori, three bunnies), none went
-  // farther, and 13 are closer than CGAL's fair against 5 without; the
-  // sphere cap and elephant-with-holes keep W.  The shark takes 0.037 s
-  // against 0.024 s without (CGAL 0.016 s).
+  // farther, and 13 are closer than CGAL's fair against 5 without (14 with
+  // the second test, cut_hole_patches); the sphere cap keeps W.  The shark
+  // takes 0.037 s against 0.024 s without (CGAL 0.016 s).
   bool choose_by_patches = true;
   // Two patches, and the Willmore patch from one solve along the normals
   // (rounds 1; three rounds make the same 24 choices): a quarter of the
@@ -79,6 +79,32 @@ struct FillOptions {
   // 0.168 s), which chose differently on 5 of the 24 and came closer than
   // CGAL on 11 instead of 13.
   RestorationOptions choice_options;
+  // Where W rebuilds the known patches closer, a second test: this many
+  // known patches of the same size are cut out and filled as the holes are
+  // (their triangles Liepa's, not the mesh's), by W and by the cotan fair,
+  // and the fair is taken where it fills them closer (FillResult::
+  // cut_hole_choice); 0: the first test alone.  W is kept only where it
+  // wins both.  Each test alone errs toward W where the other does not: on
+  // a regular grid W rebuilds the mesh's own triangles almost exactly (the
+  // torus's known patches to 8.5e-5 h against the fair's 5.5e-3 h), while
+  // the cut holes, four patches whose errors spread more than the two
+  // candidates differ, keep W on most camel-head and bunny fills.  Measured
+  // on the 24 cut fills (docs/restoration.md): 6 came closer to the truth
+  // (every torus, a double torus, an elephant), none went farther, and 14
+  // are closer than CGAL's fair against 13; the fair forced everywhere
+  // would be closer on 19 of the 24, W on spot's four and one elephant.
+  // On single holes of 2 rings (around every 97th to 127th vertex) the
+  // torus came 2.1 times closer (27 of 31 closer, 3 farther), the double
+  // torus 4% and the elephant 1% closer, and spot 7% farther (4 of 30
+  // farther, 1 closer).  Measured against the exact torus rather than the
+  // mesh's chords, single holes in tori of R/r = 2.5 (a 32 x 80 grid) and 4 (48
+  // x 80) come 21% and 33% closer on average, but 30 of 70 and 25 of 104
+  // farther (the one around vertex 0 of the first, twice as far). The test runs
+  // only where the first kept W, so the shark (the fair by the first) costs no
+  // more; the sphere cap costs twice as much (0.067 s against 0.034 s).
+  int cut_hole_patches = 4;
+  // Fill by the cotan fair, with no choice (the cut holes' own fills).
+  bool force_cotan_fair = false;
   EnergyOptions energy;
   SolverOptions solver;
   StoppingRules rules;
@@ -104,6 +130,9 @@ struct FillResult {
   // figures on the mesh's own triangles say little of new ones), -1 when
   // the choice was off or no patch fitted; and whether the fair replaced W.
   RestorationChoice choice;
+  // FillOptions::cut_hole_patches: the cut holes' figures, candidate 0 W
+  // and 1 the cotan fair (num_patches 0 where the test did not run).
+  RestorationChoice cut_hole_choice;
   bool filled_by_fair = false;
   double triangulation_seconds = 0;  // triangulation and refinement
 };

@@ -59,11 +59,14 @@ WILLMORE_FLAG(bool, fair_fallback, true, kFillCommand,
 WILLMORE_FLAG(bool, fill_choice, true, kFillCommand,
               "Before fairing, restore two known patches of the new "
               "vertices' size nearby with the Willmore patch and with the "
-              "cotan bi-Laplacian fair (as restore's --restore_choice), and "
-              "where the fair rebuilds them closer, fill with it instead of "
-              "W (said on stderr and as filled_by_fair in the report): on "
-              "holes cut into shared meshes as close or closer in every "
-              "case, and closer than CGAL's fair in 13 of 24 against 5.");
+              "cotan bi-Laplacian fair (as restore's --restore_choice); "
+              "where W rebuilds them closer, also cut four known holes "
+              "nearby and fill them as the holes are, by W and by the fair. "
+              "W is kept only where it wins both; elsewhere the holes are "
+              "filled by the fair (said on stderr and as filled_by_fair in "
+              "the report). On holes cut into shared meshes as close or "
+              "closer in every case, and closer than CGAL's fair in 14 of "
+              "24 against 5.");
 WILLMORE_FLAG(bool, fair, true, kFillCommand,
               "Willmore-fair the patches (otherwise only the bi-Laplace "
               "start is written).");
@@ -248,13 +251,21 @@ int RunFillCommand() {
                  "keeps the fairing over free positions)";
   }
   if (filled.choice.chosen >= 0) {
+    std::ostringstream cut_holes;
+    if (filled.cut_hole_choice.num_patches > 0) {
+      cut_holes.precision(3);
+      cut_holes << "; on " << filled.cut_hole_choice.num_patches
+                << " known holes cut nearby: W "
+                << filled.cut_hole_choice.candidates[0].patch_error
+                << ", the cotan fair "
+                << filled.cut_hole_choice.candidates[1].patch_error;
+    }
     LOG(INFO) << "--fill_choice: "
-              << (filled.filled_by_fair ? "filled by "
-                                        : "kept W; the best was ")
-              << Describe(filled.choice.candidates[filled.choice.chosen])
-              << " on " << filled.choice.num_patches
+              << (filled.filled_by_fair ? "filled by the cotan fair"
+                                        : "kept W")
+              << "; on " << filled.choice.num_patches
               << " known patches (mean distance, h: "
-              << DescribePatchErrors(filled.choice) << ")";
+              << DescribePatchErrors(filled.choice) << ")" << cut_holes.str();
   }
   WriteResults(
       *FindCommand("fill"), input, input_topology, input_energy, result,

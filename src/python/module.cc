@@ -460,7 +460,8 @@ PYBIND11_MODULE(willmore, m) {
       py::arg("fall_back") = true,
       "Fills the holes (boundary loops; default every loop but an outer "
       "border) with G1 Willmore patches (choose: the cotan fair instead "
-      "where it rebuilds known patches nearby closer; the report's "
+      "where it rebuilds known patches nearby closer, or fills known "
+      "holes cut nearby closer; the report's "
       "filled_by_fair says so).  Where W thins a patch's triangle below "
       "half the start's smallest angle: at the collapse guard, relax_rounds "
       "rounds of relaxation; a converged patch relaxed tangentially "
