@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -92,19 +93,36 @@ RestorationChoice CompareOnCutHoles(const TriangleMesh& filled,
   trial.rules.hand_over = nullptr;
   trial.rules.target_W = -1e300;
   std::vector<std::array<double, 2>> errors(patches.regions.size());
+  // A patch whose cut is not a disk with one hole (its ball leaves a
+  // vertex with two fans, or its fill fails) tells nothing: it is left out
+  // (NaN), and without a usable patch the test says nothing (chosen -1).
+  const double unusable = std::numeric_limits<double>::quiet_NaN();
   auto score = [&](size_t p) {
+    errors[p] = {unusable, unusable};
     const SolveRegion& region = patches.regions[p];
     MeshTopology topology;
     std::vector<int> loops;
-    const TriangleMesh cut = CutKnownHole(region, &topology, &loops);
+    TriangleMesh cut;
+    try {
+      cut = CutKnownHole(region, &topology, &loops);
+    } catch (const std::invalid_argument&) {
+      return;  // BuildTopology: not a manifold
+    }
+    if (loops.size() != 1) return;
     const SurfaceDistance distance(region.mesh);
     const double h =
         SummarizeEdgeLengths(region.mesh.positions, region.mesh.triangles)
             .median;
+    std::array<double, 2> error;
     for (int k = 0; k < 2; ++k) {
       FillOptions candidate = trial;
       candidate.force_cotan_fair = k == 1;
-      const FillResult fill = FillHoles(cut, topology, loops, candidate);
+      FillResult fill;
+      try {
+        fill = FillHoles(cut, topology, loops, candidate);
+      } catch (const std::exception&) {
+        return;
+      }
       double sum = 0;
       int num_new = 0;
       for (int v = 0; v < fill.mesh.num_vertices(); ++v) {
@@ -112,16 +130,24 @@ RestorationChoice CompareOnCutHoles(const TriangleMesh& filled,
         sum += distance(fill.mesh.positions.col(v));
         ++num_new;
       }
-      errors[p][k] =
-          num_new > 0 && std::isfinite(sum) ? sum / (num_new * h) : inf;
+      if (num_new == 0) return;
+      // A fill that failed leaves NaN, which never wins.
+      error[k] = std::isfinite(sum) ? sum / (num_new * h) : inf;
     }
+    errors[p] = error;
   };
   ScoreEachPatch(choice.num_patches, options.energy.num_threads, score);
-  for (int k = 0; k < 2; ++k) {
-    double sum = 0;
-    for (const auto& patch : errors) sum += patch[k];
-    choice.candidates[k].patch_error = sum / choice.num_patches;
+  int usable = 0;
+  std::array<double, 2> sum = {0, 0};
+  for (const std::array<double, 2>& patch : errors) {
+    if (std::isnan(patch[0])) continue;
+    ++usable;
+    for (int k = 0; k < 2; ++k) sum[k] += patch[k];
   }
+  choice.num_patches = usable;
+  if (usable == 0) return choice;
+  for (int k = 0; k < 2; ++k)
+    choice.candidates[k].patch_error = sum[k] / usable;
   choice.chosen =
       choice.candidates[1].patch_error < choice.candidates[0].patch_error;
   return choice;
