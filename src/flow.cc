@@ -12,6 +12,7 @@
 #include "ceres_driver.h"
 #include "willmore/errors.h"
 #include "willmore/mesh_measures.h"
+#include "willmore/solve_summary.h"
 #include "willmore/tangential_relaxation.h"
 
 namespace willmore {
@@ -142,9 +143,13 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
                   tracker.reference_edge()};
   // Whether a step that does not lower W is rejected and retried smaller.
   const bool controlled = options.adaptive_dt || options.step_control;
+  // Whether the relaxation has run: from then on, backward Euler's steps
+  // end at the angle floor.
+  bool relaxed_once = false;
   for (int step = first_step; step <= rules.max_iterations; ++step) {
     const double step_dt = dt;
     bool ok = true;
+    bool at_floor = false;
     switch (options.integrator) {
       case Integrator::kSemiImplicit:
         ok = stepper->Step(*positions, dt, &candidate,
@@ -191,8 +196,34 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
         ceres_options.max_solver_time_in_seconds = std::max(
             1e-3, std::min(ceres_options.max_solver_time_in_seconds,
                            rules.max_time_seconds - tracker.Elapsed()));
-        SolveWithCeres(ceres_options, &problem->problem(), positions, nullptr,
-                       &summary);
+        if (relaxing && relaxed_once) {
+          // Each step is nearly a minimisation, and one step can thin
+          // triangles past what the relaxation between steps restores (the
+          // elephant ended at the collapse guard after 16 steps, 0.84
+          // degrees against the input's 30.0): the inner solve ends where
+          // a triangle at a free vertex would fall below kSoundAngleFraction
+          // of the input's smallest angle, or an edge would collapse, at
+          // the iterate before, and the relaxation follows.
+          StoppingRules inner_rules;
+          inner_rules.max_iterations = options.inner_iterations;
+          inner_rules.min_edge_ratio = rules.min_edge_ratio;
+          inner_rules.min_angle = kSoundAngleFraction * input_angle;
+          SolveSummary inner_summary;
+          ProgressTracker inner(energy, fixed, inner_rules, &inner_summary);
+          SolveWithCeres(ceres_options, &problem->problem(), positions, &inner,
+                         &inner_summary);
+          if (inner_summary.termination == Termination::kEdgeCollapse) {
+            inner.Finish(positions);
+            at_floor = true;
+          }
+          summary.residual_evaluations += inner_summary.residual_evaluations;
+          summary.jacobian_evaluations += inner_summary.jacobian_evaluations;
+          summary.evaluation_time += inner_summary.evaluation_time;
+          summary.linear_solver_time += inner_summary.linear_solver_time;
+        } else {
+          SolveWithCeres(ceres_options, &problem->problem(), positions, nullptr,
+                         &summary);
+        }
         candidate = *positions;
         *positions = target;
         break;
@@ -204,17 +235,22 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
     const double candidate_W = ok ? energy.Evaluate(candidate)
                                   : std::numeric_limits<double>::infinity();
     ok = ok && std::isfinite(candidate_W) && candidate.allFinite();
-    const bool accepted = ok && (!controlled || candidate_W < W);
+    // A step that ended at the angle floor is taken if it did not raise W
+    // (it may have stopped at its start), so that the relaxation follows.
+    const bool accepted = ok && (!controlled || candidate_W < W ||
+                                 (at_floor && candidate_W <= W));
     double decrease = 0;
     if (accepted) {
       *positions = candidate;
       decrease = W - candidate_W;
       W = candidate_W;
       if (relaxing &&
-          SmallestTriangleAngle(*positions, *options.relax_triangles, fixed) <
-              options.relax_below * input_angle) {
+          (at_floor ||
+           SmallestTriangleAngle(*positions, *options.relax_triangles, fixed) <
+               options.relax_below * input_angle)) {
         RelaxTangentially(*options.relax_triangles, fixed,
                           options.relax_iterations, /*step=*/0.5, positions);
+        relaxed_once = true;
         if (options.constraints) options.constraints->Project(positions);
         W = energy.Evaluate(*positions);
       }

@@ -655,6 +655,34 @@ TEST(FlowTest, TangentialRelaxationKeepsTrianglesSound) {
   EXPECT_NE(x, pipe.positions);
 }
 
+// Backward Euler's steps are nearly minimisations: on the elephant, with
+// nothing to bound a step, the flow ended at the collapse guard after 16
+// steps with a smallest angle of 0.84 degrees (the input's 30.0).  With the
+// relaxation on, each step's inner solve ends before a triangle falls below
+// half the input's smallest angle, and the flow goes on.
+TEST(FlowTest, BackwardEulerStepsEndAtTheAngleFloor) {
+  const TriangleMesh elephant =
+      ReadMesh(std::string(WILLMORE_DATA_DIR) + "/elephant.off");
+  const WillmoreEnergy energy(BuildTopology(elephant), EnergyOptions());
+  const std::vector<char> fixed(elephant.num_vertices(), 0);
+  FlowOptions flow;
+  flow.integrator = Integrator::kBackwardEuler;
+  flow.solver.solver = SolverKind::kLevenbergMarquardt;
+  flow.relax_triangles = &elephant.triangles;
+  StoppingRules rules;
+  rules.max_iterations = 20;
+  Eigen::Matrix3Xd x = elephant.positions;
+  const SolveSummary summary = Flow(energy, fixed, flow, rules, &x);
+  const double input_angle =
+      SmallestTriangleAngle(elephant.positions, elephant.triangles);
+  EXPECT_NE(summary.termination, Termination::kEdgeCollapse)
+      << summary.message;
+  EXPECT_GE(static_cast<int>(summary.trace.size()), rules.max_iterations);
+  EXPECT_GT(SmallestTriangleAngle(x, elephant.triangles), 0.4 * input_angle);
+  EXPECT_LT(summary.final_W, 0.5 * summary.initial_W);
+  EXPECT_EQ(summary.final_W, energy.Evaluate(x));
+}
+
 TEST(FlowTest, PipeBetweenFixedCircles) {
   const TriangleMesh pipe = SubdivideMidpoint(TorusPipe(1, 0.25, 8, 8, M_PI));
   const MeshTopology topology = BuildTopology(pipe);

@@ -94,7 +94,19 @@ struct FlowOptions {
   // below 15, it ends at 18.7 degrees and W 515.1, and configs/pipe.flags at
   // 11.7 degrees and W 33.04 against 0.89 and 34.65 (docs/usage.md).
   // Relaxing every step from the start evens the triangles out more but
-  // raises the sampling part of W (the pipe's W 59.5), so it waits.
+  // raises the sampling part of W (the pipe's W 59.5), so it waits.  Under
+  // backward Euler, each step nearly a minimisation, the relaxation once
+  // begun also bounds the steps: each inner solve ends before a triangle at
+  // a free vertex falls below kSoundAngleFraction of the input's smallest
+  // angle (solve_summary.h), and the relaxation follows.  Measured (`flow
+  // --integrator=backward-euler --steps=200`): the elephant, which ended at
+  // the collapse guard after 16 steps (64.7 s, W 466.5, 0.84 degrees
+  // against the input's 30.0), runs its 200 steps in 24.3 s and returns
+  // W 365.7 at 13.4 degrees; bob_small, which ended at the guard after 190
+  // (43.6 s, W 44.37, 5.1 degrees against 6.6), W 42.99 at 3.5 (33.4 s).
+  // configs/torus.flags never relaxes and is unchanged (W 44.51).  Bounding
+  // the steps from the first changed that one: a transient dip to 9.9
+  // degrees in its first step stopped it, and it ended at W 54.3.
   const Eigen::Matrix3Xi* relax_triangles = nullptr;
   int relax_iterations = 3;
   double relax_below = 0.5;
