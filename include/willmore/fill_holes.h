@@ -95,7 +95,7 @@ struct FillOptions {
   // would be closer on 19 of the 24, W on spot's four and one elephant.
   // On single holes of 2 rings (around every 97th to 127th vertex) the
   // torus came 2.1 times closer (27 of 31 closer, 3 farther), the double
-  // torus 4% and the elephant 1% closer, and spot 7% farther (4 of 30
+  // torus 4% and the elephant 3% closer, and spot 10% farther (5 of 30
   // farther, 1 closer).  Measured against the exact torus rather than the
   // mesh's chords, single holes in tori of R/r = 2.5 (a 32 x 80 grid) and 4 (48
   // x 80) come 21% and 33% closer on average, but 30 of 70 and 25 of 104
