@@ -216,10 +216,7 @@ SolveSummary Flow(const WillmoreEnergy& energy, const std::vector<char>& fixed,
             inner.Finish(positions);
             at_floor = true;
           }
-          summary.residual_evaluations += inner_summary.residual_evaluations;
-          summary.jacobian_evaluations += inner_summary.jacobian_evaluations;
-          summary.evaluation_time += inner_summary.evaluation_time;
-          summary.linear_solver_time += inner_summary.linear_solver_time;
+          AddEvaluationCounts(inner_summary, &summary);
         } else {
           SolveWithCeres(ceres_options, &problem->problem(), positions, nullptr,
                          &summary);

@@ -235,12 +235,16 @@ void AppendStage(const SolveSummary& stage, SolveSummary* total) {
   }
   total->termination = stage.termination;
   total->message = stage.message;
-  total->residual_evaluations += stage.residual_evaluations;
-  total->jacobian_evaluations += stage.jacobian_evaluations;
-  total->evaluation_time += stage.evaluation_time;
-  total->linear_solver_time += stage.linear_solver_time;
+  AddEvaluationCounts(stage, total);
   total->total_time += stage.total_time;
   total->constraints = stage.constraints;
+}
+
+void AddEvaluationCounts(const SolveSummary& part, SolveSummary* total) {
+  total->residual_evaluations += part.residual_evaluations;
+  total->jacobian_evaluations += part.jacobian_evaluations;
+  total->evaluation_time += part.evaluation_time;
+  total->linear_solver_time += part.linear_solver_time;
 }
 
 StoppingRules NextStageRules(const StoppingRules& rules,

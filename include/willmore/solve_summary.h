@@ -85,6 +85,11 @@ struct SolveSummary {
 // initial_W and final_W are left to the caller.
 void AppendStage(const SolveSummary& stage, SolveSummary* total);
 
+// Adds `part`'s evaluation counts and their times to `total` (AppendStage's
+// counts, for a solve inside one step of another, whose records stay its
+// own).
+void AddEvaluationCounts(const SolveSummary& part, SolveSummary* total);
+
 // What StoppingRules::on_progress hears after each record.
 struct ProgressUpdate {
   IterationRecord record;  // the iteration, W, |grad W|, step and time
