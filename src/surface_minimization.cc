@@ -40,7 +40,8 @@ SolveSummary MinimizeSurface(
   // On the region the free vertices touch, when that is exact and smaller
   // (solve_region.h): a restoration costs what its region costs.
   return MinimizeRelaxingOnCollapse(mesh, energy, energy_options, fixed, solver,
-                                    rules, how.relax_rounds, positions);
+                                    rules, how.relax_rounds, positions,
+                                    /*redo_where_thinned=*/true);
 }
 
 }  // namespace willmore

@@ -1,5 +1,7 @@
 #include "willmore/tangential_relaxation.h"
 
+#include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -16,6 +18,9 @@ namespace {
 // they have a progress rule: a fill's 1e-2).
 constexpr double kRelaxationProgress = 1e-3;
 constexpr int kRelaxationPatience = 3;
+// A first solve that lowered W below this fraction of the input's has
+// reached W's global minimum 0, thin triangles or not.
+constexpr double kGlobalMinimumFraction = 1e-6;
 
 }  // namespace
 
@@ -42,14 +47,13 @@ void RelaxTangentially(const Eigen::Matrix3Xi& triangles,
   }
 }
 
-SolveSummary MinimizeRelaxingOnCollapse(const TriangleMesh& mesh,
-                                        const WillmoreEnergy& energy,
-                                        const EnergyOptions& energy_options,
-                                        const std::vector<char>& fixed,
-                                        const SolverOptions& options,
-                                        const StoppingRules& rules, int rounds,
-                                        Eigen::Matrix3Xd* positions) {
+SolveSummary MinimizeRelaxingOnCollapse(
+    const TriangleMesh& mesh, const WillmoreEnergy& energy,
+    const EnergyOptions& energy_options, const std::vector<char>& fixed,
+    const SolverOptions& options, const StoppingRules& rules, int rounds,
+    Eigen::Matrix3Xd* positions, bool redo_where_thinned) {
   SolveSummary total;
+  const Eigen::Matrix3Xd input = *positions;
   total.initial_W = energy.Evaluate(*positions);
   // After the first collapse, each round ends where a triangle at a free
   // vertex would fall below this (radians).
@@ -64,6 +68,14 @@ SolveSummary MinimizeRelaxingOnCollapse(const TriangleMesh& mesh,
   int rounds_without_progress = 0;
   const double progress = rules.progress_window > 0 ? rules.progress_tolerance
                                                     : kRelaxationProgress;
+  // The iterations the rounds share: those left after the first solve, or
+  // a fresh max_iterations where it is redone from the input.
+  int iterations_before_rounds = 0;
+  bool redone = false, rounds_ran = false;
+  std::string redo_note;
+  auto sound = [&](const Eigen::Matrix3Xd& x) {
+    return SmallestTriangleAngle(x, mesh.triangles, fixed) >= angle_floor;
+  };
   for (int round = 0;; ++round) {
     StoppingRules next = NextStageRules(rules, total);
     if (round > 0) {
@@ -71,7 +83,8 @@ SolveSummary MinimizeRelaxingOnCollapse(const TriangleMesh& mesh,
       // The rounds share the iterations (each round's first record, its
       // relaxed start, is numbered on too).
       next.max_iterations =
-          rules.max_iterations - total.trace.back().iteration - 1;
+          rules.max_iterations -
+          (total.trace.back().iteration + 1 - iterations_before_rounds);
     }
     // MinimizeOverFreeRegion reads the mesh's triangles, the solve's
     // positions from `positions`.
@@ -79,16 +92,49 @@ SolveSummary MinimizeRelaxingOnCollapse(const TriangleMesh& mesh,
         mesh, energy, energy_options, fixed, options, next, positions);
     AppendStage(solve, &total);
     if (round > 0) {
+      rounds_ran = true;
       const double W = solve.final_W;  // the whole mesh's
       if (W < best_W - progress * (total.initial_W - W)) {
         rounds_without_progress = 0;
       } else {
         ++rounds_without_progress;
       }
-      if (W < best_W) {
+      // A round that began below the floor (a relaxation that could not
+      // lift a thin triangle) ends where it began, and does not count.
+      if (W < best_W && sound(*positions)) {
         best_W = W;
         best = *positions;
       }
+    }
+    // W thins triangles without shortening an edge to the guard too (the
+    // figure-8 Klein bottle of configs/klein-bottle.flags: after 300
+    // iterations a smallest angle of 1.03 degrees against 17.6 in the
+    // input, its rings bunched to a sixtieth of the median edge, an edge
+    // collapsing at iteration 756).  Unless W has fallen to its global
+    // minimum 0 (a round sphere or a plane: their triangles may be as thin
+    // as reaching it takes, as the free cathead's flat polygon, W 2.3e-9
+    // at 0.76 degrees), the solve is redone from the input in the rounds,
+    // each ended at the floor, with max_iterations of their own.
+    const bool stopped = solve.termination == Termination::kInterrupted ||
+                         solve.termination == Termination::kTimeLimit ||
+                         solve.termination == Termination::kFailure;
+    if (round == 0 && redo_where_thinned && rounds > 0 && !stopped &&
+        solve.termination != Termination::kEdgeCollapse &&
+        solve.final_W > kGlobalMinimumFraction * total.initial_W &&
+        !sound(*positions)) {
+      redone = true;
+      char note[200];
+      std::snprintf(
+          note, sizeof(note),
+          "the first solve left a triangle at %.3g degrees (W "
+          "%.6g) without an edge collapsing; redone from the input "
+          "in rounds ended at %.3g degrees",
+          SmallestTriangleAngle(*positions, mesh.triangles, fixed) * 180 / M_PI,
+          solve.final_W, angle_floor * 180 / M_PI);
+      redo_note = note;
+      iterations_before_rounds = total.trace.back().iteration + 1;
+      *positions = input;
+      continue;
     }
     if (solve.termination != Termination::kEdgeCollapse || round == rounds ||
         (round > 0 &&
@@ -108,7 +154,9 @@ SolveSummary MinimizeRelaxingOnCollapse(const TriangleMesh& mesh,
                       positions);
   }
   total.final_W = energy.Evaluate(*positions);
-  if (best_W < total.final_W) {
+  // Once the rounds have begun, the result is a state above the floor: the
+  // lowest W among them (the input included).
+  if (best_W < total.final_W || (rounds_ran && !sound(*positions))) {
     *positions = best;
     total.final_W = energy.Evaluate(best);
     total.restored_best_iterate = true;
@@ -116,6 +164,7 @@ SolveSummary MinimizeRelaxingOnCollapse(const TriangleMesh& mesh,
         "; the result is the lowest W reached with every triangle at a free "
         "vertex above half the input's smallest angle";
   }
+  if (redone) total.message = redo_note + "; " + total.message;
   return total;
 }
 

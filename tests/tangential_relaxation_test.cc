@@ -97,5 +97,65 @@ TEST(MinimizeRelaxingOnCollapseTest, RoundsKeepHalfTheSmallestAngle) {
   EXPECT_LE(on.trace.back().iteration, StoppingRules().max_iterations);
 }
 
+// The figure-8 Klein bottle thins its triangles under W without an edge
+// reaching the collapse guard: after 300 iterations the smallest angle is a
+// seventeenth of the input's.  Redone from the input in rounds that each
+// end at half the input's smallest angle, it keeps that half and still
+// lowers W eightfold.
+TEST(MinimizeRelaxingOnCollapseTest,
+     ThinningWithoutACollapseIsRedoneAtTheFloor) {
+  const TriangleMesh klein = KleinBottle(3, 48, 24);
+  const EnergyOptions energy_options;
+  const WillmoreEnergy energy(BuildTopology(klein), energy_options);
+  const std::vector<char> fixed(klein.num_vertices(), 0);
+  SolverOptions options;
+  options.solver = SolverKind::kPreconditionedLbfgs;
+  StoppingRules rules;
+  rules.max_iterations = 300;
+  Eigen::Matrix3Xd thinned = klein.positions, redone = klein.positions;
+  const SolveSummary first = MinimizeRelaxingOnCollapse(
+      klein, energy, energy_options, fixed, options, rules, 100, &thinned);
+  const SolveSummary floor = MinimizeRelaxingOnCollapse(
+      klein, energy, energy_options, fixed, options, rules, 100, &redone,
+      /*redo_where_thinned=*/true);
+  const double input_angle =
+      SmallestTriangleAngle(klein.positions, klein.triangles);
+  ASSERT_NE(first.termination, Termination::kEdgeCollapse);
+  EXPECT_LT(SmallestTriangleAngle(thinned, klein.triangles), 0.1 * input_angle);
+  EXPECT_GE(SmallestTriangleAngle(redone, klein.triangles), 0.5 * input_angle);
+  EXPECT_NE(floor.termination, Termination::kEdgeCollapse) << floor.message;
+  EXPECT_EQ(floor.final_W, energy.Evaluate(redone));
+  EXPECT_LT(floor.final_W, 0.125 * floor.initial_W);
+  EXPECT_NE(floor.message.find("redone from the input"), std::string::npos);
+  // The rounds after the redo have max_iterations of their own.
+  EXPECT_LE(floor.trace.back().iteration, 2 * rules.max_iterations + 1);
+}
+
+// At W's global minimum thin triangles are the surface's: the free
+// cathead's minimiser is a flat polygon (the paper's Figure), reached at
+// W ~ 1e-9 with a smallest angle a thirteenth of the input's, and the
+// redo leaves it as it is.
+TEST(MinimizeRelaxingOnCollapseTest, ThinTrianglesAtWZeroAreKept) {
+  const std::string path = std::string(WILLMORE_DATA_DIR) + "/cathead-jtem.obj";
+  if (!std::ifstream(path)) GTEST_SKIP() << path << " is not here";
+  const TriangleMesh cathead = ReadMesh(path);
+  EnergyOptions energy_options;
+  energy_options.boundary = BoundaryMode::kFree;
+  const WillmoreEnergy energy(BuildTopology(cathead), energy_options);
+  const std::vector<char> fixed(cathead.num_vertices(), 0);
+  SolverOptions options;
+  options.solver = SolverKind::kDogleg;
+  StoppingRules rules;
+  rules.max_iterations = 400;
+  Eigen::Matrix3Xd x = cathead.positions;
+  const SolveSummary summary = MinimizeRelaxingOnCollapse(
+      cathead, energy, energy_options, fixed, options, rules, 100, &x,
+      /*redo_where_thinned=*/true);
+  EXPECT_LT(summary.final_W, 1e-6);
+  EXPECT_LT(SmallestTriangleAngle(x, cathead.triangles),
+            0.5 * SmallestTriangleAngle(cathead.positions, cathead.triangles));
+  EXPECT_EQ(summary.message.find("redone"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace willmore

@@ -47,13 +47,19 @@ void RelaxTangentially(const Eigen::Matrix3Xi& triangles,
 // reached above that angle, the input included.  The trace holds the
 // solves in turn, numbered on (W rises where a relaxation came in between);
 // initial_W and final_W are the first start's and the result's.
-SolveSummary MinimizeRelaxingOnCollapse(const TriangleMesh& mesh,
-                                        const WillmoreEnergy& energy,
-                                        const EnergyOptions& energy_options,
-                                        const std::vector<char>& fixed,
-                                        const SolverOptions& options,
-                                        const StoppingRules& rules, int rounds,
-                                        Eigen::Matrix3Xd* positions);
+//
+// With `redo_where_thinned` (minimize's), a first solve that ends without
+// reaching the guard but with such a triangle below that angle, and with W
+// above 1e-6 of the input's (at W's global minimum 0, a sphere's or a
+// plane's, thin triangles are the surface's), is redone from the input in
+// the rounds, with max_iterations of their own: W thins triangles without
+// an edge reaching the guard too.  fill has remedies of its own
+// (fill_holes.h) and leaves it off.
+SolveSummary MinimizeRelaxingOnCollapse(
+    const TriangleMesh& mesh, const WillmoreEnergy& energy,
+    const EnergyOptions& energy_options, const std::vector<char>& fixed,
+    const SolverOptions& options, const StoppingRules& rules, int rounds,
+    Eigen::Matrix3Xd* positions, bool redo_where_thinned = false);
 
 }  // namespace willmore
 

@@ -66,18 +66,23 @@ WILLMORE_FLAG(string, semi_implicit_solver, "ldlt",
 WILLMORE_FLAG(int32, max_iterations, 200,
               kSelectingCommands | kMinimizeCommand | kFillCommand,
               "Iteration limit.");
-WILLMORE_FLAG(int32, relax_rounds, 100,
-              kMinimizeCommand | kRestoreCommand | kFillCommand,
-              "Over free positions: where the solve stops at the collapse "
-              "guard (EDGE_COLLAPSE), relax the mesh tangentially (each free "
-              "vertex toward its neighbours' centroid in its tangent plane) "
-              "and go on in rounds, each ending where a triangle at a free "
-              "vertex would fall below half the input's smallest angle, at "
-              "most this many (sharing --max_iterations), until they stop "
-              "lowering W; the result keeps its triangles above that floor.  "
-              "fill also relaxes patches that converged on triangles below "
-              "that floor (the report's relaxed_tangentially).  0 stops at "
-              "the guard.");
+WILLMORE_FLAG(
+    int32, relax_rounds, 100, kMinimizeCommand | kRestoreCommand | kFillCommand,
+    "Over free positions: where the solve stops at the collapse "
+    "guard (EDGE_COLLAPSE), relax the mesh tangentially (each free "
+    "vertex toward its neighbours' centroid in its tangent plane) "
+    "and go on in rounds, each ending where a triangle at a free "
+    "vertex would fall below half the input's smallest angle, at "
+    "most this many (sharing --max_iterations), until they stop "
+    "lowering W; the result keeps its triangles above that floor.  "
+    "minimize (and restore over free positions) also redoes from "
+    "the input in such rounds (with "
+    "--max_iterations of their own) a solve that left a triangle "
+    "below the floor without a collapse, unless W fell below 1e-6 "
+    "of the input's (W = 0: a sphere's or a plane's triangles may "
+    "be thin).  fill also relaxes patches that converged on triangles below "
+    "that floor (the report's relaxed_tangentially).  0 stops at "
+    "the guard.");
 WILLMORE_FLAG(
     double, relative_dt, 2.0,
     kMinimizeCommand | kRestoreCommand | kFillCommand | kCompareCommand,
