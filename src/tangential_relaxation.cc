@@ -1,9 +1,11 @@
 #include "willmore/tangential_relaxation.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "willmore/mesh_measures.h"
 #include "willmore/solve_region.h"
@@ -22,6 +24,88 @@ constexpr int kRelaxationPatience = 3;
 // reached W's global minimum 0, thin triangles or not.
 constexpr double kGlobalMinimumFraction = 1e-6;
 
+// For each face corner, +1 or -1: the sign that orients the face
+// consistently with the first face of its vertex's star, found by walking
+// the star across its edges.  A manifold vertex's star is a disk, and
+// orientable even where the mesh is not (a Klein bottle, a Moebius strip),
+// so the signed sum of its faces' normals is the star's normal up to a sign
+// that the tangent-plane projection does not see.  On a consistently
+// oriented mesh every sign is +1, and the sum is VertexNormals'.
+std::vector<std::array<double, 3>> StarOrientations(
+    const Eigen::Matrix3Xi& triangles, int num_vertices) {
+  const int num_faces = static_cast<int>(triangles.cols());
+  std::vector<std::array<double, 3>> signs(num_faces, {1, 1, 1});
+  std::vector<std::vector<std::pair<int, int>>> star(num_vertices);
+  for (int f = 0; f < num_faces; ++f)
+    for (int c = 0; c < 3; ++c) star[triangles(c, f)].emplace_back(f, c);
+  // +1 where face f runs from its corner c to w, -1 where from w to c, 0
+  // where w is not in f.
+  auto direction = [&](int f, int c, int w) {
+    if (triangles((c + 1) % 3, f) == w) return 1;
+    if (triangles((c + 2) % 3, f) == w) return -1;
+    return 0;
+  };
+  std::vector<double> sign;
+  std::vector<int> queue;
+  for (int v = 0; v < num_vertices; ++v) {
+    const std::vector<std::pair<int, int>>& corners = star[v];
+    const int k = static_cast<int>(corners.size());
+    sign.assign(k, 0);
+    for (int start = 0; start < k; ++start) {
+      if (sign[start] != 0) continue;
+      sign[start] = 1;
+      queue.assign(1, start);
+      while (!queue.empty()) {
+        const int a = queue.back();
+        queue.pop_back();
+        const auto [fa, ca] = corners[a];
+        for (int b = 0; b < k; ++b) {
+          if (sign[b] != 0) continue;
+          const auto [fb, cb] = corners[b];
+          for (const int w :
+               {triangles((ca + 1) % 3, fa), triangles((ca + 2) % 3, fa)}) {
+            const int db = direction(fb, cb, w);
+            if (db == 0) continue;
+            // Faces oriented alike run their shared edge in opposite
+            // directions.
+            sign[b] = -sign[a] * direction(fa, ca, w) * db;
+            queue.push_back(b);
+            break;
+          }
+        }
+      }
+    }
+    for (int a = 0; a < k; ++a)
+      signs[corners[a].first][corners[a].second] = sign[a];
+  }
+  return signs;
+}
+
+// VertexNormals (mesh_measures.h), each face's normal signed at each of its
+// corners by StarOrientations.
+Eigen::Matrix3Xd StarNormals(const Eigen::Matrix3Xd& positions,
+                             const Eigen::Matrix3Xi& triangles,
+                             const std::vector<std::array<double, 3>>& signs) {
+  Eigen::Matrix3Xd normals = Eigen::Matrix3Xd::Zero(3, positions.cols());
+  for (int f = 0; f < triangles.cols(); ++f) {
+    const Eigen::Vector3d a = positions.col(triangles(0, f));
+    const Eigen::Vector3d n = (positions.col(triangles(1, f)) - a)
+                                  .cross(positions.col(triangles(2, f)) - a);
+    for (int c = 0; c < 3; ++c) {
+      if (signs[f][c] > 0) {
+        normals.col(triangles(c, f)) += n;
+      } else {
+        normals.col(triangles(c, f)) -= n;
+      }
+    }
+  }
+  for (int v = 0; v < normals.cols(); ++v) {
+    const double length = normals.col(v).norm();
+    if (length > 0) normals.col(v) /= length;
+  }
+  return normals;
+}
+
 }  // namespace
 
 void RelaxTangentially(const Eigen::Matrix3Xi& triangles,
@@ -30,9 +114,11 @@ void RelaxTangentially(const Eigen::Matrix3Xi& triangles,
   const int n = static_cast<int>(positions->cols());
   const std::vector<std::vector<int>> neighbours =
       VertexNeighbours(triangles, n);
+  const std::vector<std::array<double, 3>> signs =
+      StarOrientations(triangles, n);
   Eigen::Matrix3Xd next = *positions;
   for (int round = 0; round < iterations; ++round) {
-    const Eigen::Matrix3Xd normals = VertexNormals(*positions, triangles);
+    const Eigen::Matrix3Xd normals = StarNormals(*positions, triangles, signs);
     for (int v = 0; v < n; ++v) {
       if (fixed[v] || neighbours[v].empty()) continue;
       Eigen::Vector3d centroid = Eigen::Vector3d::Zero();

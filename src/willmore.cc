@@ -181,9 +181,10 @@ Result Flow(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
     projector.emplace(checked.mesh.triangles, fixed, targets);
     flow.constraints = &*projector;
   }
-  // Tangential relaxation, once the triangles degrade, over F's triangles,
-  // which need one orientation.
-  if (flow.relax_triangles == nullptr && checked.topology.consistently_oriented)
+  // Tangential relaxation, once the triangles degrade, over F's triangles
+  // (each vertex star oriented on its own: a mesh that cannot be oriented
+  // relaxes too).
+  if (flow.relax_triangles == nullptr)
     flow.relax_triangles = &checked.mesh.triangles;
   Eigen::Matrix3Xd x = checked.mesh.positions;
   Result result;

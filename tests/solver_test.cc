@@ -675,8 +675,7 @@ TEST(FlowTest, BackwardEulerStepsEndAtTheAngleFloor) {
   const SolveSummary summary = Flow(energy, fixed, flow, rules, &x);
   const double input_angle =
       SmallestTriangleAngle(elephant.positions, elephant.triangles);
-  EXPECT_NE(summary.termination, Termination::kEdgeCollapse)
-      << summary.message;
+  EXPECT_NE(summary.termination, Termination::kEdgeCollapse) << summary.message;
   EXPECT_GE(static_cast<int>(summary.trace.size()), rules.max_iterations);
   EXPECT_GT(SmallestTriangleAngle(x, elephant.triangles), 0.4 * input_angle);
   EXPECT_LT(summary.final_W, 0.5 * summary.initial_W);

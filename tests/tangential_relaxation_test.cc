@@ -6,6 +6,7 @@
 
 #include <fstream>
 #include <random>
+#include <utility>
 
 #include "test_util.h"
 #include "willmore/mesh_io.h"
@@ -60,6 +61,28 @@ TEST(RelaxTangentiallyTest, StaysNearACurvedSurface) {
   EXPECT_GT((x - sphere.positions).norm(), 0);
 }
 
+// The tangent planes do not depend on the faces' orientation: with half of
+// a noisy sphere's faces turned (corners 1 and 2 swapped, so each turned
+// normal is the exact negative), every vertex star is oriented on its own
+// and the relaxation moves every vertex exactly as on the oriented mesh.
+// (Normals summed with the faces' own orientations cancel there.)
+TEST(RelaxTangentiallyTest, IsTheSameWhateverTheFacesOrientation) {
+  TriangleMesh sphere = Icosphere(2);
+  std::mt19937 random(7);
+  std::normal_distribution<double> noise(0, 0.02);
+  for (int v = 0; v < sphere.num_vertices(); ++v)
+    for (int k = 0; k < 3; ++k) sphere.positions(k, v) += noise(random);
+  TriangleMesh turned = sphere;
+  for (int f = 0; f < turned.triangles.cols(); f += 2)
+    std::swap(turned.triangles(1, f), turned.triangles(2, f));
+  const std::vector<char> fixed(sphere.num_vertices(), 0);
+  Eigen::Matrix3Xd x = sphere.positions, y = sphere.positions;
+  RelaxTangentially(sphere.triangles, fixed, 5, 0.5, &x);
+  RelaxTangentially(turned.triangles, fixed, 5, 0.5, &y);
+  EXPECT_GT((x - sphere.positions).norm(), 0);
+  EXPECT_EQ(x, y);
+}
+
 // bob_small under the default solver stops at the collapse guard, its
 // smallest angle a twentieth of the input's; in rounds that end where a
 // triangle would fall below half the input's smallest angle, each followed
@@ -101,7 +124,7 @@ TEST(MinimizeRelaxingOnCollapseTest, RoundsKeepHalfTheSmallestAngle) {
 // reaching the collapse guard: after 300 iterations the smallest angle is a
 // seventeenth of the input's.  Redone from the input in rounds that each
 // end at half the input's smallest angle, it keeps that half and still
-// lowers W eightfold.
+// lowers W more than sixfold.
 TEST(MinimizeRelaxingOnCollapseTest,
      ThinningWithoutACollapseIsRedoneAtTheFloor) {
   const TriangleMesh klein = KleinBottle(3, 48, 24);
@@ -125,7 +148,7 @@ TEST(MinimizeRelaxingOnCollapseTest,
   EXPECT_GE(SmallestTriangleAngle(redone, klein.triangles), 0.5 * input_angle);
   EXPECT_NE(floor.termination, Termination::kEdgeCollapse) << floor.message;
   EXPECT_EQ(floor.final_W, energy.Evaluate(redone));
-  EXPECT_LT(floor.final_W, 0.125 * floor.initial_W);
+  EXPECT_LT(floor.final_W, 0.15 * floor.initial_W);
   EXPECT_NE(floor.message.find("redone from the input"), std::string::npos);
   // The rounds after the redo have max_iterations of their own.
   EXPECT_LE(floor.trace.back().iteration, 2 * rules.max_iterations + 1);

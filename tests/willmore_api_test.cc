@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "test_util.h"
+#include "willmore/mesh_measures.h"
 #include "willmore/shapes.h"
 #include "willmore/willmore.h"
 
@@ -127,6 +128,29 @@ TEST(WillmoreApiTest, FillOfMatricesPutsTheCapBackOnTheSphere) {
   for (Eigen::Index v = V.rows(); v < filled.V.rows(); ++v)
     EXPECT_NEAR(filled.V.row(v).norm(), 1, 1e-2) << v;
   EXPECT_EQ(filled.fairing.termination, Termination::kConvergence);
+}
+
+// A mesh that cannot be oriented relaxes as the others do (each vertex
+// star's normal oriented on its own), and so backward Euler's steps end at
+// the angle floor once the relaxation has begun: without the relaxation the
+// figure-8 Klein bottle ended at the collapse guard after 5 steps, at a
+// fiftieth of the input's smallest angle.
+TEST(WillmoreApiTest, FlowOfAKleinBottleKeepsItsTriangles) {
+  const TriangleMesh klein = KleinBottle(3, 48, 24);
+  const Eigen::MatrixXd V = klein.positions.transpose();
+  const Eigen::MatrixXi F = klein.triangles.transpose();
+  FlowCallOptions options;
+  options.flow.integrator = Integrator::kBackwardEuler;
+  options.flow.solver.solver = SolverKind::kLevenbergMarquardt;
+  options.rules.max_iterations = 6;
+  const Result result = Flow(V, F, options);
+  const Eigen::Matrix3Xd x = result.V.transpose();
+  const double input_angle =
+      SmallestTriangleAngle(klein.positions, klein.triangles);
+  EXPECT_NE(result.summary.termination, Termination::kEdgeCollapse)
+      << result.summary.message;
+  EXPECT_GE(SmallestTriangleAngle(x, klein.triangles), 0.5 * input_angle);
+  EXPECT_LT(result.summary.final_W, 0.6 * result.summary.initial_W);
 }
 
 TEST(WillmoreApiTest, OptionsThatCannotBeUsedThrowOptionsErrorNotAbort) {

@@ -85,8 +85,9 @@ struct FlowOptions {
   // below relax_below times the input's, each accepted step is followed by
   // relax_iterations rounds of RelaxTangentially (tangential_relaxation.h,
   // step 0.5) on the mesh with these triangles, then the projection back
-  // onto the constraints; null or 0 rounds: none.  The triangles must be
-  // consistently oriented (the tangent planes come from their normals).
+  // onto the constraints; null or 0 rounds: none.  The tangent planes come
+  // from the normals of each vertex's star, oriented on its own, so a mesh
+  // that cannot be oriented (a Klein bottle) relaxes too.
   // W sees circles, not lengths, and the flow lowers it by sliding vertices
   // along the surface until triangles degenerate: `flow`'s defaults (10
   // semi-implicit steps at dt 0.01) took the elephant's smallest angle from
@@ -106,7 +107,12 @@ struct FlowOptions {
   // (43.6 s, W 44.37, 5.1 degrees against 6.6), W 42.99 at 3.5 (33.4 s).
   // configs/torus.flags never relaxes and is unchanged (W 44.51).  Bounding
   // the steps from the first changed that one: a transient dip to 9.9
-  // degrees in its first step stopped it, and it ended at W 54.3.
+  // degrees in its first step stopped it, and it ended at W 54.3.  A mesh
+  // that cannot be oriented relaxes as the others do: the figure-8 Klein
+  // bottle, which had no relaxation and so no floor, ended at the collapse
+  // guard after 5 steps at 0.38 degrees (17.6 in the input) and now runs its
+  // 200 to W 216.2 at 9.3 degrees; data/moebius.off, at the guard at 0.26
+  // degrees (33.5), to W 14.22 at 17.0.
   const Eigen::Matrix3Xi* relax_triangles = nullptr;
   int relax_iterations = 3;
   double relax_below = 0.5;

@@ -105,7 +105,7 @@ struct FlowCallOptions {
 
 // Willmore flow from (V, F) (flow.h), relaxing the mesh tangentially over
 // F's triangles once they have degraded (options.flow.relax_iterations; 0:
-// none; not on a mesh that cannot be oriented).
+// none), a mesh that cannot be oriented too.
 Result Flow(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
             const FlowCallOptions& options = {}, const VertexMask& free = {});
 

@@ -45,7 +45,8 @@ WILLMORE_FLAG(int32, relax_iterations, 3, kFlowCommand,
               "vertex halfway to its neighbours' centroid in its tangent "
               "plane this many times (W sees circles, not lengths, and the "
               "flow otherwise slides vertices until triangles degenerate); "
-              "0: never.  Not on a mesh that cannot be oriented.");
+              "0: never.  A mesh that cannot be oriented relaxes too (each "
+              "vertex star's normal is oriented on its own).");
 WILLMORE_FLAG(int32, inner_iterations, 50, kFlowCommand,
               "backward-euler: Ceres iterations per step.");
 WILLMORE_FLAG(int32, snapshot_every, 0, kFlowCommand,
@@ -162,8 +163,7 @@ int RunFlowCommand() {
     WriteMesh(FLAGS_snapshot_dir + name, snapshot);
   };
   InstallInterruptHandlers();
-  // The relaxation's normals need one orientation.
-  if (topology.consistently_oriented) flow.relax_triangles = &input.triangles;
+  flow.relax_triangles = &input.triangles;
   const SolveSummary summary =
       Flow(energy, fixed, flow, rules, &result.positions);
   WriteResults(*FindCommand("flow"), input, topology, energy, result, summary);

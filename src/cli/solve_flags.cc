@@ -43,9 +43,10 @@ WILLMORE_FLAG(bool, lbfgs_scaling, false, kSolvingCommands | kCompareCommand,
               "LBFGS (lbfgs, gradient-lbfgs, preconditioned-lbfgs) starts "
               "each iteration from an inverse Hessian scaled to the last "
               "step's curvature instead of the identity: 2-24 times fewer "
-              "iterations to W's minimum on spheres, but minimize then "
-              "thins some meshes' triangles without an edge collapsing "
-              "(the elephant to 0.99 degrees).");
+              "iterations to W's minimum on spheres.  It thins some "
+              "meshes' triangles without an edge collapsing (the elephant "
+              "to 0.99 degrees in its first solve), which minimize then "
+              "redoes in rounds at the angle floor (--relax_rounds).");
 WILLMORE_FLAG(bool, newton_hand_over, true, kSolvingCommands | kCompareCommand,
               "lm and dogleg on the chord residual, on a closed mesh with "
               "nothing held: hand over to newton where the trust region's "
