@@ -337,6 +337,14 @@ INSTANTIATE_TEST_SUITE_P(
                 "fill --input=$D/hexagon.off --output=$D/out.ply "
                 "--border_area=2",
                 "--border_area must be in [0, 1]"},
+        BadCall{"FillZeroRefineDensity",
+                "fill --input=$D/hexagon.off --output=$D/out.ply "
+                "--refine_density=0",
+                "--refine_density must be a number > 0"},
+        BadCall{"FillNanRefineDensity",
+                "fill --input=$D/hexagon.off --output=$D/out.ply "
+                "--refine_density=nan",
+                "--refine_density must be a number > 0"},
         BadCall{"RestoreZeroRounds",
                 "restore --input=$D/ico.obj --output=$D/out.ply "
                 "--free_sphere=0,0,1,0.5 --restore_rounds=0",
@@ -1322,6 +1330,20 @@ TEST_F(CliTest, TimeLimitSelectionsSnapshotsAndSolverChoices) {
   ASSERT_EQ(plain.status, 0) << plain.err;
   EXPECT_EQ(ReadMesh(folder_ + "/h.obj").num_vertices(),
             ReadMesh(folder_ + "/hex.obj").num_vertices());
+  // --refine_density: a larger factor splits more, and a patch refined at
+  // sqrt 3 has more new vertices than at the default sqrt 2.
+  int added[2];
+  for (int k = 0; k < 2; ++k) {
+    const Result refined = RunWillmore(
+        "fill --input=" + folder_ + "/hex.obj --output=" + folder_ + "/r.obj" +
+            (k == 1 ? " --refine_density=1.7320508" : ""),
+        folder_);
+    ASSERT_EQ(refined.status, 0) << refined.err;
+    added[k] = ReadMesh(folder_ + "/r.obj").num_vertices() -
+               ReadMesh(folder_ + "/hex.obj").num_vertices();
+  }
+  EXPECT_GT(added[0], 0);
+  EXPECT_GT(added[1], added[0]);
 }
 
 // A mixed boundary on a pipe with two loops: loop 0 free (closed at

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <sstream>
 
 #include "command_registry.h"
@@ -29,6 +30,14 @@ WILLMORE_FLAG(double, border_area, 0.4, kFillCommand,
 WILLMORE_FLAG(bool, refine, true, kFillCommand,
               "Refine each patch to the edge density around its hole "
               "(Liepa 2003).");
+WILLMORE_FLAG(double, refine_density, 1.4142135623730951, kFillCommand,
+              "Liepa's density factor alpha: a patch triangle is split while "
+              "alpha |centroid - corner| exceeds the local edge length.  "
+              "The default sqrt 2 is Liepa's and CGAL's; sqrt 3 splits an "
+              "equilateral triangle while its edge exceeds the local one, "
+              "a patch as dense as the surface around it: closer on smooth "
+              "surfaces (a sphere cap 1.06e-4 -> 7.1e-5 of the diagonal), "
+              "farther on scans (docs/restoration.md).");
 WILLMORE_FLAG(int32, progress_window,
               willmore::FillOptions().rules.progress_window, kFillCommand,
               "The fairing ends (CONVERGENCE) when this many iterations "
@@ -131,6 +140,8 @@ int RunFillCommand() {
     throw UsageError("--progress_tolerance must be > 0");
   if (!(FLAGS_border_area >= 0 && FLAGS_border_area <= 1))
     throw UsageError("--border_area must be in [0, 1]");
+  if (!(FLAGS_refine_density > 0) || !std::isfinite(FLAGS_refine_density))
+    throw UsageError("--refine_density must be a number > 0");
   const bool automatic = FLAGS_solver.empty() || FLAGS_solver == "auto";
   SolverOptions solver =
       SolverOptionsFromFlags(automatic ? "semi-implicit" : FLAGS_solver);
@@ -184,6 +195,7 @@ int RunFillCommand() {
   InstallInterruptHandlers();
   FillOptions options;
   options.refine = FLAGS_refine;
+  options.refinement.density = FLAGS_refine_density;
   options.fair = FLAGS_fair;
   options.along_normals = FLAGS_fair_along_normals;
   options.weld_pinches = FLAGS_weld_pinches;
@@ -261,8 +273,7 @@ int RunFillCommand() {
                 << filled.cut_hole_choice.candidates[1].patch_error;
     }
     LOG(INFO) << "--fill_choice: "
-              << (filled.filled_by_fair ? "filled by the cotan fair"
-                                        : "kept W")
+              << (filled.filled_by_fair ? "filled by the cotan fair" : "kept W")
               << "; on " << filled.choice.num_patches
               << " known patches (mean distance, h: "
               << DescribePatchErrors(filled.choice) << ")" << cut_holes.str();
