@@ -15,6 +15,7 @@
 #include <pybind11/stl.h>
 
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <limits>
 #include <optional>
@@ -421,9 +422,12 @@ PYBIND11_MODULE(willmore, m) {
       [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
          const std::vector<int>& loops, bool refine, bool fair,
          double border_area, bool weld_pinches, bool choose, int relax_rounds,
-         bool fall_back) {
+         bool fall_back, double refine_density) {
         if (relax_rounds < 0) throw OptionsError("relax_rounds must be >= 0");
+        if (!(refine_density > 0) || !std::isfinite(refine_density))
+          throw OptionsError("refine_density must be a number > 0");
         FillOptions options;
+        options.refinement.density = refine_density;
         options.relax_rounds = relax_rounds;
         options.fall_back_along_normals = fall_back;
         options.weld_pinches = weld_pinches;
@@ -458,6 +462,7 @@ PYBIND11_MODULE(willmore, m) {
       py::arg("border_area") = 0.4, py::arg("weld_pinches") = true,
       py::arg("choose") = true, py::arg("relax_rounds") = 100,
       py::arg("fall_back") = true,
+      py::arg("refine_density") = 1.4142135623730951,
       "Fills the holes (boundary loops; default every loop but an outer "
       "border) with G1 Willmore patches (choose: the cotan fair instead "
       "where it rebuilds known patches nearby closer, or fills known "
@@ -466,7 +471,8 @@ PYBIND11_MODULE(willmore, m) {
       "half the start's smallest angle: at the collapse guard, relax_rounds "
       "rounds of relaxation; a converged patch relaxed tangentially "
       "(relaxed_tangentially); what is still thinner refaired along the "
-      "normals (fall_back; fell_back_along_normals).  Returns (V, F, "
+      "normals (fall_back; fell_back_along_normals).  refine_density is "
+      "Liepa's factor (fill --refine_density).  Returns (V, F, "
       "report); the "
       "report's output_index gives each input row's row in V (with "
       "weld_pinches, the copies of a point a loop passes twice are welded "

@@ -184,6 +184,13 @@ def test_fill_read_and_write_round_trip(tmp_path):
     V4, F4, chosen = willmore.fill(V, F, choose=True)
     assert not chosen["filled_by_fair"] and not report["filled_by_fair"]
     assert (V4 == V2).all() and (F4 == F2).all()
+    # A larger density factor splits more: more new vertices, still on the
+    # sphere; a factor <= 0 is refused.
+    V5, F5, _ = willmore.fill(V, F, refine_density=3 ** 0.5)
+    assert V5.shape[0] > V2.shape[0]
+    assert np.abs(np.linalg.norm(V5[V.shape[0]:], axis=1) - 1).max() < 1e-2
+    with pytest.raises(ValueError, match="refine_density"):
+        willmore.fill(V, F, refine_density=0)
 
 
 def test_fill_welds_the_points_a_hole_loop_passes_twice():
