@@ -127,11 +127,17 @@ std::string DescribePatchErrors(const RestorationChoice& choice) {
 
 std::vector<RestorationCandidate> RestorationCandidates() {
   const double inf = std::numeric_limits<double>::infinity();
-  // The Willmore patch first: on an exact tie it is kept.
+  // The Willmore patch first: on an exact tie it is kept.  The cotan
+  // fair's weights come from the damaged positions, which the known
+  // patches do not have; the uniform fair's come from the connectivity
+  // alone, so the flow from it is judged on them as it will fare in the
+  // region (restoration_benchmark --cases=patches --patch_radius=0.05: the
+  // elephant's three cases 0.298 / 0.242 / 0.219 h -> 0.145).
   return {{LaplacianWeights::kCotangent, inf, 0},
           {LaplacianWeights::kCotangent, 3, 0},
           {LaplacianWeights::kCotangent, 1, 0},
           {LaplacianWeights::kCotangent, 0, 0},
+          {LaplacianWeights::kUniform, 1, 0},
           {LaplacianWeights::kUniform, 0, 0}};
 }
 

@@ -321,6 +321,20 @@ TEST(RestoreAlongNormalsTest, SphereCapComesBackToTheSphere) {
   EXPECT_NEAR(summary.final_W, energy.Evaluate(x), 1e-9 * summary.final_W);
 }
 
+// The mean distance of the free vertices (fixed[v] == 0) to the truth.
+double MeanFreeDistance(const SurfaceDistance& distance,
+                        const Eigen::Matrix3Xd& x,
+                        const std::vector<char>& fixed) {
+  double sum = 0;
+  int count = 0;
+  for (int v = 0; v < x.cols(); ++v) {
+    if (fixed[v]) continue;
+    sum += distance(x.col(v));
+    ++count;
+  }
+  return sum / count;
+}
+
 // A noisy patch of Spot (0.1 h along the normals, 7% of the diagonal
 // around vertex 1000): the default restoration (chosen on known patches) is
 // closer to the clean surface than both bi-Laplacian fairs of the region,
@@ -348,10 +362,7 @@ TEST(RestoreAlongNormalsTest, NoisyPatchCloserThanTheBiLaplacianFair) {
   ASSERT_GT(num_free, 20);
   const SurfaceDistance distance(truth);
   auto mean_distance = [&](const Eigen::Matrix3Xd& x) {
-    double sum = 0;
-    for (int v = 0; v < x.cols(); ++v)
-      if (!fixed[v]) sum += distance(x.col(v));
-    return sum / num_free;
+    return MeanFreeDistance(distance, x, fixed);
   };
   const WillmoreEnergy energy(topology, EnergyOptions());
   Eigen::Matrix3Xd x = noisy.positions;
@@ -368,6 +379,55 @@ TEST(RestoreAlongNormalsTest, NoisyPatchCloserThanTheBiLaplacianFair) {
   }
   EXPECT_GE(SmallestFreeAngle(x, truth.triangles, fixed),
             0.5 * SmallestFreeAngle(noisy.positions, truth.triangles, fixed));
+}
+
+// A smooth bump of 2 h on a free sphere of 5% of the elephant's diagonal
+// (the restoration benchmark's case).  The cotan fair reads its weights at
+// the bumped positions, which the known patches cannot show; the flow from
+// the uniform fair, whose weights are the connectivity's, is judged on them
+// as it fares in the region, and it rebuilds the bump a third closer than
+// the cotan fair (0.145 h against 0.219 h, where the five candidates
+// without it tied the fair).
+TEST(RestoreAlongNormalsTest, BumpOnTheElephantRebuiltCloserThanTheCotanFair) {
+  const TriangleMesh truth =
+      ReadMesh(std::string(WILLMORE_DATA_DIR) + "/elephant.off");
+  const MeshTopology topology = BuildTopology(truth);
+  const double h =
+      SummarizeEdgeLengths(truth.positions, truth.triangles).median;
+  const Eigen::Vector3d centre = truth.positions.col(1200);
+  const double radius = 0.05 * BoundingBoxDiagonal(truth.positions);
+  const Eigen::Matrix3Xd normals =
+      VertexNormals(truth.positions, truth.triangles);
+  std::vector<char> fixed(truth.num_vertices(), 1);
+  TriangleMesh bumped = truth;
+  int num_free = 0;
+  for (int v = 0; v < truth.num_vertices(); ++v) {
+    const double r = (truth.positions.col(v) - centre).norm() / radius;
+    if (r > 1) continue;
+    fixed[v] = 0;
+    ++num_free;
+    bumped.positions.col(v) += 2 * h * std::pow(1 - r * r, 2) * normals.col(v);
+  }
+  ASSERT_GT(num_free, 20);
+  const SurfaceDistance distance(truth);
+  auto mean_distance = [&](const Eigen::Matrix3Xd& x) {
+    return MeanFreeDistance(distance, x, fixed);
+  };
+  const WillmoreEnergy energy(topology, EnergyOptions());
+  Eigen::Matrix3Xd x = bumped.positions;
+  RestorationChoice choice;
+  const SolveSummary summary =
+      RestoreAlongNormals(bumped, energy, EnergyOptions(), fixed,
+                          RestorationOptions(), StoppingRules(), &x, &choice);
+  EXPECT_EQ(summary.termination, Termination::kConvergence) << summary.message;
+  Eigen::Matrix3Xd fair = bumped.positions;
+  ASSERT_TRUE(BiLaplacianFair(truth.triangles, fixed,
+                              LaplacianWeights::kCotangent, &fair));
+  EXPECT_LT(mean_distance(x), 0.8 * mean_distance(fair));
+  ASSERT_GE(choice.chosen, 0);
+  EXPECT_EQ(choice.candidates[choice.chosen].start_weights,
+            LaplacianWeights::kUniform);
+  EXPECT_EQ(choice.candidates[choice.chosen].scale, 1);
 }
 
 // A quadratic height field on a regular grid (every quad split along the

@@ -78,7 +78,8 @@ std::string Describe(const RestorationCandidate& candidate);
 
 // The ways ChooseRestoration compares: the Willmore patch (the cotan fair,
 // then W minimised along the normals), the flow from the cotan fair for
-// (3 h)^2 and h^2, and the cotan and uniform fairs alone.
+// (3 h)^2 and h^2, the cotan fair alone, the flow from the uniform fair for
+// h^2 and the uniform fair alone.
 std::vector<RestorationCandidate> RestorationCandidates();
 
 struct RestorationChoice {

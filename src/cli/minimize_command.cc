@@ -34,8 +34,9 @@ WILLMORE_FLAG(bool, restore_choice, true, kRestoreCommand,
               "With --along_normals: choose the start and the scale by "
               "restoring --restore_patches known patches of the region's "
               "size nearby with each of the Willmore patch, the flow from "
-              "the cotan fair for (3 h)^2 and h^2, and the cotan and uniform "
-              "fairs alone, and taking the one that rebuilt them closest; "
+              "the cotan fair for (3 h)^2 and h^2, the cotan fair alone, the "
+              "flow from the uniform fair for h^2 and the uniform fair alone, "
+              "and taking the one that rebuilt them closest; "
               "false (implied by --restore_start or --restore_scale): "
               "--restore_start and --restore_scale as given.");
 WILLMORE_FLAG(int32, restore_patches, 4, kRestoreCommand,

@@ -284,7 +284,7 @@ def test_restore_moves_only_the_selection():
     # Chosen on known patches of the same sphere: the Willmore patch (the
     # round sphere is a Willmore surface), closer there than either fair.
     errors = [c["patch_error"] for c in report["candidates"]]
-    assert report["patches"] == 4 and len(errors) == 5
+    assert report["patches"] == 4 and len(errors) == 6
     chosen = report["candidates"][report["chosen"]]
     assert chosen["scale"] == float("inf") and chosen["start"] == "cotan"
     assert errors[report["chosen"]] == min(errors)
