@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -69,21 +70,45 @@ double DihedralAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
   return std::atan2(n1.cross(n2).norm(), n1.dot(n2));
 }
 
-Eigen::Matrix3Xd VertexNormals(const Eigen::Matrix3Xd& positions,
-                               const Eigen::Matrix3Xi& triangles) {
+namespace {
+
+// VertexNormals, each face's normal signed at its corners by `signs` where
+// it is not null.
+Eigen::Matrix3Xd SignedVertexNormals(
+    const Eigen::Matrix3Xd& positions, const Eigen::Matrix3Xi& triangles,
+    const std::vector<std::array<double, 3>>* signs) {
   Eigen::Matrix3Xd normals = Eigen::Matrix3Xd::Zero(3, positions.cols());
   for (int f = 0; f < triangles.cols(); ++f) {
     const Eigen::Vector3d a = positions.col(triangles(0, f));
     // Twice the area times the unit normal: area weighting for free.
     const Eigen::Vector3d n = (positions.col(triangles(1, f)) - a)
                                   .cross(positions.col(triangles(2, f)) - a);
-    for (int c = 0; c < 3; ++c) normals.col(triangles(c, f)) += n;
+    for (int c = 0; c < 3; ++c) {
+      if (signs == nullptr || (*signs)[f][c] > 0) {
+        normals.col(triangles(c, f)) += n;
+      } else {
+        normals.col(triangles(c, f)) -= n;
+      }
+    }
   }
   for (int v = 0; v < normals.cols(); ++v) {
     const double length = normals.col(v).norm();
     if (length > 0) normals.col(v) /= length;
   }
   return normals;
+}
+
+}  // namespace
+
+Eigen::Matrix3Xd VertexNormals(const Eigen::Matrix3Xd& positions,
+                               const Eigen::Matrix3Xi& triangles) {
+  return SignedVertexNormals(positions, triangles, nullptr);
+}
+
+Eigen::Matrix3Xd VertexNormals(
+    const Eigen::Matrix3Xd& positions, const Eigen::Matrix3Xi& triangles,
+    const std::vector<std::array<double, 3>>& corner_signs) {
+  return SignedVertexNormals(positions, triangles, &corner_signs);
 }
 
 double SmallestTriangleAngle(const Eigen::Matrix3Xd& positions,

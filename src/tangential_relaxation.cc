@@ -28,9 +28,9 @@ constexpr double kGlobalMinimumFraction = 1e-6;
 // consistently with the first face of its vertex's star, found by walking
 // the star across its edges.  A manifold vertex's star is a disk, and
 // orientable even where the mesh is not (a Klein bottle, a Moebius strip),
-// so the signed sum of its faces' normals is the star's normal up to a sign
-// that the tangent-plane projection does not see.  On a consistently
-// oriented mesh every sign is +1, and the sum is VertexNormals'.
+// so the signed sum of its faces' normals (VertexNormals with corner signs)
+// is the star's normal up to a sign that the tangent-plane projection does
+// not see.  On a consistently oriented mesh every sign is +1.
 std::vector<std::array<double, 3>> StarOrientations(
     const Eigen::Matrix3Xi& triangles, int num_vertices) {
   const int num_faces = static_cast<int>(triangles.cols());
@@ -81,31 +81,6 @@ std::vector<std::array<double, 3>> StarOrientations(
   return signs;
 }
 
-// VertexNormals (mesh_measures.h), each face's normal signed at each of its
-// corners by StarOrientations.
-Eigen::Matrix3Xd StarNormals(const Eigen::Matrix3Xd& positions,
-                             const Eigen::Matrix3Xi& triangles,
-                             const std::vector<std::array<double, 3>>& signs) {
-  Eigen::Matrix3Xd normals = Eigen::Matrix3Xd::Zero(3, positions.cols());
-  for (int f = 0; f < triangles.cols(); ++f) {
-    const Eigen::Vector3d a = positions.col(triangles(0, f));
-    const Eigen::Vector3d n = (positions.col(triangles(1, f)) - a)
-                                  .cross(positions.col(triangles(2, f)) - a);
-    for (int c = 0; c < 3; ++c) {
-      if (signs[f][c] > 0) {
-        normals.col(triangles(c, f)) += n;
-      } else {
-        normals.col(triangles(c, f)) -= n;
-      }
-    }
-  }
-  for (int v = 0; v < normals.cols(); ++v) {
-    const double length = normals.col(v).norm();
-    if (length > 0) normals.col(v) /= length;
-  }
-  return normals;
-}
-
 }  // namespace
 
 void RelaxTangentially(const Eigen::Matrix3Xi& triangles,
@@ -118,7 +93,8 @@ void RelaxTangentially(const Eigen::Matrix3Xi& triangles,
       StarOrientations(triangles, n);
   Eigen::Matrix3Xd next = *positions;
   for (int round = 0; round < iterations; ++round) {
-    const Eigen::Matrix3Xd normals = StarNormals(*positions, triangles, signs);
+    const Eigen::Matrix3Xd normals =
+        VertexNormals(*positions, triangles, signs);
     for (int v = 0; v < n; ++v) {
       if (fixed[v] || neighbours[v].empty()) continue;
       Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
@@ -157,10 +133,14 @@ SolveSummary MinimizeRelaxingOnCollapse(
   // The iterations the rounds share: those left after the first solve, or
   // a fresh max_iterations where it is redone from the input.
   int iterations_before_rounds = 0;
-  bool redone = false, rounds_ran = false;
+  bool rounds_ran = false;
+  // Set where the first solve is redone (below).
   std::string redo_note;
+  auto smallest_angle = [&](const Eigen::Matrix3Xd& x) {
+    return SmallestTriangleAngle(x, mesh.triangles, fixed);
+  };
   auto sound = [&](const Eigen::Matrix3Xd& x) {
-    return SmallestTriangleAngle(x, mesh.triangles, fixed) >= angle_floor;
+    return smallest_angle(x) >= angle_floor;
   };
   for (int round = 0;; ++round) {
     StoppingRules next = NextStageRules(rules, total);
@@ -204,19 +184,19 @@ SolveSummary MinimizeRelaxingOnCollapse(
     const bool stopped = solve.termination == Termination::kInterrupted ||
                          solve.termination == Termination::kTimeLimit ||
                          solve.termination == Termination::kFailure;
-    if (round == 0 && redo_where_thinned && rounds > 0 && !stopped &&
+    const bool may_redo =
+        round == 0 && redo_where_thinned && rounds > 0 && !stopped &&
         solve.termination != Termination::kEdgeCollapse &&
-        solve.final_W > kGlobalMinimumFraction * total.initial_W &&
-        !sound(*positions)) {
-      redone = true;
+        solve.final_W > kGlobalMinimumFraction * total.initial_W;
+    const double thinned = may_redo ? smallest_angle(*positions) : 0;
+    if (may_redo && thinned < angle_floor) {
       char note[200];
-      std::snprintf(
-          note, sizeof(note),
-          "the first solve left a triangle at %.3g degrees (W "
-          "%.6g) without an edge collapsing; redone from the input "
-          "in rounds ended at %.3g degrees",
-          SmallestTriangleAngle(*positions, mesh.triangles, fixed) * 180 / M_PI,
-          solve.final_W, angle_floor * 180 / M_PI);
+      std::snprintf(note, sizeof(note),
+                    "the first solve left a triangle at %.3g degrees (W "
+                    "%.6g) without an edge collapsing; redone from the input "
+                    "in rounds ended at %.3g degrees",
+                    thinned * 180 / M_PI, solve.final_W,
+                    angle_floor * 180 / M_PI);
       redo_note = note;
       iterations_before_rounds = total.trace.back().iteration + 1;
       *positions = input;
@@ -250,7 +230,7 @@ SolveSummary MinimizeRelaxingOnCollapse(
         "; the result is the lowest W reached with every triangle at a free "
         "vertex above half the input's smallest angle";
   }
-  if (redone) total.message = redo_note + "; " + total.message;
+  if (!redo_note.empty()) total.message = redo_note + "; " + total.message;
   return total;
 }
 

@@ -3,6 +3,7 @@
 #define WILLMORE_MESH_MEASURES_H_
 
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "willmore/mesh.h"
@@ -40,6 +41,13 @@ EdgeLengthSummary SummarizeEdgeLengths(const Eigen::Matrix3Xd& positions,
 // Unit area-weighted vertex normals (zero for a vertex in no triangle).
 Eigen::Matrix3Xd VertexNormals(const Eigen::Matrix3Xd& positions,
                                const Eigen::Matrix3Xi& triangles);
+// The same with face f's normal taken with the sign corner_signs[f][c]
+// (+1 or -1) at its corner c: on faces that are not consistently oriented,
+// the signs that orient each vertex's star on its own give its normal up to
+// sign (tangential_relaxation.cc).
+Eigen::Matrix3Xd VertexNormals(
+    const Eigen::Matrix3Xd& positions, const Eigen::Matrix3Xi& triangles,
+    const std::vector<std::array<double, 3>>& corner_signs);
 
 // The smallest interior angle of the triangles, in radians (pi for none);
 // with `fixed` (one entry a vertex), only over the triangles with a corner
