@@ -54,6 +54,13 @@ DEFINE_bool(fill_along_normals, false,
             "shark, elephant: fair along the normals (FillOptions)");
 DEFINE_double(patch_radius, 0.07,
               "patches: the free sphere's radius, a fraction of the diagonal");
+DEFINE_int32(patch_seed, 0,
+             "patches: 0 for the fixed centre vertices the choice rules "
+             "were tuned on; N > 0 draws each mesh's centre vertex with seed "
+             "N (cases the rules never saw)");
+DEFINE_bool(all_candidates, false,
+            "patches: also a row for each of RestorationCandidates() as "
+            "restore would give it if chosen, for judging choice rules");
 DEFINE_int32(validation_patches, 4,
              "patches: RestorationOptions::validation_patches of the default");
 DEFINE_string(scaling_sizes, "10000,1000000",
@@ -199,9 +206,21 @@ double SmallestAngleAt(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xi& t,
 // selection as the command runs it; each with the mean and largest
 // distance of the free vertices to the clean surface in h, the smallest
 // angle of the triangles at free vertices, and the ending.
+// How often the default restore came at least as close as the cotan fair.
+struct PatchTally {
+  int cases = 0;
+  int at_least_as_close = 0;
+  std::string losses;
+};
+
 void RestorePatches(const std::string& name, const std::string& path,
-                    int centre_vertex) {
+                    int centre_vertex, PatchTally* tally) {
   const TriangleMesh truth = ReadMesh(path);
+  if (FLAGS_patch_seed > 0) {
+    std::mt19937 draw(FLAGS_patch_seed);
+    centre_vertex =
+        std::uniform_int_distribution<int>(0, truth.num_vertices() - 1)(draw);
+  }
   const MeshTopology topology = BuildTopology(truth);
   const double h =
       SummarizeEdgeLengths(truth.positions, truth.triangles).median;
@@ -220,6 +239,8 @@ void RestorePatches(const std::string& name, const std::string& path,
   const SurfaceDistance distance(truth);
   const Eigen::Matrix3Xd normals =
       VertexNormals(truth.positions, truth.triangles);
+  std::printf("| %s | centre vertex %d | | | | | | |\n", name.c_str(),
+              centre_vertex);
   for (const std::string damage : {"noise 0.1 h", "noise 0.3 h", "scar 2 h"}) {
     TriangleMesh damaged = truth;
     std::mt19937 random(3);
@@ -235,6 +256,7 @@ void RestorePatches(const std::string& name, const std::string& path,
       }
       damaged.positions.col(v) += offset * normals.col(v);
     }
+    double fair_mean = 0, restore_mean = 0;
     auto report = [&](const std::string& method, const Eigen::Matrix3Xd& x,
                       double seconds, const std::string& ending) {
       double mean = 0, largest = 0;
@@ -244,6 +266,8 @@ void RestorePatches(const std::string& name, const std::string& path,
         mean += d / num_free;
         largest = std::max(largest, d);
       }
+      if (method == "bi-Laplacian fair, cotan") fair_mean = mean;
+      if (method.rfind("willmore restore", 0) == 0) restore_mean = mean;
       std::printf(
           "| %s | %s | %d | %s | %.3f / %.3f | %.2f (input %.2f) | "
           "%.3f | %s |\n",
@@ -309,6 +333,21 @@ void RestorePatches(const std::string& name, const std::string& path,
       }
       report(name, y, Seconds(begin), ending);
     }
+    if (FLAGS_all_candidates) {
+      for (const RestorationCandidate& candidate : RestorationCandidates()) {
+        RestorationOptions options;
+        options.choose_by_patches = false;
+        options.start_weights = candidate.start_weights;
+        options.scale = candidate.scale;
+        Eigen::Matrix3Xd y = damaged.positions;
+        const auto begin = std::chrono::steady_clock::now();
+        const SolveSummary along =
+            RestoreAlongNormals(damaged, energy, energy_options, fixed, options,
+                                StoppingRules(), &y, nullptr);
+        report("candidate: " + Describe(candidate), y, Seconds(begin),
+               ToString(along.termination));
+      }
+    }
     // denoise with the same selection, as the command runs it (the noise
     // estimated in it, the solve over its region, the flow's triangles
     // flipped).
@@ -323,6 +362,17 @@ void RestorePatches(const std::string& name, const std::string& path,
                   denoised.noise / h);
     report("willmore denoise in the selection", z, Seconds(denoise_start),
            note);
+    // Rounded as printed: a tie at three digits counts as at least as close.
+    ++tally->cases;
+    if (std::round(1000 * restore_mean) <= std::round(1000 * fair_mean)) {
+      ++tally->at_least_as_close;
+    } else {
+      char loss[128];
+      std::snprintf(loss, sizeof(loss), "%s%s %s (%.3f against %.3f h)",
+                    tally->losses.empty() ? "" : ", ", name.c_str(),
+                    damage.c_str(), restore_mean, fair_mean);
+      tally->losses += loss;
+    }
   }
 }
 
@@ -417,6 +467,13 @@ void FillScaling() {
 int main(int argc, char** argv) {
   willmore::RestartWithHugePages(argv);  // before gflags removes the flags
   gflags::ParseCommandLineFlags(&argc, &argv, true);
+  if (FLAGS_patch_seed < 0) {
+    std::fprintf(stderr,
+                 "restoration_benchmark: --patch_seed=%d: must be 0 (the fixed "
+                 "centres) or a positive seed\n",
+                 FLAGS_patch_seed);
+    return 1;
+  }
   willmore::KeepLargeAllocationsOnTheHeap();
   std::printf(
       "| case | vertices | seconds | W before | W after | notes |\n"
@@ -438,11 +495,18 @@ int main(int argc, char** argv) {
             "\n| mesh | damage | free vertices | method | distance to the "
             "truth mean / max (h) | smallest angle (deg) | seconds | ending "
             "|\n|---|---|---|---|---|---|---|---|\n");
-        willmore::RestorePatches("camel-head", m + "camel-head.off", 3000);
-        willmore::RestorePatches("spot", m + "spot.obj", 1000);
-        willmore::RestorePatches("elephant", m + "elephant.off", 1200);
+        willmore::PatchTally tally;
+        willmore::RestorePatches("camel-head", m + "camel-head.off", 3000,
+                                 &tally);
+        willmore::RestorePatches("spot", m + "spot.obj", 1000, &tally);
+        willmore::RestorePatches("elephant", m + "elephant.off", 1200, &tally);
         willmore::RestorePatches("bunny", m + "stanford-bunny-zipper.obj",
-                                 15000);
+                                 15000, &tally);
+        std::printf(
+            "\nwillmore restore at least as close as the cotan fair in %d of "
+            "%d cases%s%s\n",
+            tally.at_least_as_close, tally.cases,
+            tally.losses.empty() ? "" : "; farther: ", tally.losses.c_str());
       } else if (name == "large_holes") {
         willmore::LargeHoles();
       } else if (name == "scaling") {

@@ -25,8 +25,10 @@
 // 0.67 h), the uniform fair on camel-head (0.23 h against the Willmore
 // patch's 0.37-0.47 h), and a short flow on the elephant.  Chosen on known
 // patches, the restoration is as close as the cotan fair or closer in 10
-// of the 12 cases at 7% of the diagonal, 31 of 36 at 5, 7 and 10%
-// (docs/restoration.md), at about ten times the cost of one restoration.
+// of the 12 cases at 7% of the diagonal and 32 of 36 at 5, 7 and 10%, the
+// cases it was tuned on; on 324 cases drawn elsewhere (--patch_seed) in
+// 234, and 11% closer on average (docs/restoration.md).  It costs about
+// ten times one restoration.
 #ifndef WILLMORE_RESTORATION_H_
 #define WILLMORE_RESTORATION_H_
 
