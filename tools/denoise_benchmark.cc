@@ -84,6 +84,10 @@ DEFINE_double(flip_tolerance, 0.3,
 DEFINE_int32(flip_smoothing, 10,
              "with --scales: DenoiseOptions::flip_smoothing");
 DEFINE_int32(lbfgs_rank, 20, "with --scales: DenoiseOptions::lbfgs_rank");
+DEFINE_double(orientation_floor, 0.35,
+              "with --scales: DenoiseOptions::orientation_floor");
+DEFINE_double(orientation_weight, 100,
+              "with --scales: DenoiseOptions::orientation_weight");
 DEFINE_int32(input_relaxation, 0,
              "with --scales: DenoiseOptions::input_relaxation_steps");
 DEFINE_bool(baselines, true, "run the baselines' sweeps");
@@ -384,6 +388,8 @@ void RunCase(const std::string& name, const std::string& noise_spec,
       options.flip_tolerance = FLAGS_flip_tolerance;
       options.flip_smoothing = FLAGS_flip_smoothing;
       options.lbfgs_rank = FLAGS_lbfgs_rank;
+      options.orientation_floor = FLAGS_orientation_floor;
+      options.orientation_weight = FLAGS_orientation_weight;
       options.input_relaxation_steps = FLAGS_input_relaxation;
       x = WillmoreDenoise(noisy, options, &seconds);
       add("willmore", "scale " + scale + ", " + count + " steps", x, seconds);

@@ -109,9 +109,14 @@ struct DenoiseOptions {
   // smallest angle at least half its input's (the elephant 4.2 degrees,
   // 2.4 without the term, against 5.0 in the input).  A floor of 0.3 left
   // camel-head 20 but the torus 6.9 degrees (input 15.3), 0.2 left 40 and
-  // the elephant 2.3.  0 switches it off.
+  // the elephant 2.3.  With the flips and the relaxation (below), 0.35
+  // instead of 0.25 turns camel-head's 15 faces at 0.2 h into 8 (and
+  // 29 / 35 into 19 / 20 with noise seeds 5 and 7), all 32 rows of the
+  // benchmark 133 into 85, at a mean distance of 0.0681 h against 0.0678,
+  // every smallest angle still above half its input's; 0.4 leaves 76 at
+  // 0.0683.  0 switches it off.
   double orientation_weight = 100;
-  double orientation_floor = 0.25;
+  double orientation_floor = 0.35;
   int reference_smoothing = 10;
   // The flow's triangles (DenoiseOverFreeRegion only; the output keeps the
   // input's, and the orientation term above guards those).  W on a fine
