@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -14,6 +15,7 @@
 #include "willmore/mesh_distance.h"
 #include "willmore/mesh_measures.h"
 #include "willmore/solve_region.h"
+#include "willmore/tangential_relaxation.h"
 #include "willmore/vertex_constraints.h"
 
 namespace willmore {
@@ -37,6 +39,8 @@ bool ValidateRestorationOptions(const RestorationOptions& options,
                            return !(c.scale >= 0);
                          })) {
     *why = "a restoration candidate's scale must be >= 0";
+  } else if (options.relaxation_steps < 0) {
+    *why = "the number of relaxation steps must be >= 0";
   } else {
     return true;
   }
@@ -228,6 +232,8 @@ SolveSummary RestoreAlongNormals(
     if (choice) *choice = chosen;
   }
   const double start_W = energy.Evaluate(*positions);
+  const double input_angle =
+      SmallestTriangleAngle(*positions, mesh.triangles, fixed);
   SolveSummary summary = SolveOverFreeRegion(
       mesh, energy, energy_options, fixed, rules,
       [&used](const WillmoreEnergy& e, const Eigen::Matrix3Xi& triangles,
@@ -236,6 +242,45 @@ SolveSummary RestoreAlongNormals(
         return RestoreFreeVertices(e, triangles, f, used, r, x);
       },
       positions);
+  // The fair places the free vertices by its weights alone, and the flow
+  // moves them along their normals, so neither evens out the triangles:
+  // on regions drawn at random (restoration_benchmark --patch_seed=1..9)
+  // 25 of 324 restorations, most of them the cotan fair itself, ended
+  // below half the damaged region's smallest angle.  Relaxing them in
+  // their tangent planes moves the surface only at second order.  On the
+  // region's irregular triangles a step can also thin one, so the state
+  // with the largest smallest angle is kept, and the steps end at the
+  // floor.
+  const double angle_floor = kSoundAngleFraction * input_angle;
+  double angle = SmallestTriangleAngle(*positions, mesh.triangles, fixed);
+  if (options.relaxation_steps > 0 && angle < angle_floor) {
+    const double restored_W = summary.final_W;
+    const double restored_angle = angle;
+    Eigen::Matrix3Xd relaxed = *positions;
+    int steps = 0;
+    for (int step = 1; step <= options.relaxation_steps && angle < angle_floor;
+         ++step) {
+      RelaxTangentially(mesh.triangles, fixed, 1, /*step=*/0.5, &relaxed);
+      const double relaxed_angle =
+          SmallestTriangleAngle(relaxed, mesh.triangles, fixed);
+      if (relaxed_angle > angle) {
+        *positions = relaxed;
+        angle = relaxed_angle;
+        steps = step;
+      }
+    }
+    if (steps > 0) {
+      summary.final_W = energy.Evaluate(*positions);
+      char note[240];
+      std::snprintf(note, sizeof(note),
+                    "; then relaxed tangentially in %d steps, where a "
+                    "triangle had fallen below half the damaged region's "
+                    "smallest angle (%.3g -> %.3g degrees, W %.6g -> %.6g)",
+                    steps, restored_angle * 180 / M_PI, angle * 180 / M_PI,
+                    restored_W, summary.final_W);
+      summary.message += note;
+    }
+  }
   // The damaged input's W, not the start's: what the restoration changed.
   summary.initial_W = start_W;
   // The choice on known patches included.

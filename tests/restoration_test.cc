@@ -381,6 +381,35 @@ TEST(RestoreAlongNormalsTest, NoisyPatchCloserThanTheBiLaplacianFair) {
             0.5 * SmallestFreeAngle(noisy.positions, truth.triangles, fixed));
 }
 
+// The elephant with a free sphere of 5% of its diagonal around a vertex, as
+// restoration_benchmark --cases=patches frees it.
+struct ElephantRegion {
+  explicit ElephantRegion(int centre_vertex)
+      : truth(ReadMesh(std::string(WILLMORE_DATA_DIR) + "/elephant.off")),
+        topology(BuildTopology(truth)),
+        h(SummarizeEdgeLengths(truth.positions, truth.triangles).median),
+        normals(VertexNormals(truth.positions, truth.triangles)),
+        fixed(truth.num_vertices(), 1),
+        relative_radius(truth.num_vertices()) {
+    const Eigen::Vector3d centre = truth.positions.col(centre_vertex);
+    const double radius = 0.05 * BoundingBoxDiagonal(truth.positions);
+    for (int v = 0; v < truth.num_vertices(); ++v) {
+      relative_radius[v] = (truth.positions.col(v) - centre).norm() / radius;
+      if (relative_radius[v] <= 1) {
+        fixed[v] = 0;
+        ++num_free;
+      }
+    }
+  }
+  const TriangleMesh truth;
+  const MeshTopology topology;
+  const double h;
+  const Eigen::Matrix3Xd normals;
+  std::vector<char> fixed;
+  std::vector<double> relative_radius;  // distance to the centre / radius
+  int num_free = 0;
+};
+
 // A smooth bump of 2 h on a free sphere of 5% of the elephant's diagonal
 // (the restoration benchmark's case).  The cotan fair reads its weights at
 // the bumped positions, which the known patches cannot show; the flow from
@@ -389,31 +418,21 @@ TEST(RestoreAlongNormalsTest, NoisyPatchCloserThanTheBiLaplacianFair) {
 // the cotan fair (0.145 h against 0.219 h, where the five candidates
 // without it tied the fair).
 TEST(RestoreAlongNormalsTest, BumpOnTheElephantRebuiltCloserThanTheCotanFair) {
-  const TriangleMesh truth =
-      ReadMesh(std::string(WILLMORE_DATA_DIR) + "/elephant.off");
-  const MeshTopology topology = BuildTopology(truth);
-  const double h =
-      SummarizeEdgeLengths(truth.positions, truth.triangles).median;
-  const Eigen::Vector3d centre = truth.positions.col(1200);
-  const double radius = 0.05 * BoundingBoxDiagonal(truth.positions);
-  const Eigen::Matrix3Xd normals =
-      VertexNormals(truth.positions, truth.triangles);
-  std::vector<char> fixed(truth.num_vertices(), 1);
-  TriangleMesh bumped = truth;
-  int num_free = 0;
-  for (int v = 0; v < truth.num_vertices(); ++v) {
-    const double r = (truth.positions.col(v) - centre).norm() / radius;
-    if (r > 1) continue;
-    fixed[v] = 0;
-    ++num_free;
-    bumped.positions.col(v) += 2 * h * std::pow(1 - r * r, 2) * normals.col(v);
+  const ElephantRegion region(1200);
+  const std::vector<char>& fixed = region.fixed;
+  TriangleMesh bumped = region.truth;
+  for (int v = 0; v < bumped.num_vertices(); ++v) {
+    if (fixed[v]) continue;
+    const double r = region.relative_radius[v];
+    bumped.positions.col(v) +=
+        2 * region.h * std::pow(1 - r * r, 2) * region.normals.col(v);
   }
-  ASSERT_GT(num_free, 20);
-  const SurfaceDistance distance(truth);
+  ASSERT_GT(region.num_free, 20);
+  const SurfaceDistance distance(region.truth);
   auto mean_distance = [&](const Eigen::Matrix3Xd& x) {
     return MeanFreeDistance(distance, x, fixed);
   };
-  const WillmoreEnergy energy(topology, EnergyOptions());
+  const WillmoreEnergy energy(region.topology, EnergyOptions());
   Eigen::Matrix3Xd x = bumped.positions;
   RestorationChoice choice;
   const SolveSummary summary =
@@ -421,13 +440,58 @@ TEST(RestoreAlongNormalsTest, BumpOnTheElephantRebuiltCloserThanTheCotanFair) {
                           RestorationOptions(), StoppingRules(), &x, &choice);
   EXPECT_EQ(summary.termination, Termination::kConvergence) << summary.message;
   Eigen::Matrix3Xd fair = bumped.positions;
-  ASSERT_TRUE(BiLaplacianFair(truth.triangles, fixed,
+  ASSERT_TRUE(BiLaplacianFair(bumped.triangles, fixed,
                               LaplacianWeights::kCotangent, &fair));
   EXPECT_LT(mean_distance(x), 0.8 * mean_distance(fair));
   ASSERT_GE(choice.chosen, 0);
   EXPECT_EQ(choice.candidates[choice.chosen].start_weights,
             LaplacianWeights::kUniform);
   EXPECT_EQ(choice.candidates[choice.chosen].scale, 1);
+}
+
+// A noisy patch of the elephant (a free sphere of 5% of the diagonal around
+// vertex 1157, noise of 0.1 h along the normals), a region drawn by
+// restoration_benchmark --patch_seed=1: its known patches choose the cotan
+// fair, whose weights place the free vertices with a triangle of 10.5
+// degrees where the damaged region's smallest is 25.8.  Neither the fair
+// nor a flow along the normals evens triangles out, so the restoration
+// relaxes them in their tangent planes, above half the input's angle and
+// no farther from the truth than the fair.
+TEST(RestoreAlongNormalsTest, ThinTrianglesOfTheFairAreRelaxed) {
+  const ElephantRegion region(1157);
+  const std::vector<char>& fixed = region.fixed;
+  const Eigen::Matrix3Xi& triangles = region.truth.triangles;
+  TriangleMesh noisy = region.truth;
+  std::mt19937 random(3);
+  std::normal_distribution<double> gaussian(0, 1);
+  for (int v = 0; v < noisy.num_vertices(); ++v) {
+    if (fixed[v]) continue;
+    noisy.positions.col(v) +=
+        0.1 * region.h * gaussian(random) * region.normals.col(v);
+  }
+  const double input_angle =
+      SmallestTriangleAngle(noisy.positions, triangles, fixed);
+  const WillmoreEnergy energy(region.topology, EnergyOptions());
+  auto restore = [&](int relaxation_steps) {
+    RestorationOptions options;
+    options.relaxation_steps = relaxation_steps;
+    Eigen::Matrix3Xd x = noisy.positions;
+    const SolveSummary summary = RestoreAlongNormals(
+        noisy, energy, EnergyOptions(), fixed, options, StoppingRules(), &x);
+    EXPECT_EQ(summary.termination, Termination::kConvergence);
+    return x;
+  };
+  // Without the relaxation the fair's thin triangle stays.
+  const Eigen::Matrix3Xd unrelaxed = restore(0);
+  ASSERT_LT(SmallestTriangleAngle(unrelaxed, triangles, fixed),
+            kSoundAngleFraction * input_angle);
+  const Eigen::Matrix3Xd relaxed =
+      restore(RestorationOptions().relaxation_steps);
+  EXPECT_GE(SmallestTriangleAngle(relaxed, triangles, fixed),
+            kSoundAngleFraction * input_angle);
+  const SurfaceDistance distance(region.truth);
+  EXPECT_LE(MeanFreeDistance(distance, relaxed, fixed),
+            MeanFreeDistance(distance, unrelaxed, fixed));
 }
 
 // A quadratic height field on a regular grid (every quad split along the

@@ -72,6 +72,11 @@ struct RestorationOptions {
   // RestorationCandidates()); each solved with `rounds` and
   // `max_iterations` above.
   std::vector<RestorationCandidate> candidates;
+  // RestoreAlongNormals: where the restored region has a triangle below
+  // kSoundAngleFraction of the damaged region's smallest angle, up to this
+  // many steps of RelaxTangentially (step 0.5) follow, until that floor;
+  // the state with the largest smallest angle is kept.  0: none.
+  int relaxation_steps = 30;
 };
 
 // In words: "the Willmore patch (from the cotan fair)", "the flow for
@@ -131,7 +136,10 @@ void CheckRestorationSelection(const Eigen::Matrix3Xi& triangles,
 // Restores the free vertices (fixed[v] == 0) of `mesh` at `positions`, over
 // their solve region when that is exact (solve_region.h), with the
 // candidate ChooseRestoration picks when options.choose_by_patches (and
-// reports in *choice, if given).  W in the summary is the whole mesh's.
+// reports in *choice, if given); where a triangle at a free vertex ends
+// below kSoundAngleFraction of the input's smallest there, the free
+// vertices are relaxed tangentially (options.relaxation_steps) and the
+// summary's message says so.  W in the summary is the whole mesh's.
 SolveSummary RestoreAlongNormals(
     const TriangleMesh& mesh, const WillmoreEnergy& energy,
     const EnergyOptions& energy_options, const std::vector<char>& fixed,
