@@ -44,11 +44,13 @@ struct ForwardDual {
 };
 
 template <int N>
-EIGEN_STRONG_INLINE ForwardDual<N> operator+(const ForwardDual<N>& a, const ForwardDual<N>& b) {
+EIGEN_STRONG_INLINE ForwardDual<N> operator+(const ForwardDual<N>& a,
+                                             const ForwardDual<N>& b) {
   return {a.value + b.value, a.slots + b.slots};
 }
 template <int N>
-EIGEN_STRONG_INLINE ForwardDual<N> operator-(const ForwardDual<N>& a, const ForwardDual<N>& b) {
+EIGEN_STRONG_INLINE ForwardDual<N> operator-(const ForwardDual<N>& a,
+                                             const ForwardDual<N>& b) {
   return {a.value - b.value, a.slots - b.slots};
 }
 template <int N>
@@ -56,25 +58,30 @@ EIGEN_STRONG_INLINE ForwardDual<N> operator-(const ForwardDual<N>& a) {
   return {-a.value, -a.slots};
 }
 template <int N>
-EIGEN_STRONG_INLINE ForwardDual<N> operator*(const ForwardDual<N>& a, const ForwardDual<N>& b) {
+EIGEN_STRONG_INLINE ForwardDual<N> operator*(const ForwardDual<N>& a,
+                                             const ForwardDual<N>& b) {
   return {a.value * b.value, b.value * a.slots + a.value * b.slots};
 }
 template <int N>
-EIGEN_STRONG_INLINE ForwardDual<N> operator*(double a, const ForwardDual<N>& b) {
+EIGEN_STRONG_INLINE ForwardDual<N> operator*(double a,
+                                             const ForwardDual<N>& b) {
   return {a * b.value, a * b.slots};
 }
 template <int N>
-EIGEN_STRONG_INLINE ForwardDual<N> operator*(const ForwardDual<N>& a, double b) {
+EIGEN_STRONG_INLINE ForwardDual<N> operator*(const ForwardDual<N>& a,
+                                             double b) {
   return {a.value * b, b * a.slots};
 }
 template <int N>
-EIGEN_STRONG_INLINE ForwardDual<N> operator/(const ForwardDual<N>& a, const ForwardDual<N>& b) {
+EIGEN_STRONG_INLINE ForwardDual<N> operator/(const ForwardDual<N>& a,
+                                             const ForwardDual<N>& b) {
   const double inverse = 1.0 / b.value;
   const double quotient = a.value * inverse;
   return {quotient, inverse * (a.slots - quotient * b.slots)};
 }
 template <int N>
-EIGEN_STRONG_INLINE ForwardDual<N> operator/(double a, const ForwardDual<N>& b) {
+EIGEN_STRONG_INLINE ForwardDual<N> operator/(double a,
+                                             const ForwardDual<N>& b) {
   const double inverse = 1.0 / b.value;
   const double quotient = a * inverse;
   return {quotient, (-quotient * inverse) * b.slots};

@@ -1,8 +1,8 @@
 // The Ceres building blocks: analytic Jacobians against central
 // differences, the loss against its closed form, and the Problem's cost
 // against the energy.
-#include <ceres/crs_matrix.h>
 #include <ceres/cost_function.h>
+#include <ceres/crs_matrix.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>

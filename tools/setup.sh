@@ -8,6 +8,7 @@ cd "$(dirname "$0")/.."
 packages=(cmake g++ ninja-build pkg-config libeigen3-dev libceres-dev
           libgoogle-glog-dev libgflags-dev libopenmesh-dev libgtest-dev
           libgmock-dev libbenchmark-dev clang libclang-rt-14-dev cppcheck
+          clang-format
           python3 python3-matplotlib python3-numpy python3-dev python3-pytest
           pybind11-dev python3-pybind11 libopenblas0-serial)
 missing=()

@@ -17,7 +17,8 @@ int main() {
   const double W = energy.Evaluate(mesh.positions, &gradient);
   const double expected = 12 * M_PI;
   const double drift = gradient.rowwise().sum().norm();
-  std::printf("energy_only: W = %.17g (12 pi = %.17g), |sum of gradient| %.3g\n",
-              W, expected, drift);
+  std::printf(
+      "energy_only: W = %.17g (12 pi = %.17g), |sum of gradient| %.3g\n", W,
+      expected, drift);
   return std::abs(W - expected) < 1e-12 * expected && drift < 1e-10 ? 0 : 1;
 }
