@@ -256,18 +256,27 @@ SolveSummary RestoreAlongNormals(
   if (options.relaxation_steps > 0 && angle < angle_floor) {
     const double restored_W = summary.final_W;
     const double restored_angle = angle;
-    Eigen::Matrix3Xd relaxed = *positions;
+    // On the free vertices' region, which holds every triangle at a free
+    // vertex (their stars, normals and angles are the mesh's), so that the
+    // cost follows the region.
+    SolveRegion region = ExtractSolveRegion(*positions, mesh.triangles, fixed);
+    Eigen::Matrix3Xd relaxed = region.mesh.positions;
     int steps = 0;
     for (int step = 1; step <= options.relaxation_steps && angle < angle_floor;
          ++step) {
-      RelaxTangentially(mesh.triangles, fixed, 1, /*step=*/0.5, &relaxed);
+      RelaxTangentially(region.mesh.triangles, region.fixed, 1, /*step=*/0.5,
+                        &relaxed);
       const double relaxed_angle =
-          SmallestTriangleAngle(relaxed, mesh.triangles, fixed);
+          SmallestTriangleAngle(relaxed, region.mesh.triangles, region.fixed);
       if (relaxed_angle > angle) {
-        *positions = relaxed;
+        region.mesh.positions = relaxed;
         angle = relaxed_angle;
         steps = step;
       }
+    }
+    for (size_t r = 0; r < region.mesh_vertex.size(); ++r) {
+      if (!region.fixed[r])
+        positions->col(region.mesh_vertex[r]) = region.mesh.positions.col(r);
     }
     if (steps > 0) {
       summary.final_W = energy.Evaluate(*positions);
