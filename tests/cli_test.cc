@@ -363,6 +363,10 @@ INSTANTIATE_TEST_SUITE_P(
                 "restore --input=$D/ico.obj --output=$D/out.ply "
                 "--free_sphere=0,0,1,0.5 --restore_patches=0",
                 "--restore_patches must be > 0"},
+        BadCall{"RestoreNegativeRelax",
+                "restore --input=$D/ico.obj --output=$D/out.ply "
+                "--free_sphere=0,0,1,0.5 --restore_relax=-1",
+                "--restore_relax must be >= 0 (0: no relaxation)"},
         BadCall{"RestoreChoiceAndScale",
                 "restore --input=$D/ico.obj --output=$D/out.ply "
                 "--free_sphere=0,0,1,0.5 --restore_choice --restore_scale=3",

@@ -57,6 +57,12 @@ WILLMORE_FLAG(double, restore_scale, std::numeric_limits<double>::infinity(),
 WILLMORE_FLAG(int32, restore_rounds, 3, kRestoreCommand,
               "With --along_normals: the flow's steps, the normals "
               "recomputed between them.");
+WILLMORE_FLAG(int32, restore_relax, 30, kRestoreCommand,
+              "With --along_normals: where a triangle at a free vertex ends "
+              "below half the damaged region's smallest angle (the fair "
+              "places the vertices, the flow moves them along their "
+              "normals, and neither evens triangles out), up to this many "
+              "steps of tangential relaxation, to that floor; 0: none.");
 
 WILLMORE_FLAG(double, kink_radius, 0, kMinimizeCommand,
               "Radians, at most 0.5: minimise through cone points (cocircular "
@@ -246,6 +252,7 @@ int RunMinimization(const std::string& command_name,
     ParseLaplacianWeights(FLAGS_restore_start, &restoration.start_weights);
     restoration.choose_by_patches = RestorationChosenOnPatches();
     restoration.validation_patches = FLAGS_restore_patches;
+    restoration.relaxation_steps = FLAGS_restore_relax;
     if (WILLMORE_FLAG_GIVEN(max_iterations))
       restoration.max_iterations = FLAGS_max_iterations;
     summary =
@@ -291,6 +298,8 @@ int RunRestoreCommand() {
   }
   if (FLAGS_restore_patches <= 0)
     throw UsageError("--restore_patches must be > 0");
+  if (FLAGS_restore_relax < 0)
+    throw UsageError("--restore_relax must be >= 0 (0: no relaxation)");
   if (WILLMORE_FLAG_GIVEN(restore_choice) && FLAGS_restore_choice &&
       (WILLMORE_FLAG_GIVEN(restore_start) ||
        WILLMORE_FLAG_GIVEN(restore_scale))) {
