@@ -368,9 +368,10 @@ PYBIND11_MODULE(willmore, m) {
       [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
          const Eigen::VectorXi& free, int rounds, int max_iterations,
          std::optional<double> scale, std::optional<std::string> start,
-         std::optional<bool> choose, int patches) {
+         std::optional<bool> choose, int patches, int relax) {
         RestorationOptions options;
         options.rounds = rounds;
+        options.relaxation_steps = relax;
         if (scale) options.scale = *scale;
         if (start && !ParseLaplacianWeights(*start, &options.start_weights))
           throw OptionsError("start must be cotan or uniform, not '" + *start +
@@ -408,7 +409,7 @@ PYBIND11_MODULE(willmore, m) {
       py::arg("V"), py::arg("F"), py::arg("free"), py::arg("rounds") = 3,
       py::arg("max_iterations") = 100, py::arg("scale") = py::none(),
       py::arg("start") = py::none(), py::arg("choose") = py::none(),
-      py::arg("patches") = 4,
+      py::arg("patches") = 4, py::arg("relax") = 30,
       "Restores the free vertices (a boolean array) with everything else "
       "held: from the region's bi-Laplacian fair (start: cotan or uniform), "
       "Willmore flow along the normals for the time (scale h)^2 (inf: W's "
@@ -416,7 +417,10 @@ PYBIND11_MODULE(willmore, m) {
       "scale or start is given) the start and the scale are those that "
       "rebuild `patches` known patches of the region's size nearby best; "
       "the report lists them with their mean distances (in median edge "
-      "lengths) and the chosen index.  Returns (V, report).");
+      "lengths) and the chosen index.  Where a triangle at a free vertex "
+      "ends below half the damaged region's smallest angle, up to `relax` "
+      "steps of tangential relaxation follow (0: none).  Returns (V, "
+      "report).");
   m.def(
       "fill",
       [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,

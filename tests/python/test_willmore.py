@@ -295,6 +295,8 @@ def test_restore_moves_only_the_selection():
     assert after < short < before
     V4, _ = willmore.restore(damaged, F, free, start="uniform")
     assert np.abs(np.linalg.norm(V4[free], axis=1) - 1).mean() < 0.2 * before
+    with pytest.raises(ValueError):
+        willmore.restore(damaged, F, free, relax=-1)
 
 
 def test_flow_lowers_W():
