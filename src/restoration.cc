@@ -274,11 +274,11 @@ SolveSummary RestoreAlongNormals(
         steps = step;
       }
     }
-    for (size_t r = 0; r < region.mesh_vertex.size(); ++r) {
-      if (!region.fixed[r])
-        positions->col(region.mesh_vertex[r]) = region.mesh.positions.col(r);
-    }
     if (steps > 0) {
+      for (size_t r = 0; r < region.mesh_vertex.size(); ++r) {
+        if (!region.fixed[r])
+          positions->col(region.mesh_vertex[r]) = region.mesh.positions.col(r);
+      }
       summary.final_W = energy.Evaluate(*positions);
       char note[240];
       std::snprintf(note, sizeof(note),

@@ -195,6 +195,13 @@ double SmallestAngleAt(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xi& t,
   return SmallestTriangleAngle(x, t, fixed) * 180 / M_PI;
 }
 
+// How often the default restore came at least as close as the cotan fair.
+struct PatchTally {
+  int cases = 0;
+  int at_least_as_close = 0;
+  std::string losses;
+};
+
 // Restoring a damaged patch with a known truth: a free sphere of
 // FLAGS_patch_radius of the diagonal around a vertex, the patch moved by
 // noise along the normals (0.1 h, 0.3 h; h the median edge, seed 3) or by a
@@ -206,13 +213,6 @@ double SmallestAngleAt(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xi& t,
 // selection as the command runs it; each with the mean and largest
 // distance of the free vertices to the clean surface in h, the smallest
 // angle of the triangles at free vertices, and the ending.
-// How often the default restore came at least as close as the cotan fair.
-struct PatchTally {
-  int cases = 0;
-  int at_least_as_close = 0;
-  std::string losses;
-};
-
 void RestorePatches(const std::string& name, const std::string& path,
                     int centre_vertex, PatchTally* tally) {
   const TriangleMesh truth = ReadMesh(path);
@@ -257,6 +257,7 @@ void RestorePatches(const std::string& name, const std::string& path,
       damaged.positions.col(v) += offset * normals.col(v);
     }
     double fair_mean = 0, restore_mean = 0;
+    // Prints a row and returns its mean distance.
     auto report = [&](const std::string& method, const Eigen::Matrix3Xd& x,
                       double seconds, const std::string& ending) {
       double mean = 0, largest = 0;
@@ -266,8 +267,6 @@ void RestorePatches(const std::string& name, const std::string& path,
         mean += d / num_free;
         largest = std::max(largest, d);
       }
-      if (method == "bi-Laplacian fair, cotan") fair_mean = mean;
-      if (method.rfind("willmore restore", 0) == 0) restore_mean = mean;
       std::printf(
           "| %s | %s | %d | %s | %.3f / %.3f | %.2f (input %.2f) | "
           "%.3f | %s |\n",
@@ -276,6 +275,7 @@ void RestorePatches(const std::string& name, const std::string& path,
           SmallestAngleAt(damaged.positions, truth.triangles, fixed), seconds,
           ending.c_str());
       std::fflush(stdout);
+      return mean;
     };
     report("damaged", damaged.positions, 0, "-");
     for (const auto weights :
@@ -283,10 +283,11 @@ void RestorePatches(const std::string& name, const std::string& path,
       Eigen::Matrix3Xd x = damaged.positions;
       const auto start = std::chrono::steady_clock::now();
       const bool ok = BiLaplacianFair(truth.triangles, fixed, weights, &x);
-      report(weights == LaplacianWeights::kCotangent
-                 ? "bi-Laplacian fair, cotan"
-                 : "bi-Laplacian fair, uniform",
-             x, Seconds(start), ok ? "solved" : "singular");
+      const double mean = report(weights == LaplacianWeights::kCotangent
+                                     ? "bi-Laplacian fair, cotan"
+                                     : "bi-Laplacian fair, uniform",
+                                 x, Seconds(start), ok ? "solved" : "singular");
+      if (weights == LaplacianWeights::kCotangent) fair_mean = mean;
     }
     EnergyOptions energy_options;
     const WillmoreEnergy energy(topology, energy_options);
@@ -331,7 +332,8 @@ void RestorePatches(const std::string& name, const std::string& path,
                   " patches of depth " + std::to_string(choice.depth) + " (" +
                   DescribePatchErrors(choice) + " h)";
       }
-      report(name, y, Seconds(begin), ending);
+      const double mean = report(name, y, Seconds(begin), ending);
+      if (options.choose_by_patches) restore_mean = mean;  // the default
     }
     if (FLAGS_all_candidates) {
       for (const RestorationCandidate& candidate : RestorationCandidates()) {
