@@ -4,8 +4,8 @@
 #
 #   tools/compare_fill_cgal.sh [OUT_DIR]     (default out/compare-fill)
 #
-# Installs libcgal-dev if missing, builds tools/cgal into build-cgal/ (about
-# a minute: CGAL is header-only and heavy), fills every hole of
+# Builds the CGAL tools (tools/build_cgal_tools.sh: installs libcgal-dev if
+# missing, about a minute), fills every hole of
 # mech-holes-shark.off, elephant-with-holes.off, data/sphere-hole.off and of
 # eight holes cut into each of spot, double-torus and torus
 # (tools/cut_holes.py) with both, and prints the median times of 5 runs and
@@ -17,13 +17,7 @@ cd "$(dirname "$0")/.."
 out=${1:-out/compare-fill}
 meshes=../shared/meshes
 mkdir -p "$out"
-if ! dpkg -s libcgal-dev >/dev/null 2>&1; then
-  apt-get install -y --no-install-recommends libcgal-dev
-fi
-[ -x build/willmore ] || tools/setup.sh
-cmake -S . -B build-cgal -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DWILLMORE_BUILD_TESTS=OFF -DWILLMORE_BUILD_CGAL_TOOLS=ON >/dev/null
-cmake --build build-cgal --target cgal_fill fill_accuracy
+tools/build_cgal_tools.sh
 # Eight holes of about a 2-ring each cut into closed shared meshes, whose
 # originals are the truth (tools/cut_holes.py, fixed seed).
 cut=(spot.obj double-torus.obj torus.obj)

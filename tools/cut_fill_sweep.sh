@@ -12,9 +12,8 @@
 # row per fill (mean distance of the patches to the truth as a fraction of
 # the diagonal, whether the cotan fair filled it, the report's total time,
 # CGAL's distance) and a summary: how many fills are closer than CGAL's,
-# and the geometric mean of the ratio to CGAL's distance.  Like
-# tools/compare_fill_cgal.sh it installs libcgal-dev if missing and builds
-# tools/cgal into build-cgal/.
+# and the geometric mean of the ratio to CGAL's distance.  The CGAL side is
+# built by tools/build_cgal_tools.sh (it installs libcgal-dev if missing).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/cut-fills}
@@ -22,13 +21,7 @@ seeds=${2:-1 2 3 4}
 shift $(($# < 2 ? $# : 2))
 meshes=../shared/meshes
 mkdir -p "$out"
-if ! dpkg -s libcgal-dev >/dev/null 2>&1; then
-  apt-get install -y --no-install-recommends libcgal-dev
-fi
-[ -x build/willmore ] || tools/setup.sh
-cmake -S . -B build-cgal -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DWILLMORE_BUILD_TESTS=OFF -DWILLMORE_BUILD_CGAL_TOOLS=ON >/dev/null
-cmake --build build-cgal --target cgal_fill fill_accuracy >/dev/null
+tools/build_cgal_tools.sh >/dev/null
 # The mean distance of one filled mesh's patches (fill_accuracy's third
 # column), or "-" when it wrote none.
 distance() {
