@@ -1,5 +1,6 @@
 #include "willmore/mesh_distance.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -43,11 +44,27 @@ SurfaceDistance::SurfaceDistance(const TriangleMesh& reference)
     : reference_(reference) {
   const Eigen::Vector3d lo = reference.positions.rowwise().minCoeff();
   const Eigen::Vector3d hi = reference.positions.rowwise().maxCoeff();
-  // About one triangle per cell on a surface: cells of the mean edge size.
+  // Cells about an edge long, so that a point near the surface finds its
+  // nearest triangle among a few in its own cell (a region cut from a
+  // mesh, a disk of a few hundred triangles, held ten or more a cell in
+  // cells of diagonal / cbrt(T), and the known-hole tests spent most of
+  // their time here); but at most about 2 T cells, which bounds the
+  // memory of a compact surface's grid.
   const double diagonal = (hi - lo).norm();
-  cell_ = std::max(diagonal / std::cbrt(std::max(1, reference.num_triangles())),
-                   1e-300);
-  cell_ = std::max(cell_, diagonal / 200);
+  const int num_triangles = std::max(1, reference.num_triangles());
+  double area = 0;
+  for (int t = 0; t < reference.num_triangles(); ++t) {
+    const Eigen::Vector3d a =
+        reference.positions.col(reference.triangles(0, t));
+    area +=
+        0.5 * (reference.positions.col(reference.triangles(1, t)) - a)
+                  .cross(reference.positions.col(reference.triangles(2, t)) - a)
+                  .norm();
+  }
+  const Eigen::Vector3d extent = hi - lo;
+  cell_ = std::max({std::sqrt(area / num_triangles),
+                    std::cbrt(extent.prod() / (2.0 * num_triangles)),
+                    diagonal / 1000, 1e-300});
   origin_ = lo;
   for (int c = 0; c < 3; ++c) {
     size_[c] =
@@ -85,18 +102,32 @@ double SurfaceDistance::operator()(const Eigen::Vector3d& p) const {
         std::clamp(static_cast<int>(std::floor((p[c] - origin_[c]) / cell_)), 0,
                    size_[c] - 1);
   }
-  // Distance from p to the grid's box, which every shell lies beyond.
-  Eigen::Vector3d outside = Eigen::Vector3d::Zero();
+  // q, the nearest point of the grid's box to p, lies in the centre cell,
+  // and for every point y of the box |p - y|^2 >= |p - q|^2 + |q - y|^2
+  // (q is p's projection onto a convex set).  Shells 0 .. s - 1 cover the
+  // box of cells centre +- (s - 1), and a point beyond it is farther from q
+  // than that box's nearest face, (s - 1) cells beyond the centre cell's:
+  // once best is within the bound, the nearest triangle's nearest point
+  // lies in a searched cell (a triangle is in every cell its bounding box
+  // meets).  Most points lie near the surface, so one cell usually settles
+  // them instead of the 27 about it.
+  Eigen::Vector3d q;
   for (int c = 0; c < 3; ++c) {
-    const double hi = origin_[c] + size_[c] * cell_;
-    outside[c] = std::max({origin_[c] - p[c], p[c] - hi, 0.0});
+    q[c] = std::clamp(p[c], origin_[c], origin_[c] + size_[c] * cell_);
   }
-  const double offset = outside.norm();
+  const double offset2 = (p - q).squaredNorm();
+  double to_faces = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < 3; ++c) {
+    const double below = q[c] - (origin_[c] + centre[c] * cell_);
+    const double above = origin_[c] + (centre[c] + 1) * cell_ - q[c];
+    to_faces = std::min({to_faces, std::max(below, 0.0), std::max(above, 0.0)});
+  }
   double best = std::numeric_limits<double>::infinity();
   const int max_shell = size_.maxCoeff();
   for (int shell = 0; shell <= max_shell; ++shell) {
-    // Every cell of this shell is at least (shell - 1) cells away from p.
-    if (best < offset + (shell - 1) * cell_) break;
+    const double beyond = to_faces + (shell - 1) * cell_;
+    const double unsearched = std::sqrt(offset2 + beyond * beyond);
+    if (shell > 0 && best <= unsearched) break;
     for (int x = centre[0] - shell; x <= centre[0] + shell; ++x) {
       if (x < 0 || x >= size_[0]) continue;
       for (int y = centre[1] - shell; y <= centre[1] + shell; ++y) {
@@ -107,6 +138,16 @@ double SurfaceDistance::operator()(const Eigen::Vector3d& p) const {
                         std::abs(z - centre[2])}) != shell) {
             continue;
           }
+          // A cell no nearer than the nearest triangle found holds
+          // nothing nearer.
+          const Eigen::Vector3i cell(x, y, z);
+          double gap2 = 0;
+          for (int c = 0; c < 3; ++c) {
+            const double lo = origin_[c] + cell[c] * cell_;
+            const double gap = std::max({lo - p[c], p[c] - (lo + cell_), 0.0});
+            gap2 += gap * gap;
+          }
+          if (gap2 >= best * best) continue;
           for (int t :
                cells_[(static_cast<size_t>(x) * size_[1] + y) * size_[2] + z]) {
             const Eigen::Matrix3Xi& f = reference_.triangles;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "test_util.h"
 #include "willmore/mesh_distance.h"
@@ -166,12 +167,27 @@ TEST(MeshDistanceTest, PointTriangleDistanceMatchesClosedForms) {
   EXPECT_DOUBLE_EQ(PointTriangleDistance({-3, -4, 0}, a, b, c), 5);
   EXPECT_DOUBLE_EQ(PointTriangleDistance({0.5, -2, 0}, a, b, c), 2);
   EXPECT_NEAR(PointTriangleDistance({1, 1, 0}, a, b, c), std::sqrt(0.5), 1e-15);
-  // The grid search agrees with brute force on a sphere.
+  // The grid search agrees with brute force on a sphere: at a few points
+  // inside and outside the grid, at points scattered about the surface,
+  // where the search stops at the first cells, and at points anywhere in a
+  // box twice the grid's, many beyond it.
   const TriangleMesh sphere = Icosphere(3);
   const SurfaceDistance distance(sphere);
-  for (const Eigen::Vector3d& p :
-       {Eigen::Vector3d(0.3, -0.2, 0.9), Eigen::Vector3d(2, 1, -1),
-        Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(-0.5, 0.5, 0.1)}) {
+  std::vector<Eigen::Vector3d> points = {
+      Eigen::Vector3d(0.3, -0.2, 0.9), Eigen::Vector3d(2, 1, -1),
+      Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(-0.5, 0.5, 0.1)};
+  std::mt19937 random(7);
+  std::normal_distribution<double> gaussian(0, 1);
+  for (int k = 0; k < 400; ++k) {
+    const Eigen::Vector3d direction =
+        Eigen::Vector3d(gaussian(random), gaussian(random), gaussian(random))
+            .normalized();
+    points.push_back((1 + 0.05 * gaussian(random)) * direction);
+  }
+  std::uniform_real_distribution<double> uniform(-2, 2);
+  for (int k = 0; k < 400; ++k)
+    points.emplace_back(uniform(random), uniform(random), uniform(random));
+  for (const Eigen::Vector3d& p : points) {
     double brute = 1e300;
     for (int t = 0; t < sphere.num_triangles(); ++t) {
       brute = std::min(
@@ -180,7 +196,7 @@ TEST(MeshDistanceTest, PointTriangleDistanceMatchesClosedForms) {
                                 sphere.positions.col(sphere.triangles(1, t)),
                                 sphere.positions.col(sphere.triangles(2, t))));
     }
-    EXPECT_NEAR(distance(p), brute, 1e-14);
+    EXPECT_DOUBLE_EQ(distance(p), brute) << p.transpose();
   }
 }
 
