@@ -19,6 +19,7 @@
 #include "willmore/tangential_relaxation.h"
 
 namespace willmore {
+
 namespace {
 
 // The region with its free vertices' triangles cut out, the free vertices
@@ -74,7 +75,9 @@ TriangleMesh CutKnownHole(const SolveRegion& region, MeshTopology* topology,
 // cut away (mean distance in median edges).  Candidate 0 is W, 1 the fair.
 RestorationChoice CompareOnCutHoles(const TriangleMesh& filled,
                                     const std::vector<char>& fixed,
-                                    const FillOptions& options) {
+                                    const FillOptions& options,
+                                    const std::array<FillOptions, 2>& trials,
+                                    bool measure_triangles) {
   RestorationChoice choice;
   const double inf = std::numeric_limits<double>::infinity();
   choice.candidates = {{LaplacianWeights::kCotangent, inf, 0},
@@ -115,8 +118,9 @@ RestorationChoice CompareOnCutHoles(const TriangleMesh& filled,
             .median;
     std::array<double, 2> error;
     for (int k = 0; k < 2; ++k) {
-      FillOptions candidate = trial;
-      candidate.force_cotan_fair = k == 1;
+      FillOptions candidate = trials[k];
+      candidate.energy = trial.energy;
+      candidate.rules = trial.rules;
       FillResult fill;
       try {
         fill = FillHoles(cut, topology, loops, candidate);
@@ -125,10 +129,17 @@ RestorationChoice CompareOnCutHoles(const TriangleMesh& filled,
       }
       double sum = 0;
       int num_new = 0;
-      for (int v = 0; v < fill.mesh.num_vertices(); ++v) {
-        if (!fill.new_vertex[v]) continue;
-        sum += distance(fill.mesh.positions.col(v));
-        ++num_new;
+      if (measure_triangles) {
+        const DistanceStatistics d = TriangleDistances(
+            fill.mesh, AddedTriangles(fill.mesh, cut), distance);
+        sum = d.mean * d.samples;
+        num_new = d.samples;
+      } else {
+        for (int v = 0; v < fill.mesh.num_vertices(); ++v) {
+          if (!fill.new_vertex[v]) continue;
+          sum += distance(fill.mesh.positions.col(v));
+          ++num_new;
+        }
       }
       if (num_new == 0) return;
       // A fill that failed leaves NaN, which never wins.
@@ -153,6 +164,37 @@ RestorationChoice CompareOnCutHoles(const TriangleMesh& filled,
   return choice;
 }
 
+// Triangulates the loops, refines the patches at `density` (Liepa's
+// alpha), welds the pinches and starts the new vertices from the
+// bi-Laplace solution: result's mesh, patches, output_index and
+// new_vertex, with the filled mesh's topology in *filled; the
+// triangulation's and the refinement's time is added to
+// result->triangulation_seconds.
+void BuildPatches(const TriangleMesh& mesh, const MeshTopology& topology,
+                  const std::vector<int>& loops, const FillOptions& options,
+                  double density, FillResult* result, MeshTopology* filled) {
+  const auto start = std::chrono::steady_clock::now();
+  result->mesh = mesh;
+  result->patches =
+      TriangulateHoles(topology, loops, &result->mesh, options.weld_pinches);
+  if (options.refine) {
+    RefinementOptions refinement = options.refinement;
+    refinement.density = density;
+    RefineHolePatches(topology, refinement, &result->patches, &result->mesh);
+  }
+  result->output_index = RemoveWeldedCopies(&result->patches, &result->mesh);
+  result->output_index.resize(mesh.num_vertices());  // the input's alone
+  result->triangulation_seconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
+  *filled = BuildTopology(result->mesh);
+  result->new_vertex.assign(result->mesh.num_vertices(), 0);
+  for (const HolePatch& patch : result->patches) {
+    for (int v : patch.new_vertices) result->new_vertex[v] = 1;
+  }
+  InitialFairing(*filled, result->new_vertex, &result->mesh);
+}
+
 }  // namespace
 
 FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
@@ -160,30 +202,101 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
                      const FillOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   FillResult result;
-  result.mesh = mesh;
-  result.patches =
-      TriangulateHoles(topology, loops, &result.mesh, options.weld_pinches);
-  if (options.refine) {
-    RefineHolePatches(topology, options.refinement, &result.patches,
-                      &result.mesh);
-  }
-  result.output_index = RemoveWeldedCopies(&result.patches, &result.mesh);
-  result.output_index.resize(mesh.num_vertices());  // the input's alone
-  result.triangulation_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-          .count();
-  const MeshTopology filled = BuildTopology(result.mesh);
-  result.new_vertex.assign(result.mesh.num_vertices(), 0);
-  for (const HolePatch& patch : result.patches) {
-    for (int v : patch.new_vertices) result.new_vertex[v] = 1;
-  }
-  InitialFairing(filled, result.new_vertex, &result.mesh);
-  const WillmoreEnergy energy(filled, options.energy);
+  MeshTopology filled;
+  BuildPatches(mesh, topology, loops, options, options.refinement.density,
+               &result, &filled);
   const bool any_new =
       std::count(result.new_vertex.begin(), result.new_vertex.end(), 1) > 0;
+  std::vector<char> fixed(result.new_vertex.size());
+  for (size_t v = 0; v < fixed.size(); ++v) fixed[v] = !result.new_vertex[v];
+  bool by_fair = false;
+  std::string why;
   if (options.fair && any_new) {
-    std::vector<char> fixed(result.new_vertex.size());
-    for (size_t v = 0; v < fixed.size(); ++v) fixed[v] = !result.new_vertex[v];
+    if (options.choose_by_patches) {
+      result.choice = ChooseRestoration(
+          result.mesh.positions, result.mesh.triangles, options.energy, fixed,
+          options.choice_options, options.rules);
+    }
+    // The cotan fair against the Willmore candidates (FillOptions::
+    // choice_options names only these two by default): the uniform fair's
+    // figures on the mesh's own triangles say little of the fill's new
+    // ones (a regular grid rebuilds a quadratic exactly under it, the new
+    // triangles do not).
+    int chosen = -1, cotan = -1;
+    for (size_t k = 0;
+         result.choice.chosen >= 0 && k < result.choice.candidates.size();
+         ++k) {
+      const RestorationCandidate& c = result.choice.candidates[k];
+      if (c.scale > 0 &&
+          (chosen < 0 ||
+           c.patch_error < result.choice.candidates[chosen].patch_error)) {
+        chosen = static_cast<int>(k);
+      }
+      if (c.scale == 0 && c.start_weights == LaplacianWeights::kCotangent)
+        cotan = static_cast<int>(k);
+    }
+    if (chosen >= 0 && cotan >= 0 &&
+        result.choice.candidates[cotan].patch_error <
+            result.choice.candidates[chosen].patch_error) {
+      chosen = cotan;
+    }
+    result.choice.chosen = chosen;
+    by_fair = chosen >= 0 && result.choice.candidates[chosen].scale == 0;
+    if (by_fair) {
+      why = Describe(result.choice.candidates[chosen]) +
+            ", which rebuilt known patches nearby closer than W";
+    }
+    if (chosen >= 0 && !by_fair && options.cut_hole_patches > 0) {
+      // W rebuilt the known patches closer on the mesh's own triangles; it
+      // must also fill known holes cut nearby closer (FillOptions::
+      // cut_hole_patches).
+      FillOptions with_w = options;
+      with_w.choose_by_patches = false;
+      with_w.denser_density = 0;
+      FillOptions with_fair = with_w;
+      with_fair.force_cotan_fair = true;
+      result.cut_hole_choice = CompareOnCutHoles(result.mesh, fixed, options,
+                                                 {with_w, with_fair}, false);
+      if (result.cut_hole_choice.chosen == 1) {
+        by_fair = true;
+        why =
+            "the cotan fair alone, which filled known holes cut nearby "
+            "closer than W";
+      }
+    }
+    if (options.force_cotan_fair) {
+      by_fair = true;
+      why = "the cotan fair alone (FillOptions::force_cotan_fair)";
+    }
+    // The density of the patches, chosen on the same known holes, filled
+    // as these will be (FillOptions::denser_density).  Only where the
+    // second test ran: the fills by the fair that the first test chose
+    // (the shark's) keep its cost.
+    if (options.refine && result.cut_hole_choice.num_patches > 0 &&
+        options.denser_density > options.refinement.density) {
+      FillOptions as_chosen = options;
+      as_chosen.choose_by_patches = false;
+      as_chosen.denser_density = 0;
+      as_chosen.force_cotan_fair = by_fair;
+      FillOptions denser = as_chosen;
+      denser.refinement.density = options.denser_density;
+      result.density_choice = CompareOnCutHoles(result.mesh, fixed, options,
+                                                {as_chosen, denser}, true);
+      if (result.density_choice.chosen == 1 &&
+          result.density_choice.candidates[1].patch_error <
+              options.denser_margin *
+                  result.density_choice.candidates[0].patch_error) {
+        BuildPatches(mesh, topology, loops, options, options.denser_density,
+                     &result, &filled);
+        fixed.assign(result.new_vertex.size(), 0);
+        for (size_t v = 0; v < fixed.size(); ++v)
+          fixed[v] = !result.new_vertex[v];
+        result.refined_denser = true;
+      }
+    }
+  }
+  const WillmoreEnergy energy(filled, options.energy);
+  if (options.fair && any_new) {
     // Only the patches and the rings around them enter the solve: the
     // fairing's cost follows the holes, not the mesh (solve_region.h).
     auto fair_along_normals = [&]() {
@@ -235,56 +348,6 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
                     options.relaxation_steps, faired_W, result.fairing.final_W);
       result.fairing.message += note;
     };
-    if (options.choose_by_patches) {
-      result.choice = ChooseRestoration(
-          result.mesh.positions, result.mesh.triangles, options.energy, fixed,
-          options.choice_options, options.rules);
-    }
-    // The cotan fair against the Willmore candidates (FillOptions::
-    // choice_options names only these two by default): the uniform fair's
-    // figures on the mesh's own triangles say little of the fill's new
-    // ones (a regular grid rebuilds a quadratic exactly under it, the new
-    // triangles do not).
-    int chosen = -1, cotan = -1;
-    for (size_t k = 0;
-         result.choice.chosen >= 0 && k < result.choice.candidates.size();
-         ++k) {
-      const RestorationCandidate& c = result.choice.candidates[k];
-      if (c.scale > 0 &&
-          (chosen < 0 ||
-           c.patch_error < result.choice.candidates[chosen].patch_error)) {
-        chosen = static_cast<int>(k);
-      }
-      if (c.scale == 0 && c.start_weights == LaplacianWeights::kCotangent)
-        cotan = static_cast<int>(k);
-    }
-    if (chosen >= 0 && cotan >= 0 &&
-        result.choice.candidates[cotan].patch_error <
-            result.choice.candidates[chosen].patch_error) {
-      chosen = cotan;
-    }
-    result.choice.chosen = chosen;
-    bool by_fair = chosen >= 0 && result.choice.candidates[chosen].scale == 0;
-    std::string why = by_fair ? Describe(result.choice.candidates[chosen]) +
-                                    ", which rebuilt known patches nearby "
-                                    "closer than W"
-                              : "";
-    if (chosen >= 0 && !by_fair && options.cut_hole_patches > 0) {
-      // W rebuilt the known patches closer on the mesh's own triangles; it
-      // must also fill known holes cut nearby closer (FillOptions::
-      // cut_hole_patches).
-      result.cut_hole_choice = CompareOnCutHoles(result.mesh, fixed, options);
-      if (result.cut_hole_choice.chosen == 1) {
-        by_fair = true;
-        why =
-            "the cotan fair alone, which filled known holes cut nearby "
-            "closer than W";
-      }
-    }
-    if (options.force_cotan_fair) {
-      by_fair = true;
-      why = "the cotan fair alone (FillOptions::force_cotan_fair)";
-    }
     if (by_fair) {
       RestorationOptions fair;
       fair.choose_by_patches = false;

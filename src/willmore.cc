@@ -281,6 +281,7 @@ FillMatrixResult Fill(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
   result.relaxed_tangentially = filled.relaxed_tangentially;
   result.fell_back_along_normals = filled.fell_back_along_normals;
   result.filled_by_fair = filled.filled_by_fair;
+  result.refined_denser = filled.refined_denser;
   result.fairing = std::move(filled.fairing);
   return result;
 }

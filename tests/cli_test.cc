@@ -345,6 +345,14 @@ INSTANTIATE_TEST_SUITE_P(
                 "fill --input=$D/hexagon.off --output=$D/out.ply "
                 "--refine_density=nan",
                 "--refine_density must be a number > 0"},
+        BadCall{"FillNegativeDenserDensity",
+                "fill --input=$D/hexagon.off --output=$D/out.ply "
+                "--denser_density=-1",
+                "--denser_density must be a number >= 0 (0: no test)"},
+        BadCall{"FillDenserMarginOutOfRange",
+                "fill --input=$D/hexagon.off --output=$D/out.ply "
+                "--denser_margin=1.5",
+                "--denser_margin must be in (0, 1]"},
         BadCall{"RestoreZeroRounds",
                 "restore --input=$D/ico.obj --output=$D/out.ply "
                 "--free_sphere=0,0,1,0.5 --restore_rounds=0",

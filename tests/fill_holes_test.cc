@@ -266,6 +266,47 @@ TEST(FillHolesTest, KnownHolesCutNearbyOverruleTheMeshsOwnTriangles) {
   RecordProperty("both_tests", std::to_string(off_the_torus(both_tests)));
 }
 
+// FillOptions::denser_density.  The sphere cap keeps W by both tests, so
+// the density test runs on the same known holes: Liepa's sqrt 2 leaves the
+// patch coarser than the sphere around it, and at sqrt 3 its chords sag
+// less, which the known holes see.  Measured against the exact sphere at
+// the added triangles' corners and centroids, the denser fill is closer.
+// With a margin no fill can meet, the test changes nothing.
+TEST(FillHolesTest, PatchesAreRefinedDenserWhereKnownHolesComeCloser) {
+  const TriangleMesh cut = SphereWithCapCut();
+  const MeshTopology topology = BuildTopology(cut);
+  FillOptions options = QuietOptions();
+  options.choose_by_patches = true;
+  const FillResult dense = FillHoles(cut, topology, {0}, options);
+  options.denser_density = 0;
+  const FillResult sparse = FillHoles(cut, topology, {0}, options);
+  ASSERT_FALSE(dense.filled_by_fair);
+  ASSERT_EQ(dense.density_choice.num_patches, 4);
+  EXPECT_LT(dense.density_choice.candidates[1].patch_error,
+            FillOptions().denser_margin *
+                dense.density_choice.candidates[0].patch_error);
+  EXPECT_TRUE(dense.refined_denser);
+  EXPECT_FALSE(sparse.refined_denser);
+  EXPECT_EQ(sparse.density_choice.num_patches, 0);
+  EXPECT_GT(dense.mesh.num_vertices(), sparse.mesh.num_vertices());
+  auto off_the_sphere = [&](const FillResult& fill) {
+    return TriangleDistances(
+               fill.mesh, AddedTriangles(fill.mesh, cut),
+               [](const Eigen::Vector3d& p) { return std::abs(p.norm() - 1); })
+        .mean;
+  };
+  EXPECT_LT(off_the_sphere(dense), 0.8 * off_the_sphere(sparse));
+  RecordProperty("dense", std::to_string(off_the_sphere(dense)));
+  RecordProperty("sparse", std::to_string(off_the_sphere(sparse)));
+  options.denser_density = FillOptions().denser_density;
+  options.denser_margin = 1e-3;
+  const FillResult declined = FillHoles(cut, topology, {0}, options);
+  EXPECT_EQ(declined.density_choice.num_patches, 4);
+  EXPECT_FALSE(declined.refined_denser);
+  EXPECT_EQ(declined.mesh.positions, sparse.mesh.positions);
+  EXPECT_EQ(declined.mesh.triangles, sparse.mesh.triangles);
+}
+
 // Fairing along the normals from the bi-Laplace start: the same cap comes
 // at least twofold closer to the sphere than the start, the solve ends on
 // its tolerance, and no patch triangle degenerates.

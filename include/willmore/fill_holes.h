@@ -5,6 +5,7 @@
 #ifndef WILLMORE_FILL_HOLES_H_
 #define WILLMORE_FILL_HOLES_H_
 
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -105,6 +106,25 @@ struct FillOptions {
   int cut_hole_patches = 4;
   // Fill by the cotan fair, with no choice (the cut holes' own fills).
   bool force_cotan_fair = false;
+  // Where the second test ran (W kept by the first), the density of the
+  // patches: the same known holes are filled as the holes will be (by W or
+  // the fair, as chosen) at refinement.density and at this denser one, and
+  // the holes are refined at the denser one where its fills come closer
+  // than denser_margin times the other's (the mean distance of the added
+  // triangles' corners and centroids, which counts the sag of the chords;
+  // 0: no test).  Liepa's sqrt 2 leaves a patch coarser than its
+  // surroundings (a triangle stops splitting at 1.22 times the local
+  // edge), farther from a smooth truth; but sqrt 3 everywhere was farther
+  // on spot and the scans.  Measured (docs/restoration.md) on 144 fills of
+  // 8 holes cut into six shared meshes (tools/cut_fill_sweep.sh, seeds
+  // 1-26; the margin chosen on seeds 1-17): 31 came closer, every torus by
+  // 18-38%, and 10 farther by 3-25% (spot, the elephant, the bunny); on the
+  // 48 of seeds 18-26, 41 closer than CGAL against 34.  The sphere cap
+  // comes to 7.1e-5 of the diagonal from 1.06e-4 (117 times closer than
+  // CGAL).  Run also where the first test chose the fair, it gained on the
+  // double tori too, but doubled the shark's time (4.6 times CGAL's).
+  double denser_density = std::sqrt(3.0);
+  double denser_margin = 0.93;
   EnergyOptions energy;
   SolverOptions solver;
   StoppingRules rules;
@@ -133,6 +153,11 @@ struct FillResult {
   // FillOptions::cut_hole_patches: the cut holes' figures, candidate 0 W
   // and 1 the cotan fair (num_patches 0 where the test did not run).
   RestorationChoice cut_hole_choice;
+  // FillOptions::denser_density: the known holes' figures, candidate 0 at
+  // refinement.density and 1 at denser_density (num_patches 0 where the
+  // test did not run), and whether the holes were refined at the denser.
+  RestorationChoice density_choice;
+  bool refined_denser = false;
   bool filled_by_fair = false;
   double triangulation_seconds = 0;  // triangulation and refinement
 };

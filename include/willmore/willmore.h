@@ -149,6 +149,8 @@ struct FillMatrixResult {
   bool fell_back_along_normals = false;
   // FillOptions::choose_by_patches filled by the cotan fair instead of W.
   bool filled_by_fair = false;
+  // The patches were refined at FillOptions::denser_density.
+  bool refined_denser = false;
 };
 
 // Fills `loops` (boundary loop indices as BuildTopology numbers them), or

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include "command_registry.h"
@@ -38,6 +39,20 @@ WILLMORE_FLAG(double, refine_density, 1.4142135623730951, kFillCommand,
               "a patch as dense as the surface around it: closer on smooth "
               "surfaces (a sphere cap 1.06e-4 -> 7.1e-5 of the diagonal), "
               "farther on scans (docs/restoration.md).");
+WILLMORE_FLAG(double, denser_density, willmore::FillOptions().denser_density,
+              kFillCommand,
+              "Where W kept the known patches and known holes cut nearby "
+              "are filled to check it, they are also filled at "
+              "--refine_density and at this denser factor, and the holes "
+              "are refined at the denser one where its fills come closer "
+              "than --denser_margin times the other's (the default sqrt 3: "
+              "every cut torus 18-38% closer, the sphere cap 1.06e-4 -> "
+              "7.1e-5 of the diagonal; docs/restoration.md).  0: no test.");
+WILLMORE_FLAG(double, denser_margin, willmore::FillOptions().denser_margin,
+              kFillCommand,
+              "With --denser_density: the fraction of the known holes' "
+              "distance at --refine_density that the denser fills must "
+              "come under, in (0, 1].");
 WILLMORE_FLAG(int32, progress_window,
               willmore::FillOptions().rules.progress_window, kFillCommand,
               "The fairing ends (CONVERGENCE) when this many iterations "
@@ -142,6 +157,10 @@ int RunFillCommand() {
     throw UsageError("--border_area must be in [0, 1]");
   if (!(FLAGS_refine_density > 0) || !std::isfinite(FLAGS_refine_density))
     throw UsageError("--refine_density must be a number > 0");
+  if (!(FLAGS_denser_density >= 0) || !std::isfinite(FLAGS_denser_density))
+    throw UsageError("--denser_density must be a number >= 0 (0: no test)");
+  if (!(FLAGS_denser_margin > 0 && FLAGS_denser_margin <= 1))
+    throw UsageError("--denser_margin must be in (0, 1]");
   const bool automatic = FLAGS_solver.empty() || FLAGS_solver == "auto";
   SolverOptions solver =
       SolverOptionsFromFlags(automatic ? "semi-implicit" : FLAGS_solver);
@@ -196,6 +215,8 @@ int RunFillCommand() {
   FillOptions options;
   options.refine = FLAGS_refine;
   options.refinement.density = FLAGS_refine_density;
+  options.denser_density = FLAGS_denser_density;
+  options.denser_margin = FLAGS_denser_margin;
   options.fair = FLAGS_fair;
   options.along_normals = FLAGS_fair_along_normals;
   options.weld_pinches = FLAGS_weld_pinches;
@@ -278,6 +299,16 @@ int RunFillCommand() {
               << " known patches (mean distance, h: "
               << DescribePatchErrors(filled.choice) << ")" << cut_holes.str();
   }
+  if (filled.density_choice.num_patches > 0) {
+    LOG(INFO) << "--denser_density: on " << filled.density_choice.num_patches
+              << " known holes cut nearby, filled at --refine_density="
+              << FLAGS_refine_density << " " << std::setprecision(3)
+              << filled.density_choice.candidates[0].patch_error << " h, at "
+              << FLAGS_denser_density << " "
+              << filled.density_choice.candidates[1].patch_error << " h; "
+              << (filled.refined_denser ? "refined at the denser"
+                                        : "kept --refine_density");
+  }
   WriteResults(
       *FindCommand("fill"), input, input_topology, input_energy, result,
       topology, energy, summary, [&](JsonWriter* json) {
@@ -285,6 +316,7 @@ int RunFillCommand() {
         json->Key("relaxed_tangentially").Bool(filled.relaxed_tangentially);
         json->Key("fell_back_along_normals").Bool(fell_back);
         json->Key("filled_by_fair").Bool(filled.filled_by_fair);
+        json->Key("refined_denser").Bool(filled.refined_denser);
         json->Key("border_loop");
         if (border >= 0) {
           json->Integer(border);

@@ -426,12 +426,19 @@ PYBIND11_MODULE(willmore, m) {
       [](const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
          const std::vector<int>& loops, bool refine, bool fair,
          double border_area, bool weld_pinches, bool choose, int relax_rounds,
-         bool fall_back, double refine_density) {
+         bool fall_back, double refine_density, double denser_density,
+         double denser_margin) {
         if (relax_rounds < 0) throw OptionsError("relax_rounds must be >= 0");
         if (!(refine_density > 0) || !std::isfinite(refine_density))
           throw OptionsError("refine_density must be a number > 0");
+        if (!(denser_density >= 0) || !std::isfinite(denser_density))
+          throw OptionsError("denser_density must be a number >= 0");
+        if (!(denser_margin > 0 && denser_margin <= 1))
+          throw OptionsError("denser_margin must be in (0, 1]");
         FillOptions options;
         options.refinement.density = refine_density;
+        options.denser_density = denser_density;
+        options.denser_margin = denser_margin;
         options.relax_rounds = relax_rounds;
         options.fall_back_along_normals = fall_back;
         options.weld_pinches = weld_pinches;
@@ -458,6 +465,7 @@ PYBIND11_MODULE(willmore, m) {
         report["relaxed_tangentially"] = result.relaxed_tangentially;
         report["fell_back_along_normals"] = result.fell_back_along_normals;
         report["filled_by_fair"] = result.filled_by_fair;
+        report["refined_denser"] = result.refined_denser;
         return py::make_tuple(RowMatrixXd(result.V), RowMatrixXi(result.F),
                               report);
       },
@@ -467,6 +475,8 @@ PYBIND11_MODULE(willmore, m) {
       py::arg("choose") = true, py::arg("relax_rounds") = 100,
       py::arg("fall_back") = true,
       py::arg("refine_density") = 1.4142135623730951,
+      py::arg("denser_density") = FillOptions().denser_density,
+      py::arg("denser_margin") = FillOptions().denser_margin,
       "Fills the holes (boundary loops; default every loop but an outer "
       "border) with G1 Willmore patches (choose: the cotan fair instead "
       "where it rebuilds known patches nearby closer, or fills known "
@@ -476,7 +486,10 @@ PYBIND11_MODULE(willmore, m) {
       "rounds of relaxation; a converged patch relaxed tangentially "
       "(relaxed_tangentially); what is still thinner refaired along the "
       "normals (fall_back; fell_back_along_normals).  refine_density is "
-      "Liepa's factor (fill --refine_density).  Returns (V, F, "
+      "Liepa's factor (fill --refine_density); where W kept known patches, "
+      "the patches are refined at denser_density instead where known "
+      "holes cut nearby come closer than denser_margin times as far "
+      "(refined_denser; 0: no test).  Returns (V, F, "
       "report); the "
       "report's output_index gives each input row's row in V (with "
       "weld_pinches, the copies of a point a loop passes twice are welded "

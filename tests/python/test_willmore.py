@@ -184,13 +184,29 @@ def test_fill_read_and_write_round_trip(tmp_path):
     V4, F4, chosen = willmore.fill(V, F, choose=True)
     assert not chosen["filled_by_fair"] and not report["filled_by_fair"]
     assert (V4 == V2).all() and (F4 == F2).all()
+    # Known holes cut into the sphere come closer at the denser factor, so
+    # the cap is refined at it: more new vertices than without the test,
+    # and closer to the sphere in the middle of its triangles.
+    assert report["refined_denser"]
+    V5, F5, sparse = willmore.fill(V, F, denser_density=0)
+    assert not sparse["refined_denser"] and V2.shape[0] > V5.shape[0]
+
+    def centroid_gap(V_, F_):
+        added = F_[F.shape[0]:]
+        return np.abs(np.linalg.norm(V_[added].mean(axis=1), axis=1) - 1).mean()
+    assert centroid_gap(V2, F2) < 0.8 * centroid_gap(V5, F5)
     # A larger density factor splits more: more new vertices, still on the
-    # sphere; a factor <= 0 is refused.
-    V5, F5, _ = willmore.fill(V, F, refine_density=3 ** 0.5)
-    assert V5.shape[0] > V2.shape[0]
-    assert np.abs(np.linalg.norm(V5[V.shape[0]:], axis=1) - 1).max() < 1e-2
+    # sphere; bad factors and margins are refused.
+    V6, F6, _ = willmore.fill(V, F, refine_density=3 ** 0.5, denser_density=0)
+    assert V6.shape[0] > V5.shape[0]
+    assert np.abs(np.linalg.norm(V6[V.shape[0]:], axis=1) - 1).max() < 1e-2
     with pytest.raises(ValueError, match="refine_density"):
         willmore.fill(V, F, refine_density=0)
+    with pytest.raises(ValueError, match="denser_density"):
+        willmore.fill(V, F, denser_density=-1)
+    for margin in (0, 1.5):
+        with pytest.raises(ValueError, match="denser_margin"):
+            willmore.fill(V, F, denser_margin=margin)
 
 
 def test_fill_welds_the_points_a_hole_loop_passes_twice():
