@@ -222,9 +222,10 @@ SolveSummary RestoreAlongNormals(
   if (options.bilaplacian_start)
     CheckRestorationSelection(mesh.triangles, fixed);
   RestorationOptions used = options;
+  RestorationChoice chosen;
   if (options.choose_by_patches && options.bilaplacian_start) {
-    const RestorationChoice chosen = ChooseRestoration(
-        *positions, mesh.triangles, energy_options, fixed, options, rules);
+    chosen = ChooseRestoration(*positions, mesh.triangles, energy_options,
+                               fixed, options, rules);
     if (chosen.chosen >= 0) {
       used.start_weights = chosen.candidates[chosen.chosen].start_weights;
       used.scale = chosen.candidates[chosen.chosen].scale;
@@ -234,14 +235,23 @@ SolveSummary RestoreAlongNormals(
   const double start_W = energy.Evaluate(*positions);
   const double input_angle =
       SmallestTriangleAngle(*positions, mesh.triangles, fixed);
-  SolveSummary summary = SolveOverFreeRegion(
-      mesh, energy, energy_options, fixed, rules,
-      [&used](const WillmoreEnergy& e, const Eigen::Matrix3Xi& triangles,
-              const std::vector<char>& f, const StoppingRules& r,
-              Eigen::Matrix3Xd* x) {
-        return RestoreFreeVertices(e, triangles, f, used, r, x);
-      },
-      positions);
+  // The damaged positions of the free vertices, which the cotan fair's
+  // weights read: a candidate tried after the chosen one starts from them.
+  std::vector<int> free_vertices;
+  for (int v = 0; v < positions->cols(); ++v)
+    if (!fixed[v]) free_vertices.push_back(v);
+  const Eigen::Matrix3Xd damaged = (*positions)(Eigen::all, free_vertices);
+  auto restore_with = [&](const RestorationOptions& with, Eigen::Matrix3Xd* x) {
+    return SolveOverFreeRegion(
+        mesh, energy, energy_options, fixed, rules,
+        [&with](const WillmoreEnergy& e, const Eigen::Matrix3Xi& triangles,
+                const std::vector<char>& f, const StoppingRules& r,
+                Eigen::Matrix3Xd* y) {
+          return RestoreFreeVertices(e, triangles, f, with, r, y);
+        },
+        x);
+  };
+  SolveSummary summary = restore_with(used, positions);
   // The fair places the free vertices by its weights alone, and the flow
   // moves them along their normals, so neither evens out the triangles:
   // on regions drawn at random (restoration_benchmark --patch_seed=1..9)
@@ -252,14 +262,18 @@ SolveSummary RestoreAlongNormals(
   // with the largest smallest angle is kept, and the steps end at the
   // floor.
   const double angle_floor = kSoundAngleFraction * input_angle;
-  double angle = SmallestTriangleAngle(*positions, mesh.triangles, fixed);
-  if (options.relaxation_steps > 0 && angle < angle_floor) {
-    const double restored_W = summary.final_W;
+  // Relaxes the free vertices of *x tangentially, up to relaxation_steps
+  // steps, until the floor; keeps the state with the largest smallest angle
+  // and appends what it did to *summary.  Returns that angle.
+  auto relax_to_floor = [&](Eigen::Matrix3Xd* x, SolveSummary* solve) {
+    double angle = SmallestTriangleAngle(*x, mesh.triangles, fixed);
+    if (options.relaxation_steps == 0 || angle >= angle_floor) return angle;
+    const double restored_W = solve->final_W;
     const double restored_angle = angle;
     // On the free vertices' region, which holds every triangle at a free
     // vertex (their stars, normals and angles are the mesh's), so that the
     // cost follows the region.
-    SolveRegion region = ExtractSolveRegion(*positions, mesh.triangles, fixed);
+    SolveRegion region = ExtractSolveRegion(*x, mesh.triangles, fixed);
     Eigen::Matrix3Xd relaxed = region.mesh.positions;
     int steps = 0;
     for (int step = 1; step <= options.relaxation_steps && angle < angle_floor;
@@ -277,17 +291,56 @@ SolveSummary RestoreAlongNormals(
     if (steps > 0) {
       for (size_t r = 0; r < region.mesh_vertex.size(); ++r) {
         if (!region.fixed[r])
-          positions->col(region.mesh_vertex[r]) = region.mesh.positions.col(r);
+          x->col(region.mesh_vertex[r]) = region.mesh.positions.col(r);
       }
-      summary.final_W = energy.Evaluate(*positions);
+      solve->final_W = energy.Evaluate(*x);
       char note[240];
       std::snprintf(note, sizeof(note),
                     "; then relaxed tangentially in %d steps, where a "
                     "triangle had fallen below half the damaged region's "
                     "smallest angle (%.3g -> %.3g degrees, W %.6g -> %.6g)",
                     steps, restored_angle * 180 / M_PI, angle * 180 / M_PI,
-                    restored_W, summary.final_W);
-      summary.message += note;
+                    restored_W, solve->final_W);
+      solve->message += note;
+    }
+    return angle;
+  };
+  const double angle = relax_to_floor(positions, &summary);
+  // Still below the floor (the uniform fair, whose positions its own
+  // Laplacian hardly moves: 3 of 324 regions drawn at random), the next
+  // candidates are tried in the order of their patch errors, each relaxed
+  // as above, and the first that keeps the floor is taken.
+  if (options.relaxation_steps > 0 && angle < angle_floor &&
+      chosen.chosen >= 0) {
+    std::vector<int> order;
+    for (int k = 0; k < static_cast<int>(chosen.candidates.size()); ++k)
+      if (k != chosen.chosen) order.push_back(k);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      return chosen.candidates[a].patch_error <
+             chosen.candidates[b].patch_error;
+    });
+    for (int k : order) {
+      RestorationOptions with = used;
+      with.start_weights = chosen.candidates[k].start_weights;
+      with.scale = chosen.candidates[k].scale;
+      Eigen::Matrix3Xd x = *positions;
+      x(Eigen::all, free_vertices) = damaged;
+      SolveSummary next = restore_with(with, &x);
+      const double next_angle = relax_to_floor(&x, &next);
+      if (next_angle < angle_floor) continue;
+      char note[240];
+      std::snprintf(note, sizeof(note),
+                    "; %s ended below half the damaged region's smallest "
+                    "angle (%.3g degrees), so %s was taken (patch error "
+                    "%.3g h)",
+                    Describe(chosen.candidates[chosen.chosen]).c_str(),
+                    angle * 180 / M_PI, Describe(chosen.candidates[k]).c_str(),
+                    chosen.candidates[k].patch_error);
+      next.message += note;
+      summary = next;
+      *positions = x;
+      if (choice) choice->chosen = k;
+      break;
     }
   }
   // The damaged input's W, not the start's: what the restoration changed.

@@ -384,7 +384,7 @@ TEST(RestoreAlongNormalsTest, NoisyPatchCloserThanTheBiLaplacianFair) {
 // The elephant with a free sphere of 5% of its diagonal around a vertex, as
 // restoration_benchmark --cases=patches frees it.
 struct ElephantRegion {
-  explicit ElephantRegion(int centre_vertex)
+  explicit ElephantRegion(int centre_vertex, double relative_size = 0.05)
       : truth(ReadMesh(std::string(WILLMORE_DATA_DIR) + "/elephant.off")),
         topology(BuildTopology(truth)),
         h(SummarizeEdgeLengths(truth.positions, truth.triangles).median),
@@ -392,7 +392,7 @@ struct ElephantRegion {
         fixed(truth.num_vertices(), 1),
         relative_radius(truth.num_vertices()) {
     const Eigen::Vector3d centre = truth.positions.col(centre_vertex);
-    const double radius = 0.05 * BoundingBoxDiagonal(truth.positions);
+    const double radius = relative_size * BoundingBoxDiagonal(truth.positions);
     for (int v = 0; v < truth.num_vertices(); ++v) {
       relative_radius[v] = (truth.positions.col(v) - centre).norm() / radius;
       if (relative_radius[v] <= 1) {
@@ -400,6 +400,18 @@ struct ElephantRegion {
         ++num_free;
       }
     }
+  }
+  // The free vertices moved along their normals by noise of `sigma` h
+  // (seed 3, in the order of the vertices, as restoration_benchmark does).
+  TriangleMesh Noisy(double sigma) const {
+    TriangleMesh noisy = truth;
+    std::mt19937 random(3);
+    std::normal_distribution<double> gaussian(0, 1);
+    for (int v = 0; v < noisy.num_vertices(); ++v) {
+      if (fixed[v]) continue;
+      noisy.positions.col(v) += sigma * h * gaussian(random) * normals.col(v);
+    }
+    return noisy;
   }
   const TriangleMesh truth;
   const MeshTopology topology;
@@ -461,14 +473,7 @@ TEST(RestoreAlongNormalsTest, ThinTrianglesOfTheFairAreRelaxed) {
   const ElephantRegion region(1157);
   const std::vector<char>& fixed = region.fixed;
   const Eigen::Matrix3Xi& triangles = region.truth.triangles;
-  TriangleMesh noisy = region.truth;
-  std::mt19937 random(3);
-  std::normal_distribution<double> gaussian(0, 1);
-  for (int v = 0; v < noisy.num_vertices(); ++v) {
-    if (fixed[v]) continue;
-    noisy.positions.col(v) +=
-        0.1 * region.h * gaussian(random) * region.normals.col(v);
-  }
+  const TriangleMesh noisy = region.Noisy(0.1);
   const double input_angle =
       SmallestTriangleAngle(noisy.positions, triangles, fixed);
   const WillmoreEnergy energy(region.topology, EnergyOptions());
@@ -492,6 +497,48 @@ TEST(RestoreAlongNormalsTest, ThinTrianglesOfTheFairAreRelaxed) {
   const SurfaceDistance distance(region.truth);
   EXPECT_LE(MeanFreeDistance(distance, relaxed, fixed),
             MeanFreeDistance(distance, unrelaxed, fixed));
+}
+
+// The elephant with a free sphere of 7% of the diagonal around vertex 2423
+// and noise of 0.1 h (restoration_benchmark --patch_seed=8
+// --patch_radius=0.07): the known patches choose the uniform fair, which
+// leaves a triangle of 10.8 degrees where the damaged region's smallest is
+// 28.2, and which the tangential relaxation does not lift (the uniform
+// fair's positions are nearly where its own Laplacian puts them).  The
+// next candidate that keeps half the input's angle is taken, and here it is
+// closer to the truth too.
+TEST(RestoreAlongNormalsTest, ACandidateBelowTheFloorGivesWayToTheNext) {
+  const ElephantRegion region(2423, 0.07);
+  const std::vector<char>& fixed = region.fixed;
+  const Eigen::Matrix3Xi& triangles = region.truth.triangles;
+  const TriangleMesh noisy = region.Noisy(0.1);
+  const double floor = kSoundAngleFraction *
+                       SmallestTriangleAngle(noisy.positions, triangles, fixed);
+  const WillmoreEnergy energy(region.topology, EnergyOptions());
+  RestorationOptions uniform;
+  uniform.choose_by_patches = false;
+  uniform.start_weights = LaplacianWeights::kUniform;
+  uniform.scale = 0;
+  Eigen::Matrix3Xd alone = noisy.positions;
+  RestoreAlongNormals(noisy, energy, EnergyOptions(), fixed, uniform,
+                      StoppingRules(), &alone);
+  ASSERT_LT(SmallestTriangleAngle(alone, triangles, fixed), floor);
+  Eigen::Matrix3Xd x = noisy.positions;
+  RestorationChoice choice;
+  const SolveSummary summary =
+      RestoreAlongNormals(noisy, energy, EnergyOptions(), fixed,
+                          RestorationOptions(), StoppingRules(), &x, &choice);
+  EXPECT_EQ(summary.termination, Termination::kConvergence);
+  EXPECT_NE(summary.message.find("was taken"), std::string::npos)
+      << summary.message;
+  ASSERT_GE(choice.chosen, 0);
+  EXPECT_FALSE(choice.candidates[choice.chosen].start_weights ==
+                   LaplacianWeights::kUniform &&
+               choice.candidates[choice.chosen].scale == 0);
+  EXPECT_GE(SmallestTriangleAngle(x, triangles, fixed), floor);
+  const SurfaceDistance distance(region.truth);
+  EXPECT_LT(MeanFreeDistance(distance, x, fixed),
+            MeanFreeDistance(distance, alone, fixed));
 }
 
 // A quadratic height field on a regular grid (every quad split along the

@@ -27,8 +27,9 @@
 // patches, the restoration is as close as the cotan fair or closer in 10
 // of the 12 cases at 7% of the diagonal and 32 of 36 at 5, 7 and 10%, the
 // cases it was tuned on; on 324 cases drawn elsewhere (--patch_seed) in
-// 234, and 11% closer on average (docs/restoration.md).  It costs about
-// ten times one restoration.
+// 229 (234 before its triangles were kept sound, below), and 11% closer
+// on average (docs/restoration.md).  It costs about ten times one
+// restoration.
 #ifndef WILLMORE_RESTORATION_H_
 #define WILLMORE_RESTORATION_H_
 
@@ -75,7 +76,11 @@ struct RestorationOptions {
   // RestoreAlongNormals: where the restored region has a triangle below
   // kSoundAngleFraction of the damaged region's smallest angle, up to this
   // many steps of RelaxTangentially (step 0.5) follow, until that floor;
-  // the state with the largest smallest angle is kept.  0: none.
+  // the state with the largest smallest angle is kept.  Where it is still
+  // below, the other candidates are tried in the order of their patch
+  // errors, each relaxed the same way, and the first that keeps the floor
+  // is taken (on 324 regions drawn at random, 3 stayed below after the
+  // relaxation; none does now).  0: neither.
   int relaxation_steps = 30;
 };
 
@@ -138,8 +143,9 @@ void CheckRestorationSelection(const Eigen::Matrix3Xi& triangles,
 // candidate ChooseRestoration picks when options.choose_by_patches (and
 // reports in *choice, if given); where a triangle at a free vertex ends
 // below kSoundAngleFraction of the input's smallest there, the free
-// vertices are relaxed tangentially (options.relaxation_steps) and the
-// summary's message says so.  W in the summary is the whole mesh's.
+// vertices are relaxed tangentially (options.relaxation_steps), or another
+// candidate is taken, and the summary's message says so (*choice then
+// names the candidate taken).  W in the summary is the whole mesh's.
 SolveSummary RestoreAlongNormals(
     const TriangleMesh& mesh, const WillmoreEnergy& energy,
     const EnergyOptions& energy_options, const std::vector<char>& fixed,

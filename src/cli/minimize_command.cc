@@ -62,7 +62,9 @@ WILLMORE_FLAG(int32, restore_relax, 30, kRestoreCommand,
               "below half the damaged region's smallest angle (the fair "
               "places the vertices, the flow moves them along their "
               "normals, and neither evens triangles out), up to this many "
-              "steps of tangential relaxation, to that floor; 0: none.");
+              "steps of tangential relaxation, to that floor; still below, "
+              "the next candidate of --restore_choice that keeps it "
+              "(relaxed alike) is taken.  0: neither.");
 
 WILLMORE_FLAG(double, kink_radius, 0, kMinimizeCommand,
               "Radians, at most 0.5: minimise through cone points (cocircular "
