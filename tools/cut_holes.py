@@ -6,7 +6,8 @@
 Each hole removes the faces at the vertices within rings - 1 rings of a
 random centre vertex (so a hole's border is about the centre's (rings)-ring),
 the holes kept at least three rings apart so that every hole is a disc with a
-simple border.  Vertices left without a face are dropped.  The input (OBJ or
+simple border; a centre whose hole would touch itself at a vertex (two fans
+of faces left there, which no manifold reader takes) is drawn again.  Vertices left without a face are dropped.  The input (OBJ or
 OFF, triangles) is the truth the fills are measured against.
 """
 
@@ -52,6 +53,29 @@ def grow(region, neighbours, rings):
     return region
 
 
+def pinches(region, faces, faces_at):
+    """True when cutting the faces at `region` leaves a vertex whose kept
+    faces form more than one fan (the hole touches itself there, and the
+    mesh would not be a manifold)."""
+    cut = {i for v in region for i in faces_at[v]}
+    border = {a for i in cut for a in faces[i]} - set(region)
+    for v in border:
+        kept = [i for i in faces_at[v] if i not in cut]
+        if not kept:
+            continue
+        # Fans: kept faces at v joined across their edges at v.
+        seen, stack = {kept[0]}, [kept[0]]
+        while stack:
+            i = stack.pop()
+            for j in kept:
+                if j not in seen and len(set(faces[i]) & set(faces[j])) >= 2:
+                    seen.add(j)
+                    stack.append(j)
+        if len(seen) < len(kept):
+            return True
+    return False
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("input")
@@ -76,7 +100,7 @@ def main():
         centre = rng.randrange(len(positions))
         region = grow({centre}, neighbours, args.rings - 1)
         guard = grow(region, neighbours, 4)
-        if guard & taken:
+        if guard & taken or pinches(region, faces, faces_at):
             continue
         taken |= guard
         for v in region:

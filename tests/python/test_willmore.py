@@ -10,6 +10,7 @@ import math
 import os
 import signal
 import subprocess
+import sys
 import threading
 
 import numpy as np
@@ -451,3 +452,19 @@ def test_a_long_solve_stops_on_ctrl_c():
     timer.join()
     # Python's own handler is back.
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+def test_cut_holes_never_leaves_a_hole_touching_itself(tmp_path):
+    # tools/cut_holes.py at seed 12 once cut the bunny so that a hole's
+    # border passed twice through a vertex (two fans of faces left there),
+    # which no manifold reader takes; such a centre is now drawn again.
+    bunny = shared("stanford-bunny-zipper.obj")
+    out = str(tmp_path / "holes.off")
+    subprocess.run([sys.executable, os.path.join(HERE, "..", "..", "tools",
+                                                 "cut_holes.py"), bunny, out,
+                    "--holes=8", "--rings=3", "--seed=12"], check=True,
+                   capture_output=True)
+    V, F = willmore.read_mesh(out)
+    V0, F0 = willmore.read_mesh(bunny)
+    assert (willmore.energy(V, F)["boundary_loops"] ==
+            willmore.energy(V0, F0)["boundary_loops"] + 8)
