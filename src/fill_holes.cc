@@ -268,11 +268,17 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
       by_fair = true;
       why = "the cotan fair alone (FillOptions::force_cotan_fair)";
     }
-    // The density of the patches, chosen on the same known holes, filled
-    // as these will be (FillOptions::denser_density).  Only where the
-    // second test ran: the fills by the fair that the first test chose
-    // (the shark's) keep its cost.
-    if (options.refine && result.cut_hole_choice.num_patches > 0 &&
+    // The density of the patches, chosen on known holes cut nearby (the
+    // second test's, when it ran), filled as these will be
+    // (FillOptions::denser_density).  Where the first test chose the fair,
+    // only for small patches (FillOptions::denser_fair_patch_size): the
+    // shark's large ones keep their cost.
+    const bool second_test_ran = result.cut_hole_choice.num_patches > 0;
+    const bool small_fair =
+        chosen >= 0 && by_fair && !second_test_ran &&
+        result.choice.patch_size <= options.denser_fair_patch_size;
+    if (options.refine && options.cut_hole_patches > 0 &&
+        (second_test_ran || small_fair) &&
         options.denser_density > options.refinement.density) {
       FillOptions as_chosen = options;
       as_chosen.choose_by_patches = false;

@@ -203,6 +203,16 @@ TEST(FillHolesTest, ChoiceOnKnownPatchesKeepsWOnASphereAndFairsAQuadratic) {
   };
   ASSERT_GT(chosen.patches[0].new_vertices.size(), 3u);
   EXPECT_LT(off_the_field(chosen), off_the_field(willmore));
+  // The first test chose the fair and no second test ran, so the density
+  // test runs only for a small patch (FillOptions::denser_fair_patch_size).
+  EXPECT_EQ(chosen.cut_hole_choice.num_patches, 0);
+  ASSERT_LE(chosen.choice.patch_size, FillOptions().denser_fair_patch_size);
+  EXPECT_GT(chosen.density_choice.num_patches, 0);
+  options.choose_by_patches = true;
+  options.denser_fair_patch_size = chosen.choice.patch_size - 1;
+  const FillResult large = FillHoles(holed, topology, {hole}, options);
+  EXPECT_TRUE(large.filled_by_fair);
+  EXPECT_EQ(large.density_choice.num_patches, 0);
 }
 
 // FillOptions::cut_hole_patches.  On the curvature-line grid of a torus W

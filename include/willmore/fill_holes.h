@@ -106,25 +106,33 @@ struct FillOptions {
   int cut_hole_patches = 4;
   // Fill by the cotan fair, with no choice (the cut holes' own fills).
   bool force_cotan_fair = false;
-  // Where the second test ran (W kept by the first), the density of the
-  // patches: the same known holes are filled as the holes will be (by W or
-  // the fair, as chosen) at refinement.density and at this denser one, and
-  // the holes are refined at the denser one where its fills come closer
-  // than denser_margin times the other's (the mean distance of the added
+  // Once W or the fair is chosen, the density of the patches: four known
+  // holes cut nearby (the second test's, where it ran) are filled as the
+  // holes will be at refinement.density and at this denser one, and the
+  // holes are refined at the denser one where its fills come closer than
+  // denser_margin times the other's (the mean distance of the added
   // triangles' corners and centroids, which counts the sag of the chords;
   // 0: no test).  Liepa's sqrt 2 leaves a patch coarser than its
   // surroundings (a triangle stops splitting at 1.22 times the local
   // edge), farther from a smooth truth; but sqrt 3 everywhere was farther
   // on spot and the scans.  Measured (docs/restoration.md) on 144 fills of
   // 8 holes cut into six shared meshes (tools/cut_fill_sweep.sh, seeds
-  // 1-26; the margin chosen on seeds 1-17): 31 came closer, every torus by
-  // 18-38%, and 10 farther by 3-25% (spot, the elephant, the bunny); on the
-  // 48 of seeds 18-26, 41 closer than CGAL against 34.  The sphere cap
-  // comes to 7.1e-5 of the diagonal from 1.06e-4 (117 times closer than
-  // CGAL).  Run also where the first test chose the fair, it gained on the
-  // double tori too, but doubled the shark's time (4.6 times CGAL's).
+  // 1-26 less 12 and 19; the margin chosen on seeds 1-17): 51 came closer,
+  // every torus by 18-38% and 23 of the 24 double tori by 9-33%, and 11
+  // farther by 1-25% (spot, the elephant, the bunny); 122 are closer than
+  // CGAL against 96, and on the 48 of seeds 18-26 42 against 34.  The
+  // sphere cap comes to 7.1e-5 of the diagonal from 1.06e-4 (117 times
+  // closer than CGAL).
   double denser_density = std::sqrt(3.0);
   double denser_margin = 0.93;
+  // Where the first test chose the fair (no second test ran), the density
+  // test runs only where the largest patch has at most this many new
+  // vertices.  A cost bound: the test fills four known holes of that size
+  // twice, and the shark's patches of 264 new vertices then doubled its
+  // fill (4.6 times CGAL's time), while the cut holes of the double tori
+  // (14-15 new vertices) came 9-33% closer.  (The scans' cut holes, camel-
+  // head's 127 and the bunny's 102, would not have been refined densely.)
+  int denser_fair_patch_size = 64;
   EnergyOptions energy;
   SolverOptions solver;
   StoppingRules rules;

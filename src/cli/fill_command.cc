@@ -41,13 +41,15 @@ WILLMORE_FLAG(double, refine_density, 1.4142135623730951, kFillCommand,
               "farther on scans (docs/restoration.md).");
 WILLMORE_FLAG(double, denser_density, willmore::FillOptions().denser_density,
               kFillCommand,
-              "Where W kept the known patches and known holes cut nearby "
-              "are filled to check it, they are also filled at "
-              "--refine_density and at this denser factor, and the holes "
-              "are refined at the denser one where its fills come closer "
-              "than --denser_margin times the other's (the default sqrt 3: "
-              "every cut torus 18-38% closer, the sphere cap 1.06e-4 -> "
-              "7.1e-5 of the diagonal; docs/restoration.md).  0: no test.");
+              "Once W or the fair is chosen, four known holes cut nearby "
+              "are filled at --refine_density and at this denser factor, "
+              "and the holes are refined at the denser one where its fills "
+              "come closer than --denser_margin times the other's (the "
+              "default sqrt 3: every cut torus 18-38% closer, the sphere "
+              "cap 1.06e-4 -> 7.1e-5 of the diagonal; docs/restoration.md). "
+              "Where the first test chose the fair, only for patches of at "
+              "most 64 new vertices (FillOptions::denser_fair_patch_size, a "
+              "cost bound).  0: no test.");
 WILLMORE_FLAG(double, denser_margin, willmore::FillOptions().denser_margin,
               kFillCommand,
               "With --denser_density: the fraction of the known holes' "
