@@ -69,10 +69,14 @@ TriangleMesh CutKnownHole(const SolveRegion& region, MeshTopology* topology,
   return cut;
 }
 
-// FillOptions::cut_hole_patches: known patches of the new vertices' size
-// nearby are cut out and filled as the holes are, once by W and once by the
-// cotan fair, and each fill's new vertices are measured against the surface
-// cut away (mean distance in median edges).  Candidate 0 is W, 1 the fair.
+// Known patches of the new vertices' size nearby (cut_hole_patches of
+// them) are cut out and filled as the holes are, once with each of
+// `trials`, and each fill is measured against the surface cut away (mean
+// distance in median edges): at its new vertices, or with
+// measure_triangles at its added triangles' corners and centroids, which
+// sees the sag of the chords.  Candidate k of the choice is trials[k]: for
+// FillOptions::cut_hole_patches W and the cotan fair, for
+// FillOptions::denser_density the two densities.
 RestorationChoice CompareOnCutHoles(const TriangleMesh& filled,
                                     const std::vector<char>& fixed,
                                     const FillOptions& options,
@@ -255,8 +259,9 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
       with_w.denser_density = 0;
       FillOptions with_fair = with_w;
       with_fair.force_cotan_fair = true;
-      result.cut_hole_choice = CompareOnCutHoles(result.mesh, fixed, options,
-                                                 {with_w, with_fair}, false);
+      result.cut_hole_choice =
+          CompareOnCutHoles(result.mesh, fixed, options, {with_w, with_fair},
+                            /*measure_triangles=*/false);
       if (result.cut_hole_choice.chosen == 1) {
         by_fair = true;
         why =
@@ -286,8 +291,9 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
       as_chosen.force_cotan_fair = by_fair;
       FillOptions denser = as_chosen;
       denser.refinement.density = options.denser_density;
-      result.density_choice = CompareOnCutHoles(result.mesh, fixed, options,
-                                                {as_chosen, denser}, true);
+      result.density_choice =
+          CompareOnCutHoles(result.mesh, fixed, options, {as_chosen, denser},
+                            /*measure_triangles=*/true);
       if (result.density_choice.chosen == 1 &&
           result.density_choice.candidates[1].patch_error <
               options.denser_margin *
