@@ -19,7 +19,6 @@
 #include "willmore/tangential_relaxation.h"
 
 namespace willmore {
-
 namespace {
 
 // The region with its free vertices' triangles cut out, the free vertices
@@ -69,43 +68,46 @@ TriangleMesh CutKnownHole(const SolveRegion& region, MeshTopology* topology,
   return cut;
 }
 
-// Known patches of the new vertices' size nearby (cut_hole_patches of
-// them) are cut out and filled as the holes are, once with each of
-// `trials`, and each fill is measured against the surface cut away (mean
-// distance in median edges): at its new vertices, or with
-// measure_triangles at its added triangles' corners and centroids, which
-// sees the sag of the chords.  Candidate k of the choice is trials[k]: for
-// FillOptions::cut_hole_patches W and the cotan fair, for
-// FillOptions::denser_density the two densities.
-RestorationChoice CompareOnCutHoles(const TriangleMesh& filled,
-                                    const std::vector<char>& fixed,
-                                    const FillOptions& options,
-                                    const std::array<FillOptions, 2>& trials,
-                                    bool measure_triangles) {
-  RestorationChoice choice;
-  const double inf = std::numeric_limits<double>::infinity();
-  choice.candidates = {{LaplacianWeights::kCotangent, inf, 0},
-                       {LaplacianWeights::kCotangent, 0, 0}};
+// Known holes' fills: known patches of the new vertices' size nearby
+// (cut_hole_patches of them) cut out and filled as the holes are, once
+// with each trial, each fill measured against the surface cut away (mean
+// distance in median edges) at its new vertices and, with
+// measure_triangles, at its added triangles' corners and centroids (which
+// sees the sag of the chords).
+struct CutHoleFills {
+  int depth = 0;
+  int patch_size = 0;
+  // [patch][trial]; NaN where the hole or that fill tells nothing (the
+  // ball leaves a vertex with two fans, the cut has more than one loop, the
+  // fill throws, or it adds no vertex or no triangle to measure), infinity
+  // where the fill failed (NaN positions), which never wins.
+  std::vector<std::vector<double>> at_vertices, at_triangles;
+};
+
+CutHoleFills FillCutHoles(const TriangleMesh& filled,
+                          const std::vector<char>& fixed,
+                          const FillOptions& options,
+                          const std::vector<FillOptions>& trials,
+                          bool measure_triangles) {
+  CutHoleFills fills;
   const KnownPatches patches = SelectKnownPatches(
       filled.positions, filled.triangles, fixed, options.cut_hole_patches);
-  choice.depth = patches.depth;
-  choice.patch_size = patches.patch_size;
-  choice.num_patches = static_cast<int>(patches.regions.size());
-  if (choice.num_patches == 0) return choice;
-  FillOptions trial = options;
-  trial.choose_by_patches = false;
-  trial.energy = RegionEnergyOptions(options.energy);
-  trial.energy.num_threads = 1;
-  trial.rules.on_progress = nullptr;
-  trial.rules.hand_over = nullptr;
-  trial.rules.target_W = -1e300;
-  std::vector<std::array<double, 2>> errors(patches.regions.size());
-  // A patch whose cut is not a disk with one hole (its ball leaves a
-  // vertex with two fans, or its fill fails) tells nothing: it is left out
-  // (NaN), and without a usable patch the test says nothing (chosen -1).
+  fills.depth = patches.depth;
+  fills.patch_size = patches.patch_size;
   const double unusable = std::numeric_limits<double>::quiet_NaN();
+  const size_t num_trials = trials.size();
+  fills.at_vertices.assign(patches.regions.size(),
+                           std::vector<double>(num_trials, unusable));
+  fills.at_triangles = fills.at_vertices;
+  if (patches.regions.empty()) return fills;
+  EnergyOptions energy = RegionEnergyOptions(options.energy);
+  energy.num_threads = 1;
+  StoppingRules rules = options.rules;
+  rules.on_progress = nullptr;
+  rules.hand_over = nullptr;
+  rules.target_W = -1e300;
+  const double inf = std::numeric_limits<double>::infinity();
   auto score = [&](size_t p) {
-    errors[p] = {unusable, unusable};
     const SolveRegion& region = patches.regions[p];
     MeshTopology topology;
     std::vector<int> loops;
@@ -120,52 +122,82 @@ RestorationChoice CompareOnCutHoles(const TriangleMesh& filled,
     const double h =
         SummarizeEdgeLengths(region.mesh.positions, region.mesh.triangles)
             .median;
-    std::array<double, 2> error;
-    for (int k = 0; k < 2; ++k) {
-      FillOptions candidate = trials[k];
-      candidate.energy = trial.energy;
-      candidate.rules = trial.rules;
+    for (size_t k = 0; k < num_trials; ++k) {
+      FillOptions trial = trials[k];
+      trial.choose_by_patches = false;
+      trial.energy = energy;
+      trial.rules = rules;
       FillResult fill;
       try {
-        fill = FillHoles(cut, topology, loops, candidate);
+        fill = FillHoles(cut, topology, loops, trial);
       } catch (const std::exception&) {
-        return;
+        continue;
       }
       double sum = 0;
       int num_new = 0;
-      if (measure_triangles) {
-        const DistanceStatistics d = TriangleDistances(
-            fill.mesh, AddedTriangles(fill.mesh, cut), distance);
-        sum = d.mean * d.samples;
-        num_new = d.samples;
-      } else {
-        for (int v = 0; v < fill.mesh.num_vertices(); ++v) {
-          if (!fill.new_vertex[v]) continue;
-          sum += distance(fill.mesh.positions.col(v));
-          ++num_new;
-        }
+      for (int v = 0; v < fill.mesh.num_vertices(); ++v) {
+        if (!fill.new_vertex[v]) continue;
+        sum += distance(fill.mesh.positions.col(v));
+        ++num_new;
       }
-      if (num_new == 0) return;
-      // A fill that failed leaves NaN, which never wins.
-      error[k] = std::isfinite(sum) ? sum / (num_new * h) : inf;
+      if (num_new > 0)
+        fills.at_vertices[p][k] =
+            std::isfinite(sum) ? sum / (num_new * h) : inf;
+      if (!measure_triangles) continue;
+      const DistanceStatistics d = TriangleDistances(
+          fill.mesh, AddedTriangles(fill.mesh, cut), distance);
+      if (d.samples > 0)
+        fills.at_triangles[p][k] = std::isfinite(d.mean) ? d.mean / h : inf;
     }
-    errors[p] = error;
   };
-  ScoreEachPatch(choice.num_patches, options.energy.num_threads, score);
-  int usable = 0;
+  ScoreEachPatch(static_cast<int>(patches.regions.size()),
+                 options.energy.num_threads, score);
+  return fills;
+}
+
+// The choice between two trials' fills by one measure ([patch][2], from
+// CutHoleFills): their mean errors over the holes where both tell
+// something, as candidates 0 and 1, and 1 chosen where it is lower; chosen
+// -1 without such a hole.
+RestorationChoice CompareFills(
+    const CutHoleFills& fills,
+    const std::vector<std::array<double, 2>>& errors) {
+  RestorationChoice choice;
+  const double inf = std::numeric_limits<double>::infinity();
+  choice.candidates = {{LaplacianWeights::kCotangent, inf, 0},
+                       {LaplacianWeights::kCotangent, 0, 0}};
+  choice.depth = fills.depth;
+  choice.patch_size = fills.patch_size;
   std::array<double, 2> sum = {0, 0};
   for (const std::array<double, 2>& patch : errors) {
-    if (std::isnan(patch[0])) continue;
-    ++usable;
+    if (std::isnan(patch[0]) || std::isnan(patch[1])) continue;
+    ++choice.num_patches;
     for (int k = 0; k < 2; ++k) sum[k] += patch[k];
   }
-  choice.num_patches = usable;
-  if (usable == 0) return choice;
+  if (choice.num_patches == 0) return choice;
   for (int k = 0; k < 2; ++k)
-    choice.candidates[k].patch_error = sum[k] / usable;
+    choice.candidates[k].patch_error = sum[k] / choice.num_patches;
   choice.chosen =
       choice.candidates[1].patch_error < choice.candidates[0].patch_error;
   return choice;
+}
+
+// Trial a of `first` and trial b of `second`, patch by patch, in one of
+// the two measures (both fills of the same known holes).
+std::vector<std::array<double, 2>> PairOfTrials(
+    const std::vector<std::vector<double>>& first, int a,
+    const std::vector<std::vector<double>>& second, int b) {
+  std::vector<std::array<double, 2>> pair(first.size());
+  for (size_t p = 0; p < first.size(); ++p)
+    pair[p] = {first[p][a], second[p][b]};
+  return pair;
+}
+
+// Every vertex but the new ones held.
+std::vector<char> HeldVertices(const std::vector<char>& new_vertex) {
+  std::vector<char> held(new_vertex.size());
+  for (size_t v = 0; v < held.size(); ++v) held[v] = !new_vertex[v];
+  return held;
 }
 
 // Triangulates the loops, refines the patches at `density` (Liepa's
@@ -211,8 +243,7 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
                &result, &filled);
   const bool any_new =
       std::count(result.new_vertex.begin(), result.new_vertex.end(), 1) > 0;
-  std::vector<char> fixed(result.new_vertex.size());
-  for (size_t v = 0; v < fixed.size(); ++v) fixed[v] = !result.new_vertex[v];
+  std::vector<char> fixed = HeldVertices(result.new_vertex);
   bool by_fair = false;
   std::string why;
   if (options.fair && any_new) {
@@ -250,18 +281,24 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
       why = Describe(result.choice.candidates[chosen]) +
             ", which rebuilt known patches nearby closer than W";
     }
+    CutHoleFills cut_hole_fills;  // the second test's, when it runs
     if (chosen >= 0 && !by_fair && options.cut_hole_patches > 0) {
       // W rebuilt the known patches closer on the mesh's own triangles; it
       // must also fill known holes cut nearby closer (FillOptions::
       // cut_hole_patches).
       FillOptions with_w = options;
-      with_w.choose_by_patches = false;
       with_w.denser_density = 0;
       FillOptions with_fair = with_w;
       with_fair.force_cotan_fair = true;
-      result.cut_hole_choice =
-          CompareOnCutHoles(result.mesh, fixed, options, {with_w, with_fair},
-                            /*measure_triangles=*/false);
+      // The triangles measured too where the density test will reuse the
+      // fills.
+      cut_hole_fills =
+          FillCutHoles(result.mesh, fixed, options, {with_w, with_fair},
+                       options.refine &&
+                           options.denser_density > options.refinement.density);
+      result.cut_hole_choice = CompareFills(
+          cut_hole_fills, PairOfTrials(cut_hole_fills.at_vertices, 0,
+                                       cut_hole_fills.at_vertices, 1));
       if (result.cut_hole_choice.chosen == 1) {
         by_fair = true;
         why =
@@ -286,23 +323,31 @@ FillResult FillHoles(const TriangleMesh& mesh, const MeshTopology& topology,
         (second_test_ran || small_fair) &&
         options.denser_density > options.refinement.density) {
       FillOptions as_chosen = options;
-      as_chosen.choose_by_patches = false;
       as_chosen.denser_density = 0;
       as_chosen.force_cotan_fair = by_fair;
       FillOptions denser = as_chosen;
       denser.refinement.density = options.denser_density;
-      result.density_choice =
-          CompareOnCutHoles(result.mesh, fixed, options, {as_chosen, denser},
-                            /*measure_triangles=*/true);
+      if (second_test_ran) {
+        // The second test filled these holes as chosen already (trial 1
+        // the fair, 0 W): only the denser fills are new.
+        const CutHoleFills dense =
+            FillCutHoles(result.mesh, fixed, options, {denser}, true);
+        result.density_choice = CompareFills(
+            dense, PairOfTrials(cut_hole_fills.at_triangles, by_fair ? 1 : 0,
+                                dense.at_triangles, 0));
+      } else {
+        const CutHoleFills both = FillCutHoles(result.mesh, fixed, options,
+                                               {as_chosen, denser}, true);
+        result.density_choice = CompareFills(
+            both, PairOfTrials(both.at_triangles, 0, both.at_triangles, 1));
+      }
       if (result.density_choice.chosen == 1 &&
           result.density_choice.candidates[1].patch_error <
               options.denser_margin *
                   result.density_choice.candidates[0].patch_error) {
         BuildPatches(mesh, topology, loops, options, options.denser_density,
                      &result, &filled);
-        fixed.assign(result.new_vertex.size(), 0);
-        for (size_t v = 0; v < fixed.size(); ++v)
-          fixed[v] = !result.new_vertex[v];
+        fixed = HeldVertices(result.new_vertex);
         result.refined_denser = true;
       }
     }
