@@ -1,6 +1,5 @@
 #include "willmore/mesh_distance.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -8,6 +7,8 @@
 #include <cstring>
 #include <limits>
 #include <utility>
+
+#include "willmore/mesh_measures.h"
 
 namespace willmore {
 
@@ -52,15 +53,7 @@ SurfaceDistance::SurfaceDistance(const TriangleMesh& reference)
   // memory of a compact surface's grid.
   const double diagonal = (hi - lo).norm();
   const int num_triangles = std::max(1, reference.num_triangles());
-  double area = 0;
-  for (int t = 0; t < reference.num_triangles(); ++t) {
-    const Eigen::Vector3d a =
-        reference.positions.col(reference.triangles(0, t));
-    area +=
-        0.5 * (reference.positions.col(reference.triangles(1, t)) - a)
-                  .cross(reference.positions.col(reference.triangles(2, t)) - a)
-                  .norm();
-  }
+  const double area = SurfaceArea(reference.positions, reference.triangles);
   const Eigen::Vector3d extent = hi - lo;
   cell_ = std::max({std::sqrt(area / num_triangles),
                     std::cbrt(extent.prod() / (2.0 * num_triangles)),
