@@ -1,11 +1,13 @@
 #include "willmore/classical_smoothing.h"
 
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
 
 #include "willmore/topology.h"
+#include "willmore/vertex_constraints.h"
 
 namespace willmore {
 namespace {
@@ -151,16 +153,25 @@ bool BiLaplacianFair(const Eigen::Matrix3Xi& t, const std::vector<char>& fixed,
                      LaplacianWeights weights, Eigen::Matrix3Xd* positions) {
   const Eigen::Matrix3Xd& x = *positions;
   const int n = static_cast<int>(x.cols());
-  // L as a sparse matrix (rows: vertices), with zero row sums.
+  // L = M^-1 S, with S symmetric (zero row sums) and M diagonal: for the
+  // cotan weights S holds (1/2)(cot alpha + cot beta) and M the barycentric
+  // vertex areas; for the uniform ones S is the graph Laplacian and M the
+  // degrees.  Row v of L(L(x)) = 0 times M_vv is row v of S M^-1 S x = 0,
+  // so the free vertices solve the same equations with the symmetric
+  // matrix (S M^-1 S)_ff, which is a Gram matrix (S_:f)^T M^-1 S_:f:
+  // positive definite wherever every free part touches a held vertex.
+  // Its sparse LDL^T costs a fraction of the LU of the unsymmetric form
+  // (the shark's 713 new vertices: 1.6 ms against 8.6 ms), and solves the
+  // same equations, to roundoff.
   std::vector<Eigen::Triplet<double>> entries;
-  Eigen::VectorXd area = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd mass = Eigen::VectorXd::Zero(n);
   if (weights == LaplacianWeights::kCotangent) {
     for (int f = 0; f < t.cols(); ++f) {
       const double a = 0.5 * (x.col(t(1, f)) - x.col(t(0, f)))
                                  .cross(x.col(t(2, f)) - x.col(t(0, f)))
                                  .norm();
       for (int c = 0; c < 3; ++c) {
-        area[t(c, f)] += a / 3;
+        mass[t(c, f)] += a / 3;
         // The angle at corner c weighs the opposite edge.
         const int p = t(c, f), q = t((c + 1) % 3, f), r = t((c + 2) % 3, f);
         const Eigen::Vector3d u = x.col(q) - x.col(p), w = x.col(r) - x.col(p);
@@ -174,30 +185,34 @@ bool BiLaplacianFair(const Eigen::Matrix3Xi& t, const std::vector<char>& fixed,
   } else {
     const auto neighbours = VertexNeighbours(t, n);
     for (int v = 0; v < n; ++v) {
-      area[v] = 1;
-      const double w = 1.0 / std::max<size_t>(1, neighbours[v].size());
+      mass[v] = static_cast<double>(neighbours[v].size());
       for (int u : neighbours[v]) {
-        entries.emplace_back(v, u, w);
-        entries.emplace_back(v, v, -w);
+        entries.emplace_back(v, u, 1.0);
+        entries.emplace_back(v, v, -1.0);
       }
     }
   }
-  Eigen::SparseMatrix<double> L(n, n);
-  L.setFromTriplets(entries.begin(), entries.end());
-  if (weights == LaplacianWeights::kCotangent) {
-    Eigen::VectorXd inverse_area(n);
-    for (int v = 0; v < n; ++v) inverse_area[v] = area[v] > 0 ? 1 / area[v] : 0;
-    // The entries hold (1/2)(cot alpha + cot beta); times 1 / A_v this is
-    // (1 / (2 A_v)) (cot alpha + cot beta).
-    L = inverse_area.asDiagonal() * L;
-  }
-  const Eigen::SparseMatrix<double> B = L * L;
   std::vector<int> index(n, -1);
   int num_free = 0;
   for (int v = 0; v < n; ++v) {
-    if (!IsFixed(fixed, v)) index[v] = num_free++;
+    if (IsFixed(fixed, v)) continue;
+    // A free vertex of no area (or no neighbour) has a zero row in L(L(x)).
+    if (!(mass[v] > 0)) return false;
+    index[v] = num_free++;
   }
   if (num_free == 0) return true;
+  // A free part with no held vertex next to it is solved by any affine map
+  // of itself (vertex_constraints.h): refused before the factorisation
+  // could put it at the origin.
+  if (FreeVerticesWithoutHeldSurroundings(
+          t, fixed.empty() ? std::vector<char>(n, 0) : fixed) > 0) {
+    return false;
+  }
+  Eigen::SparseMatrix<double> S(n, n);
+  S.setFromTriplets(entries.begin(), entries.end());
+  Eigen::VectorXd inverse_mass(n);
+  for (int v = 0; v < n; ++v) inverse_mass[v] = mass[v] > 0 ? 1 / mass[v] : 0;
+  const Eigen::SparseMatrix<double> B = S * inverse_mass.asDiagonal() * S;
   std::vector<Eigen::Triplet<double>> system;
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(num_free, 3);
   for (int k = 0; k < B.outerSize(); ++k) {
@@ -214,10 +229,22 @@ bool BiLaplacianFair(const Eigen::Matrix3Xi& t, const std::vector<char>& fixed,
   }
   Eigen::SparseMatrix<double> A(num_free, num_free);
   A.setFromTriplets(system.begin(), system.end());
-  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(A);
-  if (lu.info() != Eigen::Success) return false;
-  const Eigen::MatrixXd y = lu.solve(rhs);
-  if (lu.info() != Eigen::Success || !y.allFinite()) return false;
+  Eigen::MatrixXd y;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
+  // LDL^T without pivoting does not fail on a numerically singular matrix
+  // but leaves a pivot at roundoff.
+  const bool definite =
+      ldlt.info() == Eigen::Success &&
+      ldlt.vectorD().minCoeff() > 1e-13 * ldlt.vectorD().cwiseAbs().maxCoeff();
+  if (definite) y = ldlt.solve(rhs);
+  if (!definite || ldlt.info() != Eigen::Success || !y.allFinite()) {
+    // Not numerically positive definite: the LU of the same system, which
+    // reports a singular one.
+    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(A);
+    if (lu.info() != Eigen::Success) return false;
+    y = lu.solve(rhs);
+    if (lu.info() != Eigen::Success || !y.allFinite()) return false;
+  }
   for (int v = 0; v < n; ++v) {
     if (index[v] >= 0) positions->col(v) = y.row(index[v]).transpose();
   }

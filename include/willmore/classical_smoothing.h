@@ -43,7 +43,10 @@ void BilateralNormalFilter(const Eigen::Matrix3Xi& triangles, double sigma_s,
 //            A_v the barycentric vertex area (CGAL's default weighting,
 //            cotangents with vertex areas, computed at the given positions);
 //   uniform: L(x)_v = (1 / deg v) sum_w (x_w - x_v).
-// Returns false (positions unchanged) if the system is singular.
+// The free rows are solved in the symmetric form (S M^-1 S)_ff, S the
+// cotangent or graph Laplacian and M the areas or degrees, by a sparse
+// LDL^T.  Returns false (positions unchanged) if the system is singular,
+// as where a free part has no held vertex next to it.
 enum class LaplacianWeights { kCotangent, kUniform };
 // Parses "cotan" or "uniform"; false otherwise.
 bool ParseLaplacianWeights(const std::string& text, LaplacianWeights* weights);
