@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -183,12 +184,22 @@ RestorationChoice ChooseRestoration(const Eigen::Matrix3Xd& positions,
     quiet.on_progress = nullptr;
     quiet.hand_over = nullptr;
     quiet.target_W = -1e300;
+    // Each weighting's fair is the start of several candidates: solved
+    // once per patch.
+    std::map<LaplacianWeights, Eigen::Matrix3Xd> fairs;
     for (size_t k = 0; k < choice.candidates.size(); ++k) {
       RestorationOptions candidate = options;
-      candidate.bilaplacian_start = true;
+      candidate.bilaplacian_start = false;
       candidate.start_weights = choice.candidates[k].start_weights;
       candidate.scale = choice.candidates[k].scale;
-      Eigen::Matrix3Xd x = region.mesh.positions;
+      auto fair = fairs.find(candidate.start_weights);
+      if (fair == fairs.end()) {
+        Eigen::Matrix3Xd start = region.mesh.positions;
+        BiLaplacianFair(region.mesh.triangles, region.fixed,
+                        candidate.start_weights, &start);
+        fair = fairs.emplace(candidate.start_weights, std::move(start)).first;
+      }
+      Eigen::Matrix3Xd x = fair->second;
       RestoreFreeVertices(energy, region.mesh.triangles, region.fixed,
                           candidate, quiet, &x);
       double sum = 0;
