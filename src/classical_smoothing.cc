@@ -203,11 +203,9 @@ bool BiLaplacianFair(const Eigen::Matrix3Xi& t, const std::vector<char>& fixed,
   if (num_free == 0) return true;
   // A free part with no held vertex next to it is solved by any affine map
   // of itself (vertex_constraints.h): refused before the factorisation
-  // could put it at the origin.
-  if (FreeVerticesWithoutHeldSurroundings(
-          t, fixed.empty() ? std::vector<char>(n, 0) : fixed) > 0) {
+  // could put it at the origin.  With nothing held, every part is one.
+  if (fixed.empty() || FreeVerticesWithoutHeldSurroundings(t, fixed) > 0)
     return false;
-  }
   Eigen::SparseMatrix<double> S(n, n);
   S.setFromTriplets(entries.begin(), entries.end());
   Eigen::VectorXd inverse_mass(n);
@@ -237,7 +235,7 @@ bool BiLaplacianFair(const Eigen::Matrix3Xi& t, const std::vector<char>& fixed,
       ldlt.info() == Eigen::Success &&
       ldlt.vectorD().minCoeff() > 1e-13 * ldlt.vectorD().cwiseAbs().maxCoeff();
   if (definite) y = ldlt.solve(rhs);
-  if (!definite || ldlt.info() != Eigen::Success || !y.allFinite()) {
+  if (!definite || !y.allFinite()) {
     // Not numerically positive definite: the LU of the same system, which
     // reports a singular one.
     Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(A);
