@@ -55,6 +55,10 @@ set(WILLMORE_WARNINGS -Wall -Wextra)
 # floating-point trap is ever enabled.  Together they let the compiler inline
 # sqrt and turn the branch-free diamond kernel into SIMD code.
 add_compile_options(-fno-math-errno -fno-trapping-math)
+# No fused multiply-adds unless written: the diamond kernel is compiled for
+# several instruction sets (willmore_energy.cc) and every one of them must
+# give the same bits, while AVX-512 would otherwise contract a * b + c.
+add_compile_options(-ffp-contract=off)
 if(WILLMORE_NATIVE)
   add_compile_options(-march=native)
 endif()

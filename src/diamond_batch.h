@@ -17,6 +17,22 @@ namespace internal {
 
 constexpr int kDiamondBatch = 8;
 
+// A loop over the kernel compiled three times, for the baseline SSE2, for
+// AVX2 and for AVX-512, and the processor's best taken when the program
+// loads (GCC's and clang's function multi-versioning, through ifunc).  Four
+// and eight lanes a register run the kernel twice as fast as two
+// (tools/energy_benchmark on an AMD EPYC with AVX-512: 25 to 55 million
+// diamonds a second on one core, 42 to 83 million on two).  No clone fuses a
+// multiply and an add (-ffp-contract=off, CMakeLists.txt), so every clone
+// gives the same bits.
+#if defined(__x86_64__) && defined(__linux__) && \
+    (defined(__GNUC__) || defined(__clang__)) && !defined(__AVX512F__)
+#define WILLMORE_DIAMOND_KERNEL_CLONES \
+  __attribute__((target_clones("default", "avx2", "avx512f")))
+#else
+#define WILLMORE_DIAMOND_KERNEL_CLONES
+#endif
+
 struct DiamondBatch {
   // Input: point[m][coordinate][lane], m = 0..3 for the cycle (k, j, l, i).
   double point[4][3][kDiamondBatch];
@@ -33,10 +49,12 @@ struct DiamondBatch {
 // With kSmoothed, lanes within kink_radius of a cone point give h_r (the
 // kink smoothing of diamond_angle.h) and its gradient instead.  A template
 // flag, not a test on the radius: the smoothing's series in every lane
-// cost the plain kernel 37% of its speed.
+// cost the plain kernel 37% of its speed.  Always inlined, so that a loop
+// marked WILLMORE_DIAMOND_KERNEL_CLONES compiles it for each instruction
+// set (a call would go to one baseline copy).
 template <bool kSmoothed>
-inline void EvaluateDiamondBatch(double singular_sin_threshold,
-                                 double kink_radius, DiamondBatch* batch) {
+__attribute__((always_inline)) inline void EvaluateDiamondBatch(
+    double singular_sin_threshold, double kink_radius, DiamondBatch* batch) {
   for (int l = 0; l < kDiamondBatch; ++l) {
     double e[4][3], u[4][3], inverse_length[4];
 #pragma GCC unroll 4

@@ -114,6 +114,7 @@ namespace {
 // `gradient` is null, their weighted gradients (3 x n, column-major).
 // Diamonds go through the SIMD kernel in batches; the last batch is padded
 // with copies of its first diamond whose results are dropped.
+WILLMORE_DIAMOND_KERNEL_CLONES
 void AccumulateDiamonds(const std::vector<DiamondTerm>& diamonds, int begin,
                         int end, const Eigen::Matrix3Xd& x,
                         double singular_sin_threshold, double kink_radius,
@@ -186,8 +187,20 @@ const std::vector<double>& WillmoreEnergy::SlotSums(
     AccumulateDiamonds(diamonds_, 0, num_diamonds, x, singular_sin_threshold_,
                        kink_radius_, sums.data(), gradient_data, statistics);
   } else {
-    std::vector<std::vector<double>> thread_sums(threads - 1);
-    std::vector<Eigen::Matrix3Xd> thread_gradients(threads - 1);
+    // The workers' buffers, like `sums`, belong to the calling thread and
+    // are reused across its calls: fresh ones are fresh pages, which the
+    // operating system zeroes (the 100k-vertex denoise of
+    // tools/denoise_benchmark --speed: 0.33 s of system time, now 0.05 s).
+    // The workers reach them through these references, not by name, which
+    // would give them their own thread_local copies.
+    thread_local std::vector<std::vector<double>> caller_thread_sums;
+    thread_local std::vector<Eigen::Matrix3Xd> caller_thread_gradients;
+    std::vector<std::vector<double>>& thread_sums = caller_thread_sums;
+    std::vector<Eigen::Matrix3Xd>& thread_gradients = caller_thread_gradients;
+    if (thread_sums.size() < static_cast<size_t>(threads - 1)) {
+      thread_sums.resize(threads - 1);
+      thread_gradients.resize(threads - 1);
+    }
     EnergyStatistics unscanned;
     unscanned.min_beta = M_PI;
     std::vector<EnergyStatistics> thread_statistics(threads - 1, unscanned);

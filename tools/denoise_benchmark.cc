@@ -29,7 +29,8 @@
 // normal iterations, 20 vertex iterations).  "willmore" is the `denoise`
 // default (willmore/denoise.h); --scales adds rows at other settings, and
 // --write_dir writes every input and result as OFF.
-// --speed times the default on noisy tori of the given vertex counts.
+// --speed times the default on noisy tori of the given vertex counts (with
+// the options "with --scales", whose defaults are the default's).
 #include <gflags/gflags.h>
 
 #include <chrono>
@@ -99,12 +100,34 @@ DEFINE_int32(num_threads, 1, "threads for the energy");
 DEFINE_double(kink_radius, 0,
               "EnergyOptions::kink_radius of the Willmore rows");
 DEFINE_string(write_dir, "", "write the noisy input and each result here");
-DEFINE_bool(speed, false, "time the default on large noisy tori instead");
+DEFINE_bool(speed, false,
+            "time the default (or the options \"with --scales\") on large "
+            "noisy tori instead");
 DEFINE_string(speed_sizes, "10000,100000,1000000",
               "vertex counts of the tori for --speed (multiples of 100)");
 
 namespace willmore {
 namespace {
+
+// The denoiser's options from the flags "with --scales" (whose defaults
+// are the library's), the scale and step count left at their defaults.
+DenoiseOptions OptionsFromFlags() {
+  DenoiseOptions options;
+  options.discrepancy = FLAGS_discrepancy;
+  options.tangential_stiffness = FLAGS_tangential_stiffness;
+  options.max_iterations = FLAGS_max_iterations;
+  options.function_tolerance = FLAGS_function_tolerance;
+  options.first_step = FLAGS_first_step;
+  options.flow = FLAGS_flow;
+  options.flip_edges = FLAGS_flip_edges;
+  options.flip_tolerance = FLAGS_flip_tolerance;
+  options.flip_smoothing = FLAGS_flip_smoothing;
+  options.lbfgs_rank = FLAGS_lbfgs_rank;
+  options.orientation_floor = FLAGS_orientation_floor;
+  options.orientation_weight = FLAGS_orientation_weight;
+  options.input_relaxation_steps = FLAGS_input_relaxation;
+  return options;
+}
 
 std::vector<std::string> Split(const std::string& text) {
   std::vector<std::string> parts;
@@ -375,22 +398,9 @@ void RunCase(const std::string& name, const std::string& noise_spec,
     std::vector<std::string> steps = Split(FLAGS_steps);
     if (steps.empty()) steps.push_back(std::to_string(defaults.steps));
     for (const std::string& count : steps) {
-      DenoiseOptions options;
+      DenoiseOptions options = OptionsFromFlags();
       options.scale = std::stod(scale);
       options.steps = std::stoi(count);
-      options.discrepancy = FLAGS_discrepancy;
-      options.tangential_stiffness = FLAGS_tangential_stiffness;
-      options.max_iterations = FLAGS_max_iterations;
-      options.function_tolerance = FLAGS_function_tolerance;
-      options.first_step = FLAGS_first_step;
-      options.flow = FLAGS_flow;
-      options.flip_edges = FLAGS_flip_edges;
-      options.flip_tolerance = FLAGS_flip_tolerance;
-      options.flip_smoothing = FLAGS_flip_smoothing;
-      options.lbfgs_rank = FLAGS_lbfgs_rank;
-      options.orientation_floor = FLAGS_orientation_floor;
-      options.orientation_weight = FLAGS_orientation_weight;
-      options.input_relaxation_steps = FLAGS_input_relaxation;
       x = WillmoreDenoise(noisy, options, &seconds);
       add("willmore", "scale " + scale + ", " + count + " steps", x, seconds);
     }
@@ -440,7 +450,7 @@ void RunSpeed() {
     const auto start = std::chrono::steady_clock::now();
     const DenoiseSummary summary =
         DenoiseOverFreeRegion(noisy, energy, energy_options, fixed,
-                              DenoiseOptions(), StoppingRules(), &x);
+                              OptionsFromFlags(), StoppingRules(), &x);
     const double seconds = Seconds(start);
     // The exact torus is the truth: the distance to it in closed form.
     auto torus_distance = [](const Eigen::Vector3d& p) {
