@@ -109,6 +109,8 @@ class WillmoreEnergy {
   int num_vertices() const { return num_vertices_; }
   double singular_sin_threshold() const { return singular_sin_threshold_; }
   double kink_radius() const { return kink_radius_; }
+  // The threads of the fused loop (EnergyOptions::num_threads, 0 resolved).
+  int num_threads() const { return num_threads_; }
   const std::vector<DiamondTerm>& diamond_terms() const { return diamonds_; }
   const std::vector<CornerTerm>& corner_terms() const { return corners_; }
   // Number of counted vertices, infinite ones included: W = sum of the
