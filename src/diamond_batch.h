@@ -25,7 +25,9 @@ constexpr int kDiamondBatch = 8;
 // diamonds a second on one core, 42 to 83 million on two).  No clone fuses a
 // multiply and an add (-ffp-contract=off, CMakeLists.txt), so every clone
 // gives the same bits.
-#if defined(__x86_64__) && defined(__linux__) && \
+// Where the loader cannot pick a copy (no glibc ifunc) or the build already
+// targets AVX-512 (-march=native), one copy.
+#if defined(__x86_64__) && defined(__linux__) && defined(__GLIBC__) && \
     (defined(__GNUC__) || defined(__clang__)) && !defined(__AVX512F__)
 #define WILLMORE_DIAMOND_KERNEL_CLONES \
   __attribute__((target_clones("default", "avx2", "avx512f")))
