@@ -140,7 +140,7 @@ class DenoisingObjective : public ceres::FirstOrderFunction {
     // Each face's penalty and the slope of its gradient first, then each
     // free vertex gathers its faces' gradients: the loops run on the
     // energy's threads, and every sum is taken in the order of a serial
-    // loop, so the result does not depend on the thread count.
+    // loop, so these terms do not depend on the thread count (W does).
     ForEachShare(faces_.size(), [&](size_t begin, size_t end) {
       for (size_t f = begin; f < end; ++f) {
         const auto& [a, b, c] = faces_[f];
