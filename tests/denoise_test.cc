@@ -91,6 +91,49 @@ TEST(DenoiseTest, NoisySphereComesBackAndKeepsItsVolume) {
   EXPECT_GT(summary.solves, 1);
 }
 
+// On a mesh large enough for two threads (40,962 vertices: the energy and
+// the denoiser's own loops both split into two shares), the noise falls as
+// above and the result is the one-thread run's up to roundoff: the threads
+// change W's summation order only, which LBFGS carries into its iterates
+// (measured: 4e-14 h RMS apart), while a share left out or done twice
+// would move whole regions.
+TEST(DenoiseTest, TwoThreadsOnALargeSphereAgreeWithOne) {
+  const TriangleMesh noisy = WithNormalNoise(Icosphere(6), 0.2, 3);
+  const double h =
+      SummarizeEdgeLengths(noisy.positions, noisy.triangles).median;
+  const MeshTopology topology = BuildTopology(noisy);
+  Eigen::Matrix3Xd result[2];
+  for (int threads : {1, 2}) {
+    EnergyOptions energy_options;
+    energy_options.num_threads = threads;
+    const WillmoreEnergy energy(topology, energy_options);
+    ASSERT_EQ(energy.num_threads(), threads);
+    Eigen::Matrix3Xd& x = result[threads - 1];
+    x = noisy.positions;
+    // One step of a fixed time, to keep the test short.
+    DenoiseOptions options;
+    options.scale = 0.6;
+    options.steps = 1;
+    Denoise(energy, noisy.triangles, std::vector<char>(x.cols(), 0), options,
+            StoppingRules(), &x);
+    const double before = MeanSphereDistance(noisy.positions);
+    const double after = MeanSphereDistance(x);
+    EXPECT_LT(after, 0.5 * before)
+        << threads << ": " << before << " -> " << after;
+    EXPECT_NEAR(EnclosedVolume(x, noisy.triangles) /
+                    EnclosedVolume(noisy.positions, noisy.triangles),
+                1, 1e-9);
+  }
+  const double rms =
+      std::sqrt((result[1] - result[0]).colwise().squaredNorm().mean());
+  std::printf(
+      "mean distance to the sphere: %.5f h (one thread), %.5f h "
+      "(two); RMS difference %.3g h\n",
+      MeanSphereDistance(result[0]) / h, MeanSphereDistance(result[1]) / h,
+      rms / h);
+  EXPECT_LT(rms, 1e-6 * h);
+}
+
 // A sphere whose vertices lie on it exactly but whose triangles are far from
 // Delaunay (the icosphere twisted about its axis, each vertex turned by an
 // angle that grows with its height): W is then mostly the triangulation's,
