@@ -11,8 +11,6 @@
 #include <cstring>
 #include <memory>
 #include <string>
-#include <thread>
-#include <utility>
 
 #include "willmore/edge_flips.h"
 #include "willmore/mesh_measures.h"
@@ -69,33 +67,7 @@ class DenoisingObjective : public ceres::FirstOrderFunction {
         references_.push_back(reference);
         double_areas_.push_back(area2);
       }
-      // The faces at each free vertex, in the order of faces_ (the order
-      // in which a serial loop over the faces would add them up), with the
-      // vertex's corner in each.
-      std::vector<int> position(base.cols(), -1);
-      for (size_t i = 0; i < free_.size(); ++i)
-        position[free_[i]] = static_cast<int>(i);
-      face_offsets_.assign(free_.size() + 1, 0);
-      for (const auto& face : faces_) {
-        for (int v : face) {
-          if (position[v] >= 0) ++face_offsets_[position[v] + 1];
-        }
-      }
-      for (size_t i = 0; i < free_.size(); ++i)
-        face_offsets_[i + 1] += face_offsets_[i];
-      vertex_faces_.resize(face_offsets_.back());
-      std::vector<int> next(face_offsets_.begin(), face_offsets_.end() - 1);
-      for (size_t f = 0; f < faces_.size(); ++f) {
-        for (int k = 0; k < 3; ++k) {
-          const int i = position[faces_[f][k]];
-          if (i >= 0) vertex_faces_[next[i]++] = {static_cast<int>(f), k};
-        }
-      }
-      face_penalty_.resize(faces_.size());
-      face_slope_.resize(faces_.size());
     }
-    vertex_data_.resize(free_.size());
-    vertex_W_gradient_squared_.resize(free_.size());
     frames_.resize(free_.size());
     for (size_t i = 0; i < free_.size(); ++i) {
       const Eigen::Vector3d n = normals.col(free_[i]);
@@ -116,16 +88,14 @@ class DenoisingObjective : public ceres::FirstOrderFunction {
 
   // x = base + unit (frame) s at the free vertices.
   void Scatter(const double* s, Eigen::Matrix3Xd* x) const {
-    ForEachShare(free_.size(), [&](size_t begin, size_t end) {
-      for (size_t i = begin; i < end; ++i) {
-        Eigen::Vector3d step = frames_[i].col(0) * s[per_vertex_ * i];
-        if (per_vertex_ == 3) {
-          step += frames_[i].col(1) * s[3 * i + 1] +
-                  frames_[i].col(2) * s[3 * i + 2];
-        }
-        x->col(free_[i]) = base_.col(free_[i]) + unit_ * step;
+    for (size_t i = 0; i < free_.size(); ++i) {
+      Eigen::Vector3d step = frames_[i].col(0) * s[per_vertex_ * i];
+      if (per_vertex_ == 3) {
+        step +=
+            frames_[i].col(1) * s[3 * i + 1] + frames_[i].col(2) * s[3 * i + 2];
       }
-    });
+      x->col(free_[i]) = base_.col(free_[i]) + unit_ * step;
+    }
   }
 
   bool Evaluate(const double* s, double* cost,
@@ -133,69 +103,51 @@ class DenoisingObjective : public ceres::FirstOrderFunction {
     Scatter(s, &scratch_);
     const double W =
         energy_.Evaluate(scratch_, gradient ? &gradient_ : nullptr);
+    double data = 0, W_gradient_squared = 0;
     // A face whose area vector has turned from its reference normal, so
     // that its projected area is below orientation_floor_ of its base area,
     // pays orientation_weight_ (floor - projected)^2: W sees circles, and
     // a thin triangle's apex crossing its base is a smooth move for them.
-    // Each face's penalty and the slope of its gradient first, then each
-    // free vertex gathers its faces' gradients: the loops run on the
-    // energy's threads, and every sum is taken in the order of a serial
-    // loop, so these terms do not depend on the thread count (W does).
-    ForEachShare(faces_.size(), [&](size_t begin, size_t end) {
-      for (size_t f = begin; f < end; ++f) {
-        const auto& [a, b, c] = faces_[f];
-        const Eigen::Vector3d pa = scratch_.col(a), pb = scratch_.col(b),
-                              pc = scratch_.col(c);
-        const double projected =
-            (pb - pa).cross(pc - pa).dot(references_[f]) / double_areas_[f];
-        const double gap = orientation_floor_ - projected;
-        face_penalty_[f] = gap > 0 ? orientation_weight_ * gap * gap : 0;
-        face_slope_[f] =
-            gap > 0 ? -2 * orientation_weight_ * gap / double_areas_[f] : 0;
-      }
-    });
-    ForEachShare(free_.size(), [&](size_t begin, size_t end) {
-      for (size_t i = begin; i < end; ++i) {
-        const int v = free_[i];
-        Eigen::Vector3d d = scratch_.col(v) - noisy_.col(v);
-        const double w = weights_[v] * inverse_tau_;
-        // P d, P = n n^T + stiffness (I - n n^T) with tangential motion;
-        // without it d is along n (or, anchored to the input, the identity
-        // keeps the whole distance).
-        Eigen::Vector3d Pd = d;
-        if (per_vertex_ == 3) {
-          const Eigen::Vector3d n = frames_[i].col(0);
-          const double along = n.dot(d);
-          Pd = along * n + tangential_stiffness_ * (d - along * n);
-        }
-        vertex_data_[i] = 0.5 * w * d.dot(Pd);
-        if (!gradient) continue;
-        const Eigen::Vector3d g = gradient_.col(v);
-        vertex_W_gradient_squared_[i] = g.squaredNorm();
-        Eigen::Vector3d total = g + w * Pd;
-        if (!faces_.empty()) {
-          Eigen::Vector3d penalty = Eigen::Vector3d::Zero();
-          for (int k = face_offsets_[i]; k < face_offsets_[i + 1]; ++k) {
-            const auto [f, corner] = vertex_faces_[k];
-            if (face_slope_[f] == 0) continue;
-            const auto& face = faces_[f];
-            // Corner a: r x (c - b); b: r x (a - c); c: r x (b - a).
-            penalty +=
-                face_slope_[f] *
-                references_[f].cross(scratch_.col(face[(corner + 2) % 3]) -
-                                     scratch_.col(face[(corner + 1) % 3]));
-          }
-          total += penalty;
-        }
-        for (int k = 0; k < per_vertex_; ++k)
-          gradient[per_vertex_ * i + k] = unit_ * frames_[i].col(k).dot(total);
-      }
-    });
-    double data = 0, W_gradient_squared = 0, turned = 0;
-    for (double penalty : face_penalty_) turned += penalty;
+    double turned = 0;
+    if (!faces_.empty() && gradient)
+      penalty_gradient_.setZero(3, scratch_.cols());
+    for (size_t f = 0; f < faces_.size(); ++f) {
+      const auto& [a, b, c] = faces_[f];
+      const Eigen::Vector3d pa = scratch_.col(a), pb = scratch_.col(b),
+                            pc = scratch_.col(c);
+      const Eigen::Vector3d& r = references_[f];
+      const double projected =
+          (pb - pa).cross(pc - pa).dot(r) / double_areas_[f];
+      const double gap = orientation_floor_ - projected;
+      if (gap <= 0) continue;
+      turned += orientation_weight_ * gap * gap;
+      if (!gradient) continue;
+      const double d = -2 * orientation_weight_ * gap / double_areas_[f];
+      penalty_gradient_.col(a) += d * r.cross(pc - pb);
+      penalty_gradient_.col(b) += d * r.cross(pa - pc);
+      penalty_gradient_.col(c) += d * r.cross(pb - pa);
+    }
     for (size_t i = 0; i < free_.size(); ++i) {
-      data += vertex_data_[i];
-      if (gradient) W_gradient_squared += vertex_W_gradient_squared_[i];
+      const int v = free_[i];
+      Eigen::Vector3d d = scratch_.col(v) - noisy_.col(v);
+      const double w = weights_[v] * inverse_tau_;
+      // P d, P = n n^T + stiffness (I - n n^T) with tangential motion;
+      // without it d is along n (or, anchored to the input, the identity
+      // keeps the whole distance).
+      Eigen::Vector3d Pd = d;
+      if (per_vertex_ == 3) {
+        const Eigen::Vector3d n = frames_[i].col(0);
+        const double along = n.dot(d);
+        Pd = along * n + tangential_stiffness_ * (d - along * n);
+      }
+      data += 0.5 * w * d.dot(Pd);
+      if (!gradient) continue;
+      const Eigen::Vector3d g = gradient_.col(v);
+      W_gradient_squared += g.squaredNorm();
+      Eigen::Vector3d total = g + w * Pd;
+      if (!faces_.empty()) total += penalty_gradient_.col(v);
+      for (int k = 0; k < per_vertex_; ++k)
+        gradient[per_vertex_ * i + k] = unit_ * frames_[i].col(k).dot(total);
     }
     *cost = W + data + turned;
     if (gradient) {
@@ -220,26 +172,6 @@ class DenoisingObjective : public ceres::FirstOrderFunction {
   }
 
  private:
-  // fn(begin, end) over shares of [0, n) on the energy's threads (one
-  // below kMinItemsPerThread items a thread).
-  template <typename Function>
-  void ForEachShare(size_t n, const Function& fn) const {
-    constexpr size_t kMinItemsPerThread = 20000;
-    const size_t threads = std::max<size_t>(
-        1, std::min<size_t>(energy_.num_threads(), n / kMinItemsPerThread));
-    if (threads == 1) {
-      fn(0, n);
-      return;
-    }
-    std::vector<std::thread> workers;
-    for (size_t t = 1; t < threads; ++t) {
-      workers.emplace_back(
-          [&fn, n, t, threads] { fn(n * t / threads, n * (t + 1) / threads); });
-    }
-    fn(0, n / threads);
-    for (std::thread& worker : workers) worker.join();
-  }
-
   const WillmoreEnergy& energy_;
   std::vector<int> free_;
   const Eigen::Matrix3Xd& noisy_;
@@ -256,13 +188,7 @@ class DenoisingObjective : public ceres::FirstOrderFunction {
   std::vector<std::array<int, 3>> faces_;
   std::vector<Eigen::Vector3d> references_;
   std::vector<double> double_areas_;
-  // The faces of free vertex i: vertex_faces_[face_offsets_[i] ..
-  // face_offsets_[i + 1]), each as (face, corner).
-  std::vector<int> face_offsets_;
-  std::vector<std::pair<int, int>> vertex_faces_;
-  // Per face and per free vertex, for sums in a fixed order.
-  mutable std::vector<double> face_penalty_, face_slope_;
-  mutable std::vector<double> vertex_data_, vertex_W_gradient_squared_;
+  mutable Eigen::Matrix3Xd penalty_gradient_;
   mutable Eigen::Matrix3Xd scratch_;
   mutable Eigen::Matrix3Xd gradient_;
   mutable std::vector<double> last_;

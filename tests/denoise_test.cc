@@ -91,12 +91,12 @@ TEST(DenoiseTest, NoisySphereComesBackAndKeepsItsVolume) {
   EXPECT_GT(summary.solves, 1);
 }
 
-// On a mesh large enough for two threads (40,962 vertices: the energy and
-// the denoiser's own loops both split into two shares), the noise falls as
-// above and the result is the one-thread run's up to roundoff: the threads
-// change W's summation order only, which LBFGS carries into its iterates
-// (measured: 4e-14 h RMS apart), while a share left out or done twice
-// would move whole regions.
+// On a mesh large enough for two threads (40,962 vertices: the energy
+// splits into two shares), the noise falls as above and the result is the
+// one-thread run's up to roundoff: the threads change W's summation order
+// only, which LBFGS carries into its iterates (measured: 4e-14 h RMS apart),
+// while a share left out or done twice would move whole regions (leaving
+// ten of the energy's diamonds out gave 2e-3 h).
 TEST(DenoiseTest, TwoThreadsOnALargeSphereAgreeWithOne) {
   const TriangleMesh noisy = WithNormalNoise(Icosphere(6), 0.2, 3);
   const double h =
