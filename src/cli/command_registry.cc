@@ -121,7 +121,12 @@ const std::vector<Command>& Commands() {
        "hold their\n"
        "loops and --fixed_rings rings; a selection flag denoises only "
        "there.  The report\n"
-       "adds the noise, the distance moved, the flow time and the volumes.",
+       "adds the noise, the distance moved, the flow time and the volumes.  "
+       "Each step runs\n"
+       "at most 50 LBFGS iterations (--max_iterations): 15 is about three "
+       "times as fast on\n"
+       "a large mesh, and 3% farther from the truth on tools/denoise_benchmark "
+       "(docs/restoration.md).",
        &RunDenoiseCommand},
       {"fill", kFillCommand,
        "fill holes: triangulate, refine, and Willmore-fair with G1",
