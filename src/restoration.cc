@@ -102,6 +102,9 @@ SolveSummary RestoreFreeVertices(const WillmoreEnergy& energy,
   along.orientation_weight = 0;
   along.max_iterations = options.max_iterations;
   along.lbfgs_eigenvalue_scaling = false;  // denoise.h
+  // The rank the restoration's choice was measured with
+  // (tools/restoration_benchmark); the denoiser's default is smaller.
+  along.lbfgs_rank = 20;
   along.relaxation_steps = 0;  // the vertices stay on their normal lines
   along.function_tolerance = options.function_tolerance;
   return Denoise(energy, triangles, fixed, along, rules, positions).solve;

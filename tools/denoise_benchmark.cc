@@ -84,7 +84,7 @@ DEFINE_double(flip_tolerance, 0.3,
               "with --scales: DenoiseOptions::flip_tolerance (radians)");
 DEFINE_int32(flip_smoothing, 10,
              "with --scales: DenoiseOptions::flip_smoothing");
-DEFINE_int32(lbfgs_rank, 20, "with --scales: DenoiseOptions::lbfgs_rank");
+DEFINE_int32(lbfgs_rank, 10, "with --scales: DenoiseOptions::lbfgs_rank");
 DEFINE_double(orientation_floor, 0.35,
               "with --scales: DenoiseOptions::orientation_floor");
 DEFINE_double(orientation_weight, 100,

@@ -81,10 +81,15 @@ struct DenoiseOptions {
   // at 40 at 0.054 h, at 100 at 0.050 h (tools/denoise_benchmark).
   int max_iterations = 50;
   double function_tolerance = 1e-5;
-  // LBFGS's memory.  Its inverse-Hessian product takes 39% of a
-  // 100k-vertex run at Ceres' default of 20; 6 was 30% faster, but left
-  // spot's smallest angle at 0.02 degrees (1.79 at 20, 0.2 h noise).
-  int lbfgs_rank = 20;
+  // LBFGS's memory.  Its inverse-Hessian product, which streams the
+  // history through memory, is most of Ceres' time an iteration on a large
+  // mesh: the 100k torus of tools/denoise_benchmark --speed took 2.81 s at
+  // 10 against 3.61 s at Ceres' default of 20, with the same distance to
+  // the truth (0.041 h).  On the benchmark's 32 rows the mean distance was
+  // 0.0680 h against 0.0681 (noise seed 5: 0.0670 either way), every
+  // smallest angle above half its input's.  6 left spot's smallest angle at
+  // 0.02 degrees (1.79 at 20, 0.2 h noise), before the relaxation below.
+  int lbfgs_rank = 10;
   // LBFGS's first inverse Hessian scaled by an estimate of the curvature
   // along the last step (Ceres' approximate-eigenvalue scaling, Nocedal and
   // Wright's (6.20)) instead of the identity: the steps stop at their

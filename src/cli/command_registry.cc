@@ -123,7 +123,7 @@ const std::vector<Command>& Commands() {
        "there.  The report\n"
        "adds the noise, the distance moved, the flow time and the volumes.  "
        "Each step runs\n"
-       "at most 50 LBFGS iterations (--max_iterations): 15 is about three "
+       "at most 50 LBFGS iterations (--max_iterations): 15 is about 2.5 "
        "times as fast on\n"
        "a large mesh, and 3% farther from the truth on tools/denoise_benchmark "
        "(docs/restoration.md).",
