@@ -69,27 +69,36 @@ DEFINE_string(scales, "",
               "extra Willmore rows at these scales (DenoiseOptions::scale; 0 "
               "is the discrepancy principle), with the options below");
 DEFINE_string(steps, "", "with --scales: at each of these step counts");
-DEFINE_double(discrepancy, 1, "with --scales: DenoiseOptions::discrepancy");
-DEFINE_int32(max_iterations, 50,
+// The flags "with --scales" start at the library's defaults, read from
+// DenoiseOptions so that they cannot drift apart.
+namespace {
+const willmore::DenoiseOptions kLibraryDefaults;
+}  // namespace
+DEFINE_double(discrepancy, kLibraryDefaults.discrepancy,
+              "with --scales: DenoiseOptions::discrepancy");
+DEFINE_int32(max_iterations, kLibraryDefaults.max_iterations,
              "with --scales: DenoiseOptions::max_iterations");
-DEFINE_double(function_tolerance, 1e-5,
+DEFINE_double(function_tolerance, kLibraryDefaults.function_tolerance,
               "with --scales: DenoiseOptions::function_tolerance");
-DEFINE_double(first_step, 0.3, "with --scales: DenoiseOptions::first_step");
-DEFINE_bool(flow, true, "with --scales: DenoiseOptions::flow");
-DEFINE_double(tangential_stiffness, 10,
+DEFINE_double(first_step, kLibraryDefaults.first_step,
+              "with --scales: DenoiseOptions::first_step");
+DEFINE_bool(flow, kLibraryDefaults.flow, "with --scales: DenoiseOptions::flow");
+DEFINE_double(tangential_stiffness, kLibraryDefaults.tangential_stiffness,
               "with --scales: DenoiseOptions::tangential_stiffness (inf: "
               "along the normals only)");
-DEFINE_bool(flip_edges, true, "with --scales: DenoiseOptions::flip_edges");
-DEFINE_double(flip_tolerance, 0.3,
+DEFINE_bool(flip_edges, kLibraryDefaults.flip_edges,
+            "with --scales: DenoiseOptions::flip_edges");
+DEFINE_double(flip_tolerance, kLibraryDefaults.flip_tolerance,
               "with --scales: DenoiseOptions::flip_tolerance (radians)");
-DEFINE_int32(flip_smoothing, 10,
+DEFINE_int32(flip_smoothing, kLibraryDefaults.flip_smoothing,
              "with --scales: DenoiseOptions::flip_smoothing");
-DEFINE_int32(lbfgs_rank, 10, "with --scales: DenoiseOptions::lbfgs_rank");
-DEFINE_double(orientation_floor, 0.35,
+DEFINE_int32(lbfgs_rank, kLibraryDefaults.lbfgs_rank,
+             "with --scales: DenoiseOptions::lbfgs_rank");
+DEFINE_double(orientation_floor, kLibraryDefaults.orientation_floor,
               "with --scales: DenoiseOptions::orientation_floor");
-DEFINE_double(orientation_weight, 100,
+DEFINE_double(orientation_weight, kLibraryDefaults.orientation_weight,
               "with --scales: DenoiseOptions::orientation_weight");
-DEFINE_int32(input_relaxation, 0,
+DEFINE_int32(input_relaxation, kLibraryDefaults.input_relaxation_steps,
              "with --scales: DenoiseOptions::input_relaxation_steps");
 DEFINE_bool(baselines, true, "run the baselines' sweeps");
 DEFINE_bool(variants, false,

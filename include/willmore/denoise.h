@@ -87,8 +87,9 @@ struct DenoiseOptions {
   // 10 against 3.61 s at Ceres' default of 20, with the same distance to
   // the truth (0.041 h).  On the benchmark's 32 rows the mean distance was
   // 0.0680 h against 0.0681 (noise seed 5: 0.0670 either way), every
-  // smallest angle above half its input's.  6 left spot's smallest angle at
-  // 0.02 degrees (1.79 at 20, 0.2 h noise), before the relaxation below.
+  // smallest angle above half its input's.  6 and 8 are as close (the
+  // relaxation below keeps their angles; before it, 6 left spot's at 0.02
+  // degrees) but no faster: the product no longer dominates.
   int lbfgs_rank = 10;
   // LBFGS's first inverse Hessian scaled by an estimate of the curvature
   // along the last step (Ceres' approximate-eigenvalue scaling, Nocedal and
